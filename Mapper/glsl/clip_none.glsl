@@ -1,0 +1,4 @@
+// No clipping planes.
+void clipRayInterval(inout float tEnter, inout float tExit)
+{
+}

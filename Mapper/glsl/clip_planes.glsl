@@ -1,0 +1,26 @@
+// VTK's clipping planes: keep what lies on the side each normal points to, for every plane.
+// Each plane is (n, w) in texture coordinates, kept where dot(n, p) + w >= 0. Along the ray,
+// dot(n, p(t)) + w = dist + rate * t, so each plane moves one end of [tEnter, tExit].
+uniform vec4 in_clippingPlanesTC[RAYMARCH_NUMBER_OF_PLANES];
+
+void clipRayInterval(inout float tEnter, inout float tExit)
+{
+  for (int i = 0; i < RAYMARCH_NUMBER_OF_PLANES; ++i)
+  {
+    vec4 plane = in_clippingPlanesTC[i];
+    float dist = dot(plane.xyz, g_rayOriginTC) + plane.w;
+    float rate = dot(plane.xyz, g_rayDirTC);
+    if (rate > 0.0)
+    {
+      tEnter = max(tEnter, -dist / rate);
+    }
+    else if (rate < 0.0)
+    {
+      tExit = min(tExit, -dist / rate);
+    }
+    else if (dist < 0.0)
+    {
+      tExit = -1.0; // parallel to the plane, on the removed side
+    }
+  }
+}

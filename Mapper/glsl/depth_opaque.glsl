@@ -1,0 +1,14 @@
+// Opaque geometry stops the rays: the depth buffer, copied before the volume is drawn, gives
+// the NDC depth of the nearest surface; unprojected, it is a point on this pixel's ray.
+uniform sampler2D in_opaqueDepth;
+
+float opaqueGeometryDistance(vec2 ndcXY)
+{
+  float depth = texelFetch(in_opaqueDepth, ivec2(gl_FragCoord.xy - in_viewport.xy), 0).r;
+  if (depth >= 1.0)
+  {
+    return 3.4e38; // nothing drawn at this pixel
+  }
+  vec4 surfaceTC = in_ndcToTC * vec4(ndcXY, 2.0 * depth - 1.0, 1.0);
+  return length(in_tcToMC * (surfaceTC.xyz / surfaceTC.w - g_rayOriginTC));
+}

@@ -1,0 +1,102 @@
+//VTK::System::Dec
+//VTK::Output::Dec
+//RAYMARCH::Defines
+
+// vtkRayMarch fragment shader skeleton: one ray per pixel, marched front to back through the
+// volume's box in texture coordinates (TC). vtkRayMarchShaderComposer replaces each
+// //RAYMARCH::<Hook> line below with one file of Mapper/glsl/, chosen by the feature set.
+//
+// Parametrisation: a ray is p(t) = g_rayOriginTC + t * g_rayDirTC, where g_rayOriginTC lies
+// on the near plane and t is the distance from it in model coordinates (MC, the input's
+// physical units), so that the step is exactly in_sampleDistance, as VTK's SampleDistance.
+
+// Set up by vtkRayMarchRaySetup; every matrix is composed in double on the CPU.
+uniform mat4 in_ndcToTC;     // normalized device coordinates -> texture coordinates
+uniform mat3 in_tcToMC;      // linear part of texture -> model coordinates (for lengths)
+uniform vec4 in_viewport;    // lower-left corner and size of the viewport, window pixels
+uniform vec3 in_boxMinTC;    // the box that holds the data: point data lie at texel centres,
+uniform vec3 in_boxMaxTC;    // so the box is [0.5 / N, 1 - 0.5 / N] on each axis
+uniform float in_sampleDistance;     // MC units
+uniform int in_maximumNumberOfSamples;
+uniform float in_opacityThreshold;   // early ray termination, 1 - 1/255 as VTK
+
+uniform sampler3D in_volume;
+uniform vec2 in_densityScaleBias;    // density = texel * scale + bias, in [0, 1]
+
+vec3 g_rayOriginTC;
+vec3 g_rayDirTC;   // TC displacement per MC unit
+
+// Normalized density at a point: the scalar mapped to [0, 1] by the scalar range.
+float sampleDensity(vec3 posTC)
+{
+  return texture(in_volume, posTC).r * in_densityScaleBias.x + in_densityScaleBias.y;
+}
+
+//RAYMARCH::Classify
+//RAYMARCH::Composite
+//RAYMARCH::Jitter
+//RAYMARCH::Clip
+//RAYMARCH::Depth
+
+// Slab test (Kay and Kajiya 1986): the t interval where p(t) is inside the box.
+bool intersectBox(out float tEnter, out float tExit)
+{
+  // Keep the sign of each direction component but never divide by zero.
+  vec3 dir = g_rayDirTC;
+  vec3 safeDir = mix(dir, sign(dir + 1e-30) * 1e-30, lessThan(abs(dir), vec3(1e-30)));
+  vec3 t0 = (in_boxMinTC - g_rayOriginTC) / safeDir;
+  vec3 t1 = (in_boxMaxTC - g_rayOriginTC) / safeDir;
+  vec3 tNear = min(t0, t1);
+  vec3 tFar = max(t0, t1);
+  tEnter = max(max(tNear.x, tNear.y), tNear.z);
+  tExit = min(min(tFar.x, tFar.y), tFar.z);
+  return tEnter <= tExit;
+}
+
+void main()
+{
+  // The pixel's ray: from the near plane (NDC z = -1) to the far plane (z = +1).
+  vec2 ndcXY = 2.0 * (gl_FragCoord.xy - in_viewport.xy) / in_viewport.zw - 1.0;
+  vec4 nearTC = in_ndcToTC * vec4(ndcXY, -1.0, 1.0);
+  vec4 farTC = in_ndcToTC * vec4(ndcXY, 1.0, 1.0);
+  g_rayOriginTC = nearTC.xyz / nearTC.w;
+  vec3 segmentTC = farTC.xyz / farTC.w - g_rayOriginTC;
+  float segmentLengthMC = length(in_tcToMC * segmentTC);
+  g_rayDirTC = segmentTC / segmentLengthMC;
+
+  float tEnter;
+  float tExit;
+  if (!intersectBox(tEnter, tExit))
+  {
+    discard;
+  }
+  // Only what lies between the near and the far plane is seen (camera inside the volume).
+  tEnter = max(tEnter, 0.0);
+  tExit = min(tExit, segmentLengthMC);
+  clipRayInterval(tEnter, tExit);
+  tExit = min(tExit, opaqueGeometryDistance(ndcXY));
+  if (tExit < tEnter)
+  {
+    discard;
+  }
+
+  // Samples at tEnter + (offset + i) * step, i = 0, 1, ...; without jitter offset = 1:
+  // the first sample lies one whole step inside, as in vtkGPUVolumeRayCastMapper.
+  float tFirst = tEnter + rayStartOffset() * in_sampleDistance;
+  vec4 color = vec4(0.0);
+  for (int i = 0; i < in_maximumNumberOfSamples; ++i)
+  {
+    float t = tFirst + float(i) * in_sampleDistance;
+    if (t > tExit)
+    {
+      break;
+    }
+    composite(color, classify(sampleDensity(g_rayOriginTC + t * g_rayDirTC)));
+    if (color.a > in_opacityThreshold)
+    {
+      break;
+    }
+  }
+  // Premultiplied colour, blended with (ONE, ONE_MINUS_SRC_ALPHA).
+  gl_FragData[0] = color;
+}

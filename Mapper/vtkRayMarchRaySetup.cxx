@@ -1,0 +1,159 @@
+#include "vtkRayMarchRaySetup.h"
+
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+vtkRayMarchRaySetup::Matrix4 FromVTK(vtkMatrix4x4* m)
+{
+  vtkRayMarchRaySetup::Matrix4 out{};
+  for (int i = 0; i < 16; ++i)
+  {
+    out[i] = m->GetElement(i / 4, i % 4);
+  }
+  return out;
+}
+
+vtkRayMarchRaySetup::Matrix4 Invert(const vtkRayMarchRaySetup::Matrix4& m)
+{
+  vtkRayMarchRaySetup::Matrix4 out{};
+  vtkMatrix4x4::Invert(m.data(), out.data());
+  return out;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkRayMarchRaySetup::Matrix4 vtkRayMarchRaySetup::Multiply(const Matrix4& a, const Matrix4& b)
+{
+  Matrix4 out{};
+  vtkMatrix4x4::Multiply4x4(a.data(), b.data(), out.data());
+  return out;
+}
+
+//------------------------------------------------------------------------------
+std::array<double, 3> vtkRayMarchRaySetup::TransformPoint(
+  const Matrix4& m, const std::array<double, 3>& p)
+{
+  double in[4] = { p[0], p[1], p[2], 1.0 };
+  double out[4];
+  vtkMatrix4x4::MultiplyPoint(m.data(), in, out);
+  return { out[0] / out[3], out[1] / out[3], out[2] / out[3] };
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchRaySetup::Compute(vtkImageData* image, vtkMatrix4x4* modelToWorld,
+  vtkMatrix4x4* worldToNDC, vtkPlaneCollection* planes)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
+  {
+    return false;
+  }
+  int extent[6];
+  image->GetExtent(extent);
+
+  // MC -> continuous index (origin, spacing and direction of the image).
+  Matrix4 indexToMC = FromVTK(image->GetIndexToPhysicalMatrix());
+  // Index -> TC: tc = (i - extent_min + 0.5) / N.
+  Matrix4 indexToTC{};
+  for (int a = 0; a < 3; ++a)
+  {
+    indexToTC[5 * a] = 1.0 / dims[a];
+    indexToTC[4 * a + 3] = (0.5 - extent[2 * a]) / dims[a];
+    // Point data lie at texel centres: the data's box spans [0.5 / N, 1 - 0.5 / N]. A single
+    // slice (N = 1) gets the width of one voxel so that it still has a box to march through.
+    this->BoxMinTC[a] = dims[a] > 1 ? 0.5 / dims[a] : 0.0;
+    this->BoxMaxTC[a] = dims[a] > 1 ? 1.0 - 0.5 / dims[a] : 1.0;
+  }
+  indexToTC[15] = 1.0;
+  const Matrix4 tcToIndex = Invert(indexToTC);
+  const Matrix4 tcToMC = Multiply(indexToMC, tcToIndex);
+  this->MCToTC = Invert(tcToMC);
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      this->TCToMC[3 * r + c] = tcToMC[4 * r + c];
+    }
+  }
+
+  const Matrix4 mcToWorld = FromVTK(modelToWorld);
+  const Matrix4 tcToNDC = Multiply(FromVTK(worldToNDC), Multiply(mcToWorld, tcToMC));
+  this->NDCToTC = Invert(tcToNDC);
+
+  // The box's corners: its diagonal in MC and its projection on screen.
+  double rect[4] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  bool behindCamera = false;
+  std::array<double, 3> cornerMin{}, cornerMax{};
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    double p[4] = { (corner & 1) ? this->BoxMaxTC[0] : this->BoxMinTC[0],
+      (corner & 2) ? this->BoxMaxTC[1] : this->BoxMinTC[1],
+      (corner & 4) ? this->BoxMaxTC[2] : this->BoxMinTC[2], 1.0 };
+    if (corner == 0)
+    {
+      cornerMin = TransformPoint(tcToMC, { p[0], p[1], p[2] });
+    }
+    if (corner == 7)
+    {
+      cornerMax = TransformPoint(tcToMC, { p[0], p[1], p[2] });
+    }
+    double ndc[4];
+    vtkMatrix4x4::MultiplyPoint(tcToNDC.data(), p, ndc);
+    if (ndc[3] <= 1e-12 * (std::abs(ndc[0]) + std::abs(ndc[1]) + std::abs(ndc[2]) + 1e-300))
+    {
+      behindCamera = true;
+      continue;
+    }
+    for (int a = 0; a < 2; ++a)
+    {
+      rect[a] = std::min(rect[a], ndc[a] / ndc[3]);
+      rect[a + 2] = std::max(rect[a + 2], ndc[a] / ndc[3]);
+    }
+  }
+  this->BoxDiagonalMC = std::sqrt(vtkMath::Distance2BetweenPoints(cornerMin.data(), cornerMax.data()));
+  if (behindCamera)
+  {
+    // Part of the box is behind the eye (the camera may be inside it): cover the viewport.
+    this->ScreenRectNDC = { -1.0, -1.0, 1.0, 1.0 };
+  }
+  else
+  {
+    for (int a = 0; a < 4; ++a)
+    {
+      this->ScreenRectNDC[a] = std::max(-1.0, std::min(1.0, rect[a]));
+    }
+  }
+
+  // Clipping planes, world -> TC: keep n.(x - o) >= 0 with x = A p + b (p in TC) becomes
+  // (A^T n).p + n.(b - o) >= 0.
+  this->ClippingPlanesTC.clear();
+  if (planes)
+  {
+    const Matrix4 tcToWorld = Multiply(mcToWorld, tcToMC);
+    for (int i = 0; i < planes->GetNumberOfItems(); ++i)
+    {
+      vtkPlane* plane = planes->GetItem(i);
+      double n[3], o[3];
+      plane->GetNormal(n);
+      plane->GetOrigin(o);
+      std::array<double, 4> planeTC{};
+      for (int c = 0; c < 3; ++c)
+      {
+        planeTC[c] = n[0] * tcToWorld[c] + n[1] * tcToWorld[4 + c] + n[2] * tcToWorld[8 + c];
+      }
+      planeTC[3] = n[0] * (tcToWorld[3] - o[0]) + n[1] * (tcToWorld[7] - o[1]) +
+        n[2] * (tcToWorld[11] - o[2]);
+      this->ClippingPlanesTC.push_back(planeTC);
+    }
+  }
+  return true;
+}

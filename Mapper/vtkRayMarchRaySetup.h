@@ -1,0 +1,63 @@
+/**
+ * @class   vtkRayMarchRaySetup
+ * @brief   Everything a fragment needs to build its ray, composed in double on the CPU.
+ *
+ * Coordinates (VTK's names): texture coordinates TC in [0,1]^3 over the 3D texture; model
+ * coordinates MC, the image's physical coordinates (origin, spacing, direction); world WC,
+ * MC moved by the vtkVolume's matrix; normalized device coordinates NDC.
+ *
+ * Point data sit at texel centres: index i of N maps to TC (i + 0.5) / N, so the box that
+ * holds the data is [0.5 / N, 1 - 0.5 / N] on each axis, as in vtkGPUVolumeRayCastMapper.
+ * Composing NDC -> TC in double keeps float ray positions exact to about 1e-7 of the box even
+ * when the volume sits far from the world origin.
+ */
+#ifndef vtkRayMarchRaySetup_h
+#define vtkRayMarchRaySetup_h
+
+#include "vtkRayMarchMapperModule.h" // for export macro
+
+#include <array>  // for std::array
+#include <vector> // for std::vector
+
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkPlaneCollection;
+
+class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchRaySetup
+{
+public:
+  /// Row-major 4x4 (element [4 * row + column]).
+  using Matrix4 = std::array<double, 16>;
+
+  /// NDC -> TC: inverse(worldToNDC * modelToWorld) followed by MC -> TC.
+  Matrix4 NDCToTC{};
+  /// Linear part of TC -> MC, row-major 3x3: lengths along a ray in model units.
+  std::array<double, 9> TCToMC{};
+  /// MC -> TC, affine, row-major 4x4.
+  Matrix4 MCToTC{};
+  /// The data's box in TC.
+  std::array<double, 3> BoxMinTC{};
+  std::array<double, 3> BoxMaxTC{};
+  /// Length of the box's diagonal in MC: no ray inside the box is longer.
+  double BoxDiagonalMC = 0.0;
+  /// The box's projection, a rectangle in NDC (xmin, ymin, xmax, ymax), clamped to [-1, 1].
+  std::array<double, 4> ScreenRectNDC{ { -1.0, -1.0, 1.0, 1.0 } };
+  /// Clipping planes in TC, (nx, ny, nz, w): a point is kept where n.p + w >= 0.
+  std::vector<std::array<double, 4>> ClippingPlanesTC;
+
+  /**
+   * Fill every member. `modelToWorld` is the vtkVolume's matrix and `worldToNDC` the
+   * camera's composite projection (vtkCamera::GetCompositeProjectionTransformMatrix with the
+   * viewport's aspect, z in [-1, 1]). `planes` (world coordinates) may be null.
+   * Returns false when the image has no points.
+   */
+  bool Compute(vtkImageData* image, vtkMatrix4x4* modelToWorld, vtkMatrix4x4* worldToNDC,
+    vtkPlaneCollection* planes);
+
+  /// Row-major product a * b.
+  static Matrix4 Multiply(const Matrix4& a, const Matrix4& b);
+  /// Apply an affine or projective row-major matrix to a point (divides by w).
+  static std::array<double, 3> TransformPoint(const Matrix4& m, const std::array<double, 3>& p);
+};
+
+#endif

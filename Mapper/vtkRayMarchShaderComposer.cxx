@@ -1,0 +1,73 @@
+#include "vtkRayMarchShaderComposer.h"
+
+#include "raymarch_glsl_classify_grayscale.h"
+#include "raymarch_glsl_classify_table.h"
+#include "raymarch_glsl_clip_none.h"
+#include "raymarch_glsl_clip_planes.h"
+#include "raymarch_glsl_composite_corrected.h"
+#include "raymarch_glsl_composite_first_order.h"
+#include "raymarch_glsl_depth_none.h"
+#include "raymarch_glsl_depth_opaque.h"
+#include "raymarch_glsl_jitter_none.h"
+#include "raymarch_glsl_jitter_noise.h"
+#include "raymarch_glsl_raymarch_fs.h"
+#include "raymarch_glsl_raymarch_vs.h"
+
+#include <cassert>
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchShaderComposer::ReplaceHook(
+  std::string& source, const std::string& hook, const std::string& code)
+{
+  const std::string tag = "//RAYMARCH::" + hook;
+  const std::string::size_type begin = source.find(tag);
+  if (begin == std::string::npos)
+  {
+    return false;
+  }
+  std::string::size_type end = source.find('\n', begin);
+  end = (end == std::string::npos) ? source.size() : end + 1;
+  source.replace(begin, end - begin, code);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkRayMarchShaderComposer::VertexShader()
+{
+  return raymarch_glsl_raymarch_vs;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSet& features)
+{
+  std::string fs = raymarch_glsl_raymarch_fs;
+
+  std::string clip = raymarch_glsl_clip_none;
+  if (features.ClippingPlanes > 0)
+  {
+    clip = "#define RAYMARCH_NUMBER_OF_PLANES " + std::to_string(features.ClippingPlanes) +
+      "\n" + raymarch_glsl_clip_planes;
+  }
+
+  std::string defines;
+  if (features.OpacityCorrected)
+  {
+    defines += "#define RAYMARCH_OPACITY_CORRECTED\n";
+  }
+
+  bool ok = true;
+  ok &= ReplaceHook(fs, "Defines", defines);
+  ok &= ReplaceHook(fs, "Classify",
+    features.TransferFunction ? raymarch_glsl_classify_table : raymarch_glsl_classify_grayscale);
+  ok &= ReplaceHook(fs, "Composite",
+    features.OpacityCorrected ? raymarch_glsl_composite_corrected
+                              : raymarch_glsl_composite_first_order);
+  ok &= ReplaceHook(
+    fs, "Jitter", features.Jitter ? raymarch_glsl_jitter_noise : raymarch_glsl_jitter_none);
+  ok &= ReplaceHook(fs, "Clip", clip);
+  ok &= ReplaceHook(
+    fs, "Depth", features.OpaqueDepth ? raymarch_glsl_depth_opaque : raymarch_glsl_depth_none);
+  assert(ok && "raymarch_fs.glsl lost one of its hooks");
+  (void)ok;
+  return fs;
+}

@@ -1,0 +1,36 @@
+/**
+ * @class   vtkRayMarchShaderComposer
+ * @brief   Composes the ray marcher's GLSL from Mapper/glsl/ and a feature set.
+ *
+ * The fragment shader is a fixed skeleton (raymarch_fs.glsl) with one `//RAYMARCH::<Hook>`
+ * line per replaceable part. For each hook the composer inserts exactly one small file of
+ * pure functions, chosen by the vtkRayMarchFeatureSet (e.g. classify_table.glsl or
+ * classify_grayscale.glsl), so a disabled feature leaves none of its code or uniforms in the
+ * source. The result still holds VTK's `//VTK::System::Dec` and `//VTK::Output::Dec` lines,
+ * which vtkOpenGLShaderCache replaces.
+ */
+#ifndef vtkRayMarchShaderComposer_h
+#define vtkRayMarchShaderComposer_h
+
+#include "vtkRayMarchFeatureSet.h"
+#include "vtkRayMarchMapperModule.h" // for export macro
+
+#include <string> // for std::string
+
+class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchShaderComposer
+{
+public:
+  /// The vertex shader: a quad in normalized device coordinates.
+  static std::string VertexShader();
+
+  /// The fragment shader for this feature set.
+  static std::string FragmentShader(const vtkRayMarchFeatureSet& features);
+
+  /**
+   * Replace the line holding `//RAYMARCH::<hook>` in `source` with `code`.
+   * Returns false (and leaves `source` unchanged) when the hook is not there.
+   */
+  static bool ReplaceHook(std::string& source, const std::string& hook, const std::string& code);
+};
+
+#endif

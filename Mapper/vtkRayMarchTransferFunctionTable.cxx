@@ -1,0 +1,119 @@
+#include "vtkRayMarchTransferFunctionTable.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkTextureObject.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+
+//------------------------------------------------------------------------------
+double vtkRayMarchTransferFunctionTable::CorrectOpacity(double a, double r)
+{
+  a = std::min(std::max(a, 0.0), 1.0);
+  if (a >= 1.0)
+  {
+    return 1.0;
+  }
+  return -std::expm1(r * std::log1p(-a));
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchTransferFunctionTable::Bake(vtkVolumeProperty* property, const double range[2],
+  int width, double opacityExponent, std::vector<float>& rgba)
+{
+  width = std::max(width, 2);
+  std::vector<double> color(3 * static_cast<size_t>(width));
+  std::vector<double> opacity(static_cast<size_t>(width));
+  const double lo = range[0];
+  // A zero range still gets a table (all entries at the one scalar value).
+  const double hi = range[1] > range[0] ? range[1] : range[0];
+
+  if (property->GetColorChannels(0) == 1)
+  {
+    std::vector<double> gray(static_cast<size_t>(width));
+    property->GetGrayTransferFunction(0)->GetTable(lo, hi, width, gray.data());
+    for (int i = 0; i < width; ++i)
+    {
+      color[3 * i] = color[3 * i + 1] = color[3 * i + 2] = gray[i];
+    }
+  }
+  else
+  {
+    property->GetRGBTransferFunction(0)->GetTable(lo, hi, width, color.data());
+  }
+  property->GetScalarOpacity(0)->GetTable(lo, hi, width, opacity.data());
+
+  rgba.resize(4 * static_cast<size_t>(width));
+  for (int i = 0; i < width; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      rgba[4 * i + c] = static_cast<float>(std::min(std::max(color[3 * i + c], 0.0), 1.0));
+    }
+    const double a = opacity[i];
+    rgba[4 * i + 3] = static_cast<float>(opacityExponent > 0.0
+        ? CorrectOpacity(a, opacityExponent)
+        : std::min(std::max(a, 0.0), 1.0));
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkRayMarchTransferFunctionTable::vtkRayMarchTransferFunctionTable() = default;
+vtkRayMarchTransferFunctionTable::~vtkRayMarchTransferFunctionTable() = default;
+
+//------------------------------------------------------------------------------
+void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
+  vtkVolumeProperty* property, const double range[2], double opacityExponent)
+{
+  if (!this->Texture)
+  {
+    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  const bool linear = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
+  vtkMTimeType functionsTime = property->GetMTime();
+  functionsTime = std::max(functionsTime, property->GetScalarOpacity(0)->GetMTime());
+  functionsTime = std::max(functionsTime,
+    property->GetColorChannels(0) == 1 ? property->GetGrayTransferFunction(0)->GetMTime()
+                                       : property->GetRGBTransferFunction(0)->GetMTime());
+  const bool changed = this->Texture->GetContext() != window || this->Texture->GetHandle() == 0 ||
+    property != this->BuiltProperty || functionsTime > this->BuildTime ||
+    range[0] != this->BuiltRange[0] || range[1] != this->BuiltRange[1] ||
+    opacityExponent != this->BuiltExponent;
+  if (changed)
+  {
+    std::vector<float> rgba;
+    Bake(property, range, DefaultWidth, opacityExponent, rgba);
+    this->Texture->SetContext(window);
+    this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    this->Texture->SetInternalFormat(GL_RGBA32F);
+    this->Texture->Create2DFromRaw(DefaultWidth, 1, 4, VTK_FLOAT, rgba.data());
+    this->BuiltProperty = property;
+    this->BuiltRange[0] = range[0];
+    this->BuiltRange[1] = range[1];
+    this->BuiltExponent = opacityExponent;
+    this->BuildTime.Modified();
+    ++this->BuildCount;
+  }
+  if (changed || linear != this->BuiltLinear)
+  {
+    const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
+    this->Texture->SetMinificationFilter(filter);
+    this->Texture->SetMagnificationFilter(filter);
+    this->BuiltLinear = linear;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchTransferFunctionTable::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Texture)
+  {
+    this->Texture->ReleaseGraphicsResources(window);
+  }
+  this->BuiltProperty = nullptr;
+}

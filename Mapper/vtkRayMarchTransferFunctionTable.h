@@ -1,0 +1,71 @@
+/**
+ * @class   vtkRayMarchTransferFunctionTable
+ * @brief   The 1D RGBA lookup table the shader classifies with, baked from a vtkVolumeProperty.
+ *
+ * Entry i of a table of width W holds the colour and opacity functions at the scalar
+ * x_i = min + i (max - min) / (W - 1), the positions vtkColorTransferFunction::GetTable uses,
+ * over the scalar range the density is normalized by; the shader looks the table up at the
+ * density d in [0, 1].
+ *
+ * When the compositing is opacity-corrected, the stored opacity is that of one step:
+ *   a' = 1 - (1 - a)^r,  r = SampleDistance / ScalarOpacityUnitDistance,
+ * evaluated in double as -expm1(r log1p(-a)) (accuracy-notes: 1 - pow(1 - a, r) in float
+ * loses tiny opacities).
+ *
+ * The table is rebuilt only when the property, its functions, the range or r change.
+ */
+#ifndef vtkRayMarchTransferFunctionTable_h
+#define vtkRayMarchTransferFunctionTable_h
+
+#include "vtkRayMarchMapperModule.h" // for export macro
+#include "vtkSmartPointer.h"         // for vtkSmartPointer
+#include "vtkTimeStamp.h"            // for vtkTimeStamp
+
+#include <vector> // for std::vector
+
+class vtkColorTransferFunction;
+class vtkOpenGLRenderWindow;
+class vtkPiecewiseFunction;
+class vtkTextureObject;
+class vtkVolumeProperty;
+class vtkWindow;
+
+class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchTransferFunctionTable
+{
+public:
+  /// Width of the table (VTK 9.1's tables are at least 1024 wide).
+  static constexpr int DefaultWidth = 1024;
+
+  /// Opacity of one step: 1 - (1 - a)^r, exact in double, a clamped to [0, 1].
+  static double CorrectOpacity(double a, double r);
+
+  /**
+   * Bake `width` RGBA entries (row-major floats) of the property's component 0 over `range`.
+   * `opacityExponent` r <= 0 stores the opacities as they are (no correction).
+   */
+  static void Bake(vtkVolumeProperty* property, const double range[2], int width,
+    double opacityExponent, std::vector<float>& rgba);
+
+  vtkRayMarchTransferFunctionTable();
+  ~vtkRayMarchTransferFunctionTable();
+
+  /// Rebuild and upload the table when anything it depends on changed.
+  void Update(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, const double range[2],
+    double opacityExponent);
+
+  vtkTextureObject* GetTexture() const { return this->Texture; }
+  int GetBuildCount() const { return this->BuildCount; }
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkTimeStamp BuildTime;
+  vtkVolumeProperty* BuiltProperty = nullptr; // identity only
+  double BuiltRange[2] = { 0.0, 0.0 };
+  double BuiltExponent = -1.0;
+  bool BuiltLinear = true;
+  int BuildCount = 0;
+};
+
+#endif

@@ -1,0 +1,411 @@
+#include "vtkRayMarchVolumeMapper.h"
+
+#include "vtkRayMarchFeatureSet.h"
+#include "vtkRayMarchNoiseTexture.h"
+#include "vtkRayMarchRaySetup.h"
+#include "vtkRayMarchShaderComposer.h"
+#include "vtkRayMarchTransferFunctionTable.h"
+#include "vtkRayMarchVolumeTexture.h"
+
+#include "vtkAutoInit.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkPlaneCollection.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+// The mapper draws with OpenGL: make sure the OpenGL render window factory is registered
+// for programs that link this module but forget vtk_module_autoinit.
+VTK_MODULE_INIT(vtkRenderingOpenGL2);
+
+vtkStandardNewMacro(vtkRayMarchVolumeMapper);
+
+//------------------------------------------------------------------------------
+class vtkRayMarchVolumeMapper::vtkInternals
+{
+public:
+  vtkRayMarchVolumeTexture Volume;
+  vtkRayMarchTransferFunctionTable Table;
+  vtkRayMarchNoiseTexture Noise;
+  vtkSmartPointer<vtkTextureObject> Depth;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> Quad;
+  vtkSmartPointer<vtkOpenGLBufferObject> QuadBuffer;
+  vtkShaderProgram* QuadProgram = nullptr; // the program the quad's attributes are bound to
+  vtkOpenGLRenderWindow* Window = nullptr; // the window all of the above live in
+  std::string FragmentShader;
+  std::string VertexShader;
+  vtkRayMarchFeatureSet Features;
+  bool HaveShader = false;
+  // The (cap, step) pair the truncation warning was last given for.
+  std::array<double, 2> WarnedTruncation{ { -1.0, -1.0 } };
+
+  void Release(vtkWindow* window)
+  {
+    this->Volume.ReleaseGraphicsResources(window);
+    this->Table.ReleaseGraphicsResources(window);
+    this->Noise.ReleaseGraphicsResources(window);
+    if (this->Depth)
+    {
+      this->Depth->ReleaseGraphicsResources(window);
+    }
+    if (this->Quad)
+    {
+      this->Quad->ReleaseGraphicsResources();
+    }
+    if (this->QuadBuffer)
+    {
+      this->QuadBuffer->ReleaseGraphicsResources();
+    }
+    this->Depth = nullptr;
+    this->Quad = nullptr;
+    this->QuadBuffer = nullptr;
+    this->QuadProgram = nullptr;
+    this->Window = nullptr;
+  }
+};
+
+namespace
+{
+// Row-major double -> column-major float, as glUniformMatrix*fv(..., GL_FALSE, ...) expects.
+template <int N>
+std::array<float, N * N> ColumnMajor(const double* rowMajor)
+{
+  std::array<float, N * N> out{};
+  for (int r = 0; r < N; ++r)
+  {
+    for (int c = 0; c < N; ++c)
+    {
+      out[c * N + r] = static_cast<float>(rowMajor[r * N + c]);
+    }
+  }
+  return out;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkRayMarchVolumeMapper::vtkRayMarchVolumeMapper()
+  : Internals(new vtkInternals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkRayMarchVolumeMapper::~vtkRayMarchVolumeMapper() = default;
+
+//------------------------------------------------------------------------------
+int vtkRayMarchVolumeMapper::GetVolumeUploadCount() const
+{
+  return this->Internals->Volume.GetUploadCount();
+}
+
+//------------------------------------------------------------------------------
+int vtkRayMarchVolumeMapper::GetTableBuildCount() const
+{
+  return this->Internals->Table.GetBuildCount();
+}
+
+//------------------------------------------------------------------------------
+const char* vtkRayMarchVolumeMapper::GetLastFragmentShaderSource() const
+{
+  return this->Internals->FragmentShader.c_str();
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Internals->Release(window);
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkInternals& in = *this->Internals;
+
+  // What to draw: a vtkImageData with one component of point scalars.
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());
+  if (!image)
+  {
+    vtkErrorMacro("no input: set a vtkImageData with SetInputData or SetInputConnection");
+    return;
+  }
+  if (image->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("the input image is empty");
+    return;
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(image, this->ScalarMode,
+    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  if (!scalars)
+  {
+    vtkErrorMacro("the input has no scalars to render");
+    return;
+  }
+  if (cellFlag)
+  {
+    vtkErrorMacro("cell scalars are not supported; use point scalars");
+    return;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("the scalars have " << scalars->GetNumberOfComponents()
+                                      << " components; this mapper renders 1-component data");
+    return;
+  }
+  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    vtkErrorMacro("blend mode " << this->BlendMode << " is not supported (composite only)");
+    return;
+  }
+  vtkVolumeProperty* property = vol->GetProperty();
+  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!window)
+  {
+    vtkErrorMacro("no OpenGL render window: this mapper needs an OpenGL 3.2 context");
+    return;
+  }
+  if (in.Window && in.Window != window)
+  {
+    in.Release(in.Window);
+  }
+  in.Window = window;
+  vtkOpenGLClearErrorMacro();
+
+  // The 3D texture, uploaded only when the input changed.
+  std::string error;
+  if (!in.Volume.Update(window, image, scalars, error))
+  {
+    vtkErrorMacro("cannot render this volume: " << error);
+    return;
+  }
+  const bool linear = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
+  in.Volume.SetLinearInterpolation(linear);
+
+  // Rays: matrices, the data's box and the clipping planes, in texture coordinates.
+  vtkRayMarchRaySetup rays;
+  vtkMatrix4x4* worldToNDC =
+    ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
+  if (!rays.Compute(image, vol->GetMatrix(), worldToNDC, this->ClippingPlanes))
+  {
+    vtkErrorMacro("the input image has no points");
+    return;
+  }
+  const int planeCount = static_cast<int>(rays.ClippingPlanesTC.size());
+  if (planeCount > 8)
+  {
+    vtkErrorMacro("at most 8 clipping planes are supported, " << planeCount << " are set");
+    return;
+  }
+
+  // The shader variant for this scene.
+  vtkRayMarchFeatureSet features;
+  features.TransferFunction = this->Classification == TRANSFER_FUNCTION;
+  features.OpacityCorrected = true;
+  features.Jitter = this->UseJittering != 0;
+  features.ClippingPlanes = planeCount;
+  features.OpaqueDepth = true;
+  if (!in.HaveShader || features != in.Features)
+  {
+    in.Features = features;
+    in.VertexShader = vtkRayMarchShaderComposer::VertexShader();
+    in.FragmentShader = vtkRayMarchShaderComposer::FragmentShader(features);
+    in.HaveShader = true;
+  }
+  vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(
+    in.VertexShader.c_str(), in.FragmentShader.c_str(), "");
+  if (!program)
+  {
+    vtkErrorMacro("the ray-marching shader did not compile or link (see the messages above)");
+    return;
+  }
+
+  // Opacity of one step: r = SampleDistance / ScalarOpacityUnitDistance.
+  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
+  const double opacityExponent =
+    this->SampleDistance / (unitDistance > 0.0 ? unitDistance : 1.0);
+  if (features.TransferFunction)
+  {
+    in.Table.Update(window, property, in.Volume.GetScalarRange(), opacityExponent);
+  }
+  if (features.Jitter)
+  {
+    in.Noise.Update(window);
+  }
+
+  // The sample cap: as many samples as the longest ray needs, or the user's cap.
+  const double needed = std::ceil(rays.BoxDiagonalMC / this->SampleDistance) + 1.0;
+  double cap = this->MaximumNumberOfSamples > 0 ? this->MaximumNumberOfSamples : needed;
+  cap = std::min(cap, static_cast<double>(HardSampleLimit));
+  if (cap < needed &&
+    (in.WarnedTruncation[0] != cap || in.WarnedTruncation[1] != this->SampleDistance))
+  {
+    vtkWarningMacro("rays are cut at " << cap << " samples but the longest needs " << needed
+                                        << "; set MaximumNumberOfSamples to 0 (or more) to "
+                                           "march every ray to its end");
+    in.WarnedTruncation = { { cap, this->SampleDistance } };
+  }
+
+  // The viewport and the depth of the opaque geometry drawn so far.
+  int width, height, originX, originY;
+  ren->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
+  if (width < 1 || height < 1)
+  {
+    return;
+  }
+  if (features.OpaqueDepth)
+  {
+    if (!in.Depth)
+    {
+      in.Depth = vtkSmartPointer<vtkTextureObject>::New();
+    }
+    in.Depth->SetContext(window);
+    if (in.Depth->GetHandle() == 0 || static_cast<int>(in.Depth->GetWidth()) != width ||
+      static_cast<int>(in.Depth->GetHeight()) != height)
+    {
+      in.Depth->SetWrapS(vtkTextureObject::ClampToEdge);
+      in.Depth->SetWrapT(vtkTextureObject::ClampToEdge);
+      in.Depth->SetMinificationFilter(vtkTextureObject::Nearest);
+      in.Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
+      in.Depth->AllocateDepth(width, height, vtkTextureObject::Float32);
+    }
+    in.Depth->CopyFromFrameBuffer(originX, originY, 0, 0, width, height);
+  }
+
+  // Uniforms.
+  const auto ndcToTC = ColumnMajor<4>(rays.NDCToTC.data());
+  const auto tcToMC = ColumnMajor<3>(rays.TCToMC.data());
+  program->SetUniformMatrix4x4("in_ndcToTC", const_cast<float*>(ndcToTC.data()));
+  program->SetUniformMatrix3x3("in_tcToMC", const_cast<float*>(tcToMC.data()));
+  const float viewport[4] = { static_cast<float>(originX), static_cast<float>(originY),
+    static_cast<float>(width), static_cast<float>(height) };
+  program->SetUniform4f("in_viewport", viewport);
+  program->SetUniform3f("in_boxMinTC", rays.BoxMinTC.data());
+  program->SetUniform3f("in_boxMaxTC", rays.BoxMaxTC.data());
+  program->SetUniformf("in_sampleDistance", static_cast<float>(this->SampleDistance));
+  program->SetUniformi("in_maximumNumberOfSamples", static_cast<int>(cap));
+  program->SetUniformf("in_opacityThreshold", 1.0f - 1.0f / 255.0f);
+  const float scaleBias[2] = { static_cast<float>(in.Volume.GetDensityScale()),
+    static_cast<float>(in.Volume.GetDensityBias()) };
+  program->SetUniform2f("in_densityScaleBias", scaleBias);
+  if (!features.TransferFunction && features.OpacityCorrected)
+  {
+    program->SetUniformf("in_opacityExponent", static_cast<float>(opacityExponent));
+  }
+  if (!features.OpacityCorrected)
+  {
+    program->SetUniformf("in_stepLength", static_cast<float>(opacityExponent));
+  }
+  if (planeCount > 0)
+  {
+    std::vector<float> planes;
+    for (const auto& p : rays.ClippingPlanesTC)
+    {
+      planes.insert(planes.end(), p.begin(), p.end());
+    }
+    program->SetUniform4fv("in_clippingPlanesTC", planeCount, planes.data());
+  }
+
+  // Textures.
+  in.Volume.GetTexture()->Activate();
+  program->SetUniformi("in_volume", in.Volume.GetTexture()->GetTextureUnit());
+  if (features.TransferFunction)
+  {
+    in.Table.GetTexture()->Activate();
+    program->SetUniformi("in_transferFunction", in.Table.GetTexture()->GetTextureUnit());
+  }
+  if (features.Jitter)
+  {
+    in.Noise.GetTexture()->Activate();
+    program->SetUniformi("in_noiseTexture", in.Noise.GetTexture()->GetTextureUnit());
+    const float noiseSize[2] = { static_cast<float>(vtkRayMarchNoiseTexture::Size),
+      static_cast<float>(vtkRayMarchNoiseTexture::Size) };
+    program->SetUniform2f("in_noiseSize", noiseSize);
+  }
+  if (features.OpaqueDepth)
+  {
+    in.Depth->Activate();
+    program->SetUniformi("in_opaqueDepth", in.Depth->GetTextureUnit());
+  }
+
+  // The quad over the box's projection, slightly enlarged so no edge pixel is missed.
+  if (!in.Quad)
+  {
+    in.Quad = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    in.QuadBuffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    in.QuadBuffer->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+  }
+  const double marginX = 2.0 / width, marginY = 2.0 / height;
+  const float x0 = static_cast<float>(std::max(-1.0, rays.ScreenRectNDC[0] - marginX));
+  const float y0 = static_cast<float>(std::max(-1.0, rays.ScreenRectNDC[1] - marginY));
+  const float x1 = static_cast<float>(std::min(1.0, rays.ScreenRectNDC[2] + marginX));
+  const float y1 = static_cast<float>(std::min(1.0, rays.ScreenRectNDC[3] + marginY));
+  const std::array<float, 12> quad{ { x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1 } };
+  in.Quad->Bind();
+  in.QuadBuffer->Upload(quad.data(), quad.size(), vtkOpenGLBufferObject::ArrayBuffer);
+  if (in.QuadProgram != program)
+  {
+    in.Quad->ReleaseGraphicsResources();
+    in.Quad->Bind();
+    in.Quad->AddAttributeArray(
+      program, in.QuadBuffer, "vertexNDC", 0, 2 * sizeof(float), VTK_FLOAT, 2, false);
+    in.QuadProgram = program;
+  }
+
+  // Draw: premultiplied colour over what is in the frame, no depth test or depth write.
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_CULL_FACE);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglDepthMask(GL_FALSE);
+  glDrawArrays(GL_TRIANGLES, 0, 6);
+  in.Quad->Release();
+
+  in.Volume.GetTexture()->Deactivate();
+  if (features.TransferFunction)
+  {
+    in.Table.GetTexture()->Deactivate();
+  }
+  if (features.Jitter)
+  {
+    in.Noise.GetTexture()->Deactivate();
+  }
+  if (features.OpaqueDepth)
+  {
+    in.Depth->Deactivate();
+  }
+  vtkOpenGLCheckErrorMacro("failed after rendering the volume");
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "MaximumNumberOfSamples: " << this->MaximumNumberOfSamples << "\n";
+  os << indent << "UseJittering: " << this->UseJittering << "\n";
+  os << indent << "Classification: "
+     << (this->Classification == GRAYSCALE ? "GRAYSCALE" : "TRANSFER_FUNCTION") << "\n";
+}

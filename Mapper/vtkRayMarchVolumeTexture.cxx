@@ -1,0 +1,177 @@
+#include "vtkRayMarchVolumeTexture.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace
+{
+// Component 0 of every tuple, transformed, into `buffer` as T.
+template <typename T, typename F>
+void ConvertInto(vtkDataArray* scalars, std::vector<unsigned char>& buffer, F transform)
+{
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  buffer.resize(static_cast<size_t>(n) * sizeof(T));
+  T* out = reinterpret_cast<T*>(buffer.data());
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    out[i] = transform(scalars->GetComponent(i, 0));
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+vtkRayMarchVolumeTexture::vtkRayMarchVolumeTexture() = default;
+vtkRayMarchVolumeTexture::~vtkRayMarchVolumeTexture() = default;
+
+//------------------------------------------------------------------------------
+vtkRayMarchVolumeTexture::Storage vtkRayMarchVolumeTexture::ChooseStorage(int vtkScalarType)
+{
+  switch (vtkScalarType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      return { VTK_UNSIGNED_CHAR, GL_R8, 255.0, 0.0 };
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+      return { VTK_UNSIGNED_CHAR, GL_R8, 255.0, -128.0 };
+    case VTK_UNSIGNED_SHORT:
+      return { VTK_UNSIGNED_SHORT, GL_R16, 65535.0, 0.0 };
+    case VTK_SHORT:
+      return { VTK_UNSIGNED_SHORT, GL_R16, 65535.0, -32768.0 };
+    default:
+      return { VTK_FLOAT, GL_R32F, 1.0, 0.0 };
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeTexture::DensityScaleBias(
+  const Storage& storage, const double range[2], double& scale, double& bias)
+{
+  const double width = range[1] - range[0];
+  if (!(width > 0.0) || !std::isfinite(width))
+  {
+    // A constant volume: every sample has density 0 (no division by zero).
+    scale = 0.0;
+    bias = 0.0;
+    return;
+  }
+  scale = storage.ValueScale / width;
+  bias = (storage.ValueOffset - range[0]) / width;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeTexture::Convert(vtkDataArray* scalars, const Storage& storage,
+  const double range[2], std::vector<unsigned char>& buffer)
+{
+  switch (storage.VTKType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      ConvertInto<std::uint8_t>(scalars, buffer,
+        [&](double v) { return static_cast<std::uint8_t>(v - storage.ValueOffset); });
+      break;
+    case VTK_UNSIGNED_SHORT:
+      ConvertInto<std::uint16_t>(scalars, buffer,
+        [&](double v) { return static_cast<std::uint16_t>(v - storage.ValueOffset); });
+      break;
+    default:
+      ConvertInto<float>(scalars, buffer, [&](double v) {
+        if (std::isnan(v))
+        {
+          return static_cast<float>(range[0]);
+        }
+        return static_cast<float>(std::min(std::max(v, range[0]), range[1]));
+      });
+      break;
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageData* image,
+  vtkDataArray* scalars, std::string& error)
+{
+  if (!this->Texture)
+  {
+    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  const bool contextChanged = this->Texture->GetContext() != window;
+  const bool dataChanged = scalars != this->UploadedArray ||
+    scalars->GetMTime() > this->UploadTime || image->GetMTime() > this->UploadTime;
+  if (!contextChanged && !dataChanged && this->Texture->GetHandle() != 0)
+  {
+    return true;
+  }
+
+  int dims[3];
+  image->GetDimensions(dims);
+  const int maxSize = vtkTextureObject::GetMaximumTextureSize3D(window);
+  if (maxSize > 0 && (dims[0] > maxSize || dims[1] > maxSize || dims[2] > maxSize))
+  {
+    error = "the volume (" + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
+      std::to_string(dims[2]) + ") exceeds the largest 3D texture of this context (" +
+      std::to_string(maxSize) + " per side)";
+    return false;
+  }
+
+  scalars->GetFiniteRange(this->ScalarRange, 0);
+  if (!(this->ScalarRange[0] <= this->ScalarRange[1]))
+  {
+    // No finite value at all.
+    this->ScalarRange[0] = this->ScalarRange[1] = 0.0;
+  }
+  const Storage storage = ChooseStorage(scalars->GetDataType());
+  DensityScaleBias(storage, this->ScalarRange, this->DensityScale, this->DensityBias);
+
+  std::vector<unsigned char> buffer;
+  Convert(scalars, storage, this->ScalarRange, buffer);
+
+  this->Texture->SetContext(window);
+  this->Texture->SetInternalFormat(storage.InternalFormat);
+  this->Texture->SetFormat(GL_RED);
+  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  // Rows of 8- and 16-bit data are not 4-byte aligned.
+  vtkOpenGLState* state = window->GetState();
+  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const bool ok = this->Texture->Create3DFromRaw(static_cast<unsigned int>(dims[0]),
+    static_cast<unsigned int>(dims[1]), static_cast<unsigned int>(dims[2]), 1, storage.VTKType,
+    buffer.data());
+  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  if (!ok)
+  {
+    error = "could not create the 3D texture (out of GPU memory?)";
+    return false;
+  }
+  this->UploadedArray = scalars;
+  this->UploadTime.Modified();
+  ++this->UploadCount;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeTexture::SetLinearInterpolation(bool linear)
+{
+  if (this->Texture)
+  {
+    const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
+    this->Texture->SetMinificationFilter(filter);
+    this->Texture->SetMagnificationFilter(filter);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeTexture::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Texture)
+  {
+    this->Texture->ReleaseGraphicsResources(window);
+  }
+  this->UploadedArray = nullptr;
+}

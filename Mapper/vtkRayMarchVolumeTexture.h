@@ -1,0 +1,91 @@
+/**
+ * @class   vtkRayMarchVolumeTexture
+ * @brief   The input's scalars as a 3D texture, and the map from texel to density.
+ *
+ * Storage keeps the data's precision without growing it: 8-bit types stay 8-bit normalized
+ * (GL_R8) and 16-bit types 16-bit normalized (GL_R16); signed types are shifted into the
+ * unsigned range on upload (exact). Every other type (int, long, float, double) is stored as
+ * GL_R32F; non-finite values are replaced on upload (NaN and -Inf by the finite minimum,
+ * +Inf by the finite maximum) so that no NaN ever reaches the shader.
+ *
+ * The shader turns a texel t into the normalized density d = t * scale + bias, with
+ * d = (value - min) / (max - min) over the finite scalar range. A constant volume (min = max)
+ * maps to d = 0 everywhere.
+ *
+ * The texture is uploaded again only when the image, its scalars or the context change.
+ */
+#ifndef vtkRayMarchVolumeTexture_h
+#define vtkRayMarchVolumeTexture_h
+
+#include "vtkRayMarchMapperModule.h" // for export macro
+#include "vtkSmartPointer.h"         // for vtkSmartPointer
+#include "vtkTimeStamp.h"            // for vtkTimeStamp
+
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkDataArray;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+
+class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchVolumeTexture
+{
+public:
+  /// How one VTK scalar type is stored: value = texel * ValueScale + ValueOffset.
+  struct Storage
+  {
+    int VTKType;                 ///< element type of the uploaded buffer
+    unsigned int InternalFormat; ///< GL internal format
+    double ValueScale;
+    double ValueOffset;
+  };
+
+  /// The storage of a VTK scalar type.
+  static Storage ChooseStorage(int vtkScalarType);
+
+  /// scale and bias such that density = texel * scale + bias = (value - min) / (max - min).
+  static void DensityScaleBias(const Storage& storage, const double range[2], double& scale,
+    double& bias);
+
+  /**
+   * Component 0 of `scalars` converted for `storage` into `buffer` (bytes), non-finite values
+   * replaced as described above. `range` is the finite range.
+   */
+  static void Convert(vtkDataArray* scalars, const Storage& storage, const double range[2],
+    std::vector<unsigned char>& buffer);
+
+  vtkRayMarchVolumeTexture();
+  ~vtkRayMarchVolumeTexture();
+
+  /**
+   * Upload `scalars` of `image` when they changed since the last upload (or the window did).
+   * Returns false and sets `error` when the volume cannot be uploaded (too large, ...).
+   */
+  bool Update(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkDataArray* scalars,
+    std::string& error);
+
+  /// Nearest or trilinear filtering (vtkVolumeProperty's interpolation type).
+  void SetLinearInterpolation(bool linear);
+
+  vtkTextureObject* GetTexture() const { return this->Texture; }
+  /// The finite scalar range the density is normalized by.
+  const double* GetScalarRange() const { return this->ScalarRange; }
+  double GetDensityScale() const { return this->DensityScale; }
+  double GetDensityBias() const { return this->DensityBias; }
+  int GetUploadCount() const { return this->UploadCount; }
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkTimeStamp UploadTime;
+  vtkDataArray* UploadedArray = nullptr; // identity only, never dereferenced
+  double ScalarRange[2] = { 0.0, 1.0 };
+  double DensityScale = 1.0;
+  double DensityBias = 0.0;
+  int UploadCount = 0;
+};
+
+#endif

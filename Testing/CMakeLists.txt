@@ -1,0 +1,28 @@
+# Tests: GoogleTest unit tests (label "unit") and rendering tests under Xvfb ("render").
+find_package(GTest REQUIRED)
+
+# The trunk CT beside the project's root, when present (CI and developers have it).
+set(RAYMARCH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder holding ct-trunk-totalsegmentator.nii.gz (tests needing it skip without it)")
+
+add_library(raymarch_test_utilities STATIC Cxx/RayMarchTestUtilities.cxx)
+target_link_libraries(raymarch_test_utilities PUBLIC
+  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore VTK::vtksys)
+target_compile_definitions(raymarch_test_utilities PRIVATE
+  RAYMARCH_SHARED_DATA_DIR="${RAYMARCH_SHARED_DATA_DIR}")
+target_include_directories(raymarch_test_utilities PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
+
+set(raymarch_test_output "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+
+# Parity with vtkGPUVolumeRayCastMapper, one ctest per scene.
+add_executable(TestParity Cxx/TestParity.cxx)
+target_link_libraries(TestParity PRIVATE RayMarch::Mapper raymarch_test_utilities
+  VTK::FiltersSources VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS TestParity MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+foreach (scene IN ITEMS phantom trunk-ct inside parallel transformed opaque-actor)
+  add_test(NAME Parity.${scene} COMMAND TestParity ${scene})
+  set_tests_properties(Parity.${scene} PROPERTIES
+    LABELS "render;parity" TIMEOUT 120 SKIP_RETURN_CODE 77
+    ENVIRONMENT "RAYMARCH_TEST_OUTPUT=${raymarch_test_output}")
+endforeach ()
+set_property(TEST Parity.trunk-ct APPEND PROPERTY LABELS realdata)

@@ -1,0 +1,308 @@
+// Parity with vtkGPUVolumeRayCastMapper: the same vtkVolume and vtkVolumeProperty, rendered
+// in the same window by both mappers (auto-adjust off, same SampleDistance, no jitter),
+// compared pixel by pixel.
+//
+// Usage: TestParity <scene>   (phantom, trunk-ct, inside, parallel, transformed,
+//                              opaque-actor, ...; "list" prints them)
+//
+// Tolerance (foundation issue): PSNR >= 40 dB and >= 99% of pixels within 2/255. Both
+// mappers take the same samples at the same positions from the same kind of texture and
+// table, so what remains is float rounding and the GPU's 8-bit filtering weights; on a
+// GPU the same holds since the comparison is made in the same run on the same driver.
+// On failure the two images and a difference heat map are written to the output folder.
+#include "RayMarchTestUtilities.h"
+
+#include "vtkRayMarchImageMetrics.h"
+#include "vtkRayMarchPhantomSource.h"
+#include "vtkRayMarchVolumeMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCubeSource.h"
+#include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkImageData.h"
+#include "vtkNIFTIImageReader.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <string>
+
+namespace
+{
+struct Scene
+{
+  vtkSmartPointer<vtkImageData> Image;
+  vtkSmartPointer<vtkVolumeProperty> Property;
+  double SampleDistance = 0.5;
+  int Size = 192;
+  // Called after ResetCamera, to place the camera and the volume, and add other props.
+  std::function<void(vtkRenderer*, vtkVolume*)> Arrange;
+};
+
+vtkSmartPointer<vtkImageData> Phantom(int n, int type)
+{
+  vtkNew<vtkRayMarchPhantomSource> source;
+  source->SetDimensions(n, n, n);
+  source->SetOutputScalarType(type);
+  source->Update();
+  return source->GetOutput();
+}
+
+// A smooth CT-like transfer function on the phantom's normalized density d, placed on the
+// scalar range: tissue faint red, muscle green, bone white and dense.
+vtkSmartPointer<vtkVolumeProperty> PhantomProperty(const double range[2])
+{
+  auto s = [&](double d) { return range[0] + d * (range[1] - range[0]); };
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(s(0.0), 0.0, 0.0, 0.0);
+  color->AddRGBPoint(s(0.15), 0.8, 0.3, 0.2);
+  color->AddRGBPoint(s(0.265), 0.3, 0.8, 0.3);
+  color->AddRGBPoint(s(0.6), 1.0, 1.0, 0.9);
+  color->AddRGBPoint(s(1.0), 1.0, 1.0, 1.0);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(s(0.0), 0.0);
+  opacity->AddPoint(s(0.05), 0.0);
+  opacity->AddPoint(s(0.15), 0.02);
+  opacity->AddPoint(s(0.265), 0.08);
+  opacity->AddPoint(s(0.6), 0.3);
+  opacity->AddPoint(s(1.0), 0.6);
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOff();
+  return property;
+}
+
+// A CT preset in Hounsfield units: air transparent, soft tissue faint, bone opaque.
+vtkSmartPointer<vtkVolumeProperty> CTProperty()
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(-1000, 0.0, 0.0, 0.0);
+  color->AddRGBPoint(-200, 0.55, 0.25, 0.15);
+  color->AddRGBPoint(40, 0.9, 0.45, 0.35);
+  color->AddRGBPoint(300, 1.0, 0.95, 0.85);
+  color->AddRGBPoint(1500, 1.0, 1.0, 1.0);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(-1000, 0.0);
+  opacity->AddPoint(-300, 0.0);
+  opacity->AddPoint(-100, 0.01);
+  opacity->AddPoint(60, 0.03);
+  opacity->AddPoint(250, 0.2);
+  opacity->AddPoint(1500, 0.8);
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetInterpolationTypeToLinear();
+  property->ShadeOff();
+  return property;
+}
+
+Scene PhantomScene()
+{
+  Scene scene;
+  scene.Image = Phantom(64, VTK_SHORT);
+  scene.Property = PhantomProperty(scene.Image->GetScalarRange());
+  scene.SampleDistance = 0.5;
+  scene.Arrange = [](vtkRenderer* ren, vtkVolume*) {
+    ren->GetActiveCamera()->Azimuth(30);
+    ren->GetActiveCamera()->Elevation(20);
+    ren->ResetCameraClippingRange();
+  };
+  return scene;
+}
+
+bool MakeScene(const std::string& name, Scene& scene, bool& skip)
+{
+  skip = false;
+  if (name == "phantom")
+  {
+    scene = PhantomScene();
+    return true;
+  }
+  if (name == "trunk-ct")
+  {
+    const std::string path = raymarch_test::SharedTrunkCT();
+    if (path.empty())
+    {
+      std::cout << "skipped: the trunk CT (../shared/data) is not on this machine\n";
+      skip = true;
+      return false;
+    }
+    vtkNew<vtkNIFTIImageReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    scene.Image = reader->GetOutput();
+    scene.Property = CTProperty();
+    scene.SampleDistance = 1.5; // half of the 3 mm spacing
+    scene.Arrange = [](vtkRenderer* ren, vtkVolume*) {
+      ren->GetActiveCamera()->Elevation(-80);
+      ren->GetActiveCamera()->OrthogonalizeViewUp();
+      ren->GetActiveCamera()->Azimuth(20);
+      ren->ResetCameraClippingRange();
+    };
+    return true;
+  }
+  if (name == "inside")
+  {
+    scene = PhantomScene();
+    scene.Arrange = [](vtkRenderer* ren, vtkVolume*) {
+      vtkCamera* cam = ren->GetActiveCamera();
+      // Inside the body, between the muscle shell and the skin, looking at the centre.
+      cam->SetPosition(31.5, 31.5 - 22.0, 31.5 + 4.0);
+      cam->SetFocalPoint(31.5, 31.5, 31.5);
+      cam->SetViewUp(0, 0, 1);
+      cam->SetViewAngle(60);
+      cam->SetClippingRange(0.5, 200);
+    };
+    return true;
+  }
+  if (name == "parallel")
+  {
+    scene = PhantomScene();
+    scene.Arrange = [](vtkRenderer* ren, vtkVolume*) {
+      ren->GetActiveCamera()->ParallelProjectionOn();
+      ren->GetActiveCamera()->Azimuth(-35);
+      ren->GetActiveCamera()->Elevation(25);
+      ren->ResetCamera();
+    };
+    return true;
+  }
+  if (name == "transformed")
+  {
+    scene = PhantomScene();
+    scene.Arrange = [](vtkRenderer* ren, vtkVolume* vol) {
+      vol->SetOrigin(31.5, 31.5, 31.5);
+      vol->RotateX(25);
+      vol->RotateZ(-40);
+      vol->SetPosition(100, -50, 20);
+      ren->ResetCamera();
+      ren->GetActiveCamera()->Azimuth(15);
+      ren->ResetCameraClippingRange();
+    };
+    return true;
+  }
+  if (name == "opaque-actor")
+  {
+    scene = PhantomScene();
+    scene.Arrange = [](vtkRenderer* ren, vtkVolume*) {
+      vtkNew<vtkSphereSource> sphere;
+      sphere->SetCenter(31.5, 31.5, 45);
+      sphere->SetRadius(14);
+      sphere->SetThetaResolution(48);
+      sphere->SetPhiResolution(48);
+      vtkNew<vtkPolyDataMapper> sphereMapper;
+      sphereMapper->SetInputConnection(sphere->GetOutputPort());
+      vtkNew<vtkActor> ball;
+      ball->SetMapper(sphereMapper);
+      ball->GetProperty()->SetColor(0.2, 0.4, 1.0);
+      vtkNew<vtkCubeSource> cube;
+      cube->SetBounds(-10, 75, 20, 24, -10, 75);
+      vtkNew<vtkPolyDataMapper> cubeMapper;
+      cubeMapper->SetInputConnection(cube->GetOutputPort());
+      vtkNew<vtkActor> slab;
+      slab->SetMapper(cubeMapper);
+      slab->GetProperty()->SetColor(0.9, 0.8, 0.1);
+      ren->AddActor(ball);
+      ren->AddActor(slab);
+      ren->GetActiveCamera()->Azimuth(30);
+      ren->GetActiveCamera()->Elevation(20);
+      ren->ResetCameraClippingRange();
+    };
+    return true;
+  }
+  return false;
+}
+
+const char* const SceneNames[] = { "phantom", "trunk-ct", "inside", "parallel", "transformed",
+  "opaque-actor" };
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2 || std::string(argv[1]) == "list")
+  {
+    for (const char* name : SceneNames)
+    {
+      std::cout << name << "\n";
+    }
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string name = argv[1];
+  Scene scene;
+  bool skip = false;
+  if (!MakeScene(name, scene, skip))
+  {
+    if (skip)
+    {
+      return raymarch_test::SkipCode;
+    }
+    std::cerr << "unknown scene '" << name << "' (TestParity list)\n";
+    return 2;
+  }
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(scene.Size, scene.Size);
+  window->SetMultiSamples(0);
+  window->SetOffScreenRendering(1);
+  vtkNew<vtkRenderer> ren;
+  ren->SetBackground(0, 0, 0);
+  window->AddRenderer(ren);
+
+  vtkNew<vtkRayMarchVolumeMapper> ours;
+  ours->SetInputData(scene.Image);
+  ours->SetSampleDistance(scene.SampleDistance);
+  ours->SetMaximumNumberOfSamples(0);
+  vtkNew<vtkGPUVolumeRayCastMapper> theirs;
+  theirs->SetInputData(scene.Image);
+  theirs->SetAutoAdjustSampleDistances(0);
+  theirs->SetSampleDistance(scene.SampleDistance);
+  theirs->SetUseJittering(0);
+
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(ours);
+  volume->SetProperty(scene.Property);
+  ren->AddVolume(volume);
+  ren->ResetCamera();
+  scene.Arrange(ren, volume);
+
+  auto imageOurs = raymarch_test::Capture(window);
+  volume->SetMapper(theirs);
+  auto imageVTK = raymarch_test::Capture(window);
+
+  const auto m = vtkRayMarchImageMetrics::Compare(imageOurs, imageVTK);
+  std::cout << "parity " << name << ": " << vtkRayMarchImageMetrics::Format(m) << "\n";
+  const double minPSNR = 40.0, minWithin2 = 0.99;
+  const bool pass = m.Valid && m.PSNR >= minPSNR && m.Within2 >= minWithin2 && m.Coverage > 0.05;
+  const std::string dir = raymarch_test::OutputDirectory();
+  if (!pass || std::getenv("RAYMARCH_KEEP_IMAGES"))
+  {
+    raymarch_test::WritePNG(imageOurs, dir + "/TestParity-" + name + "-raymarch.png");
+    raymarch_test::WritePNG(imageVTK, dir + "/TestParity-" + name + "-vtk.png");
+    if (auto heat = vtkRayMarchImageMetrics::HeatMap(imageOurs, imageVTK))
+    {
+      raymarch_test::WritePNG(heat, dir + "/TestParity-" + name + "-diff.png");
+    }
+  }
+  if (!pass)
+  {
+    std::cerr << "FAILED: needs PSNR >= " << minPSNR << " dB, >= " << 100 * minWithin2
+              << "% within 2/255 and the volume on more than 5% of the image; images in "
+              << dir << "\n";
+    return 1;
+  }
+  return 0;
+}
