@@ -1,5 +1,6 @@
 #include "vtkRayMarchRaySetup.h"
 
+#include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
@@ -49,7 +50,7 @@ std::array<double, 3> vtkRayMarchRaySetup::TransformPoint(
 
 //------------------------------------------------------------------------------
 bool vtkRayMarchRaySetup::Compute(vtkImageData* image, vtkMatrix4x4* modelToWorld,
-  vtkMatrix4x4* worldToNDC, vtkPlaneCollection* planes)
+  vtkCamera* camera, double aspect, vtkPlaneCollection* planes)
 {
   int dims[3];
   image->GetDimensions(dims);
@@ -86,12 +87,20 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image, vtkMatrix4x4* modelToWorl
   }
 
   const Matrix4 mcToWorld = FromVTK(modelToWorld);
-  const Matrix4 tcToNDC = Multiply(FromVTK(worldToNDC), Multiply(mcToWorld, tcToMC));
+  const Matrix4 worldToNDC = FromVTK(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
+  const Matrix4 tcToNDC = Multiply(worldToNDC, Multiply(mcToWorld, tcToMC));
   this->NDCToTC = Invert(tcToNDC);
 
   // The box's corners: its diagonal in MC and its projection on screen.
   double rect[4] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   bool behindCamera = false;
+  // View depth of the corners along the direction of projection, for the near cap.
+  double cameraPosition[3], projection[3], clipping[2];
+  camera->GetPosition(cameraPosition);
+  camera->GetDirectionOfProjection(projection);
+  camera->GetClippingRange(clipping);
+  double depthMin = VTK_DOUBLE_MAX, depthMax = -VTK_DOUBLE_MAX;
+  const Matrix4 tcToWorldForCorners = Multiply(mcToWorld, tcToMC);
   std::array<double, 3> cornerMin{}, cornerMax{};
   for (int corner = 0; corner < 8; ++corner)
   {
@@ -106,6 +115,11 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image, vtkMatrix4x4* modelToWorl
     {
       cornerMax = TransformPoint(tcToMC, { p[0], p[1], p[2] });
     }
+    const auto world = TransformPoint(tcToWorldForCorners, { p[0], p[1], p[2] });
+    const double depth = (world[0] - cameraPosition[0]) * projection[0] +
+      (world[1] - cameraPosition[1]) * projection[1] + (world[2] - cameraPosition[2]) * projection[2];
+    depthMin = std::min(depthMin, depth);
+    depthMax = std::max(depthMax, depth);
     double ndc[4];
     vtkMatrix4x4::MultiplyPoint(tcToNDC.data(), p, ndc);
     if (ndc[3] <= 1e-12 * (std::abs(ndc[0]) + std::abs(ndc[1]) + std::abs(ndc[2]) + 1e-300))
@@ -131,6 +145,21 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image, vtkMatrix4x4* modelToWorl
     {
       this->ScreenRectNDC[a] = std::max(-1.0, std::min(1.0, rect[a]));
     }
+  }
+
+  // The near cap: only when the near plane cuts the box (vtkOpenGLGPUVolumeRayCastMapper's
+  // IsCameraInside), pushed in by max(0.001 (far - near), 1000 FLT_EPSILON).
+  this->NearCapNDC = -1.0;
+  if (depthMin <= clipping[0] && depthMax >= clipping[0])
+  {
+    const double offset = std::max((clipping[1] - clipping[0]) * 0.001, 1.1920929e-4);
+    const double capDepth = clipping[0] + offset;
+    double cap[4] = { cameraPosition[0] + capDepth * projection[0],
+      cameraPosition[1] + capDepth * projection[1], cameraPosition[2] + capDepth * projection[2],
+      1.0 };
+    double capNDC[4];
+    vtkMatrix4x4::MultiplyPoint(worldToNDC.data(), cap, capNDC);
+    this->NearCapNDC = std::min(1.0, std::max(-1.0, capNDC[2] / capNDC[3]));
   }
 
   // Clipping planes, world -> TC: keep n.(x - o) >= 0 with x = A p + b (p in TC) becomes

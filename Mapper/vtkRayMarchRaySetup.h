@@ -19,6 +19,7 @@
 #include <array>  // for std::array
 #include <vector> // for std::vector
 
+class vtkCamera;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkPlaneCollection;
@@ -42,17 +43,23 @@ public:
   double BoxDiagonalMC = 0.0;
   /// The box's projection, a rectangle in NDC (xmin, ymin, xmax, ymax), clamped to [-1, 1].
   std::array<double, 4> ScreenRectNDC{ { -1.0, -1.0, 1.0, 1.0 } };
+  /**
+   * NDC depth of the plane where rays start: -1 (the near plane), or, when the near plane
+   * cuts the box (camera inside), the near plane pushed in by max(0.001 (far - near),
+   * 1.19e-4) as vtkGPUVolumeRayCastMapper does.
+   */
+  double NearCapNDC = -1.0;
   /// Clipping planes in TC, (nx, ny, nz, w): a point is kept where n.p + w >= 0.
   std::vector<std::array<double, 4>> ClippingPlanesTC;
 
   /**
-   * Fill every member. `modelToWorld` is the vtkVolume's matrix and `worldToNDC` the
-   * camera's composite projection (vtkCamera::GetCompositeProjectionTransformMatrix with the
-   * viewport's aspect, z in [-1, 1]). `planes` (world coordinates) may be null.
-   * Returns false when the image has no points.
+   * Fill every member. `modelToWorld` is the vtkVolume's matrix; the camera's projection is
+   * taken for the viewport's `aspect` (width / height), z in [-1, 1], as vtkOpenGLCamera
+   * does. `planes` (world coordinates) may be null. Returns false when the image has no
+   * points.
    */
-  bool Compute(vtkImageData* image, vtkMatrix4x4* modelToWorld, vtkMatrix4x4* worldToNDC,
-    vtkPlaneCollection* planes);
+  bool Compute(vtkImageData* image, vtkMatrix4x4* modelToWorld, vtkCamera* camera,
+    double aspect, vtkPlaneCollection* planes);
 
   /// Row-major product a * b.
   static Matrix4 Multiply(const Matrix4& a, const Matrix4& b);

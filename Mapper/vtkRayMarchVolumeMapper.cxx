@@ -200,9 +200,8 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   // Rays: matrices, the data's box and the clipping planes, in texture coordinates.
   vtkRayMarchRaySetup rays;
-  vtkMatrix4x4* worldToNDC =
-    ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
-  if (!rays.Compute(image, vol->GetMatrix(), worldToNDC, this->ClippingPlanes))
+  if (!rays.Compute(image, vol->GetMatrix(), ren->GetActiveCamera(), ren->GetTiledAspectRatio(),
+        this->ClippingPlanes))
   {
     vtkErrorMacro("the input image has no points");
     return;
@@ -301,6 +300,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   program->SetUniformf("in_sampleDistance", static_cast<float>(this->SampleDistance));
   program->SetUniformi("in_maximumNumberOfSamples", static_cast<int>(cap));
   program->SetUniformf("in_opacityThreshold", 1.0f - 1.0f / 255.0f);
+  program->SetUniformf("in_nearCapNDC", static_cast<float>(rays.NearCapNDC));
   const float scaleBias[2] = { static_cast<float>(in.Volume.GetDensityScale()),
     static_cast<float>(in.Volume.GetDensityBias()) };
   program->SetUniform2f("in_densityScaleBias", scaleBias);

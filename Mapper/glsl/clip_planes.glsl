@@ -1,9 +1,9 @@
 // VTK's clipping planes: keep what lies on the side each normal points to, for every plane.
 // Each plane is (n, w) in texture coordinates, kept where dot(n, p) + w >= 0. Along the ray,
-// dot(n, p(t)) + w = dist + rate * t, so each plane moves one end of [tEnter, tExit].
+// dot(n, p(t)) + w = dist + rate * t, so each plane moves one end of [tEnter, tStop].
 uniform vec4 in_clippingPlanesTC[RAYMARCH_NUMBER_OF_PLANES];
 
-void clipRayInterval(inout float tEnter, inout float tExit)
+void clipRayInterval(inout float tEnter, inout float tStop)
 {
   for (int i = 0; i < RAYMARCH_NUMBER_OF_PLANES; ++i)
   {
@@ -16,11 +16,11 @@ void clipRayInterval(inout float tEnter, inout float tExit)
     }
     else if (rate < 0.0)
     {
-      tExit = min(tExit, -dist / rate);
+      tStop = min(tStop, -dist / rate);
     }
     else if (dist < 0.0)
     {
-      tExit = -1.0; // parallel to the plane, on the removed side
+      tStop = -1.0; // parallel to the plane, on the removed side
     }
   }
 }

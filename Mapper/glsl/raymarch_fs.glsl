@@ -19,6 +19,7 @@ uniform vec3 in_boxMaxTC;    // so the box is [0.5 / N, 1 - 0.5 / N] on each axi
 uniform float in_sampleDistance;     // MC units
 uniform int in_maximumNumberOfSamples;
 uniform float in_opacityThreshold;   // early ray termination, 1 - 1/255 as VTK
+uniform float in_nearCapNDC;         // NDC depth where rays may start (near plane, or VTK's cap)
 
 uniform sampler3D in_volume;
 uniform vec2 in_densityScaleBias;    // density = texel * scale + bias, in [0, 1]
@@ -70,24 +71,31 @@ void main()
   {
     discard;
   }
-  // Only what lies between the near and the far plane is seen (camera inside the volume).
-  tEnter = max(tEnter, 0.0);
+  // Only what lies beyond the near plane is seen. When the camera is inside the box, VTK
+  // starts the rays on the near plane pushed in by max(0.001 (far - near), 1.19e-4), a plane
+  // of constant NDC depth in_nearCapNDC.
+  vec4 capTC = in_ndcToTC * vec4(ndcXY, in_nearCapNDC, 1.0);
+  tEnter = max(tEnter, length(in_tcToMC * (capTC.xyz / capTC.w - g_rayOriginTC)));
   tExit = min(tExit, segmentLengthMC);
-  clipRayInterval(tEnter, tExit);
-  tExit = min(tExit, opaqueGeometryDistance(ndcXY));
-  if (tExit < tEnter)
+
+  // Opaque geometry and the clipping planes end the ray at tStop.
+  float tStop = opaqueGeometryDistance(ndcXY);
+  clipRayInterval(tEnter, tStop);
+  if (tStop < tEnter)
   {
     discard;
   }
 
   // Samples at tEnter + (offset + i) * step, i = 0, 1, ...; without jitter offset = 1:
-  // the first sample lies one whole step inside, as in vtkGPUVolumeRayCastMapper.
+  // the first sample lies one whole step inside, as in vtkGPUVolumeRayCastMapper. A sample
+  // is taken while it is inside the box, and (as VTK counts its steps to the depth or clip
+  // point) while the sample before it lies in front of tStop.
   float tFirst = tEnter + rayStartOffset() * in_sampleDistance;
   vec4 color = vec4(0.0);
   for (int i = 0; i < in_maximumNumberOfSamples; ++i)
   {
     float t = tFirst + float(i) * in_sampleDistance;
-    if (t > tExit)
+    if (t > tExit || t - in_sampleDistance >= tStop)
     {
       break;
     }
