@@ -53,3 +53,9 @@ void vtkRayMarchNoiseTexture::ReleaseGraphicsResources(vtkWindow* window)
     this->Texture->ReleaseGraphicsResources(window);
   }
 }
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkRayMarchNoiseTexture::GetTexture() const
+{
+  return this->Texture;
+}

@@ -33,7 +33,7 @@ public:
   /// Create the texture on first use (or for a new window).
   void Update(vtkOpenGLRenderWindow* window);
 
-  vtkTextureObject* GetTexture() const { return this->Texture; }
+  vtkTextureObject* GetTexture() const;
 
   void ReleaseGraphicsResources(vtkWindow* window);
 

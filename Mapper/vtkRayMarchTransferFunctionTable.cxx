@@ -117,3 +117,9 @@ void vtkRayMarchTransferFunctionTable::ReleaseGraphicsResources(vtkWindow* windo
   }
   this->BuiltProperty = nullptr;
 }
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkRayMarchTransferFunctionTable::GetTexture() const
+{
+  return this->Texture;
+}

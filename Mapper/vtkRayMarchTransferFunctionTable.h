@@ -53,7 +53,7 @@ public:
   void Update(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, const double range[2],
     double opacityExponent);
 
-  vtkTextureObject* GetTexture() const { return this->Texture; }
+  vtkTextureObject* GetTexture() const;
   int GetBuildCount() const { return this->BuildCount; }
 
   void ReleaseGraphicsResources(vtkWindow* window);

@@ -175,3 +175,9 @@ void vtkRayMarchVolumeTexture::ReleaseGraphicsResources(vtkWindow* window)
   }
   this->UploadedArray = nullptr;
 }
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkRayMarchVolumeTexture::GetTexture() const
+{
+  return this->Texture;
+}

@@ -69,7 +69,7 @@ public:
   /// Nearest or trilinear filtering (vtkVolumeProperty's interpolation type).
   void SetLinearInterpolation(bool linear);
 
-  vtkTextureObject* GetTexture() const { return this->Texture; }
+  vtkTextureObject* GetTexture() const;
   /// The finite scalar range the density is normalized by.
   const double* GetScalarRange() const { return this->ScalarRange; }
   double GetDensityScale() const { return this->DensityScale; }

@@ -26,3 +26,18 @@ foreach (scene IN ITEMS phantom trunk-ct inside parallel transformed opaque-acto
     ENVIRONMENT "RAYMARCH_TEST_OUTPUT=${raymarch_test_output}")
 endforeach ()
 set_property(TEST Parity.trunk-ct APPEND PROPERTY LABELS realdata)
+
+# Unit tests of what runs on the CPU.
+include(GoogleTest)
+add_executable(RayMarchUnitTests
+  Cxx/TestImageMetrics.cxx
+  Cxx/TestNoiseTexture.cxx
+  Cxx/TestPhantomSource.cxx
+  Cxx/TestRaySetup.cxx
+  Cxx/TestShaderComposer.cxx
+  Cxx/TestTransferFunctionTable.cxx
+  Cxx/TestVolumeTexture.cxx)
+target_link_libraries(RayMarchUnitTests PRIVATE RayMarch::Mapper GTest::gtest GTest::gtest_main
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingVolume
+  VTK::glew)
+gtest_discover_tests(RayMarchUnitTests PROPERTIES LABELS unit TIMEOUT 60)

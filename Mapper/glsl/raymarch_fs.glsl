@@ -3,8 +3,8 @@
 //RAYMARCH::Defines
 
 // vtkRayMarch fragment shader skeleton: one ray per pixel, marched front to back through the
-// volume's box in texture coordinates (TC). vtkRayMarchShaderComposer replaces each
-// //RAYMARCH::<Hook> line below with one file of Mapper/glsl/, chosen by the feature set.
+// volume's box in texture coordinates (TC). vtkRayMarchShaderComposer replaces each hook
+// line below (RAYMARCH:: and a name) with one file of Mapper/glsl/, chosen by the feature set.
 //
 // Parametrisation: a ray is p(t) = g_rayOriginTC + t * g_rayDirTC, where g_rayOriginTC lies
 // on the near plane and t is the distance from it in model coordinates (MC, the input's

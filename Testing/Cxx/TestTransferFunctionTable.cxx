@@ -1,0 +1,134 @@
+// The lookup table: VTK's sample positions, exact opacity correction, gray functions.
+#include "vtkRayMarchTransferFunctionTable.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolumeProperty.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+TEST(TransferFunctionTable, CorrectOpacityIsTheExactStepOpacity)
+{
+  // 1 - (1 - a)^r against the closed form where it is well conditioned.
+  for (double a : { 0.01, 0.1, 0.5, 0.9 })
+  {
+    for (double r : { 0.1, 0.5, 1.0, 2.0, 7.5 })
+    {
+      EXPECT_NEAR(vtkRayMarchTransferFunctionTable::CorrectOpacity(a, r), 1 - std::pow(1 - a, r),
+        1e-14);
+    }
+  }
+  // r = 1 changes nothing; a = 0 and a = 1 are fixed points.
+  EXPECT_DOUBLE_EQ(vtkRayMarchTransferFunctionTable::CorrectOpacity(0.37, 1.0), 0.37);
+  EXPECT_EQ(vtkRayMarchTransferFunctionTable::CorrectOpacity(0.0, 0.3), 0.0);
+  EXPECT_EQ(vtkRayMarchTransferFunctionTable::CorrectOpacity(1.0, 0.3), 1.0);
+  // Out-of-range opacities are clamped, never NaN.
+  EXPECT_EQ(vtkRayMarchTransferFunctionTable::CorrectOpacity(-0.5, 0.3), 0.0);
+  EXPECT_EQ(vtkRayMarchTransferFunctionTable::CorrectOpacity(1.5, 0.3), 1.0);
+}
+
+TEST(TransferFunctionTable, TinyOpacitiesKeepTheirRelativePrecision)
+{
+  // For small a, 1 - (1 - a)^r = r a + r (1 - r) a^2 / 2 + r (1 - r) (2 - r) a^3 / 6 + O(a^4).
+  for (double a : { 1e-4, 1e-6, 1e-9 })
+  {
+    const double r = 0.1;
+    const double series = r * a + r * (1 - r) * a * a / 2 + r * (1 - r) * (2 - r) * a * a * a / 6;
+    EXPECT_NEAR(vtkRayMarchTransferFunctionTable::CorrectOpacity(a, r) / series, 1.0, 1e-9);
+  }
+  // What float32 1 - pow(1 - a, r) would give is far off (accuracy notes: 19% at 1e-6).
+  const float naive = 1.0f - std::pow(1.0f - 1e-6f, 0.1f);
+  EXPECT_GT(std::abs(naive / 1e-7f - 1.0f), 0.05f);
+}
+
+namespace
+{
+vtkNew<vtkVolumeProperty> RampProperty(bool gray)
+{
+  // Colour red = x / 100 (or gray = x / 100), opacity = x / 200 on [0, 100].
+  vtkNew<vtkVolumeProperty> property;
+  if (gray)
+  {
+    vtkNew<vtkPiecewiseFunction> g;
+    g->AddPoint(0, 0);
+    g->AddPoint(100, 1);
+    property->SetColor(g);
+  }
+  else
+  {
+    vtkNew<vtkColorTransferFunction> c;
+    c->AddRGBPoint(0, 0, 1, 0);
+    c->AddRGBPoint(100, 1, 1, 0);
+    property->SetColor(c);
+  }
+  vtkNew<vtkPiecewiseFunction> o;
+  o->AddPoint(0, 0);
+  o->AddPoint(100, 0.5);
+  property->SetScalarOpacity(o);
+  return property;
+}
+}
+
+TEST(TransferFunctionTable, EntriesSitAtVTKsSamplePositions)
+{
+  // Entry i holds the functions at x_i = min + i (max - min) / (W - 1).
+  auto property = RampProperty(false);
+  const double range[2] = { 0, 100 };
+  const int width = 11;
+  std::vector<float> rgba;
+  vtkRayMarchTransferFunctionTable::Bake(property, range, width, 0.0, rgba);
+  ASSERT_EQ(rgba.size(), 4u * width);
+  for (int i = 0; i < width; ++i)
+  {
+    const double x = 100.0 * i / (width - 1);
+    EXPECT_NEAR(rgba[4 * i + 0], x / 100, 1e-6) << i;
+    EXPECT_NEAR(rgba[4 * i + 1], 1.0, 1e-6);
+    EXPECT_NEAR(rgba[4 * i + 2], 0.0, 1e-6);
+    EXPECT_NEAR(rgba[4 * i + 3], x / 200, 1e-6);
+  }
+}
+
+TEST(TransferFunctionTable, OpacityCorrectionIsBakedIn)
+{
+  auto property = RampProperty(false);
+  const double range[2] = { 0, 100 };
+  const int width = 5;
+  const double r = 0.25;
+  std::vector<float> rgba;
+  vtkRayMarchTransferFunctionTable::Bake(property, range, width, r, rgba);
+  for (int i = 0; i < width; ++i)
+  {
+    const double a = 0.5 * i / (width - 1);
+    EXPECT_NEAR(rgba[4 * i + 3], 1 - std::pow(1 - a, r), 1e-7);
+  }
+}
+
+TEST(TransferFunctionTable, GrayFunctionsFillAllThreeChannels)
+{
+  auto property = RampProperty(true);
+  const double range[2] = { 0, 100 };
+  std::vector<float> rgba;
+  vtkRayMarchTransferFunctionTable::Bake(property, range, 3, 0.0, rgba);
+  for (int c = 0; c < 3; ++c)
+  {
+    EXPECT_NEAR(rgba[4 * 1 + c], 0.5, 1e-6);
+    EXPECT_NEAR(rgba[4 * 2 + c], 1.0, 1e-6);
+  }
+}
+
+TEST(TransferFunctionTable, ZeroRangeStillGivesAFiniteTable)
+{
+  auto property = RampProperty(false);
+  const double range[2] = { 40, 40 };
+  std::vector<float> rgba;
+  vtkRayMarchTransferFunctionTable::Bake(property, range, 8, 0.5, rgba);
+  for (float v : rgba)
+  {
+    EXPECT_TRUE(std::isfinite(v));
+  }
+  EXPECT_NEAR(rgba[0], 0.4, 1e-6);
+}

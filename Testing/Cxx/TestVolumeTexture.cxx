@@ -1,0 +1,156 @@
+// Storage of every scalar type and the texel -> density map the shader applies.
+#include "vtkRayMarchVolumeTexture.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+#include "vtk_glew.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace
+{
+// What OpenGL returns for a stored value: unsigned normalized formats divide by 2^bits - 1.
+double TexelFromStored(double stored, unsigned int internalFormat)
+{
+  switch (internalFormat)
+  {
+    case GL_R8:
+      return stored / 255.0;
+    case GL_R16:
+      return stored / 65535.0;
+    default:
+      return stored;
+  }
+}
+
+double StoredValue(const std::vector<unsigned char>& buffer, int vtkType, size_t i)
+{
+  switch (vtkType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      return buffer[i];
+    case VTK_UNSIGNED_SHORT:
+      return reinterpret_cast<const std::uint16_t*>(buffer.data())[i];
+    default:
+      return reinterpret_cast<const float*>(buffer.data())[i];
+  }
+}
+}
+
+TEST(VolumeTexture, StorageKeepsPrecisionWithoutGrowing)
+{
+  EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(VTK_UNSIGNED_CHAR).InternalFormat,
+    static_cast<unsigned>(GL_R8));
+  EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(VTK_CHAR).InternalFormat,
+    static_cast<unsigned>(GL_R8));
+  EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(VTK_SIGNED_CHAR).InternalFormat,
+    static_cast<unsigned>(GL_R8));
+  EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(VTK_SHORT).InternalFormat,
+    static_cast<unsigned>(GL_R16));
+  EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(VTK_UNSIGNED_SHORT).InternalFormat,
+    static_cast<unsigned>(GL_R16));
+  for (int type : { VTK_INT, VTK_UNSIGNED_INT, VTK_LONG, VTK_LONG_LONG, VTK_FLOAT, VTK_DOUBLE })
+  {
+    EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(type).InternalFormat,
+      static_cast<unsigned>(GL_R32F))
+      << type;
+  }
+}
+
+// Every type: the values survive storage exactly (or to float precision), and the density
+// the shader computes is (value - min) / (max - min).
+class VolumeTextureTypes : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(VolumeTextureTypes, DensityIsTheNormalizedValue)
+{
+  const int type = GetParam();
+  vtkSmartPointer<vtkDataArray> values;
+  values.TakeReference(vtkDataArray::CreateDataArray(type));
+  std::vector<double> input;
+  switch (type)
+  {
+    case VTK_UNSIGNED_CHAR:
+      input = { 0, 1, 17, 128, 254, 255 };
+      break;
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+      input = { -128, -1, 0, 5, 127 };
+      break;
+    case VTK_SHORT:
+      input = { -32768, -1024, 0, 40, 3071, 32767 };
+      break;
+    case VTK_UNSIGNED_SHORT:
+      input = { 0, 1, 4095, 65535 };
+      break;
+    case VTK_INT:
+      input = { -1207, -1000, 0, 3382 };
+      break;
+    default:
+      input = { -2.5, 0.0, 0.125, 1e3 };
+      break;
+  }
+  values->SetNumberOfTuples(static_cast<vtkIdType>(input.size()));
+  for (size_t i = 0; i < input.size(); ++i)
+  {
+    values->SetTuple1(static_cast<vtkIdType>(i), input[i]);
+  }
+  double range[2];
+  values->GetFiniteRange(range, 0);
+  const auto storage = vtkRayMarchVolumeTexture::ChooseStorage(type);
+  std::vector<unsigned char> buffer;
+  vtkRayMarchVolumeTexture::Convert(values, storage, range, buffer);
+  double scale, bias;
+  vtkRayMarchVolumeTexture::DensityScaleBias(storage, range, scale, bias);
+  for (size_t i = 0; i < input.size(); ++i)
+  {
+    const double texel =
+      TexelFromStored(StoredValue(buffer, storage.VTKType, i), storage.InternalFormat);
+    const double expected = (input[i] - range[0]) / (range[1] - range[0]);
+    EXPECT_NEAR(texel * scale + bias, expected, 1e-6) << "type " << type << " value " << input[i];
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllTypes, VolumeTextureTypes,
+  ::testing::Values(VTK_UNSIGNED_CHAR, VTK_CHAR, VTK_SIGNED_CHAR, VTK_SHORT, VTK_UNSIGNED_SHORT,
+    VTK_INT, VTK_FLOAT, VTK_DOUBLE));
+
+TEST(VolumeTexture, NonFiniteValuesNeverReachTheShader)
+{
+  vtkNew<vtkDoubleArray> values;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double v : { 1.0, nan, inf, -inf, 3.0 })
+  {
+    values->InsertNextValue(v);
+  }
+  double range[2];
+  values->GetFiniteRange(range, 0);
+  EXPECT_EQ(range[0], 1.0);
+  EXPECT_EQ(range[1], 3.0);
+  const auto storage = vtkRayMarchVolumeTexture::ChooseStorage(VTK_DOUBLE);
+  std::vector<unsigned char> buffer;
+  vtkRayMarchVolumeTexture::Convert(values, storage, range, buffer);
+  const float* f = reinterpret_cast<const float*>(buffer.data());
+  EXPECT_EQ(f[1], 1.0f); // NaN -> minimum
+  EXPECT_EQ(f[2], 3.0f); // +Inf -> maximum
+  EXPECT_EQ(f[3], 1.0f); // -Inf -> minimum
+}
+
+TEST(VolumeTexture, ConstantVolumeHasNoDivisionByZero)
+{
+  const double range[2] = { 7.0, 7.0 };
+  double scale = -1, bias = -1;
+  vtkRayMarchVolumeTexture::DensityScaleBias(
+    vtkRayMarchVolumeTexture::ChooseStorage(VTK_FLOAT), range, scale, bias);
+  EXPECT_EQ(scale, 0.0);
+  EXPECT_EQ(bias, 0.0);
+}
