@@ -40,7 +40,11 @@ bool Comparable(vtkImageData* a, vtkImageData* b, std::string& error)
 }
 
 // Mean SSIM of one channel over 7 x 7 windows (every window position, uniform weights).
-double ChannelSSIM(const unsigned char* a, const unsigned char* b, int w, int h, int stride,
+double ChannelSSIM(const unsigned char* a,
+  const unsigned char* b,
+  int w,
+  int h,
+  int stride,
   int channel)
 {
   const int win = 7;
@@ -74,8 +78,8 @@ double ChannelSSIM(const unsigned char* a, const unsigned char* b, int w, int h,
       const double ma = sa / n, mb = sb / n;
       const double vara = saa / n - ma * ma, varb = sbb / n - mb * mb;
       const double cov = sab / n - ma * mb;
-      sum += ((2 * ma * mb + c1) * (2 * cov + c2)) /
-        ((ma * ma + mb * mb + c1) * (vara + varb + c2));
+      sum +=
+        ((2 * ma * mb + c1) * (2 * cov + c2)) / ((ma * ma + mb * mb + c1) * (vara + varb + c2));
       ++count;
     }
   }
@@ -138,8 +142,9 @@ vtkRayMarchImageMetrics::Result vtkRayMarchImageMetrics::Compare(vtkImageData* a
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkImageData> vtkRayMarchImageMetrics::HeatMap(
-  vtkImageData* a, vtkImageData* b, int fullScaleLevels)
+vtkSmartPointer<vtkImageData> vtkRayMarchImageMetrics::HeatMap(vtkImageData* a,
+  vtkImageData* b,
+  int fullScaleLevels)
 {
   std::string error;
   if (!Comparable(a, b, error))
@@ -180,9 +185,16 @@ std::string vtkRayMarchImageMetrics::Format(const Result& r)
     return "not comparable: " + r.Error;
   }
   char line[256];
-  std::snprintf(line, sizeof(line),
+  std::snprintf(line,
+    sizeof(line),
     "PSNR %.2f dB, RMSE %.3f, max %d, %.3f%% within 1/255, %.3f%% within 2/255, SSIM %.5f, "
     "coverage %.1f%%",
-    r.PSNR, r.RMSE, r.MaxDifference, 100 * r.Within1, 100 * r.Within2, r.SSIM, 100 * r.Coverage);
+    r.PSNR,
+    r.RMSE,
+    r.MaxDifference,
+    100 * r.Within1,
+    100 * r.Within2,
+    r.SSIM,
+    100 * r.Coverage);
   return line;
 }

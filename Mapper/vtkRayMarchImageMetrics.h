@@ -43,8 +43,9 @@ public:
   static Result Compare(vtkImageData* a, vtkImageData* b);
 
   /// RGB image of |a - b| (largest channel), full scale at `fullScaleLevels`.
-  static vtkSmartPointer<vtkImageData> HeatMap(
-    vtkImageData* a, vtkImageData* b, int fullScaleLevels = 8);
+  static vtkSmartPointer<vtkImageData> HeatMap(vtkImageData* a,
+    vtkImageData* b,
+    int fullScaleLevels = 8);
 
   /// One line: "PSNR 47.1 dB, RMSE 0.61, max 9, 99.8% within 2/255, ...".
   static std::string Format(const Result& r);

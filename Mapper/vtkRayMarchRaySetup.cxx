@@ -39,8 +39,8 @@ vtkRayMarchRaySetup::Matrix4 vtkRayMarchRaySetup::Multiply(const Matrix4& a, con
 }
 
 //------------------------------------------------------------------------------
-std::array<double, 3> vtkRayMarchRaySetup::TransformPoint(
-  const Matrix4& m, const std::array<double, 3>& p)
+std::array<double, 3> vtkRayMarchRaySetup::TransformPoint(const Matrix4& m,
+  const std::array<double, 3>& p)
 {
   double in[4] = { p[0], p[1], p[2], 1.0 };
   double out[4];
@@ -49,8 +49,11 @@ std::array<double, 3> vtkRayMarchRaySetup::TransformPoint(
 }
 
 //------------------------------------------------------------------------------
-bool vtkRayMarchRaySetup::Compute(vtkImageData* image, vtkMatrix4x4* modelToWorld,
-  vtkCamera* camera, double aspect, vtkPlaneCollection* planes)
+bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
+  vtkMatrix4x4* modelToWorld,
+  vtkCamera* camera,
+  double aspect,
+  vtkPlaneCollection* planes)
 {
   int dims[3];
   image->GetDimensions(dims);
@@ -106,7 +109,8 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image, vtkMatrix4x4* modelToWorl
   {
     double p[4] = { (corner & 1) ? this->BoxMaxTC[0] : this->BoxMinTC[0],
       (corner & 2) ? this->BoxMaxTC[1] : this->BoxMinTC[1],
-      (corner & 4) ? this->BoxMaxTC[2] : this->BoxMinTC[2], 1.0 };
+      (corner & 4) ? this->BoxMaxTC[2] : this->BoxMinTC[2],
+      1.0 };
     if (corner == 0)
     {
       cornerMin = TransformPoint(tcToMC, { p[0], p[1], p[2] });
@@ -117,7 +121,8 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image, vtkMatrix4x4* modelToWorl
     }
     const auto world = TransformPoint(tcToWorldForCorners, { p[0], p[1], p[2] });
     const double depth = (world[0] - cameraPosition[0]) * projection[0] +
-      (world[1] - cameraPosition[1]) * projection[1] + (world[2] - cameraPosition[2]) * projection[2];
+      (world[1] - cameraPosition[1]) * projection[1] +
+      (world[2] - cameraPosition[2]) * projection[2];
     depthMin = std::min(depthMin, depth);
     depthMax = std::max(depthMax, depth);
     double ndc[4];
@@ -133,7 +138,8 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image, vtkMatrix4x4* modelToWorl
       rect[a + 2] = std::max(rect[a + 2], ndc[a] / ndc[3]);
     }
   }
-  this->BoxDiagonalMC = std::sqrt(vtkMath::Distance2BetweenPoints(cornerMin.data(), cornerMax.data()));
+  this->BoxDiagonalMC =
+    std::sqrt(vtkMath::Distance2BetweenPoints(cornerMin.data(), cornerMax.data()));
   if (behindCamera)
   {
     // Part of the box is behind the eye (the camera may be inside it): cover the viewport.
@@ -155,7 +161,8 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image, vtkMatrix4x4* modelToWorl
     const double offset = std::max((clipping[1] - clipping[0]) * 0.001, 1.1920929e-4);
     const double capDepth = clipping[0] + offset;
     double cap[4] = { cameraPosition[0] + capDepth * projection[0],
-      cameraPosition[1] + capDepth * projection[1], cameraPosition[2] + capDepth * projection[2],
+      cameraPosition[1] + capDepth * projection[1],
+      cameraPosition[2] + capDepth * projection[2],
       1.0 };
     double capNDC[4];
     vtkMatrix4x4::MultiplyPoint(worldToNDC.data(), cap, capNDC);
@@ -179,8 +186,8 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image, vtkMatrix4x4* modelToWorl
       {
         planeTC[c] = n[0] * tcToWorld[c] + n[1] * tcToWorld[4 + c] + n[2] * tcToWorld[8 + c];
       }
-      planeTC[3] = n[0] * (tcToWorld[3] - o[0]) + n[1] * (tcToWorld[7] - o[1]) +
-        n[2] * (tcToWorld[11] - o[2]);
+      planeTC[3] =
+        n[0] * (tcToWorld[3] - o[0]) + n[1] * (tcToWorld[7] - o[1]) + n[2] * (tcToWorld[11] - o[2]);
       this->ClippingPlanesTC.push_back(planeTC);
     }
   }

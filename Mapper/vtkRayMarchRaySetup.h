@@ -58,8 +58,11 @@ public:
    * does. `planes` (world coordinates) may be null. Returns false when the image has no
    * points.
    */
-  bool Compute(vtkImageData* image, vtkMatrix4x4* modelToWorld, vtkCamera* camera,
-    double aspect, vtkPlaneCollection* planes);
+  bool Compute(vtkImageData* image,
+    vtkMatrix4x4* modelToWorld,
+    vtkCamera* camera,
+    double aspect,
+    vtkPlaneCollection* planes);
 
   /// Row-major product a * b.
   static Matrix4 Multiply(const Matrix4& a, const Matrix4& b);

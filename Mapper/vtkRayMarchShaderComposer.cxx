@@ -8,16 +8,17 @@
 #include "raymarch_glsl_composite_first_order.h"
 #include "raymarch_glsl_depth_none.h"
 #include "raymarch_glsl_depth_opaque.h"
-#include "raymarch_glsl_jitter_none.h"
 #include "raymarch_glsl_jitter_noise.h"
+#include "raymarch_glsl_jitter_none.h"
 #include "raymarch_glsl_raymarch_fs.h"
 #include "raymarch_glsl_raymarch_vs.h"
 
 #include <cassert>
 
 //------------------------------------------------------------------------------
-bool vtkRayMarchShaderComposer::ReplaceHook(
-  std::string& source, const std::string& hook, const std::string& code)
+bool vtkRayMarchShaderComposer::ReplaceHook(std::string& source,
+  const std::string& hook,
+  const std::string& code)
 {
   const std::string tag = "//RAYMARCH::" + hook;
   const std::string::size_type begin = source.find(tag);
@@ -45,8 +46,8 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   std::string clip = raymarch_glsl_clip_none;
   if (features.ClippingPlanes > 0)
   {
-    clip = "#define RAYMARCH_NUMBER_OF_PLANES " + std::to_string(features.ClippingPlanes) +
-      "\n" + raymarch_glsl_clip_planes;
+    clip = "#define RAYMARCH_NUMBER_OF_PLANES " + std::to_string(features.ClippingPlanes) + "\n" +
+      raymarch_glsl_clip_planes;
   }
 
   std::string defines;
@@ -57,9 +58,11 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
 
   bool ok = true;
   ok &= ReplaceHook(fs, "Defines", defines);
-  ok &= ReplaceHook(fs, "Classify",
+  ok &= ReplaceHook(fs,
+    "Classify",
     features.TransferFunction ? raymarch_glsl_classify_table : raymarch_glsl_classify_grayscale);
-  ok &= ReplaceHook(fs, "Composite",
+  ok &= ReplaceHook(fs,
+    "Composite",
     features.OpacityCorrected ? raymarch_glsl_composite_corrected
                               : raymarch_glsl_composite_first_order);
   ok &= ReplaceHook(

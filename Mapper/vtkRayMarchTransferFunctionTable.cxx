@@ -22,8 +22,11 @@ double vtkRayMarchTransferFunctionTable::CorrectOpacity(double a, double r)
 }
 
 //------------------------------------------------------------------------------
-void vtkRayMarchTransferFunctionTable::Bake(vtkVolumeProperty* property, const double range[2],
-  int width, double opacityExponent, std::vector<float>& rgba)
+void vtkRayMarchTransferFunctionTable::Bake(vtkVolumeProperty* property,
+  const double range[2],
+  int width,
+  double opacityExponent,
+  std::vector<float>& rgba)
 {
   width = std::max(width, 2);
   std::vector<double> color(3 * static_cast<size_t>(width));
@@ -55,9 +58,8 @@ void vtkRayMarchTransferFunctionTable::Bake(vtkVolumeProperty* property, const d
       rgba[4 * i + c] = static_cast<float>(std::min(std::max(color[3 * i + c], 0.0), 1.0));
     }
     const double a = opacity[i];
-    rgba[4 * i + 3] = static_cast<float>(opacityExponent > 0.0
-        ? CorrectOpacity(a, opacityExponent)
-        : std::min(std::max(a, 0.0), 1.0));
+    rgba[4 * i + 3] = static_cast<float>(
+      opacityExponent > 0.0 ? CorrectOpacity(a, opacityExponent) : std::min(std::max(a, 0.0), 1.0));
   }
 }
 
@@ -67,7 +69,9 @@ vtkRayMarchTransferFunctionTable::~vtkRayMarchTransferFunctionTable() = default;
 
 //------------------------------------------------------------------------------
 void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
-  vtkVolumeProperty* property, const double range[2], double opacityExponent)
+  vtkVolumeProperty* property,
+  const double range[2],
+  double opacityExponent)
 {
   if (!this->Texture)
   {

@@ -43,14 +43,19 @@ public:
    * Bake `width` RGBA entries (row-major floats) of the property's component 0 over `range`.
    * `opacityExponent` r <= 0 stores the opacities as they are (no correction).
    */
-  static void Bake(vtkVolumeProperty* property, const double range[2], int width,
-    double opacityExponent, std::vector<float>& rgba);
+  static void Bake(vtkVolumeProperty* property,
+    const double range[2],
+    int width,
+    double opacityExponent,
+    std::vector<float>& rgba);
 
   vtkRayMarchTransferFunctionTable();
   ~vtkRayMarchTransferFunctionTable();
 
   /// Rebuild and upload the table when anything it depends on changed.
-  void Update(vtkOpenGLRenderWindow* window, vtkVolumeProperty* property, const double range[2],
+  void Update(vtkOpenGLRenderWindow* window,
+    vtkVolumeProperty* property,
+    const double range[2],
     double opacityExponent);
 
   vtkTextureObject* GetTexture() const;

@@ -85,7 +85,7 @@ public:
 namespace
 {
 // Row-major double -> column-major float, as glUniformMatrix*fv(..., GL_FALSE, ...) expects.
-template <int N>
+template<int N>
 std::array<float, N * N> ColumnMajor(const double* rowMajor)
 {
   std::array<float, N * N> out{};
@@ -151,8 +151,8 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(image, this->ScalarMode,
-    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    image, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   if (!scalars)
   {
     vtkErrorMacro("the input has no scalars to render");
@@ -200,7 +200,10 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   // Rays: matrices, the data's box and the clipping planes, in texture coordinates.
   vtkRayMarchRaySetup rays;
-  if (!rays.Compute(image, vol->GetMatrix(), ren->GetActiveCamera(), ren->GetTiledAspectRatio(),
+  if (!rays.Compute(image,
+        vol->GetMatrix(),
+        ren->GetActiveCamera(),
+        ren->GetTiledAspectRatio(),
         this->ClippingPlanes))
   {
     vtkErrorMacro("the input image has no points");
@@ -237,8 +240,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   // Opacity of one step: r = SampleDistance / ScalarOpacityUnitDistance.
   const double unitDistance = property->GetScalarOpacityUnitDistance(0);
-  const double opacityExponent =
-    this->SampleDistance / (unitDistance > 0.0 ? unitDistance : 1.0);
+  const double opacityExponent = this->SampleDistance / (unitDistance > 0.0 ? unitDistance : 1.0);
   if (features.TransferFunction)
   {
     in.Table.Update(window, property, in.Volume.GetScalarRange(), opacityExponent);
@@ -256,8 +258,8 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     (in.WarnedTruncation[0] != cap || in.WarnedTruncation[1] != this->SampleDistance))
   {
     vtkWarningMacro("rays are cut at " << cap << " samples but the longest needs " << needed
-                                        << "; set MaximumNumberOfSamples to 0 (or more) to "
-                                           "march every ray to its end");
+                                       << "; set MaximumNumberOfSamples to 0 (or more) to "
+                                          "march every ray to its end");
     in.WarnedTruncation = { { cap, this->SampleDistance } };
   }
 
@@ -292,8 +294,10 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const auto tcToMC = ColumnMajor<3>(rays.TCToMC.data());
   program->SetUniformMatrix4x4("in_ndcToTC", const_cast<float*>(ndcToTC.data()));
   program->SetUniformMatrix3x3("in_tcToMC", const_cast<float*>(tcToMC.data()));
-  const float viewport[4] = { static_cast<float>(originX), static_cast<float>(originY),
-    static_cast<float>(width), static_cast<float>(height) };
+  const float viewport[4] = { static_cast<float>(originX),
+    static_cast<float>(originY),
+    static_cast<float>(width),
+    static_cast<float>(height) };
   program->SetUniform4f("in_viewport", viewport);
   program->SetUniform3f("in_boxMinTC", rays.BoxMinTC.data());
   program->SetUniform3f("in_boxMaxTC", rays.BoxMaxTC.data());

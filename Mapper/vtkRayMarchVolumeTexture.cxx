@@ -14,7 +14,7 @@
 namespace
 {
 // Component 0 of every tuple, transformed, into `buffer` as T.
-template <typename T, typename F>
+template<typename T, typename F>
 void ConvertInto(vtkDataArray* scalars, std::vector<unsigned char>& buffer, F transform)
 {
   const vtkIdType n = scalars->GetNumberOfTuples();
@@ -51,8 +51,10 @@ vtkRayMarchVolumeTexture::Storage vtkRayMarchVolumeTexture::ChooseStorage(int vt
 }
 
 //------------------------------------------------------------------------------
-void vtkRayMarchVolumeTexture::DensityScaleBias(
-  const Storage& storage, const double range[2], double& scale, double& bias)
+void vtkRayMarchVolumeTexture::DensityScaleBias(const Storage& storage,
+  const double range[2],
+  double& scale,
+  double& bias)
 {
   const double width = range[1] - range[0];
   if (!(width > 0.0) || !std::isfinite(width))
@@ -67,34 +69,43 @@ void vtkRayMarchVolumeTexture::DensityScaleBias(
 }
 
 //------------------------------------------------------------------------------
-void vtkRayMarchVolumeTexture::Convert(vtkDataArray* scalars, const Storage& storage,
-  const double range[2], std::vector<unsigned char>& buffer)
+void vtkRayMarchVolumeTexture::Convert(vtkDataArray* scalars,
+  const Storage& storage,
+  const double range[2],
+  std::vector<unsigned char>& buffer)
 {
   switch (storage.VTKType)
   {
     case VTK_UNSIGNED_CHAR:
-      ConvertInto<std::uint8_t>(scalars, buffer,
+      ConvertInto<std::uint8_t>(scalars,
+        buffer,
         [&](double v) { return static_cast<std::uint8_t>(v - storage.ValueOffset); });
       break;
     case VTK_UNSIGNED_SHORT:
-      ConvertInto<std::uint16_t>(scalars, buffer,
+      ConvertInto<std::uint16_t>(scalars,
+        buffer,
         [&](double v) { return static_cast<std::uint16_t>(v - storage.ValueOffset); });
       break;
     default:
-      ConvertInto<float>(scalars, buffer, [&](double v) {
-        if (std::isnan(v))
+      ConvertInto<float>(scalars,
+        buffer,
+        [&](double v)
         {
-          return static_cast<float>(range[0]);
-        }
-        return static_cast<float>(std::min(std::max(v, range[0]), range[1]));
-      });
+          if (std::isnan(v))
+          {
+            return static_cast<float>(range[0]);
+          }
+          return static_cast<float>(std::min(std::max(v, range[0]), range[1]));
+        });
       break;
   }
 }
 
 //------------------------------------------------------------------------------
-bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageData* image,
-  vtkDataArray* scalars, std::string& error)
+bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
+  vtkImageData* image,
+  vtkDataArray* scalars,
+  std::string& error)
 {
   if (!this->Texture)
   {
@@ -141,7 +152,10 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window, vtkImageDat
   vtkOpenGLState* state = window->GetState();
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const bool ok = this->Texture->Create3DFromRaw(static_cast<unsigned int>(dims[0]),
-    static_cast<unsigned int>(dims[1]), static_cast<unsigned int>(dims[2]), 1, storage.VTKType,
+    static_cast<unsigned int>(dims[1]),
+    static_cast<unsigned int>(dims[2]),
+    1,
+    storage.VTKType,
     buffer.data());
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   if (!ok)

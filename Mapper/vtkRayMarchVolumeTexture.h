@@ -46,14 +46,18 @@ public:
   static Storage ChooseStorage(int vtkScalarType);
 
   /// scale and bias such that density = texel * scale + bias = (value - min) / (max - min).
-  static void DensityScaleBias(const Storage& storage, const double range[2], double& scale,
+  static void DensityScaleBias(const Storage& storage,
+    const double range[2],
+    double& scale,
     double& bias);
 
   /**
    * Component 0 of `scalars` converted for `storage` into `buffer` (bytes), non-finite values
    * replaced as described above. `range` is the finite range.
    */
-  static void Convert(vtkDataArray* scalars, const Storage& storage, const double range[2],
+  static void Convert(vtkDataArray* scalars,
+    const Storage& storage,
+    const double range[2],
     std::vector<unsigned char>& buffer);
 
   vtkRayMarchVolumeTexture();
@@ -63,7 +67,9 @@ public:
    * Upload `scalars` of `image` when they changed since the last upload (or the window did).
    * Returns false and sets `error` when the volume cannot be uploaded (too large, ...).
    */
-  bool Update(vtkOpenGLRenderWindow* window, vtkImageData* image, vtkDataArray* scalars,
+  bool Update(vtkOpenGLRenderWindow* window,
+    vtkImageData* image,
+    vtkDataArray* scalars,
     std::string& error);
 
   /// Nearest or trilinear filtering (vtkVolumeProperty's interpolation type).

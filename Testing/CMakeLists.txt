@@ -41,3 +41,22 @@ target_link_libraries(RayMarchUnitTests PRIVATE RayMarch::Mapper GTest::gtest GT
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingVolume
   VTK::glew)
 gtest_discover_tests(RayMarchUnitTests PROPERTIES LABELS unit TIMEOUT 60)
+
+# The mapper's behaviour in a real window (needs a display: ctest runs under xvfb-run).
+add_executable(RayMarchRenderTests Cxx/TestMapperBehaviour.cxx)
+target_link_libraries(RayMarchRenderTests PRIVATE RayMarch::Mapper raymarch_test_utilities
+  GTest::gtest GTest::gtest_main VTK::RenderingOpenGL2 VTK::glew VTK::opengl)
+vtk_module_autoinit(TARGETS RayMarchRenderTests MODULES VTK::RenderingOpenGL2)
+gtest_discover_tests(RayMarchRenderTests TEST_PREFIX "Render." PROPERTIES LABELS render TIMEOUT 120)
+
+# Style: every C++ file as clang-format (with .clang-format) would write it.
+find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format clang-format-14)
+if (CLANG_FORMAT_EXECUTABLE)
+  file(GLOB_RECURSE raymarch_cxx_files CONFIGURE_DEPENDS
+    "${PROJECT_SOURCE_DIR}/Mapper/*.h" "${PROJECT_SOURCE_DIR}/Mapper/*.cxx"
+    "${PROJECT_SOURCE_DIR}/Testing/*.h" "${PROJECT_SOURCE_DIR}/Testing/*.cxx"
+    "${PROJECT_SOURCE_DIR}/Examples/*.h" "${PROJECT_SOURCE_DIR}/Examples/*.cxx")
+  add_test(NAME Style.clang-format
+    COMMAND "${CLANG_FORMAT_EXECUTABLE}" --dry-run -Werror ${raymarch_cxx_files})
+  set_tests_properties(Style.clang-format PROPERTIES LABELS style TIMEOUT 60)
+endif ()

@@ -117,7 +117,8 @@ Scene PhantomScene()
   scene.Image = Phantom(64, VTK_SHORT);
   scene.Property = PhantomProperty(scene.Image->GetScalarRange());
   scene.SampleDistance = 0.5;
-  scene.Arrange = [](vtkRenderer* ren, vtkVolume*) {
+  scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
+  {
     ren->GetActiveCamera()->Azimuth(30);
     ren->GetActiveCamera()->Elevation(20);
     ren->ResetCameraClippingRange();
@@ -148,7 +149,8 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     scene.Image = reader->GetOutput();
     scene.Property = CTProperty();
     scene.SampleDistance = 1.5; // half of the 3 mm spacing
-    scene.Arrange = [](vtkRenderer* ren, vtkVolume*) {
+    scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
+    {
       ren->GetActiveCamera()->Elevation(-80);
       ren->GetActiveCamera()->OrthogonalizeViewUp();
       ren->GetActiveCamera()->Azimuth(20);
@@ -159,7 +161,8 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
   if (name == "inside")
   {
     scene = PhantomScene();
-    scene.Arrange = [](vtkRenderer* ren, vtkVolume*) {
+    scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
+    {
       vtkCamera* cam = ren->GetActiveCamera();
       // Inside the body, between the muscle shell and the skin, looking at the centre.
       cam->SetPosition(31.5, 31.5 - 22.0, 31.5 + 4.0);
@@ -173,7 +176,8 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
   if (name == "parallel")
   {
     scene = PhantomScene();
-    scene.Arrange = [](vtkRenderer* ren, vtkVolume*) {
+    scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
+    {
       ren->GetActiveCamera()->ParallelProjectionOn();
       ren->GetActiveCamera()->Azimuth(-35);
       ren->GetActiveCamera()->Elevation(25);
@@ -184,7 +188,8 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
   if (name == "transformed")
   {
     scene = PhantomScene();
-    scene.Arrange = [](vtkRenderer* ren, vtkVolume* vol) {
+    scene.Arrange = [](vtkRenderer* ren, vtkVolume* vol)
+    {
       vol->SetOrigin(31.5, 31.5, 31.5);
       vol->RotateX(25);
       vol->RotateZ(-40);
@@ -198,7 +203,8 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
   if (name == "opaque-actor")
   {
     scene = PhantomScene();
-    scene.Arrange = [](vtkRenderer* ren, vtkVolume*) {
+    scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
+    {
       vtkNew<vtkSphereSource> sphere;
       sphere->SetCenter(31.5, 31.5, 45);
       sphere->SetRadius(14);
@@ -227,7 +233,11 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
   return false;
 }
 
-const char* const SceneNames[] = { "phantom", "trunk-ct", "inside", "parallel", "transformed",
+const char* const SceneNames[] = { "phantom",
+  "trunk-ct",
+  "inside",
+  "parallel",
+  "transformed",
   "opaque-actor" };
 }
 
@@ -300,8 +310,8 @@ int main(int argc, char* argv[])
   if (!pass)
   {
     std::cerr << "FAILED: needs PSNR >= " << minPSNR << " dB, >= " << 100 * minWithin2
-              << "% within 2/255 and the volume on more than 5% of the image; images in "
-              << dir << "\n";
+              << "% within 2/255 and the volume on more than 5% of the image; images in " << dir
+              << "\n";
     return 1;
   }
   return 0;

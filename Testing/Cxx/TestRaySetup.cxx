@@ -52,7 +52,8 @@ TEST(RaySetup, TexelCentresAndTheBox)
   // Point (i, j, k) sits at the centre of its texel, (i + 0.5) / N.
   const int ijk[3] = { 3, 17, 4 };
   const std::array<double, 3> mc = { origin[0] + ijk[0] * spacing[0],
-    origin[1] + ijk[1] * spacing[1], origin[2] + ijk[2] * spacing[2] };
+    origin[1] + ijk[1] * spacing[1],
+    origin[2] + ijk[2] * spacing[2] };
   const auto tc = vtkRayMarchRaySetup::TransformPoint(rays.MCToTC, mc);
   for (int a = 0; a < 3; ++a)
   {
@@ -83,8 +84,8 @@ TEST(RaySetup, NDCToTCInvertsTheCameraEvenFarFromTheOrigin)
   const double world[4] = { 1e6 + 25 + 3, -1e6 + 11, 1e6 + 5, 1 };
   double ndc[4];
   camera->GetCompositeProjectionTransformMatrix(1.5, -1, 1)->MultiplyPoint(world, ndc);
-  const auto tc =
-    vtkRayMarchRaySetup::TransformPoint(rays.NDCToTC, { ndc[0] / ndc[3], ndc[1] / ndc[3], ndc[2] / ndc[3] });
+  const auto tc = vtkRayMarchRaySetup::TransformPoint(
+    rays.NDCToTC, { ndc[0] / ndc[3], ndc[1] / ndc[3], ndc[2] / ndc[3] });
   EXPECT_NEAR(tc[0], (3 + 0.5) / 16, 1e-6);
   EXPECT_NEAR(tc[1], (11 + 0.5) / 16, 1e-6);
   EXPECT_NEAR(tc[2], (5 + 0.5) / 16, 1e-6);
@@ -136,11 +137,12 @@ TEST(RaySetup, ClippingPlanesKeepTheSideTheNormalPointsTo)
   ASSERT_TRUE(rays.Compute(image, modelToWorld, camera, 1.0, planes));
   ASSERT_EQ(rays.ClippingPlanesTC.size(), 1u);
   const auto& p = rays.ClippingPlanesTC[0];
-  auto value = [&](double x) {
+  auto value = [&](double x)
+  {
     const auto tc = vtkRayMarchRaySetup::TransformPoint(rays.MCToTC, { x, 5, 5 });
     return p[0] * tc[0] + p[1] * tc[1] + p[2] * tc[2] + p[3];
   };
-  EXPECT_GT(value(6), 0.0);   // kept
-  EXPECT_LT(value(2), 0.0);   // removed
+  EXPECT_GT(value(6), 0.0); // kept
+  EXPECT_LT(value(2), 0.0); // removed
   EXPECT_NEAR(value(4), 0.0, 1e-12);
 }

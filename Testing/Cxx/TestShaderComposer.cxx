@@ -84,11 +84,11 @@ TEST(ShaderComposer, EqualFeatureSetsGiveEqualSources)
   vtkRayMarchFeatureSet a, b;
   a.Jitter = b.Jitter = true;
   a.ClippingPlanes = b.ClippingPlanes = 2;
-  EXPECT_EQ(vtkRayMarchShaderComposer::FragmentShader(a),
-    vtkRayMarchShaderComposer::FragmentShader(b));
+  EXPECT_EQ(
+    vtkRayMarchShaderComposer::FragmentShader(a), vtkRayMarchShaderComposer::FragmentShader(b));
   b.ClippingPlanes = 1;
-  EXPECT_NE(vtkRayMarchShaderComposer::FragmentShader(a),
-    vtkRayMarchShaderComposer::FragmentShader(b));
+  EXPECT_NE(
+    vtkRayMarchShaderComposer::FragmentShader(a), vtkRayMarchShaderComposer::FragmentShader(b));
 }
 
 TEST(ShaderComposer, ReplaceHookOnlyTouchesItsLine)

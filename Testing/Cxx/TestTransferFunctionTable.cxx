@@ -18,8 +18,8 @@ TEST(TransferFunctionTable, CorrectOpacityIsTheExactStepOpacity)
   {
     for (double r : { 0.1, 0.5, 1.0, 2.0, 7.5 })
     {
-      EXPECT_NEAR(vtkRayMarchTransferFunctionTable::CorrectOpacity(a, r), 1 - std::pow(1 - a, r),
-        1e-14);
+      EXPECT_NEAR(
+        vtkRayMarchTransferFunctionTable::CorrectOpacity(a, r), 1 - std::pow(1 - a, r), 1e-14);
     }
   }
   // r = 1 changes nothing; a = 0 and a = 1 are fixed points.

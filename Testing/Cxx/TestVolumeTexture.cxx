@@ -48,8 +48,8 @@ TEST(VolumeTexture, StorageKeepsPrecisionWithoutGrowing)
 {
   EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(VTK_UNSIGNED_CHAR).InternalFormat,
     static_cast<unsigned>(GL_R8));
-  EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(VTK_CHAR).InternalFormat,
-    static_cast<unsigned>(GL_R8));
+  EXPECT_EQ(
+    vtkRayMarchVolumeTexture::ChooseStorage(VTK_CHAR).InternalFormat, static_cast<unsigned>(GL_R8));
   EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(VTK_SIGNED_CHAR).InternalFormat,
     static_cast<unsigned>(GL_R8));
   EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(VTK_SHORT).InternalFormat,
@@ -58,8 +58,8 @@ TEST(VolumeTexture, StorageKeepsPrecisionWithoutGrowing)
     static_cast<unsigned>(GL_R16));
   for (int type : { VTK_INT, VTK_UNSIGNED_INT, VTK_LONG, VTK_LONG_LONG, VTK_FLOAT, VTK_DOUBLE })
   {
-    EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(type).InternalFormat,
-      static_cast<unsigned>(GL_R32F))
+    EXPECT_EQ(
+      vtkRayMarchVolumeTexture::ChooseStorage(type).InternalFormat, static_cast<unsigned>(GL_R32F))
       << type;
   }
 }
@@ -119,9 +119,16 @@ TEST_P(VolumeTextureTypes, DensityIsTheNormalizedValue)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllTypes, VolumeTextureTypes,
-  ::testing::Values(VTK_UNSIGNED_CHAR, VTK_CHAR, VTK_SIGNED_CHAR, VTK_SHORT, VTK_UNSIGNED_SHORT,
-    VTK_INT, VTK_FLOAT, VTK_DOUBLE));
+INSTANTIATE_TEST_SUITE_P(AllTypes,
+  VolumeTextureTypes,
+  ::testing::Values(VTK_UNSIGNED_CHAR,
+    VTK_CHAR,
+    VTK_SIGNED_CHAR,
+    VTK_SHORT,
+    VTK_UNSIGNED_SHORT,
+    VTK_INT,
+    VTK_FLOAT,
+    VTK_DOUBLE));
 
 TEST(VolumeTexture, NonFiniteValuesNeverReachTheShader)
 {

@@ -1,0 +1,24 @@
+# raymarch_examples_common: what the example programs share.
+#   raymarchVolumeIO.h  ReadVolume(path, error): .nii/.nii.gz, .mha/.mhd, .vti, .nrrd/.nhdr,
+#                       .dcm or a DICOM folder -> a 1-component vtkImageData.
+#   raymarchPresets.h   transfer-function presets (ct-bone-skin, grayscale-ramp) and camera
+#                       presets (front, side, top, oblique, inside).
+add_library(raymarch_examples_common STATIC
+  raymarchPresets.cxx
+  raymarchPresets.h
+  raymarchVolumeIO.cxx
+  raymarchVolumeIO.h)
+target_include_directories(raymarch_examples_common
+  PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_features(raymarch_examples_common PUBLIC cxx_std_17)
+set_target_properties(raymarch_examples_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(raymarch_examples_common
+  PUBLIC
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::RenderingCore
+  PRIVATE
+    VTK::CommonExecutionModel
+    VTK::CommonMath
+    VTK::IOImage
+    VTK::IOXML)

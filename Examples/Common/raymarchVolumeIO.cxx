@@ -1,0 +1,469 @@
+#include "raymarchVolumeIO.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCommand.h>
+#include <vtkDICOMImageReader.h>
+#include <vtkDataArray.h>
+#include <vtkExecutive.h>
+#include <vtkImageReader2.h>
+#include <vtkMetaImageReader.h>
+#include <vtkNIFTIImageReader.h>
+#include <vtkNew.h>
+#include <vtkNrrdReader.h>
+#include <vtkOutputWindow.h>
+#include <vtkPointData.h>
+#include <vtkXMLImageDataReader.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+/** Keeps the first error a VTK object reports, instead of letting VTK print it. */
+class ErrorCollector : public vtkCommand
+{
+public:
+  static ErrorCollector* New() { return new ErrorCollector; }
+  vtkTypeMacro(ErrorCollector, vtkCommand);
+
+  void Execute(vtkObject*, unsigned long event, void* callData) override
+  {
+    std::string& first = event == vtkCommand::WarningEvent ? this->Warning : this->Message;
+    if (first.empty() && callData)
+    {
+      first = Clean(static_cast<const char*>(callData));
+    }
+  }
+
+  /**
+   * VTK's error text is "ERROR: In file.cxx, line N\nvtkClass (0x...): message\n\n": keep
+   * the message only, on one line.
+   */
+  static std::string Clean(const std::string& text)
+  {
+    std::string line;
+    std::string last;
+    std::istringstream lines(text);
+    while (std::getline(lines, line))
+    {
+      if (line.find_first_not_of(" \t\r") != std::string::npos && !IsLocationLine(line))
+      {
+        last = last.empty() ? line : last + " " + line;
+      }
+    }
+    if (last.rfind("vtk", 0) == 0)
+    {
+      const auto colon = last.find("): ");
+      if (colon != std::string::npos)
+      {
+        last = last.substr(colon + 3);
+      }
+    }
+    while (!last.empty() && std::isspace(static_cast<unsigned char>(last.back())))
+    {
+      last.pop_back();
+    }
+    return last.empty() ? std::string("unknown error") : last;
+  }
+
+  /** "ERROR: In file.cxx, line N" and its warning and generic variants. */
+  static bool IsLocationLine(const std::string& line)
+  {
+    for (const char* prefix :
+      { "ERROR: In ", "Warning: In ", "Generic Warning: In ", "Generic Error: In " })
+    {
+      if (line.rfind(prefix, 0) == 0)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  std::string Message; // the first error
+  std::string Warning; // the first warning
+};
+
+std::string Lower(std::string text)
+{
+  std::transform(text.begin(),
+    text.end(),
+    text.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+bool EndsWith(const std::string& text, const std::string& suffix)
+{
+  return text.size() >= suffix.size() &&
+    text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+enum class Format
+{
+  Unknown,
+  Nifti,
+  Meta,
+  XmlImage,
+  Nrrd,
+  DicomFile,
+  DicomFolder
+};
+
+Format FormatOf(const std::string& path, bool isDirectory)
+{
+  if (isDirectory)
+  {
+    return Format::DicomFolder;
+  }
+  const std::string name = Lower(fs::path(path).filename().string());
+  if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz"))
+  {
+    return Format::Nifti;
+  }
+  if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
+  {
+    return Format::Meta;
+  }
+  if (EndsWith(name, ".vti"))
+  {
+    return Format::XmlImage;
+  }
+  if (EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr"))
+  {
+    return Format::Nrrd;
+  }
+  if (EndsWith(name, ".dcm"))
+  {
+    return Format::DicomFile;
+  }
+  return Format::Unknown;
+}
+
+const char* FormatName(Format format)
+{
+  switch (format)
+  {
+    case Format::Nifti:
+      return "NIfTI";
+    case Format::Meta:
+      return "MetaImage";
+    case Format::XmlImage:
+      return "VTK XML image (.vti)";
+    case Format::Nrrd:
+      return "NRRD";
+    case Format::DicomFile:
+      return "DICOM";
+    case Format::DicomFolder:
+      return "DICOM series";
+    default:
+      return "unknown";
+  }
+}
+
+vtkSmartPointer<vtkAlgorithm> MakeReader(Format format, const std::string& path)
+{
+  switch (format)
+  {
+    case Format::Nifti:
+    {
+      auto reader = vtkSmartPointer<vtkNIFTIImageReader>::New();
+      reader->SetFileName(path.c_str());
+      return reader;
+    }
+    case Format::Meta:
+    {
+      auto reader = vtkSmartPointer<vtkMetaImageReader>::New();
+      reader->SetFileName(path.c_str());
+      return reader;
+    }
+    case Format::XmlImage:
+    {
+      auto reader = vtkSmartPointer<vtkXMLImageDataReader>::New();
+      reader->SetFileName(path.c_str());
+      return reader;
+    }
+    case Format::Nrrd:
+    {
+      auto reader = vtkSmartPointer<vtkNrrdReader>::New();
+      reader->SetFileName(path.c_str());
+      return reader;
+    }
+    case Format::DicomFile:
+    {
+      auto reader = vtkSmartPointer<vtkDICOMImageReader>::New();
+      reader->SetFileName(path.c_str());
+      return reader;
+    }
+    case Format::DicomFolder:
+    {
+      auto reader = vtkSmartPointer<vtkDICOMImageReader>::New();
+      reader->SetDirectoryName(path.c_str());
+      return reader;
+    }
+    default:
+      return nullptr;
+  }
+}
+
+std::string Trim(const std::string& text)
+{
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos)
+  {
+    return std::string();
+  }
+  const auto last = text.find_last_not_of(" \t\r\n");
+  return text.substr(first, last - first + 1);
+}
+
+/**
+ * For an uncompressed MetaImage whose data is one raw file (ElementDataFile = name) or
+ * follows the header (LOCAL): an error message when that data holds fewer than
+ * @p expectedBytes bytes, else an empty string. Other layouts (compressed, LIST, patterns)
+ * are not checked.
+ */
+std::string CheckMetaImageDataSize(const std::string& headerPath, unsigned long long expectedBytes)
+{
+  std::ifstream header(headerPath, std::ios::binary);
+  std::string line;
+  long long headerSize = 0;
+  bool compressed = false;
+  std::string dataFile;
+  std::streamoff dataStart = -1;
+  while (std::getline(header, line))
+  {
+    const auto eq = line.find('=');
+    if (eq == std::string::npos)
+    {
+      continue;
+    }
+    const std::string key = Lower(Trim(line.substr(0, eq)));
+    const std::string value = Trim(line.substr(eq + 1));
+    if (key == "compresseddata")
+    {
+      compressed = Lower(value) == "true";
+    }
+    else if (key == "headersize")
+    {
+      headerSize = std::atoll(value.c_str());
+    }
+    else if (key == "elementdatafile")
+    {
+      dataFile = value;
+      dataStart = header.tellg();
+      break; // the data (or nothing) follows
+    }
+  }
+  if (compressed || dataFile.empty() || headerSize < 0)
+  {
+    return std::string();
+  }
+
+  std::error_code ec;
+  unsigned long long available = 0;
+  std::string name;
+  if (Lower(dataFile) == "local")
+  {
+    const auto size = fs::file_size(headerPath, ec);
+    if (ec || dataStart < 0)
+    {
+      return std::string();
+    }
+    const auto start = static_cast<unsigned long long>(headerSize > 0 ? headerSize : dataStart);
+    available = size > start ? size - start : 0;
+    name = headerPath;
+  }
+  else
+  {
+    if (Lower(dataFile).rfind("list", 0) == 0 || dataFile.find('%') != std::string::npos ||
+      dataFile.find(' ') != std::string::npos)
+    {
+      return std::string();
+    }
+    fs::path data(dataFile);
+    if (data.is_relative())
+    {
+      data = fs::path(headerPath).parent_path() / data;
+    }
+    const auto size = fs::file_size(data, ec);
+    if (ec)
+    {
+      return std::string();
+    }
+    const auto skip = static_cast<unsigned long long>(headerSize);
+    available = size > skip ? size - skip : 0;
+    name = data.string();
+  }
+  if (available >= expectedBytes)
+  {
+    return std::string();
+  }
+  return "the data in '" + name + "' is short: " + std::to_string(available) + " bytes, " +
+    std::to_string(expectedBytes) + " expected";
+}
+
+vtkSmartPointer<vtkImageData> Fail(std::string& error, const std::string& message)
+{
+  error = message;
+  return nullptr;
+}
+
+} // namespace
+
+const char* ReadVolumeSupportedFormats()
+{
+  return ".nii, .nii.gz, .mha, .mhd, .vti, .nrrd, .nhdr, .dcm, or a DICOM folder";
+}
+
+vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error)
+{
+  error.clear();
+  const std::string where = "cannot read volume '" + path + "': ";
+  if (path.empty())
+  {
+    return Fail(error, "cannot read volume: empty path");
+  }
+
+  // 1. The path: exists, readable, a known form.
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status))
+  {
+    return Fail(error, where + "no such file or folder");
+  }
+  const bool isDirectory = fs::is_directory(status);
+  if (!isDirectory && !fs::is_regular_file(status))
+  {
+    return Fail(error, where + "not a regular file or a folder");
+  }
+  const Format format = FormatOf(path, isDirectory);
+  if (format == Format::Unknown)
+  {
+    return Fail(
+      error, where + "unknown file extension (accepted: " + ReadVolumeSupportedFormats() + ")");
+  }
+  if (isDirectory)
+  {
+    bool anyFile = false;
+    for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
+    {
+      if (it->is_regular_file(ec))
+      {
+        anyFile = true;
+        break;
+      }
+    }
+    if (ec)
+    {
+      return Fail(error, where + "cannot list the folder (" + ec.message() + ")");
+    }
+    if (!anyFile)
+    {
+      return Fail(error, where + "the folder holds no file (a DICOM series was expected)");
+    }
+  }
+  else
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe || probe.peek() == std::ifstream::traits_type::eof())
+    {
+      return Fail(error, where + (probe ? "the file is empty" : "the file is not readable"));
+    }
+  }
+
+  // 2. The reader, with its errors caught.
+  vtkSmartPointer<vtkAlgorithm> reader = MakeReader(format, path);
+  vtkNew<ErrorCollector> readerErrors;
+  vtkNew<ErrorCollector> pipelineErrors;
+  reader->AddObserver(vtkCommand::ErrorEvent, readerErrors);
+  reader->AddObserver(vtkCommand::WarningEvent, readerErrors);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, pipelineErrors);
+
+  auto* imageReader = vtkImageReader2::SafeDownCast(reader);
+  if (imageReader && !isDirectory && !imageReader->CanReadFile(path.c_str()))
+  {
+    return Fail(error, where + "not a valid " + FormatName(format) + " file");
+  }
+
+  // Some readers (vtkImageReader, under vtkNrrdReader) warn without naming themselves, on
+  // VTK's output window: listen there too while reading.
+  vtkNew<ErrorCollector> generalWarnings;
+  vtkOutputWindow* outputWindow = vtkOutputWindow::GetInstance();
+  const unsigned long tag = outputWindow->AddObserver(vtkCommand::WarningEvent, generalWarnings);
+  reader->Update();
+  outputWindow->RemoveObserver(tag);
+  if (readerErrors->Warning.empty())
+  {
+    readerErrors->Warning = generalWarnings->Warning;
+  }
+  const bool dicom = format == Format::DicomFile || format == Format::DicomFolder;
+  if (!readerErrors->Message.empty())
+  {
+    return Fail(error,
+      where +
+        (dicom ? "no readable DICOM series (" + readerErrors->Message + ")"
+               : readerErrors->Message));
+  }
+  // The file readers warn when the data is short ("File operation failed"): an error here.
+  // The DICOM reader warns about every file of a folder that is not DICOM: ignored.
+  if (!dicom && !readerErrors->Warning.empty())
+  {
+    return Fail(error, where + readerErrors->Warning);
+  }
+  if (reader->GetErrorCode() != 0 || !pipelineErrors->Message.empty())
+  {
+    return Fail(error, where + "the " + FormatName(format) + " reader failed");
+  }
+
+  // 3. The output: a non-empty image with one scalar component per point.
+  vtkImageData* output = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!output || output->GetNumberOfPoints() <= 0)
+  {
+    return Fail(error, where + "the " + FormatName(format) + " reader produced no voxels");
+  }
+  vtkPointData* pointData = output->GetPointData();
+  vtkDataArray* scalars = pointData->GetScalars();
+  if (!scalars && pointData->GetNumberOfArrays() == 1 && pointData->GetArray(0))
+  {
+    // A .vti with one unnamed-as-scalars point array: use it.
+    pointData->SetActiveScalars(pointData->GetArray(0)->GetName());
+    scalars = pointData->GetScalars();
+  }
+  if (!scalars)
+  {
+    return Fail(error, where + "no point scalars in the image");
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    return Fail(error,
+      where + "the scalars have " + std::to_string(scalars->GetNumberOfComponents()) +
+        " components, exactly 1 is needed");
+  }
+  if (scalars->GetNumberOfTuples() != output->GetNumberOfPoints())
+  {
+    return Fail(error, where + "the scalars do not cover every voxel");
+  }
+  if (format == Format::Meta)
+  {
+    // MetaIO only prints (and reads zeros) when the raw data is short: check its size.
+    const std::string shortData = CheckMetaImageDataSize(path,
+      static_cast<unsigned long long>(output->GetNumberOfPoints()) *
+        static_cast<unsigned long long>(scalars->GetDataTypeSize()));
+    if (!shortData.empty())
+    {
+      return Fail(error, where + shortData);
+    }
+  }
+
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->ShallowCopy(output);
+  return image;
+}

@@ -1,0 +1,39 @@
+/**
+ * @file raymarchVolumeIO.h
+ * @brief Read a scalar volume (one component) from the formats the example programs accept.
+ *
+ * Part of the static library raymarch_examples_common, shared by raymarch-render and the
+ * other example programs.
+ */
+#ifndef raymarchVolumeIO_h
+#define raymarchVolumeIO_h
+
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+/**
+ * Read the volume at @p path, chosen by its form:
+ *
+ * | path                  | reader                |
+ * |-----------------------|-----------------------|
+ * | `*.nii`, `*.nii.gz`   | vtkNIFTIImageReader   |
+ * | `*.mha`, `*.mhd`      | vtkMetaImageReader    |
+ * | `*.vti`               | vtkXMLImageDataReader |
+ * | `*.nrrd`, `*.nhdr`    | vtkNrrdReader         |
+ * | `*.dcm` (one file)    | vtkDICOMImageReader   |
+ * | a folder              | vtkDICOMImageReader (a DICOM series) |
+ *
+ * Extensions are matched without regard to case. On success returns the image (point
+ * scalars with exactly one component, at least one voxel) and leaves @p error empty. On
+ * failure (missing or unreadable file, unknown extension, a reader error, empty output,
+ * no scalars, or not exactly one component) returns an empty pointer and sets @p error to
+ * a one-line message that names the path. Reader errors are caught, not printed.
+ */
+vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error);
+
+/** One line listing the accepted forms, for usage texts. */
+const char* ReadVolumeSupportedFormats();
+
+#endif

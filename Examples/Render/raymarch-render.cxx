@@ -1,0 +1,609 @@
+// raymarch-render: render one volume to a PNG, with vtkRayMarchVolumeMapper or with VTK's
+// vtkGPUVolumeRayCastMapper, off screen. Run with --help for the options.
+//
+// Exit codes: 0 success, 1 runtime error (input, output, rendering), 2 usage error.
+
+#include "raymarchPresets.h"
+#include "raymarchVolumeIO.h"
+
+#include "vtkRayMarchVolumeMapper.h"
+
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkImageData.h>
+#include <vtkMath.h>
+#include <vtkNew.h>
+#include <vtkOutputWindow.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <unistd.h> // access
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+constexpr int ExitRuntimeError = 1;
+constexpr int ExitUsageError = 2;
+constexpr int MinSize = 16;
+constexpr int MaxSize = 4096;
+const char* const Program = "raymarch-render";
+
+/** A bad command line: exit code 2. */
+struct UsageError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+/** Anything else that stops the program: exit code 1. */
+struct RuntimeError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+struct Options
+{
+  std::string Input;
+  std::string Output;
+  int Width = 512;
+  int Height = 512;
+  double Step = 0.0; // 0: half the smallest spacing
+  std::string Camera = "front";
+  std::string Mapper = "raymarch";
+  std::string Preset = "ct-bone-skin";
+  std::string Classification = "tf";
+  int MaxSamples = 0;
+  bool MaxSamplesGiven = false;
+  bool Jitter = false;
+  bool Help = false;
+};
+
+void PrintUsage(std::ostream& os)
+{
+  os << "Usage: " << Program
+     << " --input PATH --output OUT.png [options]\n"
+        "\n"
+        "Render a volume (one scalar component) to a PNG image, off screen.\n"
+        "\n"
+        "  --input PATH            the volume: "
+     << ReadVolumeSupportedFormats()
+     << "\n"
+        "  --output OUT.png        the image to write (its folder must exist)\n"
+        "  --size WxH | N          image size in pixels, each side in "
+     << MinSize << ".." << MaxSize
+     << " (default 512x512)\n"
+        "  --step S                sample distance along the rays, in the volume's physical\n"
+        "                          units (> 0; default: half the smallest voxel spacing)\n"
+        "  --camera NAME           "
+     << JoinPresetNames(CameraPresetNames())
+     << " (default front)\n"
+        "  --mapper NAME           raymarch (vtkRayMarchVolumeMapper, default) or vtk\n"
+        "                          (vtkGPUVolumeRayCastMapper, no automatic step adjustment)\n"
+        "  --preset NAME           transfer function: "
+     << JoinPresetNames(TransferFunctionPresetNames())
+     << "\n"
+        "                          (default ct-bone-skin)\n"
+        "  --classification NAME   tf (the preset's transfer function, default) or grayscale\n"
+        "                          (colour = opacity = normalized density; raymarch only)\n"
+        "  --max-samples N         most samples per ray, >= 0; 0 = as many as the ray needs\n"
+        "                          (default 0; raymarch only)\n"
+        "  --jitter                offset each ray's first sample by a random fraction of a step\n"
+        "  --help                  print this help and exit\n"
+        "\n"
+        "Options take their value as the next argument or after '=' (--size=800x600).\n"
+        "Needs an X display for OpenGL; without one run it under 'xvfb-run -a'.\n"
+        "Exit status: 0 success, 1 runtime error, 2 usage error.\n";
+}
+
+bool ParseInt(const std::string& text, long long& value)
+{
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
+  {
+    return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtoll(text.c_str(), &end, 10);
+  return errno == 0 && end == text.c_str() + text.size();
+}
+
+bool ParseDouble(const std::string& text, double& value)
+{
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
+  {
+    return false;
+  }
+  // An overflow gives +-HUGE_VAL (infinite), which the callers reject as out of range.
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
+}
+
+int ParseSide(const std::string& option, const std::string& text, const std::string& whole)
+{
+  long long value = 0;
+  if (!ParseInt(text, value))
+  {
+    throw UsageError(option + ": '" + whole + "' is not a size (WxH or N, whole numbers)");
+  }
+  if (value < MinSize || value > MaxSize)
+  {
+    throw UsageError(option + ": " + text + " is out of range (" + std::to_string(MinSize) + ".." +
+      std::to_string(MaxSize) + ")");
+  }
+  return static_cast<int>(value);
+}
+
+void ParseSize(const std::string& option, const std::string& text, Options& options)
+{
+  const auto x = text.find_first_of("xX");
+  if (x == std::string::npos)
+  {
+    options.Width = options.Height = ParseSide(option, text, text);
+  }
+  else
+  {
+    options.Width = ParseSide(option, text.substr(0, x), text);
+    options.Height = ParseSide(option, text.substr(x + 1), text);
+  }
+}
+
+std::string CheckChoice(const std::string& option,
+  const std::string& value,
+  const std::vector<std::string>& choices)
+{
+  if (std::find(choices.begin(), choices.end(), value) == choices.end())
+  {
+    throw UsageError(
+      option + ": unknown value '" + value + "' (one of " + JoinPresetNames(choices, ", ") + ")");
+  }
+  return value;
+}
+
+Options ParseArguments(int argc, char* argv[])
+{
+  Options options;
+  for (int i = 1; i < argc; ++i)
+  {
+    std::string arg = argv[i];
+    if (arg.rfind("--", 0) != 0 || arg == "--")
+    {
+      throw UsageError("unexpected argument '" + arg + "' (options start with --)");
+    }
+    std::string value;
+    bool hasInlineValue = false;
+    const auto eq = arg.find('=');
+    if (eq != std::string::npos)
+    {
+      value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+      hasInlineValue = true;
+    }
+
+    if (arg == "--help" || arg == "--jitter")
+    {
+      if (hasInlineValue)
+      {
+        throw UsageError(arg + " takes no value");
+      }
+      (arg == "--help" ? options.Help : options.Jitter) = true;
+      continue;
+    }
+
+    static const char* const valued[] = { "--input",
+      "--output",
+      "--size",
+      "--step",
+      "--camera",
+      "--mapper",
+      "--preset",
+      "--classification",
+      "--max-samples" };
+    if (std::find(std::begin(valued), std::end(valued), arg) == std::end(valued))
+    {
+      throw UsageError("unknown option '" + arg + "' (see --help)");
+    }
+    if (!hasInlineValue)
+    {
+      if (i + 1 >= argc || std::string(argv[i + 1]).rfind("--", 0) == 0)
+      {
+        throw UsageError(arg + " needs a value");
+      }
+      value = argv[++i];
+    }
+    if (value.empty())
+    {
+      throw UsageError(arg + " needs a non-empty value");
+    }
+
+    if (arg == "--input")
+    {
+      options.Input = value;
+    }
+    else if (arg == "--output")
+    {
+      options.Output = value;
+    }
+    else if (arg == "--size")
+    {
+      ParseSize(arg, value, options);
+    }
+    else if (arg == "--step")
+    {
+      double step = 0.0;
+      if (!ParseDouble(value, step))
+      {
+        throw UsageError("--step: '" + value + "' is not a number");
+      }
+      if (!std::isfinite(step) || step <= 0.0)
+      {
+        throw UsageError("--step: " + value + " is out of range (must be > 0 and finite)");
+      }
+      options.Step = step;
+    }
+    else if (arg == "--camera")
+    {
+      options.Camera = CheckChoice(arg, value, CameraPresetNames());
+    }
+    else if (arg == "--mapper")
+    {
+      options.Mapper = CheckChoice(arg, value, { "raymarch", "vtk" });
+    }
+    else if (arg == "--preset")
+    {
+      options.Preset = CheckChoice(arg, value, TransferFunctionPresetNames());
+    }
+    else if (arg == "--classification")
+    {
+      options.Classification = CheckChoice(arg, value, { "tf", "grayscale" });
+    }
+    else if (arg == "--max-samples")
+    {
+      long long samples = 0;
+      if (!ParseInt(value, samples))
+      {
+        throw UsageError("--max-samples: '" + value + "' is not a whole number");
+      }
+      if (samples < 0 || samples > std::numeric_limits<int>::max())
+      {
+        throw UsageError("--max-samples: " + value + " is out of range (0.." +
+          std::to_string(std::numeric_limits<int>::max()) + ")");
+      }
+      options.MaxSamples = static_cast<int>(samples);
+      options.MaxSamplesGiven = true;
+    }
+  }
+  if (options.Help)
+  {
+    return options;
+  }
+  if (options.Input.empty())
+  {
+    throw UsageError("--input is required (see --help)");
+  }
+  if (options.Output.empty())
+  {
+    throw UsageError("--output is required (see --help)");
+  }
+  std::string extension = fs::path(options.Output).extension().string();
+  std::transform(extension.begin(),
+    extension.end(),
+    extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension != ".png")
+  {
+    throw UsageError("--output: '" + options.Output + "' must end with .png");
+  }
+  if (options.Mapper == "vtk" && options.Classification == "grayscale")
+  {
+    throw UsageError("--classification grayscale needs --mapper raymarch "
+                     "(with --mapper vtk use --preset grayscale-ramp)");
+  }
+  if (options.Mapper == "vtk" && options.MaxSamplesGiven)
+  {
+    throw UsageError("--max-samples needs --mapper raymarch");
+  }
+  return options;
+}
+
+/** The absolute, normalized output path; throws when its folder cannot take the file. */
+fs::path CheckOutput(const std::string& output)
+{
+  std::error_code ec;
+  fs::path path = fs::absolute(output, ec);
+  if (ec)
+  {
+    throw RuntimeError("--output: cannot resolve '" + output + "': " + ec.message());
+  }
+  path = path.lexically_normal();
+  const fs::path folder = path.parent_path();
+  if (!fs::is_directory(folder, ec))
+  {
+    throw RuntimeError("--output: the folder '" + folder.string() + "' does not exist");
+  }
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+  {
+    throw RuntimeError("--output: the folder '" + folder.string() + "' is not writable");
+  }
+  if (fs::is_directory(path, ec))
+  {
+    throw RuntimeError("--output: '" + path.string() + "' is a folder");
+  }
+  if (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0)
+  {
+    throw RuntimeError("--output: '" + path.string() + "' exists and is not writable");
+  }
+  return path;
+}
+
+/**
+ * With an X11 render window, check that DISPLAY names a display; for a local ":N" display,
+ * that its server socket exists (VTK aborts the process when it cannot connect).
+ */
+void CheckDisplay(vtkRenderWindow* window)
+{
+  if (!window->IsA("vtkXOpenGLRenderWindow"))
+  {
+    return;
+  }
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    throw RuntimeError("no X display (DISPLAY is not set): run it under 'xvfb-run -a'");
+  }
+  const std::string name = display;
+  if (name.size() > 1 && name[0] == ':')
+  {
+    const std::string number = name.substr(1, name.find('.') - 1);
+    long long n = 0;
+    if (ParseInt(number, n) && !fs::exists("/tmp/.X11-unix/X" + number))
+    {
+      throw RuntimeError(
+        "no X server for DISPLAY=" + name + ": start one or run it under 'xvfb-run -a'");
+    }
+  }
+}
+
+/** Collects the VTK errors reported while rendering (they are still printed). */
+class RenderErrors : public vtkCommand
+{
+public:
+  static RenderErrors* New() { return new RenderErrors; }
+  vtkTypeMacro(RenderErrors, vtkCommand);
+  void Execute(vtkObject*, unsigned long, void* callData) override
+  {
+    if (this->First.empty())
+    {
+      std::string text = callData ? static_cast<const char*>(callData) : "unknown error";
+      std::istringstream lines(text);
+      std::string line;
+      std::string last;
+      while (std::getline(lines, line))
+      {
+        if (line.find_first_not_of(" \t\r") != std::string::npos &&
+          line.rfind("ERROR: In ", 0) != 0)
+        {
+          last = line;
+          break;
+        }
+      }
+      this->First = last.empty() ? std::string("unknown error") : last;
+    }
+  }
+  std::string First;
+};
+
+std::string Join3(const double v[3])
+{
+  std::ostringstream os;
+  os << v[0] << " " << v[1] << " " << v[2];
+  return os.str();
+}
+
+int Run(const Options& options)
+{
+  const fs::path output = CheckOutput(options.Output);
+
+  // The volume.
+  std::string error;
+  vtkSmartPointer<vtkImageData> image = ReadVolume(options.Input, error);
+  if (!image)
+  {
+    throw RuntimeError(error);
+  }
+  int dims[3];
+  double spacing[3];
+  double range[2];
+  image->GetDimensions(dims);
+  image->GetSpacing(spacing);
+  image->GetPointData()->GetScalars()->GetRange(range, 0);
+  double step = options.Step;
+  if (step <= 0.0)
+  {
+    step = 0.5 * std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
+    if (!(step > 0.0) || !std::isfinite(step))
+    {
+      throw RuntimeError(
+        "the volume's spacing (" + Join3(spacing) + ") gives no default step: give --step");
+    }
+  }
+
+  // VTK's mapper has no cap on the samples per ray: refuse a step that would stall it.
+  if (options.Mapper == "vtk")
+  {
+    const double low[3] = { 0.0, 0.0, 0.0 };
+    double high[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      high[i] = std::abs(spacing[i]) * (dims[i] > 1 ? dims[i] - 1 : 1);
+    }
+    const double samples = std::sqrt(vtkMath::Distance2BetweenPoints(low, high)) / step;
+    if (samples > vtkRayMarchVolumeMapper::HardSampleLimit)
+    {
+      std::ostringstream os;
+      os << "--step " << step << " is too small for this volume with --mapper vtk: a ray would "
+         << "take up to " << static_cast<long long>(samples) << " samples (at most "
+         << vtkRayMarchVolumeMapper::HardSampleLimit << ")";
+      throw RuntimeError(os.str());
+    }
+  }
+
+  // The scene.
+  vtkNew<vtkVolumeProperty> property;
+  if (!ApplyTransferFunctionPreset(options.Preset, range, property, error))
+  {
+    throw RuntimeError(error);
+  }
+
+  vtkSmartPointer<vtkVolumeMapper> mapper;
+  if (options.Mapper == "raymarch")
+  {
+    vtkNew<vtkRayMarchVolumeMapper> rayMarch;
+    rayMarch->SetSampleDistance(step);
+    rayMarch->SetMaximumNumberOfSamples(options.MaxSamples);
+    rayMarch->SetUseJittering(options.Jitter ? 1 : 0);
+    rayMarch->SetClassification(options.Classification == "grayscale"
+        ? vtkRayMarchVolumeMapper::GRAYSCALE
+        : vtkRayMarchVolumeMapper::TRANSFER_FUNCTION);
+    mapper = rayMarch;
+  }
+  else
+  {
+    vtkNew<vtkGPUVolumeRayCastMapper> gpu;
+    gpu->SetAutoAdjustSampleDistances(0);
+    gpu->SetLockSampleDistanceToInputSpacing(0);
+    gpu->SetSampleDistance(static_cast<float>(step));
+    gpu->SetUseJittering(options.Jitter ? 1 : 0);
+    mapper = gpu;
+  }
+  mapper->SetInputData(image);
+  mapper->SetBlendModeToComposite();
+
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.0, 0.0, 0.0);
+  renderer->AddVolume(volume);
+
+  double bounds[6];
+  volume->GetBounds(bounds);
+  if (!ApplyCameraPreset(options.Camera, renderer, bounds, error))
+  {
+    throw RuntimeError(error);
+  }
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(options.Width, options.Height);
+  window->AddRenderer(renderer);
+  CheckDisplay(window);
+
+  vtkNew<RenderErrors> errors;
+  vtkOutputWindow* vtkOutput = vtkOutputWindow::GetInstance();
+  const unsigned long tag = vtkOutput->AddObserver(vtkCommand::ErrorEvent, errors);
+
+  std::cout << "input: " << fs::absolute(options.Input).lexically_normal().string() << " ("
+            << dims[0] << "x" << dims[1] << "x" << dims[2] << ", spacing " << Join3(spacing)
+            << ", range " << range[0] << ".." << range[1] << ")\n"
+            << "settings: mapper " << options.Mapper << ", step " << step << ", camera "
+            << options.Camera << ", preset " << options.Preset << ", classification "
+            << options.Classification << ", max-samples " << options.MaxSamples << ", jitter "
+            << (options.Jitter ? "on" : "off") << ", size " << options.Width << "x"
+            << options.Height << "\n"
+            << std::flush;
+
+  // Render (timed), then read the frame back and write it.
+  const auto start = std::chrono::steady_clock::now();
+  window->Render();
+  const auto stop = std::chrono::steady_clock::now();
+  if (!errors->First.empty())
+  {
+    vtkOutput->RemoveObserver(tag);
+    throw RuntimeError("rendering failed: " + errors->First);
+  }
+
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  capture->SetInputBufferTypeToRGB();
+  capture->ReadFrontBufferOff();
+  capture->ShouldRerenderOff();
+  capture->Update();
+
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(output.c_str());
+  writer->SetInputConnection(capture->GetOutputPort());
+  writer->Write();
+  vtkOutput->RemoveObserver(tag);
+  if (!errors->First.empty())
+  {
+    throw RuntimeError("writing '" + output.string() + "' failed: " + errors->First);
+  }
+  std::error_code ec;
+  if (writer->GetErrorCode() != 0 || !fs::exists(output, ec) || fs::file_size(output, ec) == 0)
+  {
+    throw RuntimeError("writing '" + output.string() + "' failed");
+  }
+
+  const double ms = std::chrono::duration<double, std::milli>(stop - start).count();
+  std::cout << "output: " << output.string() << "\n"
+            << "render time: " << std::fixed << std::setprecision(1) << ms
+            << " ms (first frame: includes upload and shader compilation)\n";
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options options;
+  try
+  {
+    options = ParseArguments(argc, argv);
+  }
+  catch (const UsageError& e)
+  {
+    std::cerr << Program << ": " << e.what() << "\n";
+    return ExitUsageError;
+  }
+  if (options.Help)
+  {
+    PrintUsage(std::cout);
+    return 0;
+  }
+
+  try
+  {
+    return Run(options);
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << Program << ": error: " << e.what() << "\n";
+    return ExitRuntimeError;
+  }
+}

@@ -1,0 +1,265 @@
+// The mapper in a real render window: bad input gets a clear error (never a crash or a
+// silent black image), uploads happen only on change, a second window works.
+#include "RayMarchTestUtilities.h"
+
+#include "vtkRayMarchPhantomSource.h"
+#include "vtkRayMarchVolumeMapper.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace
+{
+// Records the errors and warnings an object emits.
+struct Messages
+{
+  std::string Errors;
+  std::string Warnings;
+  vtkNew<vtkCallbackCommand> Callback;
+
+  explicit Messages(vtkObject* object)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback(
+      [](vtkObject*, unsigned long event, void* client, void* data)
+      {
+        auto* self = static_cast<Messages*>(client);
+        const std::string text = data ? static_cast<const char*>(data) : "";
+        (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings) += text + "\n";
+      });
+    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+    object->AddObserver(vtkCommand::WarningEvent, this->Callback);
+  }
+};
+
+// Share of pixels that are not black.
+double LitShare(vtkImageData* image)
+{
+  const auto* p = static_cast<const unsigned char*>(image->GetScalarPointer());
+  const vtkIdType n = image->GetNumberOfPoints();
+  vtkIdType lit = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    lit += (p[3 * i] | p[3 * i + 1] | p[3 * i + 2]) != 0;
+  }
+  return static_cast<double>(lit) / n;
+}
+
+struct Stage
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRayMarchVolumeMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkColorTransferFunction> Color;
+  vtkNew<vtkPiecewiseFunction> Opacity;
+
+  explicit Stage(vtkImageData* image, int size = 96)
+  {
+    this->Window->SetSize(size, size);
+    this->Window->SetMultiSamples(0);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->AddRenderer(this->Renderer);
+    if (image)
+    {
+      this->Mapper->SetInputData(image);
+    }
+    this->Mapper->SetSampleDistance(1.0);
+    this->Color->AddRGBPoint(-1024, 0, 0, 0);
+    this->Color->AddRGBPoint(3071, 1, 1, 1);
+    this->Opacity->AddPoint(-1024, 0);
+    this->Opacity->AddPoint(3071, 0.5);
+    this->Property->SetColor(this->Color);
+    this->Property->SetScalarOpacity(this->Opacity);
+    this->Property->SetInterpolationTypeToLinear();
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Renderer->ResetCamera();
+  }
+};
+
+vtkSmartPointer<vtkImageData> Phantom(int n)
+{
+  vtkNew<vtkRayMarchPhantomSource> source;
+  source->SetDimensions(n, n, n);
+  source->Update();
+  vtkSmartPointer<vtkImageData> image = source->GetOutput();
+  return image;
+}
+}
+
+TEST(MapperBehaviour, DrawsThePhantom)
+{
+  auto image = Phantom(32);
+  Stage stage(image);
+  Messages messages(stage.Mapper);
+  auto frame = raymarch_test::Capture(stage.Window);
+  EXPECT_GT(LitShare(frame), 0.1);
+  EXPECT_EQ(messages.Errors, "");
+}
+
+TEST(MapperBehaviour, NoInputIsAnError)
+{
+  // The pipeline reports the missing connection and culls the volume; called directly, the
+  // mapper says so itself.
+  Stage stage(nullptr);
+  raymarch_test::Capture(stage.Window);
+  Messages messages(stage.Mapper);
+  stage.Window->MakeCurrent();
+  stage.Mapper->Render(stage.Renderer, stage.Volume);
+  EXPECT_NE(messages.Errors.find("no input"), std::string::npos) << messages.Errors;
+}
+
+TEST(MapperBehaviour, EmptyImageIsAnError)
+{
+  vtkNew<vtkImageData> empty;
+  Stage stage(empty);
+  Messages messages(stage.Mapper);
+  raymarch_test::Capture(stage.Window);
+  EXPECT_NE(messages.Errors.find("empty"), std::string::npos) << messages.Errors;
+}
+
+TEST(MapperBehaviour, ImageWithoutScalarsIsAnError)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 4, 4);
+  Stage stage(image);
+  Messages messages(stage.Mapper);
+  raymarch_test::Capture(stage.Window);
+  EXPECT_NE(messages.Errors.find("no scalars"), std::string::npos) << messages.Errors;
+}
+
+TEST(MapperBehaviour, ThreeComponentsAreRefused)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 4, 4);
+  image->AllocateScalars(VTK_FLOAT, 3);
+  Stage stage(image);
+  Messages messages(stage.Mapper);
+  raymarch_test::Capture(stage.Window);
+  EXPECT_NE(messages.Errors.find("3 components"), std::string::npos) << messages.Errors;
+}
+
+TEST(MapperBehaviour, CellScalarsAreRefused)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 4, 4);
+  vtkNew<vtkFloatArray> cells;
+  cells->SetNumberOfTuples(27);
+  cells->Fill(1.0f);
+  image->GetCellData()->SetScalars(cells);
+  Stage stage(image);
+  Messages messages(stage.Mapper);
+  raymarch_test::Capture(stage.Window);
+  EXPECT_NE(messages.Errors.find("cell scalars"), std::string::npos) << messages.Errors;
+}
+
+TEST(MapperBehaviour, UnsupportedBlendModeIsAnError)
+{
+  auto image = Phantom(16);
+  Stage stage(image);
+  stage.Mapper->SetBlendMode(vtkVolumeMapper::SLICE_BLEND);
+  Messages messages(stage.Mapper);
+  raymarch_test::Capture(stage.Window);
+  EXPECT_NE(messages.Errors.find("blend mode"), std::string::npos) << messages.Errors;
+}
+
+TEST(MapperBehaviour, VolumeLargerThanTheContextAllowsIsAnError)
+{
+  // One voxel beyond GL_MAX_3D_TEXTURE_SIZE along x (2048 on llvmpipe, 16384 at most anywhere).
+  Stage probe(Phantom(8));
+  raymarch_test::Capture(probe.Window);
+  int maxSize = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maxSize);
+  ASSERT_GT(maxSize, 0);
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(maxSize + 1, 1, 2);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  image->GetPointData()->GetScalars()->Fill(7);
+  Stage stage(image);
+  Messages messages(stage.Mapper);
+  raymarch_test::Capture(stage.Window);
+  EXPECT_NE(messages.Errors.find("exceeds the largest 3D texture"), std::string::npos)
+    << messages.Errors;
+}
+
+TEST(MapperBehaviour, TruncatedRaysWarnOnceAndStillFinish)
+{
+  auto image = Phantom(16);
+  Stage stage(image);
+  stage.Mapper->SetSampleDistance(1e-3); // 28 000 samples needed on the diagonal
+  stage.Mapper->SetMaximumNumberOfSamples(1000);
+  Messages messages(stage.Mapper);
+  raymarch_test::Capture(stage.Window);
+  raymarch_test::Capture(stage.Window);
+  EXPECT_NE(messages.Warnings.find("rays are cut at 1000 samples"), std::string::npos);
+  EXPECT_EQ(messages.Warnings.find("rays are cut", messages.Warnings.find("rays are cut") + 1),
+    std::string::npos)
+    << "warned twice: " << messages.Warnings;
+}
+
+TEST(MapperBehaviour, UploadsOnlyOnChange)
+{
+  auto image = Phantom(24);
+  Stage stage(image);
+  for (int i = 0; i < 10; ++i)
+  {
+    stage.Window->Render();
+  }
+  EXPECT_EQ(stage.Mapper->GetVolumeUploadCount(), 1);
+  EXPECT_EQ(stage.Mapper->GetTableBuildCount(), 1);
+  // Only the camera: nothing.
+  stage.Renderer->GetActiveCamera()->Azimuth(40);
+  stage.Window->Render();
+  EXPECT_EQ(stage.Mapper->GetVolumeUploadCount(), 1);
+  EXPECT_EQ(stage.Mapper->GetTableBuildCount(), 1);
+  // Only the transfer function: the table.
+  stage.Opacity->AddPoint(1000, 0.9);
+  stage.Window->Render();
+  EXPECT_EQ(stage.Mapper->GetVolumeUploadCount(), 1);
+  EXPECT_EQ(stage.Mapper->GetTableBuildCount(), 2);
+  // Only the data: the volume (same range, so the table stays).
+  image->GetPointData()->GetScalars()->Modified();
+  stage.Window->Render();
+  EXPECT_EQ(stage.Mapper->GetVolumeUploadCount(), 2);
+  EXPECT_EQ(stage.Mapper->GetTableBuildCount(), 2);
+}
+
+TEST(MapperBehaviour, SecondWindowAndRelease)
+{
+  auto image = Phantom(24);
+  Stage first(image);
+  Stage second(image);
+  // One mapper in two windows, one after the other.
+  second.Volume->SetMapper(first.Mapper);
+  auto a = raymarch_test::Capture(first.Window);
+  auto b = raymarch_test::Capture(second.Window);
+  EXPECT_GT(LitShare(a), 0.1);
+  EXPECT_GT(LitShare(b), 0.1);
+  first.Mapper->ReleaseGraphicsResources(second.Window);
+  auto c = raymarch_test::Capture(first.Window);
+  EXPECT_GT(LitShare(c), 0.1);
+  second.Window->Finalize();
+  auto d = raymarch_test::Capture(first.Window);
+  EXPECT_GT(LitShare(d), 0.1);
+}
