@@ -13,6 +13,12 @@ endif ()
 option(BUILD_SHARED_LIBS "Build the module as a shared library" ON)
 
 include(GNUInstallDirs)
+# Installed programs find the installed library beside them.
+if (NOT APPLE AND NOT WIN32)
+  file(RELATIVE_PATH raymarch_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/${raymarch_bin_to_lib}")
+endif ()
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
 include(CTest)
 
 option(RAYMARCH_BUILD_EXAMPLES "Build the render, compare and viewer programs" ON)
@@ -44,7 +50,7 @@ vtk_module_build(
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/RayMarch"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   VERSION             "${PROJECT_VERSION}"
-  SOVERSION           "0")
+  SOVERSION           "1")
 
 # Step 4: the package's config file, so that find_package(RayMarch) works after install.
 include(CMakePackageConfigHelpers)
