@@ -10,9 +10,18 @@
 #ifndef vtkRayMarchFeatureSet_h
 #define vtkRayMarchFeatureSet_h
 
+#include <tuple> // for std::tie
+
 struct vtkRayMarchFeatureSet
 {
-  /// Colour and opacity from the 1D lookup table, or the lab's (d, d, d, d).
+  enum class BlendKind
+  {
+    Composite,     ///< classify and composite every sample
+    IsoSurfaceVTK, ///< only crossings contribute, composited (vtkGPUVolumeRayCastMapper)
+    IsoSurfaceLab  ///< composite, then the shaded hit ends the ray (the lab)
+  };
+
+  /// Colour and opacity from a 1D lookup table, or the lab's (d, d, d, d).
   bool TransferFunction = true;
   /// Opacity correction exp(-tau ds) as VTK (false: the lab's first-order ds * alpha).
   bool OpacityCorrected = true;
@@ -20,14 +29,36 @@ struct vtkRayMarchFeatureSet
   bool Jitter = false;
   /// Number of VTK clipping planes (0 to 8) that shorten each ray.
   int ClippingPlanes = 0;
+  /// The lab's two-plane wedge, tested per sample.
+  bool Wedge = false;
   /// Rays stop at opaque geometry already in the depth buffer.
   bool OpaqueDepth = true;
+  BlendKind Blend = BlendKind::Composite;
+  /// Number of iso values (isosurface blends only).
+  int IsoValues = 0;
+  /// Gradient shading (the property's Shade, or the lab's isosurface).
+  bool Shading = false;
 
   bool operator==(const vtkRayMarchFeatureSet& o) const
   {
-    return this->TransferFunction == o.TransferFunction &&
-      this->OpacityCorrected == o.OpacityCorrected && this->Jitter == o.Jitter &&
-      this->ClippingPlanes == o.ClippingPlanes && this->OpaqueDepth == o.OpaqueDepth;
+    return std::tie(this->TransferFunction,
+             this->OpacityCorrected,
+             this->Jitter,
+             this->ClippingPlanes,
+             this->Wedge,
+             this->OpaqueDepth,
+             this->Blend,
+             this->IsoValues,
+             this->Shading) ==
+      std::tie(o.TransferFunction,
+        o.OpacityCorrected,
+        o.Jitter,
+        o.ClippingPlanes,
+        o.Wedge,
+        o.OpaqueDepth,
+        o.Blend,
+        o.IsoValues,
+        o.Shading);
   }
   bool operator!=(const vtkRayMarchFeatureSet& o) const { return !(*this == o); }
 };

@@ -169,6 +169,10 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
     this->NearCapNDC = std::min(1.0, std::max(-1.0, capNDC[2] / capNDC[3]));
   }
 
+  const Matrix4 worldToTC = Invert(Multiply(mcToWorld, tcToMC));
+  this->CameraPositionTC =
+    TransformPoint(worldToTC, { cameraPosition[0], cameraPosition[1], cameraPosition[2] });
+
   // Clipping planes, world -> TC: keep n.(x - o) >= 0 with x = A p + b (p in TC) becomes
   // (A^T n).p + n.(b - o) >= 0.
   this->ClippingPlanesTC.clear();

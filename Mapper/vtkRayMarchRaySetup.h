@@ -49,6 +49,8 @@ public:
    * 1.19e-4) as vtkGPUVolumeRayCastMapper does.
    */
   double NearCapNDC = -1.0;
+  /// The camera's position in TC (for the headlight).
+  std::array<double, 3> CameraPositionTC{};
   /// Clipping planes in TC, (nx, ny, nz, w): a point is kept where n.p + w >= 0.
   std::vector<std::array<double, 4>> ClippingPlanesTC;
 

@@ -1,17 +1,29 @@
 #include "vtkRayMarchShaderComposer.h"
 
+#include "raymarch_glsl_blend_composite.h"
+#include "raymarch_glsl_blend_composite_shaded.h"
+#include "raymarch_glsl_blend_isosurface_lab.h"
+#include "raymarch_glsl_blend_isosurface_vtk.h"
 #include "raymarch_glsl_classify_grayscale.h"
 #include "raymarch_glsl_classify_table.h"
 #include "raymarch_glsl_clip_none.h"
 #include "raymarch_glsl_clip_planes.h"
+#include "raymarch_glsl_clip_sample_none.h"
+#include "raymarch_glsl_clip_wedge.h"
 #include "raymarch_glsl_composite_corrected.h"
 #include "raymarch_glsl_composite_first_order.h"
 #include "raymarch_glsl_depth_none.h"
 #include "raymarch_glsl_depth_opaque.h"
+#include "raymarch_glsl_gradient.h"
 #include "raymarch_glsl_jitter_noise.h"
 #include "raymarch_glsl_jitter_none.h"
 #include "raymarch_glsl_raymarch_fs.h"
 #include "raymarch_glsl_raymarch_vs.h"
+#include "raymarch_glsl_shade_lab.h"
+#include "raymarch_glsl_shade_vtk.h"
+#include "raymarch_glsl_shading_off.h"
+#include "raymarch_glsl_shading_on.h"
+#include "raymarch_glsl_shading_sample.h"
 
 #include <cassert>
 
@@ -41,7 +53,22 @@ std::string vtkRayMarchShaderComposer::VertexShader()
 //------------------------------------------------------------------------------
 std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSet& features)
 {
-  std::string fs = raymarch_glsl_raymarch_fs;
+  using Blend = vtkRayMarchFeatureSet::BlendKind;
+  const bool isoSurface = features.Blend != Blend::Composite;
+
+  std::string defines;
+  if (features.OpacityCorrected)
+  {
+    defines += "#define RAYMARCH_OPACITY_CORRECTED\n";
+  }
+  if (!features.TransferFunction)
+  {
+    defines += "#define RAYMARCH_GRAYSCALE\n";
+  }
+  if (isoSurface)
+  {
+    defines += "#define RAYMARCH_NUMBER_OF_ISO_VALUES " + std::to_string(features.IsoValues) + "\n";
+  }
 
   std::string clip = raymarch_glsl_clip_none;
   if (features.ClippingPlanes > 0)
@@ -50,12 +77,27 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
       raymarch_glsl_clip_planes;
   }
 
-  std::string defines;
-  if (features.OpacityCorrected)
+  // Shading: gradients, the light, the lighting model, then the per-sample call.
+  std::string shading = raymarch_glsl_shading_off;
+  if (features.Shading)
   {
-    defines += "#define RAYMARCH_OPACITY_CORRECTED\n";
+    shading = std::string(raymarch_glsl_gradient) + raymarch_glsl_shading_on +
+      (features.Blend == Blend::IsoSurfaceLab ? raymarch_glsl_shade_lab : raymarch_glsl_shade_vtk) +
+      raymarch_glsl_shading_sample;
   }
 
+  const char* blend =
+    features.Shading ? raymarch_glsl_blend_composite_shaded : raymarch_glsl_blend_composite;
+  if (features.Blend == Blend::IsoSurfaceVTK)
+  {
+    blend = raymarch_glsl_blend_isosurface_vtk;
+  }
+  else if (features.Blend == Blend::IsoSurfaceLab)
+  {
+    blend = raymarch_glsl_blend_isosurface_lab;
+  }
+
+  std::string fs = raymarch_glsl_raymarch_fs;
   bool ok = true;
   ok &= ReplaceHook(fs, "Defines", defines);
   ok &= ReplaceHook(fs,
@@ -69,7 +111,11 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
     fs, "Jitter", features.Jitter ? raymarch_glsl_jitter_noise : raymarch_glsl_jitter_none);
   ok &= ReplaceHook(fs, "Clip", clip);
   ok &= ReplaceHook(
+    fs, "ClipSample", features.Wedge ? raymarch_glsl_clip_wedge : raymarch_glsl_clip_sample_none);
+  ok &= ReplaceHook(
     fs, "Depth", features.OpaqueDepth ? raymarch_glsl_depth_opaque : raymarch_glsl_depth_none);
+  ok &= ReplaceHook(fs, "Shading", shading);
+  ok &= ReplaceHook(fs, "Blend", blend);
   assert(ok && "raymarch_fs.glsl lost one of its hooks");
   (void)ok;
   return fs;

@@ -1,6 +1,7 @@
 #include "vtkRayMarchTransferFunctionTable.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkTextureObject.h"
@@ -68,42 +69,55 @@ vtkRayMarchTransferFunctionTable::vtkRayMarchTransferFunctionTable() = default;
 vtkRayMarchTransferFunctionTable::~vtkRayMarchTransferFunctionTable() = default;
 
 //------------------------------------------------------------------------------
-void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
-  vtkVolumeProperty* property,
-  const double range[2],
-  double opacityExponent)
+bool vtkRayMarchTransferFunctionTable::BakeRaw(vtkDataArray* rgba,
+  double opacityExponent,
+  std::vector<float>& out)
+{
+  if (!rgba || rgba->GetNumberOfComponents() != 4 || rgba->GetNumberOfTuples() < 1)
+  {
+    return false;
+  }
+  const vtkIdType n = rgba->GetNumberOfTuples();
+  out.resize(4 * static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      double v = rgba->GetComponent(i, c);
+      v = std::isfinite(v) ? std::min(std::max(v, 0.0), 1.0) : 0.0;
+      if (c == 3 && opacityExponent > 0.0)
+      {
+        v = CorrectOpacity(v, opacityExponent);
+      }
+      out[4 * i + c] = static_cast<float>(v);
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchTransferFunctionTable::Upload(vtkOpenGLRenderWindow* window,
+  const std::vector<float>& rgba,
+  int width)
 {
   if (!this->Texture)
   {
     this->Texture = vtkSmartPointer<vtkTextureObject>::New();
   }
-  const bool linear = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
-  vtkMTimeType functionsTime = property->GetMTime();
-  functionsTime = std::max(functionsTime, property->GetScalarOpacity(0)->GetMTime());
-  functionsTime = std::max(functionsTime,
-    property->GetColorChannels(0) == 1 ? property->GetGrayTransferFunction(0)->GetMTime()
-                                       : property->GetRGBTransferFunction(0)->GetMTime());
-  const bool changed = this->Texture->GetContext() != window || this->Texture->GetHandle() == 0 ||
-    property != this->BuiltProperty || functionsTime > this->BuildTime ||
-    range[0] != this->BuiltRange[0] || range[1] != this->BuiltRange[1] ||
-    opacityExponent != this->BuiltExponent;
-  if (changed)
-  {
-    std::vector<float> rgba;
-    Bake(property, range, DefaultWidth, opacityExponent, rgba);
-    this->Texture->SetContext(window);
-    this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-    this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-    this->Texture->SetInternalFormat(GL_RGBA32F);
-    this->Texture->Create2DFromRaw(DefaultWidth, 1, 4, VTK_FLOAT, rgba.data());
-    this->BuiltProperty = property;
-    this->BuiltRange[0] = range[0];
-    this->BuiltRange[1] = range[1];
-    this->BuiltExponent = opacityExponent;
-    this->BuildTime.Modified();
-    ++this->BuildCount;
-  }
-  if (changed || linear != this->BuiltLinear)
+  this->Texture->SetContext(window);
+  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->Texture->SetInternalFormat(GL_RGBA32F);
+  this->Texture->Create2DFromRaw(width, 1, 4, VTK_FLOAT, const_cast<float*>(rgba.data()));
+  this->BuiltWidth = width;
+  this->BuildTime.Modified();
+  ++this->BuildCount;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchTransferFunctionTable::SetFiltering(bool linear, bool force)
+{
+  if (force || linear != this->BuiltLinear)
   {
     const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
     this->Texture->SetMinificationFilter(filter);
@@ -113,13 +127,69 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
 }
 
 //------------------------------------------------------------------------------
+void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
+  vtkVolumeProperty* property,
+  const double range[2],
+  double opacityExponent)
+{
+  vtkObject* color = property->GetColorChannels(0) == 1
+    ? static_cast<vtkObject*>(property->GetGrayTransferFunction(0))
+    : static_cast<vtkObject*>(property->GetRGBTransferFunction(0));
+  vtkObject* opacity = property->GetScalarOpacity(0);
+  const vtkMTimeType functionsTime = std::max(color->GetMTime(), opacity->GetMTime());
+  const bool changed = !this->Texture || this->Texture->GetContext() != window ||
+    this->Texture->GetHandle() == 0 || property != this->BuiltSource ||
+    color != this->BuiltFunctions[0] || opacity != this->BuiltFunctions[1] ||
+    functionsTime > this->BuildTime || range[0] != this->BuiltRange[0] ||
+    range[1] != this->BuiltRange[1] || opacityExponent != this->BuiltExponent;
+  if (changed)
+  {
+    std::vector<float> rgba;
+    Bake(property, range, DefaultWidth, opacityExponent, rgba);
+    this->Upload(window, rgba, DefaultWidth);
+    this->BuiltSource = property;
+    this->BuiltFunctions[0] = color;
+    this->BuiltFunctions[1] = opacity;
+    this->BuiltRange[0] = range[0];
+    this->BuiltRange[1] = range[1];
+    this->BuiltExponent = opacityExponent;
+  }
+  this->SetFiltering(property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION, changed);
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchTransferFunctionTable::UpdateRaw(vtkOpenGLRenderWindow* window,
+  vtkDataArray* rgba,
+  double opacityExponent,
+  bool linear)
+{
+  const bool changed = !this->Texture || this->Texture->GetContext() != window ||
+    this->Texture->GetHandle() == 0 || rgba != this->BuiltSource ||
+    rgba->GetMTime() > this->BuildTime || opacityExponent != this->BuiltExponent;
+  if (changed)
+  {
+    std::vector<float> table;
+    if (!BakeRaw(rgba, opacityExponent, table))
+    {
+      return false;
+    }
+    this->Upload(window, table, static_cast<int>(rgba->GetNumberOfTuples()));
+    this->BuiltSource = rgba;
+    this->BuiltFunctions[0] = this->BuiltFunctions[1] = nullptr;
+    this->BuiltExponent = opacityExponent;
+  }
+  this->SetFiltering(linear, changed);
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkRayMarchTransferFunctionTable::ReleaseGraphicsResources(vtkWindow* window)
 {
   if (this->Texture)
   {
     this->Texture->ReleaseGraphicsResources(window);
   }
-  this->BuiltProperty = nullptr;
+  this->BuiltSource = nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -21,9 +21,12 @@
 #include "vtkSmartPointer.h"         // for vtkSmartPointer
 #include "vtkTimeStamp.h"            // for vtkTimeStamp
 
+class vtkObject;
+
 #include <vector> // for std::vector
 
 class vtkColorTransferFunction;
+class vtkDataArray;
 class vtkOpenGLRenderWindow;
 class vtkPiecewiseFunction;
 class vtkTextureObject;
@@ -49,6 +52,13 @@ public:
     double opacityExponent,
     std::vector<float>& rgba);
 
+  /**
+   * Bake a raw lookup table: `rgba` holds N tuples of 4 components in [0, 1]; entry i covers
+   * the densities [i / N, (i + 1) / N) (texel-centre addressing). Opacities are corrected
+   * by `opacityExponent` as in Bake(). Returns false for an unusable array.
+   */
+  static bool BakeRaw(vtkDataArray* rgba, double opacityExponent, std::vector<float>& out);
+
   vtkRayMarchTransferFunctionTable();
   ~vtkRayMarchTransferFunctionTable();
 
@@ -58,6 +68,15 @@ public:
     const double range[2],
     double opacityExponent);
 
+  /**
+   * Upload a raw lookup table (see BakeRaw) when it or the exponent changed; `linear`
+   * chooses linear or nearest filtering. Returns false for an unusable array.
+   */
+  bool UpdateRaw(vtkOpenGLRenderWindow* window,
+    vtkDataArray* rgba,
+    double opacityExponent,
+    bool linear);
+
   vtkTextureObject* GetTexture() const;
   int GetBuildCount() const { return this->BuildCount; }
 
@@ -66,10 +85,15 @@ public:
 private:
   vtkSmartPointer<vtkTextureObject> Texture;
   vtkTimeStamp BuildTime;
-  vtkVolumeProperty* BuiltProperty = nullptr; // identity only
+  vtkObject* BuiltSource = nullptr;                    // the property or raw table, identity only
+  vtkObject* BuiltFunctions[2] = { nullptr, nullptr }; // colour and opacity, identity only
   double BuiltRange[2] = { 0.0, 0.0 };
   double BuiltExponent = -1.0;
   bool BuiltLinear = true;
+  int BuiltWidth = 0;
+
+  void Upload(vtkOpenGLRenderWindow* window, const std::vector<float>& rgba, int width);
+  void SetFiltering(bool linear, bool force);
   int BuildCount = 0;
 };
 

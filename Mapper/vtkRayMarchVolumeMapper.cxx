@@ -9,8 +9,12 @@
 
 #include "vtkAutoInit.h"
 #include "vtkCamera.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
@@ -45,6 +49,8 @@ public:
   vtkRayMarchVolumeTexture Volume;
   vtkRayMarchTransferFunctionTable Table;
   vtkRayMarchNoiseTexture Noise;
+  vtkSmartPointer<vtkDataArray> LookupTable;
+  vtkSmartPointer<vtkImageData> JitterNoiseImage;
   vtkSmartPointer<vtkTextureObject> Depth;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> Quad;
   vtkSmartPointer<vtkOpenGLBufferObject> QuadBuffer;
@@ -110,6 +116,38 @@ vtkRayMarchVolumeMapper::vtkRayMarchVolumeMapper()
 vtkRayMarchVolumeMapper::~vtkRayMarchVolumeMapper() = default;
 
 //------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::SetLookupTable(vtkDataArray* rgba)
+{
+  if (this->Internals->LookupTable != rgba)
+  {
+    this->Internals->LookupTable = rgba;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkDataArray* vtkRayMarchVolumeMapper::GetLookupTable() const
+{
+  return this->Internals->LookupTable;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::SetJitterNoiseImage(vtkImageData* image)
+{
+  if (this->Internals->JitterNoiseImage != image)
+  {
+    this->Internals->JitterNoiseImage = image;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkRayMarchVolumeMapper::GetJitterNoiseImage() const
+{
+  return this->Internals->JitterNoiseImage;
+}
+
+//------------------------------------------------------------------------------
 int vtkRayMarchVolumeMapper::GetVolumeUploadCount() const
 {
   return this->Internals->Volume.GetUploadCount();
@@ -169,9 +207,11 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
                                       << " components; this mapper renders 1-component data");
     return;
   }
-  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
+    this->BlendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
   {
-    vtkErrorMacro("blend mode " << this->BlendMode << " is not supported (composite only)");
+    vtkErrorMacro(
+      "blend mode " << this->BlendMode << " is not supported (composite and isosurface are)");
     return;
   }
   vtkVolumeProperty* property = vol->GetProperty();
@@ -217,12 +257,60 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // The shader variant for this scene.
+  using Blend = vtkRayMarchFeatureSet::BlendKind;
   vtkRayMarchFeatureSet features;
-  features.TransferFunction = this->Classification == TRANSFER_FUNCTION;
-  features.OpacityCorrected = true;
+  features.TransferFunction = this->Classification != GRAYSCALE;
+  features.OpacityCorrected = this->Compositing == OPACITY_CORRECTED;
   features.Jitter = this->UseJittering != 0;
-  features.ClippingPlanes = planeCount;
   features.OpaqueDepth = true;
+  if (this->ClipMode == CLIP_WEDGE && planeCount > 0)
+  {
+    if (planeCount < 2)
+    {
+      vtkErrorMacro("the wedge clip needs two clipping planes, " << planeCount << " is set");
+      return;
+    }
+    features.Wedge = true;
+  }
+  else
+  {
+    features.ClippingPlanes = planeCount;
+  }
+  std::vector<double> isoValues;
+  if (this->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    vtkContourValues* values = property->GetIsoSurfaceValues();
+    const int count = values ? values->GetNumberOfContours() : 0;
+    if (count == 0)
+    {
+      vtkErrorMacro("isosurface blend needs iso values: vtkVolumeProperty::GetIsoSurfaceValues()"
+                    "->SetValue(0, value)");
+      return;
+    }
+    for (int i = 0; i < count; ++i)
+    {
+      isoValues.push_back(values->GetValue(i));
+    }
+    std::sort(isoValues.begin(), isoValues.end());
+    if (this->IsoSurfaceModel == LAB_ISOSURFACE)
+    {
+      features.Blend = Blend::IsoSurfaceLab;
+      features.Shading = true;
+      isoValues.resize(1); // the lab's one threshold: the first iso value
+      isoValues[0] = values->GetValue(0);
+    }
+    else
+    {
+      features.Blend = Blend::IsoSurfaceVTK;
+      features.Shading = property->GetShade(0) != 0;
+      features.OpacityCorrected = true; // crossings composite with "over", no step opacity
+    }
+    features.IsoValues = static_cast<int>(isoValues.size());
+  }
+  else
+  {
+    features.Shading = property->GetShade(0) != 0;
+  }
   if (!in.HaveShader || features != in.Features)
   {
     in.Features = features;
@@ -238,16 +326,33 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
 
-  // Opacity of one step: r = SampleDistance / ScalarOpacityUnitDistance.
+  // Opacity of one step: r = SampleDistance / ScalarOpacityUnitDistance. VTK's isosurface
+  // crossings use the table's opacity as it is.
   const double unitDistance = property->GetScalarOpacityUnitDistance(0);
   const double opacityExponent = this->SampleDistance / (unitDistance > 0.0 ? unitDistance : 1.0);
-  if (features.TransferFunction)
+  const double tableExponent =
+    (features.OpacityCorrected && features.Blend != Blend::IsoSurfaceVTK) ? opacityExponent : 0.0;
+  if (this->Classification == LOOKUP_TABLE)
   {
-    in.Table.Update(window, property, in.Volume.GetScalarRange(), opacityExponent);
+    if (!in.LookupTable ||
+      !in.Table.UpdateRaw(window,
+        in.LookupTable,
+        tableExponent,
+        this->LookupTableInterpolation == VTK_LINEAR_INTERPOLATION))
+    {
+      vtkErrorMacro("LOOKUP_TABLE classification needs SetLookupTable() with an array of N >= 1 "
+                    "tuples of 4 components (r, g, b, alpha)");
+      return;
+    }
   }
-  if (features.Jitter)
+  else if (features.TransferFunction)
   {
-    in.Noise.Update(window);
+    in.Table.Update(window, property, in.Volume.GetScalarRange(), tableExponent);
+  }
+  if (features.Jitter && !in.Noise.Update(window, this->JitterNoise, in.JitterNoiseImage, error))
+  {
+    vtkErrorMacro("cannot jitter: " << error);
+    return;
   }
 
   // The sample cap: as many samples as the longest ray needs, or the user's cap.
@@ -323,7 +428,26 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       planes.insert(planes.end(), p.begin(), p.end());
     }
-    program->SetUniform4fv("in_clippingPlanesTC", planeCount, planes.data());
+    program->SetUniform4fv(features.Wedge ? "in_wedgePlanesTC" : "in_clippingPlanesTC",
+      features.Wedge ? 2 : planeCount,
+      planes.data());
+  }
+  if (!isoValues.empty())
+  {
+    // Iso values as normalized densities, padded so every density has a bracket.
+    const double* range = in.Volume.GetScalarRange();
+    const double width = range[1] > range[0] ? range[1] - range[0] : 1.0;
+    std::vector<float> normalized{ -1e20f };
+    for (double v : isoValues)
+    {
+      normalized.push_back(static_cast<float>((v - range[0]) / width));
+    }
+    normalized.push_back(1e20f);
+    program->SetUniform1fv("in_isoValues", static_cast<int>(normalized.size()), normalized.data());
+  }
+  if (features.Shading)
+  {
+    this->SetShadingUniforms(program, ren, property, image, rays);
   }
 
   // Textures.
@@ -338,9 +462,10 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     in.Noise.GetTexture()->Activate();
     program->SetUniformi("in_noiseTexture", in.Noise.GetTexture()->GetTextureUnit());
-    const float noiseSize[2] = { static_cast<float>(vtkRayMarchNoiseTexture::Size),
-      static_cast<float>(vtkRayMarchNoiseTexture::Size) };
+    const float noiseSize[2] = { static_cast<float>(in.Noise.GetWidth()),
+      static_cast<float>(in.Noise.GetHeight()) };
     program->SetUniform2f("in_noiseSize", noiseSize);
+    program->SetUniformf("in_jitterRotation", static_cast<float>(this->JitterRotation));
   }
   if (features.OpaqueDepth)
   {
@@ -404,12 +529,72 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::SetShadingUniforms(vtkShaderProgram* program,
+  vtkRenderer* ren,
+  vtkVolumeProperty* property,
+  vtkImageData* image,
+  const vtkRayMarchRaySetup& rays)
+{
+  // The lighting model's coefficients (component 0), as VTK reads them.
+  const float shading[4] = { static_cast<float>(property->GetAmbient(0)),
+    static_cast<float>(property->GetDiffuse(0)),
+    static_cast<float>(property->GetSpecular(0)),
+    static_cast<float>(property->GetSpecularPower(0)) };
+  program->SetUniform4f("in_shading", shading);
+  // The headlight: the first light that is on (VTK's renderer makes one by default).
+  float diffuse[3] = { 1, 1, 1 }, specular[3] = { 1, 1, 1 };
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (light->GetSwitch())
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        diffuse[c] = static_cast<float>(light->GetDiffuseColor()[c] * light->GetIntensity());
+        specular[c] = static_cast<float>(light->GetSpecularColor()[c] * light->GetIntensity());
+      }
+      break;
+    }
+  }
+  program->SetUniform3f("in_lightDiffuse", diffuse);
+  program->SetUniform3f("in_lightSpecular", specular);
+  program->SetUniformi("in_twoSidedLighting", ren->GetTwoSidedLighting());
+  program->SetUniform3f("in_cameraPositionTC", rays.CameraPositionTC.data());
+
+  // Central differences: h voxels along each texture axis.
+  int dims[3];
+  image->GetDimensions(dims);
+  const double* spacing = image->GetSpacing();
+  float stepTC[3], stepMC[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    stepTC[a] = static_cast<float>(this->GradientStep / dims[a]);
+    stepMC[a] = static_cast<float>(this->GradientStep * std::abs(spacing[a]));
+  }
+  program->SetUniform3f("in_gradientStepTC", stepTC);
+  program->SetUniform3f("in_gradientStepMC", stepMC);
+  const double* direction = image->GetDirectionMatrix()->GetData();
+  const auto axesToMC = ColumnMajor<3>(direction);
+  program->SetUniformMatrix3x3("in_textureAxesToMC", const_cast<float*>(axesToMC.data()));
+}
+
+//------------------------------------------------------------------------------
 void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "MaximumNumberOfSamples: " << this->MaximumNumberOfSamples << "\n";
+  os << indent << "Classification: " << this->Classification << "\n";
+  os << indent << "LookupTable: " << this->Internals->LookupTable.Get() << "\n";
+  os << indent << "LookupTableInterpolation: " << this->LookupTableInterpolation << "\n";
+  os << indent << "Compositing: " << this->Compositing << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";
-  os << indent << "Classification: "
-     << (this->Classification == GRAYSCALE ? "GRAYSCALE" : "TRANSFER_FUNCTION") << "\n";
+  os << indent << "JitterNoise: " << this->JitterNoise << "\n";
+  os << indent << "JitterNoiseImage: " << this->Internals->JitterNoiseImage.Get() << "\n";
+  os << indent << "JitterRotation: " << this->JitterRotation << "\n";
+  os << indent << "IsoSurfaceModel: " << this->IsoSurfaceModel << "\n";
+  os << indent << "GradientStep: " << this->GradientStep << "\n";
+  os << indent << "ClipMode: " << this->ClipMode << "\n";
 }

@@ -14,9 +14,11 @@
  * - the blend mode (composite), the clipping planes of vtkAbstractMapper, UseJittering;
  * - opaque geometry already drawn in the frame stops the rays.
  *
- * Beyond VTK it offers the lab's grayscale classification (colour = opacity = density, the
- * density being the scalar normalized to [0, 1] by the scalar range) and a cap on the number
- * of samples per ray (MaximumNumberOfSamples).
+ * Beyond VTK it offers what the lab's renderer has: grayscale classification (colour =
+ * opacity = density, the density being the scalar normalized to [0, 1] by the scalar range)
+ * and a raw lookup table, the first-order compositing model, blue/white/user jitter noise,
+ * the lab's isosurface model with a gradient step h, the two-plane wedge clip, and a cap on
+ * the number of samples per ray (MaximumNumberOfSamples).
  *
  * The mapper is made of small parts, one job each: vtkRayMarchVolumeTexture (the 3D texture),
  * vtkRayMarchTransferFunctionTable (the lookup table), vtkRayMarchRaySetup (matrices and box),
@@ -29,11 +31,16 @@
 
 #include "vtkRayMarchMapperModule.h" // for export macro
 #include "vtkVolumeMapper.h"
+#include "vtkVolumeProperty.h" // for VTK_LINEAR_INTERPOLATION
 
 #include <memory> // for std::unique_ptr
 
+class vtkDataArray;
+class vtkImageData;
 class vtkOpenGLRenderWindow;
+class vtkRayMarchRaySetup;
 class vtkRenderer;
+class vtkShaderProgram;
 class vtkVolume;
 class vtkWindow;
 
@@ -50,7 +57,49 @@ public:
     /// The vtkVolumeProperty's colour and scalar-opacity functions (VTK's behaviour).
     TRANSFER_FUNCTION = 0,
     /// The lab's grayscale: (r, g, b, a) = (d, d, d, d) with d the normalized density.
-    GRAYSCALE = 1
+    GRAYSCALE = 1,
+    /// A raw 1 x N RGBA table (SetLookupTable) over the normalized density.
+    LOOKUP_TABLE = 2
+  };
+
+  /// How samples are composited.
+  enum Compositing
+  {
+    /// VTK's: a = 1 - (1 - alpha)^(SampleDistance / ScalarOpacityUnitDistance). Default.
+    OPACITY_CORRECTED = 0,
+    /// The lab's first order: C += ds (1 - A) c_premultiplied, ds = SampleDistance /
+    /// ScalarOpacityUnitDistance; the weight ds * alpha is clamped to 1 (never above 1).
+    FIRST_ORDER = 1
+  };
+
+  /// The noise that jitters the first sample of each ray.
+  enum JitterNoise
+  {
+    BLUE_NOISE = 0,  ///< 64 x 64 void-and-cluster blue noise made by the project (default)
+    WHITE_NOISE = 1, ///< 64 x 64 white noise, fixed seed
+    USER_NOISE = 2   ///< SetJitterNoiseImage's 2D image, scaled to [0, 1) by its range
+  };
+
+  /// Which isosurface model ISOSURFACE_BLEND draws.
+  enum IsoSurfaceModel
+  {
+    /// VTK's: only crossings of the property's iso values contribute, with the colour and
+    /// opacity at the iso value, shaded when the property's Shade is on; several iso values
+    /// composite front to back. Default.
+    VTK_ISOSURFACE = 0,
+    /// The lab's: the ray composites until the density reaches the first iso value (the
+    /// threshold); the diffusely shaded hit is added on top, alpha becomes 1, the ray ends.
+    LAB_ISOSURFACE = 1
+  };
+
+  /// How the clipping planes cut.
+  enum ClipMode
+  {
+    /// VTK's: keep what lies on the side each normal points to, for every plane (up to 8).
+    CLIP_ALL_PLANES = 0,
+    /// The lab's wedge: with the first two planes, remove a sample only when it lies on the
+    /// side opposite to both normals at once.
+    CLIP_WEDGE = 1
   };
 
   ///@{
@@ -77,21 +126,73 @@ public:
   static constexpr int HardSampleLimit = 1 << 20;
 
   ///@{
+  /** Classification: TRANSFER_FUNCTION (default), GRAYSCALE or LOOKUP_TABLE. */
+  vtkSetClampMacro(Classification, int, TRANSFER_FUNCTION, LOOKUP_TABLE);
+  vtkGetMacro(Classification, int);
+  void SetClassificationToTransferFunction() { this->SetClassification(TRANSFER_FUNCTION); }
+  void SetClassificationToGrayscale() { this->SetClassification(GRAYSCALE); }
+  void SetClassificationToLookupTable() { this->SetClassification(LOOKUP_TABLE); }
+  ///@}
+
+  ///@{
+  /**
+   * The raw lookup table of LOOKUP_TABLE classification: N tuples of 4 components (r, g, b,
+   * alpha) in [0, 1]. Entry i covers the normalized densities [i / N, (i + 1) / N): the
+   * shader samples it at the density with texel-centre addressing. With nearest filtering
+   * (the default) a band edge that falls on an entry boundary (the lab's 0.25 and 0.28 with
+   * N = 100) stays a sharp step exactly there; with linear filtering the table is
+   * interpolated between entry centres, so each edge becomes a ramp one entry wide, centred
+   * on the edge. Alpha is per ScalarOpacityUnitDistance, as the property's opacity.
+   */
+  void SetLookupTable(vtkDataArray* rgba);
+  vtkDataArray* GetLookupTable() const;
+  vtkSetClampMacro(LookupTableInterpolation,
+    int,
+    VTK_NEAREST_INTERPOLATION,
+    VTK_LINEAR_INTERPOLATION);
+  vtkGetMacro(LookupTableInterpolation, int);
+  ///@}
+
+  ///@{
+  /** Compositing model: OPACITY_CORRECTED (default, VTK's) or FIRST_ORDER (the lab's). */
+  vtkSetClampMacro(Compositing, int, OPACITY_CORRECTED, FIRST_ORDER);
+  vtkGetMacro(Compositing, int);
+  ///@}
+
+  ///@{
   /**
    * Offset the first sample of each ray by a random fraction of the step (VTK's name).
-   * Off by default.
+   * Off by default. The fraction is fract(noise(pixel) + JitterRotation): changing
+   * JitterRotation between frames (e.g. by the golden ratio) gives frames whose average
+   * converges to the image at a much smaller step.
    */
   vtkSetMacro(UseJittering, vtkTypeBool);
   vtkGetMacro(UseJittering, vtkTypeBool);
   vtkBooleanMacro(UseJittering, vtkTypeBool);
+  vtkSetClampMacro(JitterNoise, int, BLUE_NOISE, USER_NOISE);
+  vtkGetMacro(JitterNoise, int);
+  void SetJitterNoiseImage(vtkImageData* image);
+  vtkImageData* GetJitterNoiseImage() const;
+  vtkSetClampMacro(JitterRotation, double, 0.0, 1.0);
+  vtkGetMacro(JitterRotation, double);
   ///@}
 
   ///@{
-  /** Classification: TRANSFER_FUNCTION (default) or GRAYSCALE. */
-  vtkSetClampMacro(Classification, int, TRANSFER_FUNCTION, GRAYSCALE);
-  vtkGetMacro(Classification, int);
-  void SetClassificationToTransferFunction() { this->SetClassification(TRANSFER_FUNCTION); }
-  void SetClassificationToGrayscale() { this->SetClassification(GRAYSCALE); }
+  /**
+   * ISOSURFACE_BLEND: the iso values come from vtkVolumeProperty::GetIsoSurfaceValues().
+   * IsoSurfaceModel chooses VTK's (default) or the lab's. GradientStep h is the central
+   * differences' step in voxels (default 1, as VTK); it is clamped to [1e-6, 1000].
+   */
+  vtkSetClampMacro(IsoSurfaceModel, int, VTK_ISOSURFACE, LAB_ISOSURFACE);
+  vtkGetMacro(IsoSurfaceModel, int);
+  vtkSetClampMacro(GradientStep, double, 1e-6, 1000.0);
+  vtkGetMacro(GradientStep, double);
+  ///@}
+
+  ///@{
+  /** How the clipping planes cut: CLIP_ALL_PLANES (VTK's, default) or CLIP_WEDGE. */
+  vtkSetClampMacro(ClipMode, int, CLIP_ALL_PLANES, CLIP_WEDGE);
+  vtkGetMacro(ClipMode, int);
   ///@}
 
   /**
@@ -119,12 +220,25 @@ protected:
 
   double SampleDistance = 1.0;
   int MaximumNumberOfSamples = 1000;
-  vtkTypeBool UseJittering = 0;
   int Classification = TRANSFER_FUNCTION;
+  int LookupTableInterpolation = VTK_NEAREST_INTERPOLATION;
+  int Compositing = OPACITY_CORRECTED;
+  vtkTypeBool UseJittering = 0;
+  int JitterNoise = BLUE_NOISE;
+  double JitterRotation = 0.0;
+  int IsoSurfaceModel = VTK_ISOSURFACE;
+  double GradientStep = 1.0;
+  int ClipMode = CLIP_ALL_PLANES;
 
 private:
   vtkRayMarchVolumeMapper(const vtkRayMarchVolumeMapper&) = delete;
   void operator=(const vtkRayMarchVolumeMapper&) = delete;
+
+  void SetShadingUniforms(vtkShaderProgram* program,
+    vtkRenderer* ren,
+    vtkVolumeProperty* property,
+    vtkImageData* image,
+    const vtkRayMarchRaySetup& rays);
 
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

@@ -26,6 +26,7 @@ uniform vec2 in_densityScaleBias;    // density = texel * scale + bias, in [0, 1
 
 vec3 g_rayOriginTC;
 vec3 g_rayDirTC;   // TC displacement per MC unit
+vec3 g_entryTC;    // where the ray enters what is kept of the box
 
 // Normalized density at a point: the scalar mapped to [0, 1] by the scalar range.
 float sampleDensity(vec3 posTC)
@@ -37,7 +38,10 @@ float sampleDensity(vec3 posTC)
 //RAYMARCH::Composite
 //RAYMARCH::Jitter
 //RAYMARCH::Clip
+//RAYMARCH::ClipSample
 //RAYMARCH::Depth
+//RAYMARCH::Shading
+//RAYMARCH::Blend
 
 // Slab test (Kay and Kajiya 1986): the t interval where p(t) is inside the box.
 bool intersectBox(out float tEnter, out float tExit)
@@ -90,8 +94,11 @@ void main()
   // the first sample lies one whole step inside, as in vtkGPUVolumeRayCastMapper. A sample
   // is taken while it is inside the box, and (as VTK counts its steps to the depth or clip
   // point) while the sample before it lies in front of tStop.
+  g_entryTC = g_rayOriginTC + tEnter * g_rayDirTC;
+  initShading();
   float tFirst = tEnter + rayStartOffset() * in_sampleDistance;
   vec4 color = vec4(0.0);
+  bool firstSample = true;
   for (int i = 0; i < in_maximumNumberOfSamples; ++i)
   {
     float t = tFirst + float(i) * in_sampleDistance;
@@ -99,11 +106,18 @@ void main()
     {
       break;
     }
-    composite(color, classify(sampleDensity(g_rayOriginTC + t * g_rayDirTC)));
-    if (color.a > in_opacityThreshold)
+    vec3 posTC = g_rayOriginTC + t * g_rayDirTC;
+    if (sampleIsClipped(posTC))
+    {
+      firstSample = true; // clipped samples are skipped, and a crossing needs two samples
+      continue;
+    }
+    if (!blendSample(posTC, sampleDensity(posTC), firstSample, color) ||
+      color.a > in_opacityThreshold)
     {
       break;
     }
+    firstSample = false;
   }
   // Premultiplied colour, blended with (ONE, ONE_MINUS_SRC_ALPHA).
   gl_FragData[0] = color;

@@ -1,0 +1,6 @@
+// Composite blend: every sample is classified and composited front to back.
+bool blendSample(vec3 posTC, float density, bool firstSample, inout vec4 color)
+{
+  composite(color, classify(density));
+  return true;
+}

@@ -1,0 +1,5 @@
+// No per-sample clipping.
+bool sampleIsClipped(vec3 posTC)
+{
+  return false;
+}

@@ -1,0 +1,29 @@
+// Gradients by central differences (accuracy-notes "Gradients"):
+//   df/dx_a = (f(p + h e_a) - f(p - h e_a)) / (2 h),
+// with h = GradientStep voxels along each texture axis; in_gradientStepTC = h / N per axis
+// and in_gradientStepMC its length in model units, so the gradient is in density per model
+// unit along the texture axes; in_textureAxesToMC turns it into model coordinates
+// (the image's direction matrix).
+uniform vec3 in_gradientStepTC;
+uniform vec3 in_gradientStepMC;
+uniform mat3 in_textureAxesToMC;
+
+vec3 computeGradient(vec3 posTC)
+{
+  vec3 g;
+  vec3 dx = vec3(in_gradientStepTC.x, 0.0, 0.0);
+  vec3 dy = vec3(0.0, in_gradientStepTC.y, 0.0);
+  vec3 dz = vec3(0.0, 0.0, in_gradientStepTC.z);
+  g.x = sampleDensity(posTC + dx) - sampleDensity(posTC - dx);
+  g.y = sampleDensity(posTC + dy) - sampleDensity(posTC - dy);
+  g.z = sampleDensity(posTC + dz) - sampleDensity(posTC - dz);
+  return in_textureAxesToMC * (g / (2.0 * in_gradientStepMC));
+}
+
+// The unit normal facing the viewer, or vec3(0) where the gradient vanishes (never NaN:
+// a zero gradient is not normalized).
+vec3 surfaceNormal(vec3 gradient)
+{
+  float len = length(gradient);
+  return len > 1e-20 ? -gradient / len : vec3(0.0);
+}
