@@ -178,7 +178,20 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
   this->ClippingPlanesTC.clear();
   if (planes)
   {
-    const Matrix4 tcToWorld = Multiply(mcToWorld, tcToMC);
+    // VTK 9.1 evaluates its planes at positions it maps from TC as if TC 0 and 1 were the
+    // first and last points (its unadjusted TextureToDataset matrix), not texel centres.
+    Matrix4 tcToWorld = Multiply(mcToWorld, tcToMC);
+    if (this->VTKCompatibleClipping)
+    {
+      Matrix4 tcToIndexUnadjusted{};
+      for (int a = 0; a < 3; ++a)
+      {
+        tcToIndexUnadjusted[5 * a] = dims[a] - 1;
+        tcToIndexUnadjusted[4 * a + 3] = extent[2 * a];
+      }
+      tcToIndexUnadjusted[15] = 1.0;
+      tcToWorld = Multiply(mcToWorld, Multiply(indexToMC, tcToIndexUnadjusted));
+    }
     for (int i = 0; i < planes->GetNumberOfItems(); ++i)
     {
       vtkPlane* plane = planes->GetItem(i);

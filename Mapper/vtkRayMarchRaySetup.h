@@ -51,6 +51,11 @@ public:
   double NearCapNDC = -1.0;
   /// The camera's position in TC (for the headlight).
   std::array<double, 3> CameraPositionTC{};
+  /**
+   * Input: place the planes as VTK 9.1 does (see
+   * vtkRayMarchVolumeMapper::SetVTKCompatibleClipping) instead of exactly.
+   */
+  bool VTKCompatibleClipping = false;
   /// Clipping planes in TC, (nx, ny, nz, w): a point is kept where n.p + w >= 0.
   std::vector<std::array<double, 4>> ClippingPlanesTC;
 

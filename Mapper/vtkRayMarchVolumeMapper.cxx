@@ -240,6 +240,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   // Rays: matrices, the data's box and the clipping planes, in texture coordinates.
   vtkRayMarchRaySetup rays;
+  rays.VTKCompatibleClipping = this->VTKCompatibleClipping != 0;
   if (!rays.Compute(image,
         vol->GetMatrix(),
         ren->GetActiveCamera(),
@@ -597,4 +598,5 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IsoSurfaceModel: " << this->IsoSurfaceModel << "\n";
   os << indent << "GradientStep: " << this->GradientStep << "\n";
   os << indent << "ClipMode: " << this->ClipMode << "\n";
+  os << indent << "VTKCompatibleClipping: " << this->VTKCompatibleClipping << "\n";
 }

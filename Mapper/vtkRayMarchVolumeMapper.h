@@ -193,6 +193,18 @@ public:
   /** How the clipping planes cut: CLIP_ALL_PLANES (VTK's, default) or CLIP_WEDGE. */
   vtkSetClampMacro(ClipMode, int, CLIP_ALL_PLANES, CLIP_WEDGE);
   vtkGetMacro(ClipMode, int);
+
+  /**
+   * Place the clipping planes as vtkGPUVolumeRayCastMapper 9.1 does. VTK evaluates a plane
+   * at positions it maps from texture coordinates with its unadjusted texture-to-dataset
+   * matrix, as if texture coordinates 0 and 1 were the first and last points rather than
+   * texel edges; a plane is then displaced towards the box's faces by up to half a voxel
+   * (at the faces; not at all at the centre). Off by default: planes cut exactly where
+   * they are. On, the two mappers clip alike (the parity tests use it).
+   */
+  vtkSetMacro(VTKCompatibleClipping, vtkTypeBool);
+  vtkGetMacro(VTKCompatibleClipping, vtkTypeBool);
+  vtkBooleanMacro(VTKCompatibleClipping, vtkTypeBool);
   ///@}
 
   /**
@@ -229,6 +241,7 @@ protected:
   int IsoSurfaceModel = VTK_ISOSURFACE;
   double GradientStep = 1.0;
   int ClipMode = CLIP_ALL_PLANES;
+  vtkTypeBool VTKCompatibleClipping = 0;
 
 private:
   vtkRayMarchVolumeMapper(const vtkRayMarchVolumeMapper&) = delete;

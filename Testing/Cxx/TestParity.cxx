@@ -19,12 +19,14 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkCubeSource.h"
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageData.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -39,6 +41,7 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -48,6 +51,11 @@ struct Scene
   vtkSmartPointer<vtkVolumeProperty> Property;
   double SampleDistance = 0.5;
   int Size = 192;
+  int BlendMode = vtkVolumeMapper::COMPOSITE_BLEND;
+  std::vector<vtkSmartPointer<vtkPlane>> Planes;
+  // Clip as VTK 9.1 places its planes (vtkRayMarchVolumeMapper::SetVTKCompatibleClipping);
+  // the exact placement is measured and printed too.
+  bool VTKCompatibleClipping = false;
   // Called after ResetCamera, to place the camera and the volume, and add other props.
   std::function<void(vtkRenderer*, vtkVolume*)> Arrange;
 };
@@ -230,6 +238,69 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     };
     return true;
   }
+  if (name == "transfer-function-nearest")
+  {
+    // Nearest interpolation of volume and tables (VTK's default).
+    scene = PhantomScene();
+    scene.Property->SetInterpolationTypeToNearest();
+    return true;
+  }
+  if (name == "shaded-composite")
+  {
+    scene = PhantomScene();
+    scene.Property->ShadeOn();
+    scene.Property->SetAmbient(0.2);
+    scene.Property->SetDiffuse(0.7);
+    scene.Property->SetSpecular(0.3);
+    scene.Property->SetSpecularPower(12);
+    return true;
+  }
+  if (name == "isosurface" || name == "isosurface-multi")
+  {
+    // Bone and muscle surfaces of the phantom, shaded (ambient, diffuse, specular, power).
+    scene = PhantomScene();
+    const double* range = scene.Image->GetScalarRange();
+    auto s = [&](double d) { return range[0] + d * (range[1] - range[0]); };
+    scene.Property->ShadeOn();
+    scene.Property->SetAmbient(0.15);
+    scene.Property->SetDiffuse(0.75);
+    scene.Property->SetSpecular(0.25);
+    scene.Property->SetSpecularPower(16);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(s(0.0), 0.0);
+    opacity->AddPoint(s(0.2), 0.35);
+    opacity->AddPoint(s(1.0), 1.0);
+    scene.Property->SetScalarOpacity(opacity);
+    scene.Property->GetIsoSurfaceValues()->SetValue(0, s(0.45));
+    if (name == "isosurface-multi")
+    {
+      scene.Property->GetIsoSurfaceValues()->SetValue(1, s(0.2));
+    }
+    scene.BlendMode = vtkVolumeMapper::ISOSURFACE_BLEND;
+    return true;
+  }
+  if (name == "clip-1" || name == "clip-2" || name == "clip-6")
+  {
+    scene = PhantomScene();
+    const int count = name == "clip-1" ? 1 : (name == "clip-2" ? 2 : 6);
+    // Oblique planes through the phantom (64 voxels, centre 31.5); each keeps the side its
+    // normal points to.
+    const double planes[6][6] = { { 31.5, 31.5, 36, 0.2, -0.3, -1 },
+      { 25, 31.5, 31.5, 1, 0.4, 0 },
+      { 31.5, 10, 31.5, 0, 1, 0.1 },
+      { 31.5, 55, 31.5, 0, -1, 0.2 },
+      { 52, 31.5, 31.5, -1, 0, 0 },
+      { 31.5, 31.5, 8, 0, 0, 1 } };
+    for (int i = 0; i < count; ++i)
+    {
+      vtkNew<vtkPlane> plane;
+      plane->SetOrigin(planes[i][0], planes[i][1], planes[i][2]);
+      plane->SetNormal(planes[i][3], planes[i][4], planes[i][5]);
+      scene.Planes.push_back(plane);
+    }
+    scene.VTKCompatibleClipping = true;
+    return true;
+  }
   return false;
 }
 
@@ -238,7 +309,14 @@ const char* const SceneNames[] = { "phantom",
   "inside",
   "parallel",
   "transformed",
-  "opaque-actor" };
+  "opaque-actor",
+  "transfer-function-nearest",
+  "shaded-composite",
+  "isosurface",
+  "isosurface-multi",
+  "clip-1",
+  "clip-2",
+  "clip-6" };
 }
 
 int main(int argc, char* argv[])
@@ -282,6 +360,16 @@ int main(int argc, char* argv[])
   theirs->SetSampleDistance(scene.SampleDistance);
   theirs->SetUseJittering(0);
 
+  for (vtkVolumeMapper* mapper :
+    { static_cast<vtkVolumeMapper*>(ours), static_cast<vtkVolumeMapper*>(theirs) })
+  {
+    mapper->SetBlendMode(scene.BlendMode);
+    for (const auto& plane : scene.Planes)
+    {
+      mapper->AddClippingPlane(plane);
+    }
+  }
+
   vtkNew<vtkVolume> volume;
   volume->SetMapper(ours);
   volume->SetProperty(scene.Property);
@@ -289,9 +377,19 @@ int main(int argc, char* argv[])
   ren->ResetCamera();
   scene.Arrange(ren, volume);
 
+  ours->SetVTKCompatibleClipping(scene.VTKCompatibleClipping);
   auto imageOurs = raymarch_test::Capture(window);
   volume->SetMapper(theirs);
   auto imageVTK = raymarch_test::Capture(window);
+  if (scene.VTKCompatibleClipping)
+  {
+    volume->SetMapper(ours);
+    ours->SetVTKCompatibleClipping(0);
+    auto exact = raymarch_test::Capture(window);
+    std::cout << "parity " << name << " (exact plane placement, not asserted): "
+              << vtkRayMarchImageMetrics::Format(vtkRayMarchImageMetrics::Compare(exact, imageVTK))
+              << "\n";
+  }
 
   const auto m = vtkRayMarchImageMetrics::Compare(imageOurs, imageVTK);
   std::cout << "parity " << name << ": " << vtkRayMarchImageMetrics::Format(m) << "\n";
