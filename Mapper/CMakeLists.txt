@@ -5,6 +5,7 @@ set(classes
   vtkRayMarchPhantomSource
   vtkRayMarchRaySetup
   vtkRayMarchShaderComposer
+  vtkRayMarchTissuePreset
   vtkRayMarchTransferFunctionTable
   vtkRayMarchVolumeMapper
   vtkRayMarchVolumeTexture)

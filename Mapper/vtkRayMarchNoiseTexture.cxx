@@ -173,17 +173,19 @@ bool vtkRayMarchNoiseTexture::FromImage(vtkImageData* image,
     error = "the jitter noise image must be a 2D vtkImageData (z dimension 1) with scalars";
     return false;
   }
-  double range[2];
-  scalars->GetFiniteRange(range, 0);
-  const double width01 = range[1] > range[0] ? range[1] - range[0] : 1.0;
+  // Integers cover their type's range ([0, 255] -> [0, 255/256]); floats are used as they
+  // are. Either way every value is kept in [0, 1): an offset of a whole step would skip a
+  // sample.
+  const bool integral = scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_DOUBLE;
+  const double typeMin = integral ? scalars->GetDataTypeMin() : 0.0;
+  const double typeWidth = integral ? scalars->GetDataTypeMax() - typeMin + 1.0 : 1.0;
   width = dims[0];
   height = dims[1];
   values.resize(static_cast<size_t>(width) * height);
   for (size_t i = 0; i < values.size(); ++i)
   {
     const double v = scalars->GetComponent(static_cast<vtkIdType>(i), 0);
-    const double u = std::isfinite(v) ? (v - range[0]) / width01 : 0.0;
-    // Keep every value in [0, 1): an offset of a whole step would skip a sample.
+    const double u = std::isfinite(v) ? (v - typeMin) / typeWidth : 0.0;
     values[i] = static_cast<float>(std::min(std::max(u, 0.0), 1.0 - 1.0 / 16777216.0));
   }
   return true;

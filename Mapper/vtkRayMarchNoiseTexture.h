@@ -8,7 +8,9 @@
  *   deterministic 64 x 64 ranking whose low spatial frequencies are far weaker than white
  *   noise's, so jitter reads as fine grain rather than blotches;
  * - white noise from a fixed-seed generator;
- * - a user's 2D vtkImageData (component 0, scaled by its range to [0, 1)).
+ * - a user's 2D vtkImageData, component 0: integer types map their type's range to
+ *   [0, 1) (an 8-bit blue-noise PNG works as it is), float types are used as they are;
+ *   values are clamped to [0, 1).
  * Every kind is deterministic, so a jittered image is reproducible.
  */
 #ifndef vtkRayMarchNoiseTexture_h
@@ -49,8 +51,8 @@ public:
   static std::vector<float> BlueNoise(int size);
 
   /**
-   * A user's image as noise values: component 0 of a 2D image (dimension z = 1), mapped by
-   * its finite range to [0, 1). Returns false (and sets `error`) for an unusable image.
+   * A user's image as noise values: component 0 of a 2D image (dimension z = 1), mapped to
+   * [0, 1) as described above. Returns false (and sets `error`) for an unusable image.
    */
   static bool FromImage(vtkImageData* image,
     std::vector<float>& values,

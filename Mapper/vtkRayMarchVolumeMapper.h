@@ -77,7 +77,7 @@ public:
   {
     BLUE_NOISE = 0,  ///< 64 x 64 void-and-cluster blue noise made by the project (default)
     WHITE_NOISE = 1, ///< 64 x 64 white noise, fixed seed
-    USER_NOISE = 2   ///< SetJitterNoiseImage's 2D image, scaled to [0, 1) by its range
+    USER_NOISE = 2   ///< SetJitterNoiseImage's 2D image (integers over their type's range)
   };
 
   /// Which isosurface model ISOSURFACE_BLEND draws.

@@ -7,7 +7,8 @@ set(RAYMARCH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 
 add_library(raymarch_test_utilities STATIC Cxx/RayMarchTestUtilities.cxx)
 target_link_libraries(raymarch_test_utilities PUBLIC
-  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore VTK::vtksys)
+  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2
+  VTK::vtksys VTK::glew VTK::opengl)
 target_compile_definitions(raymarch_test_utilities PRIVATE
   RAYMARCH_SHARED_DATA_DIR="${RAYMARCH_SHARED_DATA_DIR}")
 target_include_directories(raymarch_test_utilities PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
@@ -62,3 +63,11 @@ if (CLANG_FORMAT_EXECUTABLE)
   set_tests_properties(Style.clang-format PROPERTIES LABELS style TIMEOUT 60)
 endif ()
 include(Consumer/ConsumerTest.cmake)
+
+# The lab's features: properties that must hold, and comparisons with VTK where it has them.
+add_executable(RayMarchLabTests Cxx/TestLabFeatures.cxx)
+target_link_libraries(RayMarchLabTests PRIVATE RayMarch::Mapper raymarch_test_utilities
+  GTest::gtest GTest::gtest_main VTK::RenderingVolumeOpenGL2 VTK::CommonDataModel)
+vtk_module_autoinit(TARGETS RayMarchLabTests MODULES VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2)
+gtest_discover_tests(RayMarchLabTests TEST_PREFIX "Lab." PROPERTIES LABELS "render;lab" TIMEOUT 180)

@@ -1,8 +1,16 @@
 #include "RayMarchTestUtilities.h"
 
+#include "vtkAbstractVolumeMapper.h"
+#include "vtkNew.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
+#include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
 #include "vtkWindowToImageFilter.h"
+#include "vtk_glew.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <cstdlib>
@@ -20,6 +28,38 @@ vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->DeepCopy(grab->GetOutput());
   return image;
+}
+
+std::vector<float> RenderVolumeToFloat(vtkRenderWindow* window,
+  vtkRenderer* renderer,
+  vtkVolume* volume)
+{
+  window->Render(); // a context, a camera clipping range
+  auto* gl = vtkOpenGLRenderWindow::SafeDownCast(window);
+  const int* size = window->GetSize();
+  std::vector<float> pixels(4 * static_cast<size_t>(size[0]) * size[1], -1.0f);
+  if (!gl)
+  {
+    return pixels;
+  }
+  gl->MakeCurrent();
+  vtkOpenGLState* state = gl->GetState();
+  state->PushFramebufferBindings();
+  vtkNew<vtkOpenGLFramebufferObject> target;
+  target->SetContext(gl);
+  target->PopulateFramebuffer(size[0], size[1], true, 1, VTK_FLOAT, true, 32, 0);
+  target->Bind();
+  target->ActivateDrawBuffer(0);
+  target->ActivateReadBuffer(0);
+  state->vtkglViewport(0, 0, size[0], size[1]);
+  state->vtkglClearColor(0, 0, 0, 0);
+  state->vtkglClearDepth(1.0);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  volume->GetMapper()->Render(renderer, volume);
+  glReadPixels(0, 0, size[0], size[1], GL_RGBA, GL_FLOAT, pixels.data());
+  state->PopFramebufferBindings();
+  return pixels;
 }
 
 bool WritePNG(vtkImageData* image, const std::string& path)

@@ -6,14 +6,25 @@
 #include "vtkSmartPointer.h"
 
 #include <string>
+#include <vector>
 
 class vtkRenderWindow;
-class vtkVolumeMapper;
+class vtkRenderer;
+class vtkVolume;
 
 namespace raymarch_test
 {
 /// Render `window` and read back its RGB pixels.
 vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window);
+
+/**
+ * Render only `volume`'s mapper into a float RGBA framebuffer of the window's size (cleared
+ * to 0, depth 1) with `renderer`'s camera, and read it back: the shader's own output,
+ * unclamped, premultiplied. Rows bottom to top, 4 floats a pixel.
+ */
+std::vector<float> RenderVolumeToFloat(vtkRenderWindow* window,
+  vtkRenderer* renderer,
+  vtkVolume* volume);
 
 /// Write `image` as PNG to `path`; returns false on failure.
 bool WritePNG(vtkImageData* image, const std::string& path);

@@ -1,0 +1,49 @@
+/**
+ * @class   vtkRayMarchTissuePreset
+ * @brief   The lab's tissue transfer function, as a raw lookup table and as a vtkVolumeProperty.
+ *
+ * On the normalized density d in [0, 1] (the scalar normalized by its range):
+ *
+ * | band   | densities      | colour        | alpha |
+ * |--------|----------------|---------------|-------|
+ * | skin   | [0, 0.25)      | red (1, 0, 0) | 0.5   |
+ * | muscle | [0.25, 0.28)   | green (0,1,0) | 0.7   |
+ * | bone   | [0.28, 1]      | white         | 1     |
+ *
+ * CreateLookupTable() gives the lab's 1 x 100 table for vtkRayMarchVolumeMapper's
+ * LOOKUP_TABLE classification (entry i covers [i / 100, (i + 1) / 100), so both edges fall
+ * on entry boundaries). ApplyToProperty() fills a vtkVolumeProperty with colour and opacity
+ * functions that step at the same densities, so vtkGPUVolumeRayCastMapper (or this mapper's
+ * TRANSFER_FUNCTION classification) renders the same preset.
+ */
+#ifndef vtkRayMarchTissuePreset_h
+#define vtkRayMarchTissuePreset_h
+
+#include "vtkRayMarchMapperModule.h" // for export macro
+#include "vtkSmartPointer.h"         // for vtkSmartPointer
+
+class vtkFloatArray;
+class vtkVolumeProperty;
+
+class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchTissuePreset
+{
+public:
+  /// Lower edges of the muscle and bone bands, in normalized density.
+  static constexpr double MuscleEdge = 0.25;
+  static constexpr double BoneEdge = 0.28;
+
+  /// The RGBA of the band a normalized density falls in.
+  static void Classify(double density, double rgba[4]);
+
+  /// An N x 4 table (N = 100 by default, the lab's), entry i at density (i + 0.5) / N.
+  static vtkSmartPointer<vtkFloatArray> CreateLookupTable(int size = 100);
+
+  /**
+   * Colour and scalar-opacity functions over `scalarRange` with steps at the band edges
+   * (each step is two nodes 1e-6 of the range apart). Nearest interpolation is not set:
+   * the property keeps its interpolation type.
+   */
+  static void ApplyToProperty(vtkVolumeProperty* property, const double scalarRange[2]);
+};
+
+#endif

@@ -1,0 +1,485 @@
+// The lab's features in vtkRayMarchVolumeMapper, proven by properties that must hold and,
+// where VTK has the same feature, by comparison with vtkGPUVolumeRayCastMapper.
+#include "RayMarchTestUtilities.h"
+
+#include "vtkRayMarchImageMetrics.h"
+#include "vtkRayMarchNoiseTexture.h"
+#include "vtkRayMarchPhantomSource.h"
+#include "vtkRayMarchTissuePreset.h"
+#include "vtkRayMarchVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace
+{
+constexpr int ImageSize = 128;
+
+vtkSmartPointer<vtkImageData> Phantom(int n, int type = VTK_SHORT)
+{
+  vtkNew<vtkRayMarchPhantomSource> source;
+  source->SetDimensions(n, n, n);
+  source->SetOutputScalarType(type);
+  source->Update();
+  vtkSmartPointer<vtkImageData> image = source->GetOutput();
+  return image;
+}
+
+// A window, a renderer looking obliquely at the volume, one volume.
+struct Stage
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRayMarchVolumeMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkVolumeProperty> Property;
+
+  explicit Stage(vtkImageData* image)
+  {
+    this->Window->SetSize(ImageSize, ImageSize);
+    this->Window->SetMultiSamples(0);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->AddRenderer(this->Renderer);
+    this->Mapper->SetInputData(image);
+    this->Mapper->SetMaximumNumberOfSamples(0);
+    this->Mapper->SetSampleDistance(0.5);
+    this->Property->SetInterpolationTypeToLinear();
+    vtkRayMarchTissuePreset::ApplyToProperty(this->Property, image->GetScalarRange());
+    this->Property->SetScalarOpacityUnitDistance(20.0);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Renderer->ResetCamera();
+    this->Renderer->GetActiveCamera()->Azimuth(30);
+    this->Renderer->GetActiveCamera()->Elevation(20);
+    this->Renderer->ResetCameraClippingRange();
+  }
+
+  std::vector<float> Float()
+  {
+    return raymarch_test::RenderVolumeToFloat(this->Window, this->Renderer, this->Volume);
+  }
+};
+
+// RMSE over all channels of two float images.
+double RMSE(const std::vector<float>& a, const std::vector<float>& b)
+{
+  double sum = 0;
+  for (size_t i = 0; i < a.size(); ++i)
+  {
+    sum += (a[i] - b[i]) * (a[i] - b[i]);
+  }
+  return std::sqrt(sum / a.size());
+}
+
+// Every value finite, in [0, 1], and colour never above alpha (premultiplied).
+::testing::AssertionResult Bounded(const std::vector<float>& rgba)
+{
+  for (size_t p = 0; p < rgba.size(); p += 4)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const float v = rgba[p + c];
+      if (!std::isfinite(v) || v < 0.0f || v > 1.0f)
+      {
+        return ::testing::AssertionFailure() << "pixel " << p / 4 << " channel " << c << " = " << v;
+      }
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      if (rgba[p + c] > rgba[p + 3] + 1e-5f)
+      {
+        return ::testing::AssertionFailure()
+          << "pixel " << p / 4 << " colour " << rgba[p + c] << " above alpha " << rgba[p + 3];
+      }
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+double CoveredShare(const std::vector<float>& rgba)
+{
+  size_t covered = 0;
+  for (size_t p = 3; p < rgba.size(); p += 4)
+  {
+    covered += rgba[p] > 0.0f;
+  }
+  return static_cast<double>(covered) / (rgba.size() / 4);
+}
+}
+
+TEST(LabFeatures, TissueTableHasTheLabsBands)
+{
+  auto table = vtkRayMarchTissuePreset::CreateLookupTable();
+  ASSERT_EQ(table->GetNumberOfTuples(), 100);
+  ASSERT_EQ(table->GetNumberOfComponents(), 4);
+  for (int i = 0; i < 100; ++i)
+  {
+    double rgba[4];
+    table->GetTuple(i, rgba);
+    if (i < 25) // skin [0, 0.25): red, 0.5
+    {
+      EXPECT_EQ(rgba[0], 1.0);
+      EXPECT_EQ(rgba[1], 0.0);
+      EXPECT_EQ(rgba[3], 0.5);
+    }
+    else if (i < 28) // muscle [0.25, 0.28): green, 0.7
+    {
+      EXPECT_EQ(rgba[0], 0.0);
+      EXPECT_EQ(rgba[1], 1.0);
+      EXPECT_FLOAT_EQ(rgba[3], 0.7f);
+    }
+    else // bone: white, 1
+    {
+      EXPECT_EQ(rgba[0] + rgba[1] + rgba[2], 3.0);
+      EXPECT_EQ(rgba[3], 1.0);
+    }
+  }
+}
+
+TEST(LabFeatures, PresetPropertyStepsAtTheBandEdges)
+{
+  vtkNew<vtkVolumeProperty> property;
+  const double range[2] = { -1024, 3071 };
+  vtkRayMarchTissuePreset::ApplyToProperty(property, range);
+  auto at = [&](double d) { return range[0] + d * (range[1] - range[0]); };
+  double rgb[3];
+  property->GetRGBTransferFunction()->GetColor(at(0.2499), rgb);
+  EXPECT_NEAR(rgb[0], 1.0, 1e-6);
+  property->GetRGBTransferFunction()->GetColor(at(0.2501), rgb);
+  EXPECT_NEAR(rgb[1], 1.0, 1e-6);
+  property->GetRGBTransferFunction()->GetColor(at(0.2801), rgb);
+  EXPECT_NEAR(rgb[0] + rgb[1] + rgb[2], 3.0, 1e-6);
+  EXPECT_NEAR(property->GetScalarOpacity()->GetValue(at(0.1)), 0.5, 1e-9);
+  EXPECT_NEAR(property->GetScalarOpacity()->GetValue(at(0.2501)), 0.7, 1e-9);
+  EXPECT_NEAR(property->GetScalarOpacity()->GetValue(at(0.2799)), 0.7, 1e-9);
+  EXPECT_NEAR(property->GetScalarOpacity()->GetValue(at(0.2801)), 1.0, 1e-9);
+}
+
+TEST(LabFeatures, LookupTableMatchesThePresetInBothMappers)
+{
+  // The lab's 1 x 100 table (nearest) in our mapper against the same preset as a property,
+  // in our mapper and in vtkGPUVolumeRayCastMapper.
+  auto image = Phantom(64);
+  Stage stage(image);
+  stage.Mapper->SetClassificationToLookupTable();
+  stage.Mapper->SetLookupTable(vtkRayMarchTissuePreset::CreateLookupTable());
+  auto table = raymarch_test::Capture(stage.Window);
+  stage.Mapper->SetClassificationToTransferFunction();
+  auto property = raymarch_test::Capture(stage.Window);
+  vtkNew<vtkGPUVolumeRayCastMapper> vtk;
+  vtk->SetInputData(image);
+  vtk->SetAutoAdjustSampleDistances(0);
+  vtk->SetSampleDistance(0.5);
+  stage.Volume->SetMapper(vtk);
+  auto vtkImage = raymarch_test::Capture(stage.Window);
+
+  const auto ours = vtkRayMarchImageMetrics::Compare(table, property);
+  const auto theirs = vtkRayMarchImageMetrics::Compare(table, vtkImage);
+  std::cout << "lookup table vs property (ours): " << vtkRayMarchImageMetrics::Format(ours) << "\n"
+            << "lookup table vs property (VTK):  " << vtkRayMarchImageMetrics::Format(theirs)
+            << "\n";
+  // Same bands, same steps: only where a sample lands within 1e-6 of an edge, or between two
+  // entries of VTK's table, can they differ.
+  EXPECT_GE(ours.PSNR, 40.0);
+  EXPECT_GE(ours.Within2, 0.99);
+  EXPECT_GE(theirs.PSNR, 40.0);
+  EXPECT_GE(theirs.Within2, 0.99);
+  EXPECT_GT(ours.Coverage, 0.2);
+}
+
+TEST(LabFeatures, LinearTableFilteringBlursTheEdgesNearestKeepsThem)
+{
+  auto image = Phantom(64);
+  Stage stage(image);
+  stage.Mapper->SetClassificationToLookupTable();
+  stage.Mapper->SetLookupTable(vtkRayMarchTissuePreset::CreateLookupTable());
+  stage.Mapper->SetLookupTableInterpolation(VTK_NEAREST_INTERPOLATION);
+  auto nearest = stage.Float();
+  stage.Mapper->SetLookupTableInterpolation(VTK_LINEAR_INTERPOLATION);
+  auto linear = stage.Float();
+  EXPECT_TRUE(Bounded(nearest));
+  EXPECT_TRUE(Bounded(linear));
+  EXPECT_GT(RMSE(nearest, linear), 1e-4) << "the filtering setting changed nothing";
+}
+
+TEST(LabFeatures, FirstOrderCompositingIsBoundedAtAnyStep)
+{
+  auto image = Phantom(48);
+  for (int classification :
+    { vtkRayMarchVolumeMapper::GRAYSCALE, vtkRayMarchVolumeMapper::LOOKUP_TABLE })
+  {
+    Stage stage(image);
+    stage.Mapper->SetClassification(classification);
+    stage.Mapper->SetLookupTable(vtkRayMarchTissuePreset::CreateLookupTable());
+    stage.Mapper->SetCompositing(vtkRayMarchVolumeMapper::FIRST_ORDER);
+    stage.Property->SetScalarOpacityUnitDistance(1.0);
+    for (double step : { 0.05, 0.5, 2.0, 8.0, 40.0, 500.0 })
+    {
+      stage.Mapper->SetSampleDistance(step);
+      auto rgba = stage.Float();
+      EXPECT_TRUE(Bounded(rgba)) << "classification " << classification << " step " << step;
+      if (step <= 40.0)
+      {
+        EXPECT_GT(CoveredShare(rgba), 0.1) << "step " << step;
+      }
+    }
+  }
+}
+
+TEST(LabFeatures, JitteredFramesAverageTowardsTheSmallStepImage)
+{
+  // Smooth colours, large step: wood-grain aliasing without jitter. The mean of K frames,
+  // each jittered by blue noise rotated by k * golden ratio, approaches the image at a
+  // 16 times smaller step as K grows.
+  auto image = Phantom(64);
+  Stage stage(image);
+  const double* range = image->GetScalarRange();
+  auto s = [&](double d) { return range[0] + d * (range[1] - range[0]); };
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(s(0.0), 0.9, 0.5, 0.3);
+  color->AddRGBPoint(s(1.0), 1.0, 1.0, 1.0);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(s(0.0), 0.0);
+  opacity->AddPoint(s(0.1), 0.05);
+  opacity->AddPoint(s(1.0), 0.3);
+  stage.Property->SetColor(color);
+  stage.Property->SetScalarOpacity(opacity);
+  stage.Property->SetScalarOpacityUnitDistance(1.0);
+
+  stage.Mapper->SetSampleDistance(0.125);
+  const auto reference = stage.Float();
+  stage.Mapper->SetSampleDistance(2.0);
+  const auto plain = stage.Float();
+  stage.Mapper->UseJitteringOn();
+  std::vector<double> errors;
+  std::vector<double> mean(reference.size(), 0.0);
+  const double golden = 0.6180339887498949;
+  int frames = 0;
+  for (int k : { 1, 4, 16 })
+  {
+    for (; frames < k; ++frames)
+    {
+      stage.Mapper->SetJitterRotation(std::fmod(frames * golden, 1.0));
+      const auto frame = stage.Float();
+      for (size_t i = 0; i < frame.size(); ++i)
+      {
+        mean[i] += frame[i];
+      }
+    }
+    std::vector<float> average(mean.size());
+    for (size_t i = 0; i < mean.size(); ++i)
+    {
+      average[i] = static_cast<float>(mean[i] / frames);
+    }
+    errors.push_back(RMSE(average, reference));
+  }
+  std::cout << "RMSE to the small-step image: no jitter " << RMSE(plain, reference)
+            << ", jitter K=1 " << errors[0] << ", K=4 " << errors[1] << ", K=16 " << errors[2]
+            << "\n";
+  EXPECT_LT(errors[1], errors[0]);
+  EXPECT_LT(errors[2], errors[1]);
+  EXPECT_LT(errors[2], 0.5 * errors[0]);
+  EXPECT_LT(errors[2], RMSE(plain, reference));
+}
+
+TEST(LabFeatures, JitterNoiseKinds)
+{
+  auto image = Phantom(48);
+  Stage stage(image);
+  stage.Mapper->SetSampleDistance(1.5);
+  const auto plain = stage.Float();
+  stage.Mapper->UseJitteringOn();
+  stage.Mapper->SetJitterNoise(vtkRayMarchVolumeMapper::BLUE_NOISE);
+  const auto blue = stage.Float();
+  stage.Mapper->SetJitterNoise(vtkRayMarchVolumeMapper::WHITE_NOISE);
+  const auto white = stage.Float();
+  EXPECT_GT(RMSE(blue, plain), 1e-3);
+  EXPECT_GT(RMSE(white, blue), 1e-3);
+  // A user image that is constant (just below 1) offsets every ray by one step, less 2^-24:
+  // the same as no jitter.
+  vtkNew<vtkImageData> user;
+  user->SetDimensions(8, 8, 1);
+  user->AllocateScalars(VTK_FLOAT, 1);
+  user->GetPointData()->GetScalars()->Fill(1.0);
+  stage.Mapper->SetJitterNoise(vtkRayMarchVolumeMapper::USER_NOISE);
+  stage.Mapper->SetJitterNoiseImage(user);
+  const auto constant = stage.Float();
+  EXPECT_LT(RMSE(constant, plain), 1e-4);
+  // A 3D image is refused with an error, and nothing is drawn.
+  vtkNew<vtkImageData> volume;
+  volume->SetDimensions(4, 4, 4);
+  volume->AllocateScalars(VTK_FLOAT, 1);
+  stage.Mapper->SetJitterNoiseImage(volume);
+  testing::internal::CaptureStderr();
+  const auto refused = stage.Float();
+  const std::string messages = testing::internal::GetCapturedStderr();
+  EXPECT_NE(messages.find("jitter noise image must be a 2D"), std::string::npos) << messages;
+  EXPECT_EQ(CoveredShare(refused), 0.0);
+}
+
+TEST(LabFeatures, IsoSurfaceModels)
+{
+  auto image = Phantom(64);
+  Stage stage(image);
+  const double* range = image->GetScalarRange();
+  stage.Property->GetIsoSurfaceValues()->SetValue(0, range[0] + 0.45 * (range[1] - range[0]));
+  stage.Property->ShadeOn();
+  stage.Mapper->SetBlendModeToIsoSurface();
+  stage.Mapper->SetIsoSurfaceModel(vtkRayMarchVolumeMapper::LAB_ISOSURFACE);
+  const auto lab = stage.Float();
+  EXPECT_TRUE(Bounded(lab));
+  // The lab's hit makes the pixel opaque: rays through the bone sphere (d >= 0.45 in its
+  // core and shell) end with alpha 1; the centre pixel looks at it.
+  const size_t centre = 4 * (static_cast<size_t>(ImageSize / 2) * ImageSize + ImageSize / 2);
+  EXPECT_FLOAT_EQ(lab[centre + 3], 1.0f);
+  stage.Mapper->SetIsoSurfaceModel(vtkRayMarchVolumeMapper::VTK_ISOSURFACE);
+  const auto vtk = stage.Float();
+  EXPECT_TRUE(Bounded(vtk));
+  EXPECT_GT(RMSE(lab, vtk), 1e-2);
+  // The gradient step changes the shading.
+  stage.Mapper->SetGradientStep(3.0);
+  EXPECT_GT(RMSE(stage.Float(), vtk), 1e-4);
+}
+
+TEST(LabFeatures, ZeroGradientNeverGivesNaN)
+{
+  // A constant block in a one-voxel shell of air: past the step at the shell, samples (and
+  // with a small h their central differences) lie in the flat interior, gradient zero.
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(16, 16, 16);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  for (int k = 0; k < 16; ++k)
+  {
+    for (int j = 0; j < 16; ++j)
+    {
+      for (int i = 0; i < 16; ++i)
+      {
+        const bool shell = i == 0 || j == 0 || k == 0 || i == 15 || j == 15 || k == 15;
+        image->SetScalarComponentFromDouble(i, j, k, 0, shell ? 0.0 : 5.0);
+      }
+    }
+  }
+  for (int model :
+    { vtkRayMarchVolumeMapper::LAB_ISOSURFACE, vtkRayMarchVolumeMapper::VTK_ISOSURFACE })
+  {
+    Stage stage(image);
+    stage.Property->GetIsoSurfaceValues()->SetValue(0, 2.0);
+    stage.Property->ShadeOn();
+    stage.Mapper->SetBlendModeToIsoSurface();
+    stage.Mapper->SetIsoSurfaceModel(model);
+    for (double h : { 1.0, 1e-4 })
+    {
+      stage.Mapper->SetGradientStep(h);
+      const auto rgba = stage.Float();
+      EXPECT_TRUE(Bounded(rgba)) << "model " << model << " h " << h;
+      EXPECT_GT(CoveredShare(rgba), 0.1);
+    }
+  }
+}
+
+TEST(LabFeatures, WedgeRemovesOnlyWhatIsBehindBothPlanes)
+{
+  // The wedge with two planes equals rendering, unclipped, a copy of the volume whose
+  // voxels behind both planes are air (up to the half voxel at the cut).
+  auto image = Phantom(64);
+  vtkNew<vtkPlane> a, b;
+  a->SetOrigin(31.5, 31.5, 40);
+  a->SetNormal(0.3, 0, -1);
+  b->SetOrigin(31.5, 31.5, 40);
+  b->SetNormal(-0.3, 0.2, -1);
+  // Removed where both n.(x - o) < 0: the top of the phantom, a wedge.
+  auto masked = vtkSmartPointer<vtkImageData>::New();
+  masked->DeepCopy(image);
+  vtkDataArray* scalars = masked->GetPointData()->GetScalars();
+  const double air = image->GetScalarRange()[0];
+  for (vtkIdType id = 0; id < masked->GetNumberOfPoints(); ++id)
+  {
+    double x[3];
+    masked->GetPoint(id, x);
+    if (a->EvaluateFunction(x) < 0 && b->EvaluateFunction(x) < 0)
+    {
+      scalars->SetComponent(id, 0, air);
+    }
+  }
+  // Air is transparent here (the lab's preset colours it).
+  auto airClear = [](Stage& stage)
+  {
+    const double* range = stage.Mapper->GetInput()->GetScalarRange();
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(range[0], 0.0);
+    opacity->AddPoint(range[0] + 0.1 * (range[1] - range[0]), 0.3);
+    opacity->AddPoint(range[1], 1.0);
+    stage.Property->SetScalarOpacity(opacity);
+  };
+  Stage clipped(image);
+  airClear(clipped);
+  clipped.Mapper->AddClippingPlane(a);
+  clipped.Mapper->AddClippingPlane(b);
+  clipped.Mapper->SetClipMode(vtkRayMarchVolumeMapper::CLIP_WEDGE);
+  auto wedge = raymarch_test::Capture(clipped.Window);
+  // One plane alone, in VTK's mode, removes more than the wedge does.
+  clipped.Mapper->RemoveAllClippingPlanes();
+  clipped.Mapper->AddClippingPlane(a);
+  clipped.Mapper->SetClipMode(vtkRayMarchVolumeMapper::CLIP_ALL_PLANES);
+  auto onePlane = raymarch_test::Capture(clipped.Window);
+  Stage reference(masked);
+  airClear(reference);
+  auto expected = raymarch_test::Capture(reference.Window);
+  const std::string dir = raymarch_test::OutputDirectory();
+  raymarch_test::WritePNG(wedge, dir + "/Lab-wedge.png");
+  raymarch_test::WritePNG(expected, dir + "/Lab-wedge-expected.png");
+  raymarch_test::WritePNG(onePlane, dir + "/Lab-wedge-one-plane.png");
+  const auto m = vtkRayMarchImageMetrics::Compare(wedge, expected);
+  std::cout << "wedge vs masked volume: " << vtkRayMarchImageMetrics::Format(m) << "\n";
+  EXPECT_GE(m.PSNR, 30.0);
+  EXPECT_GE(m.Within2, 0.95);
+  EXPECT_LT(vtkRayMarchImageMetrics::Compare(onePlane, expected).PSNR, m.PSNR - 3.0);
+  // The wedge needs two planes.
+  clipped.Mapper->SetClipMode(vtkRayMarchVolumeMapper::CLIP_WEDGE);
+  testing::internal::CaptureStderr();
+  raymarch_test::Capture(clipped.Window);
+  EXPECT_NE(
+    testing::internal::GetCapturedStderr().find("needs two clipping planes"), std::string::npos);
+}
+
+TEST(LabFeatures, SwitchingFeaturesAtRunTimeMatchesFreshMappers)
+{
+  // One mapper toggled through settings renders what a fresh mapper with those settings does.
+  auto image = Phantom(48);
+  auto apply = [](vtkRayMarchVolumeMapper* m, int variant)
+  {
+    m->SetClassification(variant % 3);
+    m->SetLookupTable(vtkRayMarchTissuePreset::CreateLookupTable());
+    m->SetCompositing((variant / 3) % 2);
+    m->SetUseJittering((variant / 2) % 2);
+  };
+  Stage toggled(image);
+  for (int variant : { 0, 5, 1, 4, 2, 3, 0 })
+  {
+    apply(toggled.Mapper, variant);
+    const auto a = toggled.Float();
+    Stage fresh(image);
+    apply(fresh.Mapper, variant);
+    const auto b = fresh.Float();
+    EXPECT_EQ(RMSE(a, b), 0.0) << "variant " << variant;
+  }
+}
