@@ -71,3 +71,17 @@ target_link_libraries(RayMarchLabTests PRIVATE RayMarch::Mapper raymarch_test_ut
 vtk_module_autoinit(TARGETS RayMarchLabTests MODULES VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2)
 gtest_discover_tests(RayMarchLabTests TEST_PREFIX "Lab." PROPERTIES LABELS "render;lab" TIMEOUT 180)
+
+# Regression images of the lab's feature combinations on the trunk CT (baselines looked at).
+add_executable(TestLabGallery Cxx/TestLabGallery.cxx)
+target_link_libraries(TestLabGallery PRIVATE RayMarch::Mapper raymarch_test_utilities
+  VTK::IOImage)
+target_compile_definitions(TestLabGallery PRIVATE
+  RAYMARCH_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
+vtk_module_autoinit(TARGETS TestLabGallery MODULES VTK::RenderingOpenGL2)
+foreach (scene IN ITEMS jitter-clip-tf-iso jitter-clip-iso jitter-clip-tf clip-tf-iso)
+  add_test(NAME Gallery.${scene} COMMAND TestLabGallery ${scene})
+  set_tests_properties(Gallery.${scene} PROPERTIES
+    LABELS "render;lab;realdata;regression" TIMEOUT 120 SKIP_RETURN_CODE 77
+    ENVIRONMENT "RAYMARCH_TEST_OUTPUT=${raymarch_test_output}")
+endforeach ()
