@@ -52,6 +52,38 @@ vtk_module_build(
   VERSION             "${PROJECT_VERSION}"
   SOVERSION           "1")
 
+# Step 3b: Python wrappers with VTK's own wrapping, as the package "raymarch" beside Debian's
+# vtkmodules (build tree: lib/python3/dist-packages; install: the same under the prefix).
+option(RAYMARCH_WRAP_PYTHON "Wrap the module for VTK's Python (needs python3-vtk9, python3-dev)" ON)
+if (RAYMARCH_WRAP_PYTHON)
+  if (NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    # Debian's interpreter is the one with Debian's VTK bindings.
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python with VTK's bindings")
+  endif ()
+  find_package(Python3 3.7 REQUIRED COMPONENTS Interpreter Development)
+  set(RAYMARCH_PYTHON_SITE "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+  vtk_module_wrap_python(
+    MODULES             ${raymarch_modules}
+    TARGET              RayMarch::Python
+    PYTHON_PACKAGE      raymarch
+    MODULE_DESTINATION  "${RAYMARCH_PYTHON_SITE}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/RayMarch"
+    INSTALL_EXPORT      RayMarchPython
+    INSTALL_HEADERS     OFF
+    BUILD_STATIC        OFF)
+  # Installed, the compiled module finds the library three folders up (lib/).
+  if (TARGET vtkRayMarchMapperPython AND NOT APPLE AND NOT WIN32)
+    set_target_properties(vtkRayMarchMapperPython PROPERTIES
+      INSTALL_RPATH "$ORIGIN/../../..")
+  endif ()
+  # The package's __init__.py, in the build tree and installed.
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Wrapping/Python/raymarch/__init__.py"
+    "${CMAKE_BINARY_DIR}/${RAYMARCH_PYTHON_SITE}/raymarch/__init__.py" COPYONLY)
+  install(FILES "${CMAKE_CURRENT_SOURCE_DIR}/Wrapping/Python/raymarch/__init__.py"
+    DESTINATION "${RAYMARCH_PYTHON_SITE}/raymarch")
+endif ()
+
 # Step 4: the package's config file, so that find_package(RayMarch) works after install.
 include(CMakePackageConfigHelpers)
 configure_package_config_file(

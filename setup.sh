@@ -14,7 +14,7 @@ readonly PACKAGES=(
   libvtk9-dev                 # VTK 9.1 (C++)
   xvfb xauth libgl1-mesa-dri  # off-screen OpenGL (Xvfb + Mesa llvmpipe)
   libgtest-dev libbenchmark-dev libimgui-dev
-  python3-vtk9 python3-pytest # Python checks
+  python3-vtk9 python3-pytest python3-dev # the Python module and its tests
   invesalius-examples         # the default CT (Cranium.inv3, GPL-2)
   clang-format
 )

@@ -1,16 +1,10 @@
 # The RayMarch::Mapper module: the mapper, the small classes it is made of, and its GLSL.
 set(classes
-  vtkRayMarchImageMetrics
-  vtkRayMarchNoiseTexture
   vtkRayMarchPhantomSource
-  vtkRayMarchRaySetup
-  vtkRayMarchShaderComposer
   vtkRayMarchTissuePreset
-  vtkRayMarchTransferFunctionTable
-  vtkRayMarchVolumeMapper
-  vtkRayMarchVolumeTexture)
+  vtkRayMarchVolumeMapper)
 
-set(headers
+set(nowrap_headers
   vtkRayMarchFeatureSet.h)
 
 # Every GLSL file under glsl/ becomes a C string (raymarch_<name>.h / .cxx) at build time.
@@ -29,8 +23,18 @@ foreach (glsl_file IN LISTS glsl_files)
   list(APPEND glsl_headers "${glsl_header}")
 endforeach ()
 
+# Plain C++ helpers that VTK's wrappers (Python) cannot and need not reach.
+set(nowrap_classes
+  vtkRayMarchImageMetrics
+  vtkRayMarchNoiseTexture
+  vtkRayMarchRaySetup
+  vtkRayMarchShaderComposer
+  vtkRayMarchTransferFunctionTable
+  vtkRayMarchVolumeTexture)
+
 vtk_module_add_module(RayMarch::Mapper
   CLASSES         ${classes}
-  HEADERS         ${headers}
+  NOWRAP_CLASSES  ${nowrap_classes}
+  NOWRAP_HEADERS  ${nowrap_headers}
   SOURCES         ${glsl_sources}
   PRIVATE_HEADERS ${glsl_headers})

@@ -3,10 +3,13 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+
+vtkStandardNewMacro(vtkRayMarchTissuePreset);
 
 //------------------------------------------------------------------------------
 void vtkRayMarchTissuePreset::Classify(double density, double rgba[4])
@@ -28,8 +31,15 @@ void vtkRayMarchTissuePreset::Classify(double density, double rgba[4])
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkFloatArray> vtkRayMarchTissuePreset::CreateLookupTable(int size)
 {
-  size = std::max(size, 1);
   auto table = vtkSmartPointer<vtkFloatArray>::New();
+  FillLookupTable(table, size);
+  return table;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchTissuePreset::FillLookupTable(vtkFloatArray* table, int size)
+{
+  size = std::max(size, 1);
   table->SetName("lab tissue preset");
   table->SetNumberOfComponents(4);
   table->SetNumberOfTuples(size);
@@ -39,7 +49,6 @@ vtkSmartPointer<vtkFloatArray> vtkRayMarchTissuePreset::CreateLookupTable(int si
     Classify((i + 0.5) / size, rgba);
     table->SetTuple(i, rgba);
   }
-  return table;
 }
 
 //------------------------------------------------------------------------------

@@ -2,6 +2,8 @@
  * @class   vtkRayMarchTissuePreset
  * @brief   The lab's tissue transfer function, as a raw lookup table and as a vtkVolumeProperty.
  *
+ * Only static functions; a vtkObject so that VTK's wrappers reach them (Python).
+ *
  * On the normalized density d in [0, 1] (the scalar normalized by its range):
  *
  * | band   | densities      | colour        | alpha |
@@ -19,24 +21,36 @@
 #ifndef vtkRayMarchTissuePreset_h
 #define vtkRayMarchTissuePreset_h
 
+#include "vtkObject.h"
 #include "vtkRayMarchMapperModule.h" // for export macro
 #include "vtkSmartPointer.h"         // for vtkSmartPointer
 
 class vtkFloatArray;
 class vtkVolumeProperty;
 
-class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchTissuePreset
+class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchTissuePreset : public vtkObject
 {
 public:
+  static vtkRayMarchTissuePreset* New();
+  vtkTypeMacro(vtkRayMarchTissuePreset, vtkObject);
+
   /// Lower edges of the muscle and bone bands, in normalized density.
   static constexpr double MuscleEdge = 0.25;
   static constexpr double BoneEdge = 0.28;
+  static double GetMuscleEdge() { return MuscleEdge; }
+  static double GetBoneEdge() { return BoneEdge; }
 
   /// The RGBA of the band a normalized density falls in.
   static void Classify(double density, double rgba[4]);
 
-  /// An N x 4 table (N = 100 by default, the lab's), entry i at density (i + 0.5) / N.
+  /// Fill `table` with N x 4 entries (N = 100 by default, the lab's), entry i at density
+  /// (i + 0.5) / N.
+  static void FillLookupTable(vtkFloatArray* table, int size = 100);
+
+#ifndef __VTK_WRAP__
+  /// FillLookupTable into a new array.
   static vtkSmartPointer<vtkFloatArray> CreateLookupTable(int size = 100);
+#endif
 
   /**
    * Colour and scalar-opacity functions over `scalarRange` with steps at the band edges
@@ -44,6 +58,14 @@ public:
    * the property keeps its interpolation type.
    */
   static void ApplyToProperty(vtkVolumeProperty* property, const double scalarRange[2]);
+
+protected:
+  vtkRayMarchTissuePreset() = default;
+  ~vtkRayMarchTissuePreset() override = default;
+
+private:
+  vtkRayMarchTissuePreset(const vtkRayMarchTissuePreset&) = delete;
+  void operator=(const vtkRayMarchTissuePreset&) = delete;
 };
 
 #endif

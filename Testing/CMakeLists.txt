@@ -85,3 +85,15 @@ foreach (scene IN ITEMS jitter-clip-tf-iso jitter-clip-iso jitter-clip-tf clip-t
     LABELS "render;lab;realdata;regression" TIMEOUT 120 SKIP_RETURN_CODE 77
     ENVIRONMENT "RAYMARCH_TEST_OUTPUT=${raymarch_test_output}")
 endforeach ()
+
+# Python: the wrapped module from Debian's /usr/bin/python3 with pytest.
+if (RAYMARCH_WRAP_PYTHON)
+  add_executable(RenderPythonScene Cxx/RenderPythonScene.cxx)
+  target_link_libraries(RenderPythonScene PRIVATE RayMarch::Mapper raymarch_test_utilities)
+  vtk_module_autoinit(TARGETS RenderPythonScene MODULES VTK::RenderingOpenGL2)
+  add_test(NAME Python.raymarch
+    COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  set_tests_properties(Python.raymarch PROPERTIES LABELS "python;render" TIMEOUT 120
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/${RAYMARCH_PYTHON_SITE};RAYMARCH_CPP_SCENE=$<TARGET_FILE:RenderPythonScene>")
+endif ()
