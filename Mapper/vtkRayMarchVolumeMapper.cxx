@@ -24,6 +24,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkPlaneCollection.h"
+#include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -55,6 +56,7 @@ public:
   vtkSmartPointer<vtkOpenGLVertexArrayObject> Quad;
   vtkSmartPointer<vtkOpenGLBufferObject> QuadBuffer;
   vtkShaderProgram* QuadProgram = nullptr; // the program the quad's attributes are bound to
+  vtkShaderProgram* LastProgram = nullptr;
   vtkOpenGLRenderWindow* Window = nullptr; // the window all of the above live in
   std::string FragmentShader;
   std::string VertexShader;
@@ -84,6 +86,7 @@ public:
     this->Quad = nullptr;
     this->QuadBuffer = nullptr;
     this->QuadProgram = nullptr;
+    this->LastProgram = nullptr;
     this->Window = nullptr;
   }
 };
@@ -104,6 +107,23 @@ std::array<float, N * N> ColumnMajor(const double* rowMajor)
   }
   return out;
 }
+}
+
+// Whether anything else in the renderer may have drawn opaque geometry before the volume:
+// only then is the depth buffer copied and read.
+bool SceneHasOtherProps(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkPropCollection* props = ren->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    if (prop != vol && prop->GetVisibility() && !vtkVolume::SafeDownCast(prop))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -157,6 +177,12 @@ int vtkRayMarchVolumeMapper::GetVolumeUploadCount() const
 int vtkRayMarchVolumeMapper::GetTableBuildCount() const
 {
   return this->Internals->Table.GetBuildCount();
+}
+
+//------------------------------------------------------------------------------
+vtkShaderProgram* vtkRayMarchVolumeMapper::GetLastShaderProgram() const
+{
+  return this->Internals->LastProgram;
 }
 
 //------------------------------------------------------------------------------
@@ -263,7 +289,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   features.TransferFunction = this->Classification != GRAYSCALE;
   features.OpacityCorrected = this->Compositing == OPACITY_CORRECTED;
   features.Jitter = this->UseJittering != 0;
-  features.OpaqueDepth = true;
+  features.OpaqueDepth = SceneHasOtherProps(ren, vol);
   if (this->ClipMode == CLIP_WEDGE && planeCount > 0)
   {
     if (planeCount < 2)
@@ -326,6 +352,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro("the ray-marching shader did not compile or link (see the messages above)");
     return;
   }
+  in.LastProgram = program;
 
   // Opacity of one step: r = SampleDistance / ScalarOpacityUnitDistance. VTK's isosurface
   // crossings use the table's opacity as it is.

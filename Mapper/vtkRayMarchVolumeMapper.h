@@ -219,11 +219,14 @@ public:
   ///@{
   /**
    * What the mapper did, for tests and benchmarks: how many times the volume texture and
-   * the transfer-function table were uploaded, and the last composed fragment shader.
+   * the transfer-function table were uploaded, the last composed fragment shader and its
+   * program.
    */
   int GetVolumeUploadCount() const;
   int GetTableBuildCount() const;
   const char* GetLastFragmentShaderSource() const;
+  /// The program of the last frame, owned by the window's shader cache (one per variant).
+  vtkShaderProgram* GetLastShaderProgram() const;
   ///@}
 
 protected:

@@ -47,7 +47,7 @@ gtest_discover_tests(RayMarchUnitTests PROPERTIES LABELS unit TIMEOUT 60)
 # The mapper's behaviour in a real window (needs a display: ctest runs under xvfb-run).
 add_executable(RayMarchRenderTests Cxx/TestMapperBehaviour.cxx)
 target_link_libraries(RayMarchRenderTests PRIVATE RayMarch::Mapper raymarch_test_utilities
-  GTest::gtest GTest::gtest_main VTK::RenderingOpenGL2 VTK::glew VTK::opengl)
+  GTest::gtest GTest::gtest_main VTK::RenderingOpenGL2 VTK::FiltersSources VTK::glew VTK::opengl)
 vtk_module_autoinit(TARGETS RayMarchRenderTests MODULES VTK::RenderingOpenGL2)
 gtest_discover_tests(RayMarchRenderTests TEST_PREFIX "Render." PROPERTIES LABELS render TIMEOUT 120)
 

@@ -5,6 +5,7 @@
 #include "vtkRayMarchPhantomSource.h"
 #include "vtkRayMarchVolumeMapper.h"
 
+#include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -16,15 +17,20 @@
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkSphereSource.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -222,7 +228,7 @@ TEST(MapperBehaviour, UploadsOnlyOnChange)
 {
   auto image = Phantom(24);
   Stage stage(image);
-  for (int i = 0; i < 10; ++i)
+  for (int i = 0; i < 100; ++i)
   {
     stage.Window->Render();
   }
@@ -243,6 +249,52 @@ TEST(MapperBehaviour, UploadsOnlyOnChange)
   stage.Window->Render();
   EXPECT_EQ(stage.Mapper->GetVolumeUploadCount(), 2);
   EXPECT_EQ(stage.Mapper->GetTableBuildCount(), 2);
+}
+
+TEST(MapperBehaviour, EachShaderVariantIsCompiledOnce)
+{
+  // Switching features back and forth reuses each variant's program from VTK's cache.
+  auto image = Phantom(24);
+  Stage stage(image);
+  std::vector<vtkShaderProgram*> programs;
+  for (int round = 0; round < 2; ++round)
+  {
+    for (int variant = 0; variant < 4; ++variant)
+    {
+      stage.Mapper->SetUseJittering(variant & 1);
+      stage.Mapper->SetClassification((variant & 2) ? vtkRayMarchVolumeMapper::GRAYSCALE
+                                                    : vtkRayMarchVolumeMapper::TRANSFER_FUNCTION);
+      stage.Window->Render();
+      ASSERT_NE(stage.Mapper->GetLastShaderProgram(), nullptr);
+      if (round == 0)
+      {
+        programs.push_back(stage.Mapper->GetLastShaderProgram());
+      }
+      else
+      {
+        EXPECT_EQ(stage.Mapper->GetLastShaderProgram(), programs[variant]) << variant;
+      }
+    }
+  }
+  EXPECT_EQ(std::set<vtkShaderProgram*>(programs.begin(), programs.end()).size(), 4u);
+}
+
+TEST(MapperBehaviour, DepthIsReadOnlyWithOtherProps)
+{
+  auto image = Phantom(24);
+  Stage stage(image);
+  stage.Window->Render();
+  EXPECT_EQ(std::string(stage.Mapper->GetLastFragmentShaderSource()).find("in_opaqueDepth"),
+    std::string::npos);
+  vtkNew<vtkActor> actor;
+  vtkNew<vtkPolyDataMapper> polyMapper;
+  vtkNew<vtkSphereSource> sphere;
+  polyMapper->SetInputConnection(sphere->GetOutputPort());
+  actor->SetMapper(polyMapper);
+  stage.Renderer->AddActor(actor);
+  stage.Window->Render();
+  EXPECT_NE(std::string(stage.Mapper->GetLastFragmentShaderSource()).find("in_opaqueDepth"),
+    std::string::npos);
 }
 
 TEST(MapperBehaviour, SecondWindowAndRelease)

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -98,4 +100,125 @@ TEST(ShaderComposer, ReplaceHookOnlyTouchesItsLine)
   EXPECT_EQ(source, "a\ncode\nb\n");
   EXPECT_FALSE(vtkRayMarchShaderComposer::ReplaceHook(source, "Y", "other\n"));
   EXPECT_EQ(source, "a\ncode\nb\n");
+}
+
+namespace
+{
+// Every feature set the mapper can ask for.
+std::vector<vtkRayMarchFeatureSet> AllFeatureSets()
+{
+  using Blend = vtkRayMarchFeatureSet::BlendKind;
+  std::vector<vtkRayMarchFeatureSet> all;
+  for (int bits = 0; bits < 64; ++bits)
+  {
+    for (Blend blend : { Blend::Composite, Blend::IsoSurfaceVTK, Blend::IsoSurfaceLab })
+    {
+      for (int planes : { 0, 1, 8 })
+      {
+        vtkRayMarchFeatureSet f;
+        f.TransferFunction = bits & 1;
+        f.OpacityCorrected = (bits & 2) || blend == Blend::IsoSurfaceVTK;
+        f.Jitter = bits & 4;
+        f.OpaqueDepth = bits & 8;
+        f.Shading = (bits & 16) || blend == Blend::IsoSurfaceLab;
+        f.Wedge = (bits & 32) && planes == 0;
+        f.ClippingPlanes = f.Wedge ? 0 : planes;
+        f.Blend = blend;
+        f.IsoValues = blend == Blend::Composite ? 0 : (bits % 3) + 1;
+        all.push_back(f);
+      }
+    }
+  }
+  return all;
+}
+
+// The names declared "uniform <type> <name>..." in a GLSL source.
+std::vector<std::string> UniformNames(const std::string& source)
+{
+  std::vector<std::string> names;
+  std::string::size_type at = 0;
+  while ((at = source.find("\nuniform ", at)) != std::string::npos)
+  {
+    const auto typeEnd = source.find(' ', at + 9);
+    auto nameEnd = source.find_first_of(";[", typeEnd + 1);
+    names.push_back(source.substr(typeEnd + 1, nameEnd - typeEnd - 1));
+    at = nameEnd;
+  }
+  return names;
+}
+
+size_t Count(const std::string& source, const std::string& word)
+{
+  size_t count = 0;
+  for (auto at = source.find(word); at != std::string::npos; at = source.find(word, at + 1))
+  {
+    ++count;
+  }
+  return count;
+}
+}
+
+TEST(ShaderComposer, NoVariantDeclaresAnUnusedUniform)
+{
+  for (const auto& features : AllFeatureSets())
+  {
+    const std::string fs = vtkRayMarchShaderComposer::FragmentShader(features);
+    ASSERT_GE(UniformNames(fs).size(), 8u) << "the uniform parser found nothing";
+    for (const std::string& name : UniformNames(fs))
+    {
+      EXPECT_GE(Count(fs, name), 2u) << name << " is declared but never used";
+    }
+  }
+}
+
+TEST(ShaderComposer, NoGradientCodeWithoutShading)
+{
+  vtkRayMarchFeatureSet features;
+  features.Shading = false;
+  const std::string plain = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_FALSE(Has(plain, "computeGradient"));
+  EXPECT_FALSE(Has(plain, "in_gradientStepTC"));
+  EXPECT_FALSE(Has(plain, "in_shading"));
+  features.Shading = true;
+  const std::string shaded = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_TRUE(Has(shaded, "computeGradient"));
+  EXPECT_TRUE(Has(shaded, "uniform vec4 in_shading;"));
+}
+
+TEST(ShaderComposer, IsoSurfaceAndWedgeOnlyWhenAsked)
+{
+  vtkRayMarchFeatureSet features;
+  const std::string composite = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_FALSE(Has(composite, "in_isoValues"));
+  EXPECT_FALSE(Has(composite, "in_wedgePlanesTC"));
+  features.Blend = vtkRayMarchFeatureSet::BlendKind::IsoSurfaceVTK;
+  features.IsoValues = 2;
+  const std::string iso = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_TRUE(Has(iso, "#define RAYMARCH_NUMBER_OF_ISO_VALUES 2\n"));
+  EXPECT_TRUE(Has(iso, "in_isoValues"));
+  features.Blend = vtkRayMarchFeatureSet::BlendKind::Composite;
+  features.Wedge = true;
+  EXPECT_TRUE(Has(vtkRayMarchShaderComposer::FragmentShader(features), "in_wedgePlanesTC"));
+}
+
+TEST(ShaderComposer, EveryFeatureSetGivesItsOwnSource)
+{
+  // Different feature sets never share a source (so the cache cannot mix them up), and
+  // composing twice gives the same text (so the cache compiles each variant once).
+  const auto all = AllFeatureSets();
+  std::set<std::string> sources;
+  size_t distinct = 0;
+  for (size_t i = 0; i < all.size(); ++i)
+  {
+    bool seen = false;
+    for (size_t j = 0; j < i && !seen; ++j)
+    {
+      seen = all[j] == all[i];
+    }
+    distinct += !seen;
+    sources.insert(vtkRayMarchShaderComposer::FragmentShader(all[i]));
+    EXPECT_EQ(vtkRayMarchShaderComposer::FragmentShader(all[i]),
+      vtkRayMarchShaderComposer::FragmentShader(all[i]));
+  }
+  EXPECT_EQ(sources.size(), distinct);
 }
