@@ -38,28 +38,27 @@ struct vtkRayMarchFeatureSet
   int IsoValues = 0;
   /// Gradient shading (the property's Shade, or the lab's isosurface).
   bool Shading = false;
+  /// Bisection steps that refine each isosurface hit (0: none, as VTK).
+  int RefinementSteps = 0;
+  /// The first isosurface hit writes the depth buffer.
+  bool IsoSurfaceDepth = false;
 
-  bool operator==(const vtkRayMarchFeatureSet& o) const
+  /// Every member, once: what equality (and so the shader cache) keys on.
+  auto Tie() const
   {
     return std::tie(this->TransferFunction,
-             this->OpacityCorrected,
-             this->Jitter,
-             this->ClippingPlanes,
-             this->Wedge,
-             this->OpaqueDepth,
-             this->Blend,
-             this->IsoValues,
-             this->Shading) ==
-      std::tie(o.TransferFunction,
-        o.OpacityCorrected,
-        o.Jitter,
-        o.ClippingPlanes,
-        o.Wedge,
-        o.OpaqueDepth,
-        o.Blend,
-        o.IsoValues,
-        o.Shading);
+      this->OpacityCorrected,
+      this->Jitter,
+      this->ClippingPlanes,
+      this->Wedge,
+      this->OpaqueDepth,
+      this->Blend,
+      this->IsoValues,
+      this->Shading,
+      this->RefinementSteps,
+      this->IsoSurfaceDepth);
   }
+  bool operator==(const vtkRayMarchFeatureSet& o) const { return this->Tie() == o.Tie(); }
   bool operator!=(const vtkRayMarchFeatureSet& o) const { return !(*this == o); }
 };
 

@@ -15,10 +15,14 @@
 #include "raymarch_glsl_depth_none.h"
 #include "raymarch_glsl_depth_opaque.h"
 #include "raymarch_glsl_gradient.h"
+#include "raymarch_glsl_hit_depth.h"
+#include "raymarch_glsl_hit_none.h"
 #include "raymarch_glsl_jitter_noise.h"
 #include "raymarch_glsl_jitter_none.h"
 #include "raymarch_glsl_raymarch_fs.h"
 #include "raymarch_glsl_raymarch_vs.h"
+#include "raymarch_glsl_refine_bisection.h"
+#include "raymarch_glsl_refine_none.h"
 #include "raymarch_glsl_shade_lab.h"
 #include "raymarch_glsl_shade_vtk.h"
 #include "raymarch_glsl_shading_off.h"
@@ -97,6 +101,19 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
     blend = raymarch_glsl_blend_isosurface_lab;
   }
 
+  // Isosurface hits: refinement, then what the first hit does to the depth buffer.
+  std::string hit = features.IsoSurfaceDepth ? raymarch_glsl_hit_depth : raymarch_glsl_hit_none;
+  if (isoSurface)
+  {
+    std::string refine = raymarch_glsl_refine_none;
+    if (features.RefinementSteps > 0)
+    {
+      refine = "#define RAYMARCH_REFINEMENT_STEPS " + std::to_string(features.RefinementSteps) +
+        "\n" + raymarch_glsl_refine_bisection;
+    }
+    hit = refine + hit;
+  }
+
   std::string fs = raymarch_glsl_raymarch_fs;
   bool ok = true;
   ok &= ReplaceHook(fs, "Defines", defines);
@@ -115,6 +132,7 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   ok &= ReplaceHook(
     fs, "Depth", features.OpaqueDepth ? raymarch_glsl_depth_opaque : raymarch_glsl_depth_none);
   ok &= ReplaceHook(fs, "Shading", shading);
+  ok &= ReplaceHook(fs, "Hit", hit);
   ok &= ReplaceHook(fs, "Blend", blend);
   assert(ok && "raymarch_fs.glsl lost one of its hooks");
   (void)ok;

@@ -333,6 +333,12 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       features.OpacityCorrected = true; // crossings composite with "over", no step opacity
     }
     features.IsoValues = static_cast<int>(isoValues.size());
+    features.RefinementSteps = this->IsoSurfaceRefinementSteps;
+    if (this->RenderIsoSurfaceDepth)
+    {
+      features.IsoSurfaceDepth = true;
+      features.OpaqueDepth = true; // rays without a hit write back the depth that was there
+    }
   }
   else
   {
@@ -477,6 +483,13 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     this->SetShadingUniforms(program, ren, property, image, rays);
   }
+  if (features.IsoSurfaceDepth)
+  {
+    double inverse[16];
+    vtkMatrix4x4::Invert(rays.NDCToTC.data(), inverse);
+    const auto columns = ColumnMajor<4>(inverse);
+    program->SetUniformMatrix4x4("in_tcToNDC", const_cast<float*>(columns.data()));
+  }
 
   // Textures.
   in.Volume.GetTexture()->Activate();
@@ -532,11 +545,22 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
   vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
   vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
   state->vtkglEnable(GL_BLEND);
-  state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_CULL_FACE);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  state->vtkglDepthMask(GL_FALSE);
+  if (features.IsoSurfaceDepth)
+  {
+    // Depth writes need the depth test on; ALWAYS lets the shader's gl_FragDepth through.
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_ALWAYS);
+    state->vtkglDepthMask(GL_TRUE);
+  }
+  else
+  {
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDepthMask(GL_FALSE);
+  }
   glDrawArrays(GL_TRIANGLES, 0, 6);
   in.Quad->Release();
 
@@ -624,6 +648,8 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "JitterRotation: " << this->JitterRotation << "\n";
   os << indent << "IsoSurfaceModel: " << this->IsoSurfaceModel << "\n";
   os << indent << "GradientStep: " << this->GradientStep << "\n";
+  os << indent << "IsoSurfaceRefinementSteps: " << this->IsoSurfaceRefinementSteps << "\n";
+  os << indent << "RenderIsoSurfaceDepth: " << this->RenderIsoSurfaceDepth << "\n";
   os << indent << "ClipMode: " << this->ClipMode << "\n";
   os << indent << "VTKCompatibleClipping: " << this->VTKCompatibleClipping << "\n";
 }

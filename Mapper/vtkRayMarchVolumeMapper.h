@@ -190,6 +190,27 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Refine each isosurface hit by this many bisections of the step that brackets the
+   * crossing (Hadwiger et al. 2005); the gradient is then taken at the refined point.
+   * 0 (default) shades at the sample after the crossing, as VTK 9.1 does (hit error up to
+   * one step); n steps leave at most step / 2^(n + 1). Clamped to [0, 16].
+   */
+  vtkSetClampMacro(IsoSurfaceRefinementSteps, int, 0, 16);
+  vtkGetMacro(IsoSurfaceRefinementSteps, int);
+  ///@}
+
+  ///@{
+  /**
+   * Write the depth of each ray's first isosurface hit into the depth buffer (rays without
+   * a hit keep the depth that was there). Off by default, as VTK.
+   */
+  vtkSetMacro(RenderIsoSurfaceDepth, vtkTypeBool);
+  vtkGetMacro(RenderIsoSurfaceDepth, vtkTypeBool);
+  vtkBooleanMacro(RenderIsoSurfaceDepth, vtkTypeBool);
+  ///@}
+
+  ///@{
   /** How the clipping planes cut: CLIP_ALL_PLANES (VTK's, default) or CLIP_WEDGE. */
   vtkSetClampMacro(ClipMode, int, CLIP_ALL_PLANES, CLIP_WEDGE);
   vtkGetMacro(ClipMode, int);
@@ -243,6 +264,8 @@ protected:
   double JitterRotation = 0.0;
   int IsoSurfaceModel = VTK_ISOSURFACE;
   double GradientStep = 1.0;
+  int IsoSurfaceRefinementSteps = 0;
+  vtkTypeBool RenderIsoSurfaceDepth = 0;
   int ClipMode = CLIP_ALL_PLANES;
   vtkTypeBool VTKCompatibleClipping = 0;
 

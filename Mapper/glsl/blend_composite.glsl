@@ -1,5 +1,5 @@
 // Composite blend: every sample is classified and composited front to back.
-bool blendSample(vec3 posTC, float density, bool firstSample, inout vec4 color)
+bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec4 color)
 {
   composite(color, classify(density));
   return true;

@@ -3,11 +3,14 @@
 // when the density leaves its bracket between two samples, the crossed value s is
 // classified (colour and opacity at s, opacity not corrected), shaded with the gradient at
 // the current sample, and composited front to back. The ray goes on through further
-// crossings. Hits are not refined: the position error is up to one step.
+// crossings. VTK does not refine hits (position error up to one step); refineHit() may
+// (refine_bisection.glsl), then the gradient is taken at the refined position.
 uniform float in_isoValues[RAYMARCH_NUMBER_OF_ISO_VALUES + 2];
 int g_isoIndex;
+float g_previousT;
+float g_previousDensity;
 
-bool blendSample(vec3 posTC, float density, bool firstSample, inout vec4 color)
+bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec4 color)
 {
   if (firstSample)
   {
@@ -21,6 +24,8 @@ bool blendSample(vec3 posTC, float density, bool firstSample, inout vec4 color)
     {
       --g_isoIndex;
     }
+    g_previousT = t;
+    g_previousDensity = density;
     return true;
   }
   g_isoIndex = clamp(g_isoIndex, 0, RAYMARCH_NUMBER_OF_ISO_VALUES);
@@ -40,9 +45,13 @@ bool blendSample(vec3 posTC, float density, bool firstSample, inout vec4 color)
   }
   if (hit)
   {
+    float tHit = refineHit(g_previousT, g_previousDensity, t, density, crossed);
+    recordHit(tHit);
     vec4 src = classify(crossed);
-    src.rgb = shadeSample(src.rgb, posTC);
+    src.rgb = shadeSample(src.rgb, g_rayOriginTC + tHit * g_rayDirTC);
     color += (1.0 - color.a) * vec4(src.rgb * src.a, src.a);
   }
+  g_previousT = t;
+  g_previousDensity = density;
   return true;
 }

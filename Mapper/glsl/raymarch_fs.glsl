@@ -41,6 +41,7 @@ float sampleDensity(vec3 posTC)
 //RAYMARCH::ClipSample
 //RAYMARCH::Depth
 //RAYMARCH::Shading
+//RAYMARCH::Hit
 //RAYMARCH::Blend
 
 // Slab test (Kay and Kajiya 1986): the t interval where p(t) is inside the box.
@@ -112,13 +113,14 @@ void main()
       firstSample = true; // clipped samples are skipped, and a crossing needs two samples
       continue;
     }
-    if (!blendSample(posTC, sampleDensity(posTC), firstSample, color) ||
+    if (!blendSample(t, posTC, sampleDensity(posTC), firstSample, color) ||
       color.a > in_opacityThreshold)
     {
       break;
     }
     firstSample = false;
   }
+  finishRay();
   // Premultiplied colour, blended with (ONE, ONE_MINUS_SRC_ALPHA).
   gl_FragData[0] = color;
 }

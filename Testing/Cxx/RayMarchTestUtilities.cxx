@@ -32,7 +32,8 @@ vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
 
 std::vector<float> RenderVolumeToFloat(vtkRenderWindow* window,
   vtkRenderer* renderer,
-  vtkVolume* volume)
+  vtkVolume* volume,
+  std::vector<float>* depth)
 {
   window->Render(); // a context, a camera clipping range
   auto* gl = vtkOpenGLRenderWindow::SafeDownCast(window);
@@ -58,6 +59,11 @@ std::vector<float> RenderVolumeToFloat(vtkRenderWindow* window,
   state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   volume->GetMapper()->Render(renderer, volume);
   glReadPixels(0, 0, size[0], size[1], GL_RGBA, GL_FLOAT, pixels.data());
+  if (depth)
+  {
+    depth->assign(static_cast<size_t>(size[0]) * size[1], -1.0f);
+    glReadPixels(0, 0, size[0], size[1], GL_DEPTH_COMPONENT, GL_FLOAT, depth->data());
+  }
   state->PopFramebufferBindings();
   return pixels;
 }

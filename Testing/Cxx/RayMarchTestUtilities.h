@@ -20,11 +20,13 @@ vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window);
 /**
  * Render only `volume`'s mapper into a float RGBA framebuffer of the window's size (cleared
  * to 0, depth 1) with `renderer`'s camera, and read it back: the shader's own output,
- * unclamped, premultiplied. Rows bottom to top, 4 floats a pixel.
+ * unclamped, premultiplied. Rows bottom to top, 4 floats a pixel. `depth`, when given,
+ * receives the depth buffer (window coordinates in [0, 1], 1 where nothing was written).
  */
 std::vector<float> RenderVolumeToFloat(vtkRenderWindow* window,
   vtkRenderer* renderer,
-  vtkVolume* volume);
+  vtkVolume* volume,
+  std::vector<float>* depth = nullptr);
 
 /// Write `image` as PNG to `path`; returns false on failure.
 bool WritePNG(vtkImageData* image, const std::string& path);

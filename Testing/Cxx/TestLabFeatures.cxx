@@ -15,6 +15,7 @@
 #include "vtkFloatArray.h"
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
@@ -26,7 +27,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 namespace
@@ -481,5 +484,112 @@ TEST(LabFeatures, SwitchingFeaturesAtRunTimeMatchesFreshMappers)
     apply(fresh.Mapper, variant);
     const auto b = fresh.Float();
     EXPECT_EQ(RMSE(a, b), 0.0) << "variant " << variant;
+  }
+}
+
+namespace
+{
+// A sphere as a signed distance field, f = R - |x - c| (voxels), whose zero level is the
+// sphere of radius R exactly; trilinear interpolation keeps it to about h^2 / (8 R).
+vtkSmartPointer<vtkImageData> DistanceSphere(int n, double radius)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  const double c = 0.5 * (n - 1);
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const double r = std::sqrt((i - c) * (i - c) + (j - c) * (j - c) + (k - c) * (k - c));
+        image->SetScalarComponentFromDouble(i, j, k, 0, radius - r);
+      }
+    }
+  }
+  return image;
+}
+
+// Mean and largest |distance to the centre - R| of the surface points the depth buffer
+// holds, and how many pixels hit.
+struct HitError
+{
+  double Mean = 0, Max = 0;
+  int Hits = 0;
+};
+
+HitError MeasureHits(Stage& stage, const std::vector<float>& depth, double center, double radius)
+{
+  HitError e;
+  vtkMatrix4x4* worldToNDC =
+    stage.Renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(1.0, -1, 1);
+  vtkNew<vtkMatrix4x4> ndcToWorld;
+  vtkMatrix4x4::Invert(worldToNDC, ndcToWorld);
+  for (int y = 0; y < ImageSize; ++y)
+  {
+    for (int x = 0; x < ImageSize; ++x)
+    {
+      const float z = depth[static_cast<size_t>(y) * ImageSize + x];
+      if (z >= 1.0f)
+      {
+        continue;
+      }
+      double ndc[4] = {
+        2.0 * (x + 0.5) / ImageSize - 1.0, 2.0 * (y + 0.5) / ImageSize - 1.0, 2.0 * z - 1.0, 1.0
+      };
+      double world[4];
+      ndcToWorld->MultiplyPoint(ndc, world);
+      double r2 = 0;
+      for (int a = 0; a < 3; ++a)
+      {
+        const double d = world[a] / world[3] - center;
+        r2 += d * d;
+      }
+      const double error = std::abs(std::sqrt(r2) - radius);
+      e.Mean += error;
+      e.Max = std::max(e.Max, error);
+      ++e.Hits;
+    }
+  }
+  e.Mean /= std::max(e.Hits, 1);
+  return e;
+}
+}
+
+TEST(LabFeatures, RefinedIsoSurfaceHitsLieWithinASixteenthOfTheStep)
+{
+  // The sphere R = 20 voxels in a 48^3 field; step 2 voxels, so VTK's unrefined hits can be
+  // up to 2 voxels off. Four bisections: at most step / 32 from the interpolated crossing.
+  const int n = 48;
+  const double radius = 20.0, step = 2.0;
+  auto image = DistanceSphere(n, radius);
+  for (int model :
+    { vtkRayMarchVolumeMapper::VTK_ISOSURFACE, vtkRayMarchVolumeMapper::LAB_ISOSURFACE })
+  {
+    Stage stage(image);
+    stage.Property->GetIsoSurfaceValues()->SetValue(0, 0.0);
+    stage.Property->ShadeOn();
+    stage.Mapper->SetBlendModeToIsoSurface();
+    stage.Mapper->SetIsoSurfaceModel(model);
+    stage.Mapper->SetSampleDistance(step);
+    stage.Mapper->RenderIsoSurfaceDepthOn();
+    // Nearly clear in front of the surface, so that the lab's rays reach it.
+    stage.Mapper->SetClassificationToGrayscale();
+    stage.Property->SetScalarOpacityUnitDistance(1000.0);
+    std::vector<float> depth;
+    stage.Float(); // settle the camera clipping range before reading its matrices
+    raymarch_test::RenderVolumeToFloat(stage.Window, stage.Renderer, stage.Volume, &depth);
+    const HitError plain = MeasureHits(stage, depth, 0.5 * (n - 1), radius);
+    stage.Mapper->SetIsoSurfaceRefinementSteps(4);
+    raymarch_test::RenderVolumeToFloat(stage.Window, stage.Renderer, stage.Volume, &depth);
+    const HitError refined = MeasureHits(stage, depth, 0.5 * (n - 1), radius);
+    std::cout << "model " << model << ", step " << step << " voxels: unrefined hit error mean "
+              << plain.Mean << " max " << plain.Max << "; 4 bisections mean " << refined.Mean
+              << " max " << refined.Max << " (" << refined.Hits << " hits)\n";
+    EXPECT_GT(refined.Hits, ImageSize * ImageSize / 10); // the sphere covers about 18%
+    EXPECT_EQ(refined.Hits, plain.Hits);
+    EXPECT_GT(plain.Mean, 0.25 * step) << "the unrefined hits should be off by about half a step";
+    EXPECT_LE(refined.Max, step / 16.0);
   }
 }

@@ -1,0 +1,8 @@
+// Isosurface hits leave the depth buffer as it is.
+void recordHit(float t)
+{
+}
+
+void finishRay()
+{
+}
