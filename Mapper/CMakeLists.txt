@@ -1,5 +1,6 @@
 # The RayMarch::Mapper module: the mapper, the small classes it is made of, and its GLSL.
 set(classes
+  vtkRayMarchOccupancyGrid
   vtkRayMarchPhantomSource
   vtkRayMarchTissuePreset
   vtkRayMarchVolumeMapper)
@@ -27,7 +28,9 @@ endforeach ()
 set(nowrap_classes
   vtkRayMarchImageMetrics
   vtkRayMarchNoiseTexture
+  vtkRayMarchOccupancyGrid
   vtkRayMarchRaySetup
+  vtkRayMarchReferenceRenderer
   vtkRayMarchShaderComposer
   vtkRayMarchTransferFunctionTable
   vtkRayMarchVolumeTexture)

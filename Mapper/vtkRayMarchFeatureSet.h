@@ -42,6 +42,8 @@ struct vtkRayMarchFeatureSet
   int RefinementSteps = 0;
   /// The first isosurface hit writes the depth buffer.
   bool IsoSurfaceDepth = false;
+  /// Rays leap over blocks the classification leaves empty (composite blend).
+  bool EmptySpaceSkipping = false;
 
   /// Every member, once: what equality (and so the shader cache) keys on.
   auto Tie() const

@@ -28,6 +28,8 @@
 #include "raymarch_glsl_shading_off.h"
 #include "raymarch_glsl_shading_on.h"
 #include "raymarch_glsl_shading_sample.h"
+#include "raymarch_glsl_skip_blocks.h"
+#include "raymarch_glsl_skip_none.h"
 
 #include <cassert>
 
@@ -133,6 +135,8 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
     fs, "Depth", features.OpaqueDepth ? raymarch_glsl_depth_opaque : raymarch_glsl_depth_none);
   ok &= ReplaceHook(fs, "Shading", shading);
   ok &= ReplaceHook(fs, "Hit", hit);
+  ok &= ReplaceHook(
+    fs, "Skip", features.EmptySpaceSkipping ? raymarch_glsl_skip_blocks : raymarch_glsl_skip_none);
   ok &= ReplaceHook(fs, "Blend", blend);
   assert(ok && "raymarch_fs.glsl lost one of its hooks");
   (void)ok;

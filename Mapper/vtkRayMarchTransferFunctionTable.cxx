@@ -110,6 +110,7 @@ void vtkRayMarchTransferFunctionTable::Upload(vtkOpenGLRenderWindow* window,
   this->Texture->SetInternalFormat(GL_RGBA32F);
   this->Texture->Create2DFromRaw(width, 1, 4, VTK_FLOAT, const_cast<float*>(rgba.data()));
   this->BuiltWidth = width;
+  this->Data = rgba;
   this->BuildTime.Modified();
   ++this->BuildCount;
 }

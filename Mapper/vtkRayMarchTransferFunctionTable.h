@@ -79,6 +79,9 @@ public:
 
   vtkTextureObject* GetTexture() const;
   int GetBuildCount() const { return this->BuildCount; }
+  /// The table as last uploaded (W x RGBA), and whether it is filtered linearly.
+  const std::vector<float>& GetData() const { return this->Data; }
+  bool GetLinear() const { return this->BuiltLinear; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
@@ -91,6 +94,7 @@ private:
   double BuiltExponent = -1.0;
   bool BuiltLinear = true;
   int BuiltWidth = 0;
+  std::vector<float> Data;
 
   void Upload(vtkOpenGLRenderWindow* window, const std::vector<float>& rgba, int width);
   void SetFiltering(bool linear, bool force);

@@ -2,6 +2,7 @@
 
 #include "vtkRayMarchFeatureSet.h"
 #include "vtkRayMarchNoiseTexture.h"
+#include "vtkRayMarchOccupancyGrid.h"
 #include "vtkRayMarchRaySetup.h"
 #include "vtkRayMarchShaderComposer.h"
 #include "vtkRayMarchTransferFunctionTable.h"
@@ -50,6 +51,8 @@ public:
   vtkRayMarchVolumeTexture Volume;
   vtkRayMarchTransferFunctionTable Table;
   vtkRayMarchNoiseTexture Noise;
+  vtkRayMarchOccupancyGrid Occupancy;
+  int OccupancyVolumeUpload = -1; // the volume upload the block ranges belong to
   vtkSmartPointer<vtkDataArray> LookupTable;
   vtkSmartPointer<vtkImageData> JitterNoiseImage;
   vtkSmartPointer<vtkTextureObject> Depth;
@@ -70,6 +73,7 @@ public:
     this->Volume.ReleaseGraphicsResources(window);
     this->Table.ReleaseGraphicsResources(window);
     this->Noise.ReleaseGraphicsResources(window);
+    this->Occupancy.ReleaseGraphicsResources(window);
     if (this->Depth)
     {
       this->Depth->ReleaseGraphicsResources(window);
@@ -165,6 +169,12 @@ void vtkRayMarchVolumeMapper::SetJitterNoiseImage(vtkImageData* image)
 vtkImageData* vtkRayMarchVolumeMapper::GetJitterNoiseImage() const
 {
   return this->Internals->JitterNoiseImage;
+}
+
+//------------------------------------------------------------------------------
+double vtkRayMarchVolumeMapper::GetEmptyBlockShare() const
+{
+  return this->EmptySpaceSkipping ? this->Internals->Occupancy.GetEmptyShare() : 0.0;
 }
 
 //------------------------------------------------------------------------------
@@ -343,6 +353,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   else
   {
     features.Shading = property->GetShade(0) != 0;
+    features.EmptySpaceSkipping = this->EmptySpaceSkipping != 0;
   }
   if (!in.HaveShader || features != in.Features)
   {
@@ -382,6 +393,21 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   else if (features.TransferFunction)
   {
     in.Table.Update(window, property, in.Volume.GetScalarRange(), tableExponent);
+  }
+  if (features.EmptySpaceSkipping)
+  {
+    // Block ranges once per volume; occupancy whenever the classification changes.
+    if (in.OccupancyVolumeUpload != in.Volume.GetUploadCount())
+    {
+      int dims[3];
+      image->GetDimensions(dims);
+      in.Occupancy.SetVolume(scalars, dims, in.Volume.GetScalarRange());
+      in.OccupancyVolumeUpload = in.Volume.GetUploadCount();
+    }
+    const bool grayscale = !features.TransferFunction;
+    const long version = grayscale ? -2 : 2L * in.Table.GetBuildCount() + in.Table.GetLinear();
+    in.Occupancy.Update(
+      window, grayscale ? nullptr : &in.Table.GetData(), in.Table.GetLinear(), version);
   }
   if (features.Jitter && !in.Noise.Update(window, this->JitterNoise, in.JitterNoiseImage, error))
   {
@@ -508,6 +534,18 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     program->SetUniform2f("in_noiseSize", noiseSize);
     program->SetUniformf("in_jitterRotation", static_cast<float>(this->JitterRotation));
   }
+  if (features.EmptySpaceSkipping)
+  {
+    in.Occupancy.GetTexture()->Activate();
+    program->SetUniformi("in_occupancy", in.Occupancy.GetTexture()->GetTextureUnit());
+    int dims[3];
+    image->GetDimensions(dims);
+    const float size[3] = {
+      static_cast<float>(dims[0]), static_cast<float>(dims[1]), static_cast<float>(dims[2])
+    };
+    program->SetUniform3f("in_volumeSize", size);
+    program->SetUniformf("in_blockSize", static_cast<float>(vtkRayMarchOccupancyGrid::BlockSize));
+  }
   if (features.OpaqueDepth)
   {
     in.Depth->Activate();
@@ -572,6 +610,10 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (features.Jitter)
   {
     in.Noise.GetTexture()->Deactivate();
+  }
+  if (features.EmptySpaceSkipping)
+  {
+    in.Occupancy.GetTexture()->Deactivate();
   }
   if (features.OpaqueDepth)
   {
@@ -650,6 +692,7 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GradientStep: " << this->GradientStep << "\n";
   os << indent << "IsoSurfaceRefinementSteps: " << this->IsoSurfaceRefinementSteps << "\n";
   os << indent << "RenderIsoSurfaceDepth: " << this->RenderIsoSurfaceDepth << "\n";
+  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "ClipMode: " << this->ClipMode << "\n";
   os << indent << "VTKCompatibleClipping: " << this->VTKCompatibleClipping << "\n";
 }

@@ -202,6 +202,21 @@ public:
 
   ///@{
   /**
+   * Empty-space skipping (composite blend): rays leap over blocks of 8^3 voxels that the
+   * classification leaves fully transparent (vtkRayMarchOccupancyGrid), and resume on the
+   * same sample lattice, so the image does not change. The blocks' density ranges are taken
+   * once per volume, their occupancy again only when the classification changes. Off by
+   * default.
+   */
+  vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkBooleanMacro(EmptySpaceSkipping, vtkTypeBool);
+  /// Share of blocks the last frame could skip (0 when skipping is off).
+  double GetEmptyBlockShare() const;
+  ///@}
+
+  ///@{
+  /**
    * Write the depth of each ray's first isosurface hit into the depth buffer (rays without
    * a hit keep the depth that was there). Off by default, as VTK.
    */
@@ -266,6 +281,7 @@ protected:
   double GradientStep = 1.0;
   int IsoSurfaceRefinementSteps = 0;
   vtkTypeBool RenderIsoSurfaceDepth = 0;
+  vtkTypeBool EmptySpaceSkipping = 0;
   int ClipMode = CLIP_ALL_PLANES;
   vtkTypeBool VTKCompatibleClipping = 0;
 

@@ -42,6 +42,7 @@ float sampleDensity(vec3 posTC)
 //RAYMARCH::Depth
 //RAYMARCH::Shading
 //RAYMARCH::Hit
+//RAYMARCH::Skip
 //RAYMARCH::Blend
 
 // Slab test (Kay and Kajiya 1986): the t interval where p(t) is inside the box.
@@ -108,6 +109,12 @@ void main()
       break;
     }
     vec3 posTC = g_rayOriginTC + t * g_rayDirTC;
+    int next = skipEmptySpace(i, posTC, tFirst);
+    if (next != i)
+    {
+      i = next - 1;
+      continue;
+    }
     if (sampleIsClipped(posTC))
     {
       firstSample = true; // clipped samples are skipped, and a crossing needs two samples

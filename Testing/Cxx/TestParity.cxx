@@ -391,10 +391,21 @@ int main(int argc, char* argv[])
               << "\n";
   }
 
+  // Empty-space skipping must not change our image (within 1/255 everywhere).
+  volume->SetMapper(ours);
+  ours->SetVTKCompatibleClipping(scene.VTKCompatibleClipping);
+  ours->EmptySpaceSkippingOn();
+  auto imageSkipping = raymarch_test::Capture(window);
+  const auto skipping = vtkRayMarchImageMetrics::Compare(imageSkipping, imageOurs);
+  std::cout << "empty-space skipping " << name << " (" << 100 * ours->GetEmptyBlockShare()
+            << "% of blocks empty): " << vtkRayMarchImageMetrics::Format(skipping) << "\n";
+  ours->EmptySpaceSkippingOff();
+
   const auto m = vtkRayMarchImageMetrics::Compare(imageOurs, imageVTK);
   std::cout << "parity " << name << ": " << vtkRayMarchImageMetrics::Format(m) << "\n";
   const double minPSNR = 40.0, minWithin2 = 0.99;
-  const bool pass = m.Valid && m.PSNR >= minPSNR && m.Within2 >= minWithin2 && m.Coverage > 0.05;
+  const bool pass = m.Valid && m.PSNR >= minPSNR && m.Within2 >= minWithin2 && m.Coverage > 0.05 &&
+    skipping.Valid && skipping.MaxDifference <= 1;
   const std::string dir = raymarch_test::OutputDirectory();
   if (!pass || std::getenv("RAYMARCH_KEEP_IMAGES"))
   {
@@ -408,8 +419,9 @@ int main(int argc, char* argv[])
   if (!pass)
   {
     std::cerr << "FAILED: needs PSNR >= " << minPSNR << " dB, >= " << 100 * minWithin2
-              << "% within 2/255 and the volume on more than 5% of the image; images in " << dir
-              << "\n";
+              << "% within 2/255, the volume on more than 5% of the image, and the same image "
+                 "(within 1/255) with empty-space skipping; images in "
+              << dir << "\n";
     return 1;
   }
   return 0;

@@ -1,0 +1,179 @@
+#include "vtkRayMarchOccupancyGrid.h"
+
+#include "vtkDataArray.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkSMPTools.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+
+//------------------------------------------------------------------------------
+void vtkRayMarchOccupancyGrid::ComputeBlockRanges(vtkDataArray* scalars,
+  const int dims[3],
+  const double range[2],
+  std::array<int, 3>& blocks,
+  std::vector<float>& minMax)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    blocks[a] = std::max(1, (dims[a] + BlockSize - 1) / BlockSize);
+  }
+  const int blockCount = blocks[0] * blocks[1] * blocks[2];
+  minMax.assign(2 * static_cast<size_t>(blockCount), 0.0f);
+  const double width = range[1] > range[0] ? range[1] - range[0] : 0.0;
+  auto density = [&](vtkIdType id)
+  {
+    const double v = scalars->GetComponent(id, 0);
+    if (!(width > 0.0) || std::isnan(v))
+    {
+      return 0.0; // constant volumes and NaN voxels map to the bottom of the range
+    }
+    return (std::min(std::max(v, range[0]), range[1]) - range[0]) / width;
+  };
+  vtkSMPTools::For(0,
+    blockCount,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType b = first; b < last; ++b)
+      {
+        const int block[3] = { static_cast<int>(b % blocks[0]),
+          static_cast<int>((b / blocks[0]) % blocks[1]),
+          static_cast<int>(b / (static_cast<vtkIdType>(blocks[0]) * blocks[1])) };
+        int lo[3], hi[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = std::max(0, block[a] * BlockSize - 1);
+          hi[a] = std::min(dims[a] - 1, (block[a] + 1) * BlockSize);
+        }
+        double dmin = 1.0, dmax = 0.0;
+        for (int k = lo[2]; k <= hi[2]; ++k)
+        {
+          for (int j = lo[1]; j <= hi[1]; ++j)
+          {
+            const vtkIdType row = (static_cast<vtkIdType>(k) * dims[1] + j) * dims[0];
+            for (int i = lo[0]; i <= hi[0]; ++i)
+            {
+              const double d = density(row + i);
+              dmin = std::min(dmin, d);
+              dmax = std::max(dmax, d);
+            }
+          }
+        }
+        minMax[2 * b] = static_cast<float>(dmin);
+        minMax[2 * b + 1] = static_cast<float>(dmax);
+      }
+    });
+}
+
+//------------------------------------------------------------------------------
+std::vector<unsigned char> vtkRayMarchOccupancyGrid::Classify(const std::vector<float>& minMax,
+  const std::vector<float>* table,
+  bool linearTable)
+{
+  const size_t count = minMax.size() / 2;
+  std::vector<unsigned char> occupied(count, 1);
+  if (!table)
+  {
+    // Grayscale: alpha = density, zero only where the density is.
+    for (size_t b = 0; b < count; ++b)
+    {
+      occupied[b] = minMax[2 * b + 1] > 0.0f;
+    }
+    return occupied;
+  }
+  const int width = static_cast<int>(table->size() / 4);
+  // Prefix count of the entries with alpha > 0: "any opacity in [i0, i1]" in O(1).
+  std::vector<int> opaque(static_cast<size_t>(width) + 1, 0);
+  for (int i = 0; i < width; ++i)
+  {
+    opaque[i + 1] = opaque[i] + ((*table)[4 * i + 3] > 0.0f);
+  }
+  for (size_t b = 0; b < count; ++b)
+  {
+    // A lookup at d reads texel floor(d W) (nearest) or floor(d W - 0.5) and the next one
+    // (linear); one more entry on each side absorbs float rounding.
+    const double lo = minMax[2 * b] * static_cast<double>(width) - (linearTable ? 0.5 : 0.0);
+    const double hi = minMax[2 * b + 1] * static_cast<double>(width) - (linearTable ? 0.5 : 0.0);
+    const int i0 = std::max(0, static_cast<int>(std::floor(lo)) - 1);
+    const int i1 = std::min(width - 1, static_cast<int>(std::floor(hi)) + 2);
+    occupied[b] = opaque[i1 + 1] - opaque[i0] > 0;
+  }
+  return occupied;
+}
+
+//------------------------------------------------------------------------------
+vtkRayMarchOccupancyGrid::vtkRayMarchOccupancyGrid() = default;
+vtkRayMarchOccupancyGrid::~vtkRayMarchOccupancyGrid() = default;
+
+//------------------------------------------------------------------------------
+void vtkRayMarchOccupancyGrid::SetVolume(vtkDataArray* scalars,
+  const int dims[3],
+  const double range[2])
+{
+  ComputeBlockRanges(scalars, dims, range, this->Blocks, this->MinMax);
+  this->VolumeChanged = true;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchOccupancyGrid::Update(vtkOpenGLRenderWindow* window,
+  const std::vector<float>* table,
+  bool linearTable,
+  long version)
+{
+  const bool current = this->Texture && this->Texture->GetContext() == window &&
+    this->Texture->GetHandle() != 0 && !this->VolumeChanged && version == this->BuiltVersion;
+  if (current || this->MinMax.empty())
+  {
+    return;
+  }
+  std::vector<unsigned char> occupied = Classify(this->MinMax, table, linearTable);
+  size_t empty = 0;
+  for (unsigned char o : occupied)
+  {
+    empty += o == 0;
+  }
+  this->EmptyShare = static_cast<double>(empty) / occupied.size();
+  for (unsigned char& o : occupied)
+  {
+    o = o ? 255 : 0;
+  }
+  if (!this->Texture)
+  {
+    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  this->Texture->SetContext(window);
+  this->Texture->SetInternalFormat(GL_R8);
+  this->Texture->SetFormat(GL_RED);
+  this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  vtkOpenGLState* state = window->GetState();
+  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  this->Texture->Create3DFromRaw(
+    this->Blocks[0], this->Blocks[1], this->Blocks[2], 1, VTK_UNSIGNED_CHAR, occupied.data());
+  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  this->BuiltVersion = version;
+  this->VolumeChanged = false;
+  ++this->BuildCount;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkRayMarchOccupancyGrid::GetTexture() const
+{
+  return this->Texture;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchOccupancyGrid::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Texture)
+  {
+    this->Texture->ReleaseGraphicsResources(window);
+  }
+  this->BuiltVersion = -1;
+}

@@ -1,0 +1,85 @@
+/**
+ * @class   vtkRayMarchOccupancyGrid
+ * @brief   Empty-space skipping: which blocks of the volume the transfer function leaves empty.
+ *
+ * The volume is cut into blocks of BlockSize^3 voxels. Once per volume, each block's
+ * [min, max] normalized density is taken over its voxels and a one-voxel apron (the voxels a
+ * trilinear or nearest sample inside the block can reach). Whenever the classification
+ * changes, a block is marked empty when the opacity is zero over its whole [min, max]: for
+ * a lookup table, every entry that a lookup in that range can touch (one more entry on each
+ * side for linear filtering) has alpha 0; for grayscale, max is 0. Rays leap over empty
+ * blocks and resume on the same sample lattice, so skipping changes no sample that counts:
+ * the image is the same as without it.
+ *
+ * The occupancy is an R8 3D texture (1 = occupied), one texel a block.
+ */
+#ifndef vtkRayMarchOccupancyGrid_h
+#define vtkRayMarchOccupancyGrid_h
+
+#include "vtkRayMarchMapperModule.h" // for export macro
+#include "vtkSmartPointer.h"         // for vtkSmartPointer
+
+#include <array>  // for std::array
+#include <vector> // for std::vector
+
+class vtkDataArray;
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+
+class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchOccupancyGrid
+{
+public:
+  /// Voxels along each side of a block.
+  static constexpr int BlockSize = 8;
+
+  /**
+   * Per-block [min, max] of the normalized density (value - range[0]) / (range[1] -
+   * range[0]) of component 0, with the one-voxel apron; non-finite values count as the
+   * ends of the range, as the volume texture stores them. Blocks are x-fastest.
+   */
+  static void ComputeBlockRanges(vtkDataArray* scalars,
+    const int dims[3],
+    const double range[2],
+    std::array<int, 3>& blocks,
+    std::vector<float>& minMax);
+
+  /**
+   * 1 for each block that can have opacity, 0 for an empty one. `table` is the lookup table
+   * (W x RGBA, alpha the opacity used), or null for grayscale (alpha = density).
+   */
+  static std::vector<unsigned char> Classify(const std::vector<float>& minMax,
+    const std::vector<float>* table,
+    bool linearTable);
+
+  vtkRayMarchOccupancyGrid();
+  ~vtkRayMarchOccupancyGrid();
+
+  /// New block ranges for a new volume (call when the volume was uploaded).
+  void SetVolume(vtkDataArray* scalars, const int dims[3], const double range[2]);
+
+  /// Rebuild the occupancy texture when the classification's `version` changed.
+  void Update(vtkOpenGLRenderWindow* window,
+    const std::vector<float>* table,
+    bool linearTable,
+    long version);
+
+  vtkTextureObject* GetTexture() const;
+  const std::array<int, 3>& GetBlocks() const { return this->Blocks; }
+  /// Share of blocks marked empty by the last Update.
+  double GetEmptyShare() const { return this->EmptyShare; }
+  int GetBuildCount() const { return this->BuildCount; }
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  vtkSmartPointer<vtkTextureObject> Texture;
+  std::array<int, 3> Blocks{ { 0, 0, 0 } };
+  std::vector<float> MinMax;
+  long BuiltVersion = -1;
+  bool VolumeChanged = true;
+  double EmptyShare = 0.0;
+  int BuildCount = 0;
+};
+
+#endif
