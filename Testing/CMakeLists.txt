@@ -34,6 +34,7 @@ include(GoogleTest)
 add_executable(RayMarchUnitTests
   Cxx/TestImageMetrics.cxx
   Cxx/TestNoiseTexture.cxx
+  Cxx/TestOccupancyGrid.cxx
   Cxx/TestPhantomSource.cxx
   Cxx/TestRaySetup.cxx
   Cxx/TestShaderComposer.cxx
