@@ -5,13 +5,19 @@
 uniform sampler3D in_occupancy;
 uniform vec3 in_volumeSize;  // N per axis
 uniform float in_blockSize;  // B voxels
+vec3 g_occupiedBlock = vec3(-1.0); // the last block found occupied: no fetch while inside it
 
 int skipEmptySpace(int index, vec3 posTC, float tFirst)
 {
   vec3 blocks = vec3(textureSize(in_occupancy, 0));
   vec3 block = clamp(floor((posTC * in_volumeSize - 0.5) / in_blockSize), vec3(0.0), blocks - 1.0);
+  if (block == g_occupiedBlock)
+  {
+    return index;
+  }
   if (texelFetch(in_occupancy, ivec3(block), 0).r > 0.0)
   {
+    g_occupiedBlock = block;
     return index;
   }
   // Where the ray leaves this block's box (in TC), by the slab test.
