@@ -1,6 +1,5 @@
 # The RayMarch::Mapper module: the mapper, the small classes it is made of, and its GLSL.
 set(classes
-  vtkRayMarchOccupancyGrid
   vtkRayMarchPhantomSource
   vtkRayMarchTissuePreset
   vtkRayMarchVolumeMapper)
@@ -29,6 +28,7 @@ set(nowrap_classes
   vtkRayMarchImageMetrics
   vtkRayMarchNoiseTexture
   vtkRayMarchOccupancyGrid
+  vtkRayMarchPreIntegrationTable
   vtkRayMarchRaySetup
   vtkRayMarchReferenceRenderer
   vtkRayMarchShaderComposer

@@ -44,6 +44,8 @@ struct vtkRayMarchFeatureSet
   bool IsoSurfaceDepth = false;
   /// Rays leap over blocks the classification leaves empty (composite blend).
   bool EmptySpaceSkipping = false;
+  /// Each step classified as a whole from a 2D pre-integrated table (composite, unshaded).
+  bool PreIntegrated = false;
 
   /// Every member, once: what equality (and so the shader cache) keys on.
   auto Tie() const
@@ -58,7 +60,9 @@ struct vtkRayMarchFeatureSet
       this->IsoValues,
       this->Shading,
       this->RefinementSteps,
-      this->IsoSurfaceDepth);
+      this->IsoSurfaceDepth,
+      this->EmptySpaceSkipping,
+      this->PreIntegrated);
   }
   bool operator==(const vtkRayMarchFeatureSet& o) const { return this->Tie() == o.Tie(); }
   bool operator!=(const vtkRayMarchFeatureSet& o) const { return !(*this == o); }

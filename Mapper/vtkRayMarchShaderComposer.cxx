@@ -1,6 +1,7 @@
 #include "vtkRayMarchShaderComposer.h"
 
 #include "raymarch_glsl_blend_composite.h"
+#include "raymarch_glsl_blend_composite_preintegrated.h"
 #include "raymarch_glsl_blend_composite_shaded.h"
 #include "raymarch_glsl_blend_isosurface_lab.h"
 #include "raymarch_glsl_blend_isosurface_vtk.h"
@@ -94,6 +95,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
 
   const char* blend =
     features.Shading ? raymarch_glsl_blend_composite_shaded : raymarch_glsl_blend_composite;
+  if (features.PreIntegrated)
+  {
+    blend = raymarch_glsl_blend_composite_preintegrated;
+  }
   if (features.Blend == Blend::IsoSurfaceVTK)
   {
     blend = raymarch_glsl_blend_isosurface_vtk;
@@ -119,13 +124,13 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   std::string fs = raymarch_glsl_raymarch_fs;
   bool ok = true;
   ok &= ReplaceHook(fs, "Defines", defines);
-  ok &= ReplaceHook(fs,
-    "Classify",
-    features.TransferFunction ? raymarch_glsl_classify_table : raymarch_glsl_classify_grayscale);
-  ok &= ReplaceHook(fs,
-    "Composite",
-    features.OpacityCorrected ? raymarch_glsl_composite_corrected
-                              : raymarch_glsl_composite_first_order);
+  // Pre-integration classifies whole steps itself: no 1D classification, no compositing.
+  const char* classify =
+    features.TransferFunction ? raymarch_glsl_classify_table : raymarch_glsl_classify_grayscale;
+  const char* composite = features.OpacityCorrected ? raymarch_glsl_composite_corrected
+                                                    : raymarch_glsl_composite_first_order;
+  ok &= ReplaceHook(fs, "Classify", features.PreIntegrated ? "" : classify);
+  ok &= ReplaceHook(fs, "Composite", features.PreIntegrated ? "" : composite);
   ok &= ReplaceHook(
     fs, "Jitter", features.Jitter ? raymarch_glsl_jitter_noise : raymarch_glsl_jitter_none);
   ok &= ReplaceHook(fs, "Clip", clip);

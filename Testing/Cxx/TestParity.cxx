@@ -396,6 +396,13 @@ int main(int argc, char* argv[])
   ours->SetVTKCompatibleClipping(scene.VTKCompatibleClipping);
   ours->EmptySpaceSkippingOn();
   auto imageSkipping = raymarch_test::Capture(window);
+  const bool skipped =
+    std::string(ours->GetLastFragmentShaderSource()).find("in_occupancy") != std::string::npos;
+  if (scene.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND && !skipped)
+  {
+    std::cerr << "FAILED: empty-space skipping was asked for but the shader has none\n";
+    return 1;
+  }
   const auto skipping = vtkRayMarchImageMetrics::Compare(imageSkipping, imageOurs);
   std::cout << "empty-space skipping " << name << " (" << 100 * ours->GetEmptyBlockShare()
             << "% of blocks empty): " << vtkRayMarchImageMetrics::Format(skipping) << "\n";

@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace
@@ -221,4 +223,51 @@ TEST(ShaderComposer, EveryFeatureSetGivesItsOwnSource)
       vtkRayMarchShaderComposer::FragmentShader(all[i]));
   }
   EXPECT_EQ(sources.size(), distinct);
+}
+
+TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
+{
+  // The shader cache keys on the source, the mapper recomposes when the feature set differs:
+  // a member left out of the comparison would keep a stale shader.
+  using Blend = vtkRayMarchFeatureSet::BlendKind;
+  const vtkRayMarchFeatureSet base;
+  std::vector<std::function<void(vtkRayMarchFeatureSet&)>> changes = {
+    [](vtkRayMarchFeatureSet& f) { f.TransferFunction = !f.TransferFunction; },
+    [](vtkRayMarchFeatureSet& f) { f.OpacityCorrected = !f.OpacityCorrected; },
+    [](vtkRayMarchFeatureSet& f) { f.Jitter = !f.Jitter; },
+    [](vtkRayMarchFeatureSet& f) { f.ClippingPlanes = 3; },
+    [](vtkRayMarchFeatureSet& f) { f.Wedge = !f.Wedge; },
+    [](vtkRayMarchFeatureSet& f) { f.OpaqueDepth = !f.OpaqueDepth; },
+    [](vtkRayMarchFeatureSet& f) { f.Blend = Blend::IsoSurfaceLab; },
+    [](vtkRayMarchFeatureSet& f) { f.IsoValues = 2; },
+    [](vtkRayMarchFeatureSet& f) { f.Shading = !f.Shading; },
+    [](vtkRayMarchFeatureSet& f) { f.RefinementSteps = 4; },
+    [](vtkRayMarchFeatureSet& f) { f.IsoSurfaceDepth = !f.IsoSurfaceDepth; },
+    [](vtkRayMarchFeatureSet& f) { f.EmptySpaceSkipping = !f.EmptySpaceSkipping; },
+    [](vtkRayMarchFeatureSet& f) { f.PreIntegrated = !f.PreIntegrated; },
+  };
+  for (size_t i = 0; i < changes.size(); ++i)
+  {
+    vtkRayMarchFeatureSet changed = base;
+    changes[i](changed);
+    EXPECT_NE(changed, base) << "change " << i;
+  }
+  // ... and it must be all of them: the struct holds no member these changes miss.
+  EXPECT_EQ(std::tuple_size<decltype(base.Tie())>::value, changes.size());
+}
+
+TEST(ShaderComposer, SkippingAndPreIntegrationOnlyWhenAsked)
+{
+  vtkRayMarchFeatureSet features;
+  const std::string plain = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_FALSE(Has(plain, "in_occupancy"));
+  EXPECT_FALSE(Has(plain, "in_preIntegrated"));
+  features.EmptySpaceSkipping = true;
+  EXPECT_TRUE(
+    Has(vtkRayMarchShaderComposer::FragmentShader(features), "uniform sampler3D in_occupancy;"));
+  features.EmptySpaceSkipping = false;
+  features.PreIntegrated = true;
+  const std::string pre = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_TRUE(Has(pre, "uniform sampler2D in_preIntegrated;"));
+  EXPECT_FALSE(Has(pre, "in_transferFunction"));
 }

@@ -1,0 +1,21 @@
+// Composite blend with pre-integrated classification (vtkRayMarchPreIntegrationTable):
+// each step, from the previous sample's density (front) to this one's (back), is looked up
+// as a whole: premultiplied colour and opacity of the segment, composited front to back,
+//   C += (1 - A) C_segment,  A += (1 - A) A_segment.
+// The first sample of a ray has no front: its segment is taken at constant density.
+// Table texels sit at densities i / (W - 1): coordinate = d (W - 1) / W + 0.5 / W.
+uniform sampler2D in_preIntegrated;
+uniform float in_preIntegratedSize;
+float g_frontDensity;
+
+bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec4 color)
+{
+  float back = clamp(density, 0.0, 1.0);
+  float front = firstSample ? back : g_frontDensity;
+  float scale = (in_preIntegratedSize - 1.0) / in_preIntegratedSize;
+  float offset = 0.5 / in_preIntegratedSize;
+  vec4 segment = texture(in_preIntegrated, vec2(front, back) * scale + offset);
+  color += (1.0 - color.a) * segment;
+  g_frontDensity = back;
+  return true;
+}

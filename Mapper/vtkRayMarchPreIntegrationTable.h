@@ -1,0 +1,66 @@
+/**
+ * @class   vtkRayMarchPreIntegrationTable
+ * @brief   Pre-integrated classification: a 2D table over (front, back) density for one step.
+ *
+ * Engel, Kraus and Ertl (2001): between two samples the density is taken as linear, from
+ * d_f to d_b over the step length L, and the emission-absorption integral across it is
+ * stored for every pair (d_f, d_b) on a W x W grid:
+ *
+ *   A = 1 - exp(-T(L)),   C = integral_0^L c(d(s)) tau(d(s)) exp(-T(s)) ds,
+ *   T(s) = integral_0^s tau(d(u)) du,   tau(d) = -ln(1 - alpha(d)) / u0,
+ *
+ * with c and alpha the classification (colour, and opacity per unit distance u0 =
+ * ScalarOpacityUnitDistance). C is premultiplied. The integral is taken numerically with a
+ * sub-step fine enough to resolve the 1D classification (one sub-step per 1/1024 of density
+ * crossed, at least 8), so a narrow band of the transfer function (the lab's muscle band,
+ * 0.25 to 0.28) contributes even when a step jumps over it. Costs O(W^2) integrals per
+ * rebuild, which happens when the classification or the step change, never per frame.
+ */
+#ifndef vtkRayMarchPreIntegrationTable_h
+#define vtkRayMarchPreIntegrationTable_h
+
+#include "vtkRayMarchMapperModule.h" // for export macro
+#include "vtkSmartPointer.h"         // for vtkSmartPointer
+
+#include <vector> // for std::vector
+
+class vtkOpenGLRenderWindow;
+class vtkTextureObject;
+class vtkWindow;
+
+class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchPreIntegrationTable
+{
+public:
+  /// Side of the table.
+  static constexpr int DefaultSize = 256;
+
+  /**
+   * The W x W RGBA table (row-major, front density along x) for a classification given as
+   * `rgba`, N x RGBA samples of (colour, alpha per unit distance) at densities i / (N - 1),
+   * linearly interpolated, and `stepOverUnit` = L / u0.
+   */
+  static std::vector<float> Integrate(const std::vector<float>& rgba,
+    double stepOverUnit,
+    int size = DefaultSize);
+
+  vtkRayMarchPreIntegrationTable();
+  ~vtkRayMarchPreIntegrationTable();
+
+  /// Rebuild and upload when the classification or the step changed.
+  void Update(vtkOpenGLRenderWindow* window, const std::vector<float>& rgba, double stepOverUnit);
+
+  vtkTextureObject* GetTexture() const;
+  int GetSize() const { return this->Size; }
+  int GetBuildCount() const { return this->BuildCount; }
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  vtkSmartPointer<vtkTextureObject> Texture;
+  int Size = DefaultSize;
+  std::vector<float> BuiltSource;
+  double BuiltStep = -1.0;
+  int BuildCount = 0;
+};
+
+#endif
