@@ -10,11 +10,14 @@
  *   T(s) = integral_0^s tau(d(u)) du,   tau(d) = -ln(1 - alpha(d)) / u0,
  *
  * with c and alpha the classification (colour, and opacity per unit distance u0 =
- * ScalarOpacityUnitDistance). C is premultiplied. The integral is taken numerically with a
- * sub-step fine enough to resolve the 1D classification (one sub-step per 1/1024 of density
- * crossed, at least 8), so a narrow band of the transfer function (the lab's muscle band,
- * 0.25 to 0.28) contributes even when a step jumps over it. Costs O(W^2) integrals per
- * rebuild, which happens when the classification or the step change, never per frame.
+ * ScalarOpacityUnitDistance). C is premultiplied. The table is built from prefix integrals
+ * over density of tau and of c tau (Engel et al., section 4): A is exact for the linear
+ * profile, C takes the extinction-weighted mean colour times A (it neglects absorption
+ * inside the segment; exact for a uniform one). A density of opacity 1 on the way makes
+ * the segment opaque with that density's colour. A narrow band of the transfer function
+ * (the lab's muscle band, 0.25 to 0.28) thus contributes even when a step jumps over it.
+ * O(1) per entry, W^2 entries (W = 1024, stored as half floats), rebuilt when the
+ * classification or the step change, never per frame.
  */
 #ifndef vtkRayMarchPreIntegrationTable_h
 #define vtkRayMarchPreIntegrationTable_h
@@ -31,8 +34,8 @@ class vtkWindow;
 class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchPreIntegrationTable
 {
 public:
-  /// Side of the table.
-  static constexpr int DefaultSize = 256;
+  /// Side of the table: as fine as the 1D classification it comes from.
+  static constexpr int DefaultSize = 1024;
 
   /**
    * The W x W RGBA table (row-major, front density along x) for a classification given as

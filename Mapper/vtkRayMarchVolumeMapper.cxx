@@ -3,6 +3,7 @@
 #include "vtkRayMarchFeatureSet.h"
 #include "vtkRayMarchNoiseTexture.h"
 #include "vtkRayMarchOccupancyGrid.h"
+#include "vtkRayMarchPreIntegrationTable.h"
 #include "vtkRayMarchRaySetup.h"
 #include "vtkRayMarchShaderComposer.h"
 #include "vtkRayMarchTransferFunctionTable.h"
@@ -52,6 +53,7 @@ public:
   vtkRayMarchTransferFunctionTable Table;
   vtkRayMarchNoiseTexture Noise;
   vtkRayMarchOccupancyGrid Occupancy;
+  vtkRayMarchPreIntegrationTable PreIntegration;
   int OccupancyVolumeUpload = -1; // the volume upload the block ranges belong to
   vtkSmartPointer<vtkDataArray> LookupTable;
   vtkSmartPointer<vtkImageData> JitterNoiseImage;
@@ -74,6 +76,7 @@ public:
     this->Table.ReleaseGraphicsResources(window);
     this->Noise.ReleaseGraphicsResources(window);
     this->Occupancy.ReleaseGraphicsResources(window);
+    this->PreIntegration.ReleaseGraphicsResources(window);
     if (this->Depth)
     {
       this->Depth->ReleaseGraphicsResources(window);
@@ -353,7 +356,8 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   else
   {
     features.Shading = property->GetShade(0) != 0;
-    features.EmptySpaceSkipping = this->EmptySpaceSkipping != 0;
+    features.PreIntegrated = this->PreIntegration && !features.Shading && features.OpacityCorrected;
+    features.EmptySpaceSkipping = this->EmptySpaceSkipping && !features.PreIntegrated;
   }
   if (!in.HaveShader || features != in.Features)
   {
@@ -393,6 +397,12 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   else if (features.TransferFunction)
   {
     in.Table.Update(window, property, in.Volume.GetScalarRange(), tableExponent);
+  }
+  if (features.PreIntegrated)
+  {
+    // The 1D classification (colour, opacity per unit distance) at densities i / 1023.
+    in.PreIntegration.Update(
+      window, this->RawClassification(property, in.Volume.GetScalarRange()), opacityExponent);
   }
   if (features.EmptySpaceSkipping)
   {
@@ -473,7 +483,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const float scaleBias[2] = { static_cast<float>(in.Volume.GetDensityScale()),
     static_cast<float>(in.Volume.GetDensityBias()) };
   program->SetUniform2f("in_densityScaleBias", scaleBias);
-  if (!features.TransferFunction && features.OpacityCorrected)
+  if (!features.TransferFunction && features.OpacityCorrected && !features.PreIntegrated)
   {
     program->SetUniformf("in_opacityExponent", static_cast<float>(opacityExponent));
   }
@@ -520,7 +530,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Textures.
   in.Volume.GetTexture()->Activate();
   program->SetUniformi("in_volume", in.Volume.GetTexture()->GetTextureUnit());
-  if (features.TransferFunction)
+  if (features.TransferFunction && !features.PreIntegrated)
   {
     in.Table.GetTexture()->Activate();
     program->SetUniformi("in_transferFunction", in.Table.GetTexture()->GetTextureUnit());
@@ -533,6 +543,12 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       static_cast<float>(in.Noise.GetHeight()) };
     program->SetUniform2f("in_noiseSize", noiseSize);
     program->SetUniformf("in_jitterRotation", static_cast<float>(this->JitterRotation));
+  }
+  if (features.PreIntegrated)
+  {
+    in.PreIntegration.GetTexture()->Activate();
+    program->SetUniformi("in_preIntegrated", in.PreIntegration.GetTexture()->GetTextureUnit());
+    program->SetUniformf("in_preIntegratedSize", static_cast<float>(in.PreIntegration.GetSize()));
   }
   if (features.EmptySpaceSkipping)
   {
@@ -603,7 +619,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   in.Quad->Release();
 
   in.Volume.GetTexture()->Deactivate();
-  if (features.TransferFunction)
+  if (features.TransferFunction && !features.PreIntegrated)
   {
     in.Table.GetTexture()->Deactivate();
   }
@@ -615,11 +631,62 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     in.Occupancy.GetTexture()->Deactivate();
   }
+  if (features.PreIntegrated)
+  {
+    in.PreIntegration.GetTexture()->Deactivate();
+  }
   if (features.OpaqueDepth)
   {
     in.Depth->Deactivate();
   }
   vtkOpenGLCheckErrorMacro("failed after rendering the volume");
+}
+
+//------------------------------------------------------------------------------
+std::vector<float> vtkRayMarchVolumeMapper::RawClassification(vtkVolumeProperty* property,
+  const double range[2]) const
+{
+  const int width = 1024;
+  std::vector<float> rgba(4 * width);
+  if (this->Classification == TRANSFER_FUNCTION)
+  {
+    vtkRayMarchTransferFunctionTable::Bake(property, range, width, 0.0, rgba);
+    return rgba;
+  }
+  std::vector<float> table;
+  vtkDataArray* lookup = this->Internals->LookupTable;
+  const bool lut = this->Classification == LOOKUP_TABLE &&
+    vtkRayMarchTransferFunctionTable::BakeRaw(lookup, 0.0, table);
+  const int n = lut ? static_cast<int>(table.size() / 4) : 0;
+  const bool linear = this->LookupTableInterpolation == VTK_LINEAR_INTERPOLATION;
+  for (int i = 0; i < width; ++i)
+  {
+    const double d = static_cast<double>(i) / (width - 1);
+    for (int c = 0; c < 4; ++c)
+    {
+      if (!lut) // grayscale: (d, d, d, d)
+      {
+        rgba[4 * i + c] = static_cast<float>(d);
+        continue;
+      }
+      // The raw table as the shader reads it: texel centres at (j + 0.5) / n.
+      const double x = d * n - 0.5;
+      if (linear)
+      {
+        const int j = std::min(std::max(static_cast<int>(std::floor(x)), 0), n - 1);
+        const int k = std::min(j + 1, n - 1);
+        const double f = std::min(std::max(x - std::floor(x), 0.0), 1.0);
+        rgba[4 * i + c] =
+          static_cast<float>(x < 0 ? table[c] : (1 - f) * table[4 * j + c] + f * table[4 * k + c]);
+      }
+      else
+      {
+        const int j = std::min(std::max(static_cast<int>(std::floor(d * n)), 0), n - 1);
+        rgba[4 * i + c] = table[4 * j + c];
+      }
+    }
+  }
+  return rgba;
 }
 
 //------------------------------------------------------------------------------
@@ -693,6 +760,7 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IsoSurfaceRefinementSteps: " << this->IsoSurfaceRefinementSteps << "\n";
   os << indent << "RenderIsoSurfaceDepth: " << this->RenderIsoSurfaceDepth << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "PreIntegration: " << this->PreIntegration << "\n";
   os << indent << "ClipMode: " << this->ClipMode << "\n";
   os << indent << "VTKCompatibleClipping: " << this->VTKCompatibleClipping << "\n";
 }

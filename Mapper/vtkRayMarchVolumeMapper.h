@@ -34,6 +34,7 @@
 #include "vtkVolumeProperty.h" // for VTK_LINEAR_INTERPOLATION
 
 #include <memory> // for std::unique_ptr
+#include <vector> // for std::vector
 
 class vtkDataArray;
 class vtkImageData;
@@ -217,6 +218,20 @@ public:
 
   ///@{
   /**
+   * Pre-integrated classification (Engel, Kraus, Ertl 2001; vtkRayMarchPreIntegrationTable):
+   * each step between two samples is classified as a whole, for a linear density between
+   * them, from a 256 x 256 table rebuilt when the classification or the step change. Thin
+   * features of the transfer function (the lab's muscle band) then survive large steps.
+   * Applies to the unshaded composite blend with opacity-corrected compositing; it replaces
+   * empty-space skipping there. Off by default.
+   */
+  vtkSetMacro(PreIntegration, vtkTypeBool);
+  vtkGetMacro(PreIntegration, vtkTypeBool);
+  vtkBooleanMacro(PreIntegration, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * Write the depth of each ray's first isosurface hit into the depth buffer (rays without
    * a hit keep the depth that was there). Off by default, as VTK.
    */
@@ -282,6 +297,7 @@ protected:
   int IsoSurfaceRefinementSteps = 0;
   vtkTypeBool RenderIsoSurfaceDepth = 0;
   vtkTypeBool EmptySpaceSkipping = 0;
+  vtkTypeBool PreIntegration = 0;
   int ClipMode = CLIP_ALL_PLANES;
   vtkTypeBool VTKCompatibleClipping = 0;
 
@@ -294,6 +310,9 @@ private:
     vtkVolumeProperty* property,
     vtkImageData* image,
     const vtkRayMarchRaySetup& rays);
+
+  // The classification as (colour, opacity per unit distance) at 1024 densities i / 1023.
+  std::vector<float> RawClassification(vtkVolumeProperty* property, const double range[2]) const;
 
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

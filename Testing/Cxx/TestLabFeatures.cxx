@@ -593,3 +593,60 @@ TEST(LabFeatures, RefinedIsoSurfaceHitsLieWithinASixteenthOfTheStep)
     EXPECT_LE(refined.Max, step / 16.0);
   }
 }
+
+TEST(LabFeatures, PreIntegrationKeepsTheMuscleBandAtLargeSteps)
+{
+  // A linear ramp of density along z (0 to 1 over 64 voxels, 0.016 a voxel) seen from the
+  // front, and a transfer function with opacity only in the lab's muscle band, 0.25 to
+  // 0.28: 1.9 voxels thick. At a 2-voxel step post-classification sees the band on some
+  // rays and misses it on others (aliasing); pre-integration integrates across every step.
+  // Error against the same mapper at a 1/16-voxel step (post-classified, converged).
+  const int n = 64;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        image->SetScalarComponentFromDouble(i, j, k, 0, static_cast<double>(k) / (n - 1));
+      }
+    }
+  }
+  vtkNew<vtkFloatArray> band;
+  band->SetNumberOfComponents(4);
+  for (int i = 0; i < 100; ++i)
+  {
+    const bool muscle = i >= 25 && i < 28;
+    band->InsertNextTuple4(0.2, 1.0, 0.3, muscle ? 0.9 : 0.0);
+  }
+  Stage stage(image);
+  stage.Mapper->SetClassificationToLookupTable();
+  stage.Mapper->SetLookupTable(band);
+  stage.Property->SetScalarOpacityUnitDistance(1.0);
+  vtkCamera* camera = stage.Renderer->GetActiveCamera();
+  camera->SetFocalPoint(31.5, 31.5, 31.5);
+  camera->SetPosition(31.5 + 20, 31.5 - 10, 31.5 - 150); // rays across the ramp, obliquely
+  camera->SetViewUp(0, 1, 0);
+  stage.Renderer->ResetCameraClippingRange();
+
+  stage.Mapper->SetSampleDistance(1.0 / 16);
+  const auto reference = stage.Float();
+  stage.Mapper->SetSampleDistance(2.0);
+  const auto post = stage.Float();
+  stage.Mapper->PreIntegrationOn();
+  const auto pre = stage.Float();
+  EXPECT_NE(std::string(stage.Mapper->GetLastFragmentShaderSource()).find("in_preIntegrated"),
+    std::string::npos);
+  EXPECT_TRUE(Bounded(pre));
+  EXPECT_GT(CoveredShare(reference), 0.3);
+  const double postError = RMSE(post, reference), preError = RMSE(pre, reference);
+  std::cout << "thin band, step 2 voxels, RMSE to the 1/16-voxel image: post-classified "
+            << postError << ", pre-integrated " << preError << "\n";
+  EXPECT_LE(preError, 0.5 * postError);
+  // At the reference's own small step, pre-integration agrees with post-classification.
+  stage.Mapper->SetSampleDistance(1.0 / 16);
+  EXPECT_LT(RMSE(stage.Float(), reference), 0.01);
+}
