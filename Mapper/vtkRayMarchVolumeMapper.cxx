@@ -731,8 +731,10 @@ void vtkRayMarchVolumeMapper::SetShadingUniforms(vtkShaderProgram* program,
   float stepTC[3], stepMC[3];
   for (int a = 0; a < 3; ++a)
   {
-    stepTC[a] = static_cast<float>(this->GradientStep / dims[a]);
-    stepMC[a] = static_cast<float>(this->GradientStep * std::abs(spacing[a]));
+    // VTK's "one voxel" is one cell of the point lattice, 1 / (N - 1) of the texture.
+    const double cells = dims[a] > 1 ? dims[a] - 1 : 1;
+    stepTC[a] = static_cast<float>(this->GradientStep / cells);
+    stepMC[a] = static_cast<float>(this->GradientStep * std::abs(spacing[a]) * dims[a] / cells);
   }
   program->SetUniform3f("in_gradientStepTC", stepTC);
   program->SetUniform3f("in_gradientStepMC", stepMC);

@@ -182,7 +182,9 @@ public:
   /**
    * ISOSURFACE_BLEND: the iso values come from vtkVolumeProperty::GetIsoSurfaceValues().
    * IsoSurfaceModel chooses VTK's (default) or the lab's. GradientStep h is the central
-   * differences' step in voxels (default 1, as VTK); it is clamped to [1e-6, 1000].
+   * differences' step in voxels (default 1, as VTK), a voxel being, as in VTK, one cell of
+   * the point lattice (1 / (N - 1) of the texture along an axis of N points); it is clamped
+   * to [1e-6, 1000].
    */
   vtkSetClampMacro(IsoSurfaceModel, int, VTK_ISOSURFACE, LAB_ISOSURFACE);
   vtkGetMacro(IsoSurfaceModel, int);
