@@ -29,6 +29,8 @@ struct vtkRayMarchFeatureSet
   bool Jitter = false;
   /// Number of VTK clipping planes (0 to 8) that shorten each ray.
   int ClippingPlanes = 0;
+  /// Clip as VTK 9.1 does, step by step (vtkRayMarchVolumeMapper::VTKCompatibleClipping).
+  bool VTKClipping = false;
   /// The lab's two-plane wedge, tested per sample.
   bool Wedge = false;
   /// Rays stop at opaque geometry already in the depth buffer.
@@ -54,6 +56,7 @@ struct vtkRayMarchFeatureSet
       this->OpacityCorrected,
       this->Jitter,
       this->ClippingPlanes,
+      this->VTKClipping,
       this->Wedge,
       this->OpaqueDepth,
       this->Blend,

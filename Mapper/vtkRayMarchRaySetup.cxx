@@ -176,21 +176,27 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
   // Clipping planes, world -> TC: keep n.(x - o) >= 0 with x = A p + b (p in TC) becomes
   // (A^T n).p + n.(b - o) >= 0.
   this->ClippingPlanesTC.clear();
+  this->ClippingPlanesWorld.clear();
   if (planes)
   {
-    // VTK 9.1 evaluates its planes at positions it maps from TC as if TC 0 and 1 were the
-    // first and last points (its unadjusted TextureToDataset matrix), not texel centres.
-    Matrix4 tcToWorld = Multiply(mcToWorld, tcToMC);
-    if (this->VTKCompatibleClipping)
+    const Matrix4 tcToWorld = Multiply(mcToWorld, tcToMC);
+    // VTK 9.1's clipping maps texture coordinates as if 0 and 1 were the first and last
+    // points (its unadjusted TextureToDataset matrix), not texel edges.
+    Matrix4 tcToIndexUnadjusted{};
+    for (int a = 0; a < 3; ++a)
     {
-      Matrix4 tcToIndexUnadjusted{};
-      for (int a = 0; a < 3; ++a)
+      tcToIndexUnadjusted[5 * a] = dims[a] - 1;
+      tcToIndexUnadjusted[4 * a + 3] = extent[2 * a];
+    }
+    tcToIndexUnadjusted[15] = 1.0;
+    this->VTKClipTCToWorld = Multiply(mcToWorld, Multiply(indexToMC, tcToIndexUnadjusted));
+    this->VTKClipWorldToTC = Invert(this->VTKClipTCToWorld);
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
       {
-        tcToIndexUnadjusted[5 * a] = dims[a] - 1;
-        tcToIndexUnadjusted[4 * a + 3] = extent[2 * a];
+        this->TCToWorldLinear[3 * r + c] = tcToWorld[4 * r + c];
       }
-      tcToIndexUnadjusted[15] = 1.0;
-      tcToWorld = Multiply(mcToWorld, Multiply(indexToMC, tcToIndexUnadjusted));
     }
     for (int i = 0; i < planes->GetNumberOfItems(); ++i)
     {
@@ -206,6 +212,9 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
       planeTC[3] =
         n[0] * (tcToWorld[3] - o[0]) + n[1] * (tcToWorld[7] - o[1]) + n[2] * (tcToWorld[11] - o[2]);
       this->ClippingPlanesTC.push_back(planeTC);
+      const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      this->ClippingPlanesWorld.push_back({ { o[0], o[1], o[2], 0.0 } });
+      this->ClippingPlanesWorld.push_back({ { n[0] / length, n[1] / length, n[2] / length, 0.0 } });
     }
   }
   return true;

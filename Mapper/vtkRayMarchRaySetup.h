@@ -51,13 +51,15 @@ public:
   double NearCapNDC = -1.0;
   /// The camera's position in TC (for the headlight).
   std::array<double, 3> CameraPositionTC{};
-  /**
-   * Input: place the planes as VTK 9.1 does (see
-   * vtkRayMarchVolumeMapper::SetVTKCompatibleClipping) instead of exactly.
-   */
-  bool VTKCompatibleClipping = false;
   /// Clipping planes in TC, (nx, ny, nz, w): a point is kept where n.p + w >= 0.
   std::vector<std::array<double, 4>> ClippingPlanesTC;
+  /// The same planes in world coordinates: origin, unit normal, origin, ... (w unused).
+  std::vector<std::array<double, 4>> ClippingPlanesWorld;
+  /// For VTK 9.1's clipping: its unadjusted texture -> world map (TC 0 and 1 at the first
+  /// and last points), its inverse, and the true texture -> world linear part (row-major).
+  Matrix4 VTKClipTCToWorld{};
+  Matrix4 VTKClipWorldToTC{};
+  std::array<double, 9> TCToWorldLinear{};
 
   /**
    * Fill every member. `modelToWorld` is the vtkVolume's matrix; the camera's projection is

@@ -247,6 +247,8 @@ public:
   int Bisections = 30;
   double Cutoff = 1e-6;
   bool Skipping = true;
+  bool SplitAtNodes = true;
+  std::vector<double> Nodes;                  // scalars of the functions' nodes, sorted
   std::vector<double> IsoDensity;             // normalized, sorted for VTK's model
   std::vector<std::array<double, 4>> IsoRGBA; // colour and opacity at each iso value
   Classifier Master;
@@ -404,7 +406,7 @@ public:
     {
       return 1.0;
     }
-    return -std::expm1(h / this->UnitDistance * std::log1p(-alpha));
+    return -std::expm1(-alpha * h / this->UnitDistance);
   }
 
   void Trace(const double p0[3],
@@ -695,8 +697,51 @@ void vtkRayMarchReferenceRenderer::vtkInternals::Trace(const double p0[3],
     return j > static_cast<double>(k) ? std::min(static_cast<std::int64_t>(j), n) : k;
   };
 
+  // Composite [ta, tb] (scalars va, vb at its ends): where the scalar crosses a node of the
+  // transfer functions inside the segment, the crossing is found by bisection and each piece
+  // composited on its own, so that a step or a kink of the functions falls on a piece's end
+  // (second order even for step-like functions) instead of inside a midpoint's segment.
+  const bool split = this->SplitAtNodes && !this->Nodes.empty();
+  auto compositeSegment = [&](double ta, double tb, double va, double vb)
+  {
+    const double lo = std::min(va, vb), hi = std::max(va, vb);
+    auto first = std::upper_bound(this->Nodes.begin(), this->Nodes.end(), lo);
+    auto last = std::lower_bound(first, this->Nodes.end(), hi);
+    if (first == last)
+    {
+      composite(at(0.5 * (ta + tb)), tb - ta);
+      return;
+    }
+    const bool rising = vb > va;
+    const std::ptrdiff_t count = last - first;
+    double start = ta;
+    for (std::ptrdiff_t i = 0; i < count; ++i)
+    {
+      const double x = rising ? *(first + i) : *(last - 1 - i);
+      double a = start, b = tb;
+      for (int it = 0; it < this->Bisections; ++it)
+      {
+        const double m = 0.5 * (a + b);
+        const double v = this->Sample(at(m));
+        samples += 1;
+        ((v < x) == rising ? a : b) = m;
+      }
+      const double cut = 0.5 * (a + b);
+      if (cut > start)
+      {
+        composite(at(0.5 * (start + cut)), cut - start);
+        start = cut;
+      }
+    }
+    if (tb > start)
+    {
+      composite(at(0.5 * (start + tb)), tb - start);
+    }
+  };
+
   if (this->Blend == vtkVolumeMapper::COMPOSITE_BLEND)
   {
+    double va = std::numeric_limits<double>::quiet_NaN(); // the scalar at k h, when known
     for (std::int64_t k = 0; k < n;)
     {
       const Vec3 qm = at((k + 0.5) * h);
@@ -707,10 +752,26 @@ void vtkRayMarchReferenceRenderer::vtkInternals::Trace(const double p0[3],
         if (j >= static_cast<double>(k))
         {
           k = std::min(static_cast<std::int64_t>(j), n - 1) + 1;
+          va = std::numeric_limits<double>::quiet_NaN();
           continue;
         }
       }
-      composite(qm, h);
+      if (split)
+      {
+        if (std::isnan(va))
+        {
+          va = this->Sample(at(k * h));
+          samples += 1;
+        }
+        const double vb = this->Sample(at((k + 1) * h));
+        samples += 1;
+        compositeSegment(k * h, (k + 1) * h, va, vb);
+        va = vb;
+      }
+      else
+      {
+        composite(qm, h);
+      }
       if (T < this->Cutoff)
       {
         break;
@@ -723,7 +784,8 @@ void vtkRayMarchReferenceRenderer::vtkInternals::Trace(const double p0[3],
     const double threshold = this->IsoDensity[0];
     double tHit = -1.0;
     std::int64_t k = 0;
-    if (this->Density(this->Sample(qa)) >= threshold)
+    double va = this->Sample(qa);
+    if (this->Density(va) >= threshold)
     {
       tHit = 0.0;
     }
@@ -734,20 +796,40 @@ void vtkRayMarchReferenceRenderer::vtkInternals::Trace(const double p0[3],
       if (skipped != k)
       {
         k = skipped;
+        va = this->Sample(at(k * h));
+        samples += 1;
         continue;
       }
       const double ta = k * h, tb = (k + 1) * h;
       samples += 1;
-      if (this->Density(this->Sample(at(tb))) >= threshold)
+      const double vb = this->Sample(at(tb));
+      if (this->Density(vb) >= threshold)
       {
         tHit = bisect(ta, tb, threshold, false);
         if (tHit > ta)
         {
-          composite(at(0.5 * (ta + tHit)), tHit - ta);
+          if (split)
+          {
+            const double vHit = this->Sample(at(tHit));
+            samples += 1;
+            compositeSegment(ta, tHit, va, vHit);
+          }
+          else
+          {
+            composite(at(0.5 * (ta + tHit)), tHit - ta);
+          }
         }
         break;
       }
-      composite(at((k + 0.5) * h), h);
+      if (split)
+      {
+        compositeSegment(ta, tb, va, vb);
+      }
+      else
+      {
+        composite(at((k + 0.5) * h), h);
+      }
+      va = vb;
       ++k;
     }
     if (tHit >= 0.0)
@@ -1118,6 +1200,36 @@ bool vtkRayMarchReferenceRenderer::Prepare(bool needCamera)
       cls.Color = property->GetRGBTransferFunction(0);
     }
   }
+  // The scalars where the functions have nodes (steps and kinks lie there).
+  in.SplitAtNodes = this->SplitAtTransferFunctionNodes != 0;
+  in.Nodes.clear();
+  if (!cls.Grayscale)
+  {
+    double node[6];
+    for (int i = 0; i < cls.Opacity->GetSize(); ++i)
+    {
+      cls.Opacity->GetNodeValue(i, node);
+      in.Nodes.push_back(node[0]);
+    }
+    if (cls.Color)
+    {
+      for (int i = 0; i < cls.Color->GetSize(); ++i)
+      {
+        cls.Color->GetNodeValue(i, node);
+        in.Nodes.push_back(node[0]);
+      }
+    }
+    else
+    {
+      for (int i = 0; i < cls.Gray->GetSize(); ++i)
+      {
+        cls.Gray->GetNodeValue(i, node);
+        in.Nodes.push_back(node[0]);
+      }
+    }
+    std::sort(in.Nodes.begin(), in.Nodes.end());
+    in.Nodes.erase(std::unique(in.Nodes.begin(), in.Nodes.end()), in.Nodes.end());
+  }
   in.Linear = !property || property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
   const double unit = property ? property->GetScalarOpacityUnitDistance(0) : 1.0;
   in.UnitDistance = unit > 0.0 ? unit : 1.0;
@@ -1385,6 +1497,7 @@ void vtkRayMarchReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BisectionSteps: " << this->BisectionSteps << "\n";
   os << indent << "TerminationTransmittance: " << this->TerminationTransmittance << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "SplitAtTransferFunctionNodes: " << this->SplitAtTransferFunctionNodes << "\n";
   os << indent << "LightDiffuseColor: " << this->LightDiffuseColor[0] << " "
      << this->LightDiffuseColor[1] << " " << this->LightDiffuseColor[2] << "\n";
   os << indent << "LightSpecularColor: " << this->LightSpecularColor[0] << " "

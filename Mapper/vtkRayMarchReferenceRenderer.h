@@ -35,7 +35,10 @@
  *       tau = -ln(1 - alpha) / ScalarOpacityUnitDistance     (OPACITY_EXTINCTION, default)
  *       a   = 1 - exp(-tau h),  C += T a c,  T *= 1 - a        (T: transmittance)
  *
- *   so a constant medium gives T = exp(-tau L) to rounding. LINEAR_EXTINCTION uses
+ *   so a constant medium gives T = exp(-tau L) to rounding. Where the scalar crosses a node
+ *   of the transfer functions inside a segment, the crossing is found by bisection and the
+ *   segment split there (SplitAtTransferFunctionNodes), so step-like functions stay second
+ *   order too. LINEAR_EXTINCTION uses
  *   tau = alpha / ScalarOpacityUnitDistance instead: the continuum limit of the lab's
  *   first-order compositing (which therefore does not converge to the default integral as
  *   its step shrinks; see docs/performance.md).
@@ -213,6 +216,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Split a segment where the scalar crosses a node of the colour or opacity function (found
+   * by BisectionSteps bisections) and integrate each piece on its own (default on): steps
+   * and kinks of the functions (the lab's preset is made of steps) then fall on a piece's
+   * end, and the integral stays second order in the step instead of first.
+   */
+  vtkSetMacro(SplitAtTransferFunctionNodes, vtkTypeBool);
+  vtkGetMacro(SplitAtTransferFunctionNodes, vtkTypeBool);
+  vtkBooleanMacro(SplitAtTransferFunctionNodes, vtkTypeBool);
+  ///@}
+
+  ///@{
   /** Skip blocks that cannot contribute (exact; default on). */
   vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
   vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);
@@ -296,6 +311,7 @@ protected:
   int BisectionSteps = 30;
   double TerminationTransmittance = 1e-6;
   vtkTypeBool EmptySpaceSkipping = 1;
+  vtkTypeBool SplitAtTransferFunctionNodes = 1;
   double LightDiffuseColor[3] = { 1.0, 1.0, 1.0 };
   double LightSpecularColor[3] = { 1.0, 1.0, 1.0 };
   vtkTypeBool TwoSidedLighting = 1;

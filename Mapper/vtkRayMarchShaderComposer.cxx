@@ -9,6 +9,7 @@
 #include "raymarch_glsl_classify_table.h"
 #include "raymarch_glsl_clip_none.h"
 #include "raymarch_glsl_clip_planes.h"
+#include "raymarch_glsl_clip_planes_vtk.h"
 #include "raymarch_glsl_clip_sample_none.h"
 #include "raymarch_glsl_clip_wedge.h"
 #include "raymarch_glsl_composite_corrected.h"
@@ -81,7 +82,7 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   if (features.ClippingPlanes > 0)
   {
     clip = "#define RAYMARCH_NUMBER_OF_PLANES " + std::to_string(features.ClippingPlanes) + "\n" +
-      raymarch_glsl_clip_planes;
+      (features.VTKClipping ? raymarch_glsl_clip_planes_vtk : raymarch_glsl_clip_planes);
   }
 
   // Shading: gradients, the light, the lighting model, then the per-sample call.

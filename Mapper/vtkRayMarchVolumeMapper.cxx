@@ -279,7 +279,6 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   // Rays: matrices, the data's box and the clipping planes, in texture coordinates.
   vtkRayMarchRaySetup rays;
-  rays.VTKCompatibleClipping = this->VTKCompatibleClipping != 0;
   if (!rays.Compute(image,
         vol->GetMatrix(),
         ren->GetActiveCamera(),
@@ -315,6 +314,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   else
   {
     features.ClippingPlanes = planeCount;
+    features.VTKClipping = planeCount > 0 && this->VTKCompatibleClipping;
   }
   std::vector<double> isoValues;
   if (this->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND)
@@ -498,9 +498,31 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       planes.insert(planes.end(), p.begin(), p.end());
     }
-    program->SetUniform4fv(features.Wedge ? "in_wedgePlanesTC" : "in_clippingPlanesTC",
-      features.Wedge ? 2 : planeCount,
-      planes.data());
+    if (features.VTKClipping)
+    {
+      std::vector<float> origins, normals;
+      for (size_t p = 0; p < rays.ClippingPlanesWorld.size(); p += 2)
+      {
+        const auto& o = rays.ClippingPlanesWorld[p];
+        const auto& n = rays.ClippingPlanesWorld[p + 1];
+        origins.insert(origins.end(), o.begin(), o.end());
+        normals.insert(normals.end(), n.begin(), n.end());
+      }
+      program->SetUniform4fv("in_clipOriginsWC", planeCount, origins.data());
+      program->SetUniform4fv("in_clipNormalsWC", planeCount, normals.data());
+      const auto toWorld = ColumnMajor<4>(rays.VTKClipTCToWorld.data());
+      const auto toTC = ColumnMajor<4>(rays.VTKClipWorldToTC.data());
+      const auto linear = ColumnMajor<3>(rays.TCToWorldLinear.data());
+      program->SetUniformMatrix4x4("in_vtkClipTCToWC", const_cast<float*>(toWorld.data()));
+      program->SetUniformMatrix4x4("in_vtkClipWCToTC", const_cast<float*>(toTC.data()));
+      program->SetUniformMatrix3x3("in_tcToWCLinear", const_cast<float*>(linear.data()));
+    }
+    else
+    {
+      program->SetUniform4fv(features.Wedge ? "in_wedgePlanesTC" : "in_clippingPlanesTC",
+        features.Wedge ? 2 : planeCount,
+        planes.data());
+    }
   }
   if (!isoValues.empty())
   {

@@ -248,12 +248,14 @@ public:
   vtkGetMacro(ClipMode, int);
 
   /**
-   * Place the clipping planes as vtkGPUVolumeRayCastMapper 9.1 does. VTK evaluates a plane
-   * at positions it maps from texture coordinates with its unadjusted texture-to-dataset
-   * matrix, as if texture coordinates 0 and 1 were the first and last points rather than
-   * texel edges; a plane is then displaced towards the box's faces by up to half a voxel
-   * (at the faces; not at all at the centre). Off by default: planes cut exactly where
-   * they are. On, the two mappers clip alike (the parity tests use it).
+   * Clip as vtkGPUVolumeRayCastMapper 9.1 does, step by step. VTK takes a ray's entry and
+   * stop point to world coordinates with its unadjusted texture-to-dataset matrix (texture
+   * coordinates 0 and 1 read as the first and last points rather than texel edges), moves
+   * them along the ray onto the planes that cut them, and brings them back: its planes are
+   * displaced towards the box's faces by up to half a voxel, and, where the volume's sides
+   * have different numbers of points, a moved entry leaves the ray slightly. Off by
+   * default: planes cut exactly where they are. On, the two mappers clip alike (the parity
+   * tests use it).
    */
   vtkSetMacro(VTKCompatibleClipping, vtkTypeBool);
   vtkGetMacro(VTKCompatibleClipping, vtkTypeBool);

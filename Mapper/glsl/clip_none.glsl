@@ -1,4 +1,4 @@
 // No clipping planes.
-void clipRayInterval(inout float tEnter, inout float tStop)
+void clipRayInterval(inout float tEnter, inout float tExit, inout float tStop)
 {
 }

@@ -3,7 +3,7 @@
 // dot(n, p(t)) + w = dist + rate * t, so each plane moves one end of [tEnter, tStop].
 uniform vec4 in_clippingPlanesTC[RAYMARCH_NUMBER_OF_PLANES];
 
-void clipRayInterval(inout float tEnter, inout float tStop)
+void clipRayInterval(inout float tEnter, inout float tExit, inout float tStop)
 {
   for (int i = 0; i < RAYMARCH_NUMBER_OF_PLANES; ++i)
   {

@@ -27,23 +27,13 @@ uniform vec2 in_densityScaleBias;    // density = texel * scale + bias, in [0, 1
 vec3 g_rayOriginTC;
 vec3 g_rayDirTC;   // TC displacement per MC unit
 vec3 g_entryTC;    // where the ray enters what is kept of the box
+float g_segmentLengthMC; // from the near to the far plane
 
 // Normalized density at a point: the scalar mapped to [0, 1] by the scalar range.
 float sampleDensity(vec3 posTC)
 {
   return texture(in_volume, posTC).r * in_densityScaleBias.x + in_densityScaleBias.y;
 }
-
-//RAYMARCH::Classify
-//RAYMARCH::Composite
-//RAYMARCH::Jitter
-//RAYMARCH::Clip
-//RAYMARCH::ClipSample
-//RAYMARCH::Depth
-//RAYMARCH::Shading
-//RAYMARCH::Hit
-//RAYMARCH::Skip
-//RAYMARCH::Blend
 
 // Slab test (Kay and Kajiya 1986): the t interval where p(t) is inside the box.
 bool intersectBox(out float tEnter, out float tExit)
@@ -60,6 +50,17 @@ bool intersectBox(out float tEnter, out float tExit)
   return tEnter <= tExit;
 }
 
+//RAYMARCH::Classify
+//RAYMARCH::Composite
+//RAYMARCH::Jitter
+//RAYMARCH::Clip
+//RAYMARCH::ClipSample
+//RAYMARCH::Depth
+//RAYMARCH::Shading
+//RAYMARCH::Hit
+//RAYMARCH::Skip
+//RAYMARCH::Blend
+
 void main()
 {
   // The pixel's ray: from the near plane (NDC z = -1) to the far plane (z = +1).
@@ -69,6 +70,7 @@ void main()
   g_rayOriginTC = nearTC.xyz / nearTC.w;
   vec3 segmentTC = farTC.xyz / farTC.w - g_rayOriginTC;
   float segmentLengthMC = length(in_tcToMC * segmentTC);
+  g_segmentLengthMC = segmentLengthMC;
   g_rayDirTC = segmentTC / segmentLengthMC;
 
   float tEnter;
@@ -86,7 +88,7 @@ void main()
 
   // Opaque geometry and the clipping planes end the ray at tStop.
   float tStop = opaqueGeometryDistance(ndcXY);
-  clipRayInterval(tEnter, tStop);
+  clipRayInterval(tEnter, tExit, tStop);
   if (tStop < tEnter)
   {
     discard;

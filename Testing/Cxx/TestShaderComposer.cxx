@@ -236,6 +236,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.OpacityCorrected = !f.OpacityCorrected; },
     [](vtkRayMarchFeatureSet& f) { f.Jitter = !f.Jitter; },
     [](vtkRayMarchFeatureSet& f) { f.ClippingPlanes = 3; },
+    [](vtkRayMarchFeatureSet& f) { f.VTKClipping = !f.VTKClipping; },
     [](vtkRayMarchFeatureSet& f) { f.Wedge = !f.Wedge; },
     [](vtkRayMarchFeatureSet& f) { f.OpaqueDepth = !f.OpaqueDepth; },
     [](vtkRayMarchFeatureSet& f) { f.Blend = Blend::IsoSurfaceLab; },
