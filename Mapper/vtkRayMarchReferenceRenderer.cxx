@@ -406,7 +406,7 @@ public:
     {
       return 1.0;
     }
-    return -std::expm1(-alpha * h / this->UnitDistance);
+    return -std::expm1(h / this->UnitDistance * std::log1p(-alpha));
   }
 
   void Trace(const double p0[3],

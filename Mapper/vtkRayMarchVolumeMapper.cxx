@@ -69,6 +69,8 @@ public:
   bool HaveShader = false;
   // The (cap, step) pair the truncation warning was last given for.
   std::array<double, 2> WarnedTruncation{ { -1.0, -1.0 } };
+  // The step the "longer than every ray" warning was last given for.
+  double WarnedLongStep = -1.0;
 
   void Release(vtkWindow* window)
   {
@@ -423,6 +425,16 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     vtkErrorMacro("cannot jitter: " << error);
     return;
+  }
+
+  // A step longer than every ray through the box: no ray takes a sample (the first lies one
+  // whole step in). Say so rather than draw nothing without a word.
+  if (this->SampleDistance >= rays.BoxDiagonalMC && in.WarnedLongStep != this->SampleDistance)
+  {
+    vtkWarningMacro("SampleDistance " << this->SampleDistance
+                                      << " is not shorter than the longest ray through the volume ("
+                                      << rays.BoxDiagonalMC << "): no ray takes a sample");
+    in.WarnedLongStep = this->SampleDistance;
   }
 
   // The sample cap: as many samples as the longest ray needs, or the user's cap.

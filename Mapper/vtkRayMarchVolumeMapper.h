@@ -123,8 +123,14 @@ public:
   vtkGetMacro(MaximumNumberOfSamples, int);
   ///@}
 
-  /// The most samples a ray may take whatever MaximumNumberOfSamples says.
-  static constexpr int HardSampleLimit = 1 << 20;
+  /**
+   * The most samples a ray may take whatever MaximumNumberOfSamples says: 65535, because
+   * some drivers stop every shader loop there (Mesa's llvmpipe counts all iterations of a
+   * fragment's loops, nested or not, and ends them after 65535), which would cut rays
+   * silently; the mapper cuts them itself and says so. At the default step (half a voxel)
+   * that is a ray through 32768 voxels.
+   */
+  static constexpr int HardSampleLimit = 65535;
 
   ///@{
   /** Classification: TRANSFER_FUNCTION (default), GRAYSCALE or LOOKUP_TABLE. */

@@ -3,7 +3,12 @@
 #                       .dcm or a DICOM folder -> a 1-component vtkImageData.
 #   raymarchPresets.h   transfer-function presets (ct-bone-skin, grayscale-ramp) and camera
 #                       presets (front, side, top, oblique, inside).
+#   raymarchCommandLine.h what raymarch-render and raymarch-compare share: exit codes,
+#                       UsageError/RuntimeError, value parsing, the X display check, the
+#                       VTK error collector, image read-back and PNG writing.
 add_library(raymarch_examples_common STATIC
+  raymarchCommandLine.cxx
+  raymarchCommandLine.h
   raymarchPresets.cxx
   raymarchPresets.h
   raymarchVolumeIO.cxx

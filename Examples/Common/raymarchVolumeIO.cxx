@@ -1,5 +1,7 @@
 #include "raymarchVolumeIO.h"
 
+#include "raymarchCommandLine.h" // Lower, Trim
+
 #include <vtkAlgorithm.h>
 #include <vtkCommand.h>
 #include <vtkDICOMImageReader.h>
@@ -14,7 +16,6 @@
 #include <vtkPointData.h>
 #include <vtkXMLImageDataReader.h>
 
-#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -90,15 +91,6 @@ public:
   std::string Message; // the first error
   std::string Warning; // the first warning
 };
-
-std::string Lower(std::string text)
-{
-  std::transform(text.begin(),
-    text.end(),
-    text.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
 
 bool EndsWith(const std::string& text, const std::string& suffix)
 {
@@ -211,17 +203,6 @@ vtkSmartPointer<vtkAlgorithm> MakeReader(Format format, const std::string& path)
     default:
       return nullptr;
   }
-}
-
-std::string Trim(const std::string& text)
-{
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos)
-  {
-    return std::string();
-  }
-  const auto last = text.find_last_not_of(" \t\r\n");
-  return text.substr(first, last - first + 1);
 }
 
 /**

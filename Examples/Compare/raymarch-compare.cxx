@@ -11,6 +11,7 @@
 // Exit codes: 0 success (thresholds, if any, met), 1 runtime error, 2 usage error,
 // 3 a threshold was missed, 77 skipped (skip-if-missing and the volume file is absent).
 
+#include "raymarchCommandLine.h"
 #include "raymarchPresets.h"
 #include "raymarchVolumeIO.h"
 
@@ -21,7 +22,6 @@
 
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
-#include <vtkCommand.h>
 #include <vtkContourValues.h>
 #include <vtkDataArray.h>
 #include <vtkFloatArray.h>
@@ -31,8 +31,6 @@
 #include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkOpenGLRenderWindow.h>
-#include <vtkOutputWindow.h>
-#include <vtkPNGWriter.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
 #include <vtkPointData.h>
@@ -42,12 +40,10 @@
 #include <vtkVersion.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
-#include <vtkWindowToImageFilter.h>
 #include <vtk_glew.h>
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -68,29 +64,13 @@ namespace fs = std::filesystem;
 namespace
 {
 
-constexpr int ExitRuntimeError = 1;
-constexpr int ExitUsageError = 2;
 constexpr int ExitThresholdMissed = 3;
 constexpr int ExitSkipped = 77;
-constexpr int MinSize = 16;
-constexpr int MaxSize = 4096;
 const char* const Program = "raymarch-compare";
 
 // vtkRegressionTestImage (VTK 9.1) passes when vtkImageDifference's thresholded error is at
 // most this.
 constexpr double VTKRegressionThreshold = 0.15;
-
-/** A bad command line or scene file: exit code 2. */
-struct UsageError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
-
-/** Anything else that stops the program: exit code 1. */
-struct RuntimeError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
 
 /** The volume file is absent and the scene says skip-if-missing: exit code 77. */
 struct Skipped : std::runtime_error
@@ -258,7 +238,7 @@ void PrintUsage(std::ostream& os)
         "  --jitter on|off                both mappers jitter (their noises differ: a jitter\n"
         "                                 scene is not a parity scene)\n"
         "  --size WxH|N                   image size, "
-     << MinSize << ".." << MaxSize
+     << MinImageSize << ".." << MaxImageSize
      << " (default 128)\n"
         "  --heat-scale N                 heat-map full scale in levels (default 8)\n"
         "Outputs and checks:\n"
@@ -282,44 +262,10 @@ void PrintUsage(std::ostream& os)
 //------------------------------------------------------------------------------
 // Value parsing.
 
-std::string Trim(const std::string& text)
-{
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos)
-  {
-    return std::string();
-  }
-  const auto last = text.find_last_not_of(" \t\r\n");
-  return text.substr(first, last - first + 1);
-}
-
-bool ParseInt(const std::string& text, long long& value)
-{
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
-  {
-    return false;
-  }
-  errno = 0;
-  char* end = nullptr;
-  value = std::strtoll(text.c_str(), &end, 10);
-  return errno == 0 && end == text.c_str() + text.size();
-}
-
-bool ParseDouble(const std::string& text, double& value)
-{
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
-  {
-    return false;
-  }
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(value);
-}
-
 double Number(const std::string& key, const std::string& value)
 {
   double v = 0.0;
-  if (!ParseDouble(value, v))
+  if (!ParseDouble(value, v) || !std::isfinite(v))
   {
     throw UsageError(key + ": '" + value + "' is not a finite number");
   }
@@ -362,7 +308,7 @@ std::vector<double> Numbers(const std::string& key, const std::string& value, si
   while (in >> word)
   {
     double v = 0.0;
-    if (!ParseDouble(word, v))
+    if (!ParseDouble(word, v) || !std::isfinite(v))
     {
       throw UsageError(key + ": '" + word + "' in '" + value + "' is not a finite number");
     }
@@ -378,8 +324,7 @@ std::vector<double> Numbers(const std::string& key, const std::string& value, si
 
 bool Boolean(const std::string& key, const std::string& value)
 {
-  std::string v = value;
-  std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string v = Lower(value);
   if (v == "on" || v == "yes" || v == "true" || v == "1")
   {
     return true;
@@ -403,31 +348,9 @@ bool IsBooleanWord(const std::string& value)
   return false;
 }
 
-std::string Choice(const std::string& key,
-  const std::string& value,
-  const std::vector<std::string>& choices)
-{
-  if (std::find(choices.begin(), choices.end(), value) == choices.end())
-  {
-    throw UsageError(
-      key + ": unknown value '" + value + "' (one of " + JoinPresetNames(choices, ", ") + ")");
-  }
-  return value;
-}
-
 int Side(const std::string& key, const std::string& text, const std::string& whole, int lo, int hi)
 {
-  long long value = 0;
-  if (!ParseInt(Trim(text), value))
-  {
-    throw UsageError(key + ": '" + whole + "' is not a size (N or WxH, whole numbers)");
-  }
-  if (value < lo || value > hi)
-  {
-    throw UsageError(key + ": " + Trim(text) + " is out of range (" + std::to_string(lo) + ".." +
-      std::to_string(hi) + ")");
-  }
-  return static_cast<int>(value);
+  return ParseSide(key, Trim(text), whole, lo, hi, "N or WxH");
 }
 
 /** "N" or "AxB" (or "AxBxC" when `parts` is 3): fills `out` with `parts` sides. */
@@ -583,7 +506,8 @@ void Apply(Options& o, const std::string& key, const std::string& value)
   }
   else if (key == "phantom-type")
   {
-    o.PhantomType = Choice(key, value, { "uchar", "short", "ushort", "int", "float", "double" });
+    o.PhantomType =
+      CheckChoice(key, value, { "uchar", "short", "ushort", "int", "float", "double" });
   }
   else if (key == "spacing")
   {
@@ -600,13 +524,13 @@ void Apply(Options& o, const std::string& key, const std::string& value)
   }
   else if (key == "transfer-function")
   {
-    o.TransferFunction = Choice(key,
+    o.TransferFunction = CheckChoice(key,
       value,
       { "phantom", "phantom-iso", "ct-bone-skin", "grayscale-ramp", "tissue", "faint" });
   }
   else if (key == "interpolation")
   {
-    o.Interpolation = Choice(key, value, { "nearest", "linear" });
+    o.Interpolation = CheckChoice(key, value, { "nearest", "linear" });
   }
   else if (key == "scalar-opacity-unit-distance")
   {
@@ -634,7 +558,7 @@ void Apply(Options& o, const std::string& key, const std::string& value)
   }
   else if (key == "blend")
   {
-    o.Blend = Choice(key, value, { "composite", "isosurface" });
+    o.Blend = CheckChoice(key, value, { "composite", "isosurface" });
   }
   else if (key == "iso" || key == "iso-normalized")
   {
@@ -665,19 +589,20 @@ void Apply(Options& o, const std::string& key, const std::string& value)
   }
   else if (key == "classification")
   {
-    o.Classification = Choice(key, value, { "transfer-function", "lookup-table", "grayscale" });
+    o.Classification =
+      CheckChoice(key, value, { "transfer-function", "lookup-table", "grayscale" });
   }
   else if (key == "compositing")
   {
-    o.Compositing = Choice(key, value, { "corrected", "first-order" });
+    o.Compositing = CheckChoice(key, value, { "corrected", "first-order" });
   }
   else if (key == "clip-mode")
   {
-    o.ClipMode = Choice(key, value, { "all", "wedge" });
+    o.ClipMode = CheckChoice(key, value, { "all", "wedge" });
   }
   else if (key == "iso-model")
   {
-    o.IsoModel = Choice(key, value, { "vtk", "lab" });
+    o.IsoModel = CheckChoice(key, value, { "vtk", "lab" });
   }
   else if (key == "gradient-step")
   {
@@ -687,7 +612,7 @@ void Apply(Options& o, const std::string& key, const std::string& value)
   {
     std::vector<std::string> names = CameraPresetNames();
     names.insert(names.begin(), "reset");
-    o.Camera = Choice(key, value, names);
+    o.Camera = CheckChoice(key, value, names);
   }
   else if (key == "azimuth")
   {
@@ -765,7 +690,7 @@ void Apply(Options& o, const std::string& key, const std::string& value)
   else if (key == "size")
   {
     int wh[2];
-    Sizes(key, value, 2, MinSize, MaxSize, wh);
+    Sizes(key, value, 2, MinImageSize, MaxImageSize, wh);
     o.Width = wh[0];
     o.Height = wh[1];
   }
@@ -783,7 +708,7 @@ void Apply(Options& o, const std::string& key, const std::string& value)
   }
   else if (key == "write-images")
   {
-    o.WriteImages = Choice(key, value, { "always", "on-failure", "never" });
+    o.WriteImages = CheckChoice(key, value, { "always", "on-failure", "never" });
   }
   else if (key == "min-psnr")
   {
@@ -1161,11 +1086,13 @@ struct Scene
   std::vector<vtkSmartPointer<vtkPlane>> Planes;
 };
 
-std::string Join3(const double v[3])
+/** A point given in fractions of the bounds, or as it is. */
+void Place(const double in[3], bool relative, const double bounds[6], double out[3])
 {
-  std::ostringstream os;
-  os << v[0] << " " << v[1] << " " << v[2];
-  return os.str();
+  for (int a = 0; a < 3; ++a)
+  {
+    out[a] = relative ? bounds[2 * a] + in[a] * (bounds[2 * a + 1] - bounds[2 * a]) : in[a];
+  }
 }
 
 Scene MakeScene(const Options& o)
@@ -1286,26 +1213,13 @@ Scene MakeScene(const Options& o)
   for (const Plane& p : o.Planes)
   {
     double origin[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      origin[a] = p.Relative ? bounds[2 * a] + p.Origin[a] * (bounds[2 * a + 1] - bounds[2 * a])
-                             : p.Origin[a];
-    }
+    Place(p.Origin, p.Relative, bounds, origin);
     auto plane = vtkSmartPointer<vtkPlane>::New();
     plane->SetOrigin(origin);
     plane->SetNormal(p.Normal[0], p.Normal[1], p.Normal[2]);
     scene.Planes.push_back(plane);
   }
   return scene;
-}
-
-/** A point given in fractions of the bounds, or as it is. */
-void Place(const double in[3], bool relative, const double bounds[6], double out[3])
-{
-  for (int a = 0; a < 3; ++a)
-  {
-    out[a] = relative ? bounds[2 * a] + in[a] * (bounds[2 * a + 1] - bounds[2 * a]) : in[a];
-  }
 }
 
 void ArrangeCamera(const Options& o, vtkRenderer* renderer, const double bounds[6])
@@ -1364,61 +1278,6 @@ void ArrangeCamera(const Options& o, vtkRenderer* renderer, const double bounds[
 //------------------------------------------------------------------------------
 // Rendering.
 
-/** With an X11 render window, check that DISPLAY names a display (VTK aborts otherwise). */
-void CheckDisplay(vtkRenderWindow* window)
-{
-  if (!window->IsA("vtkXOpenGLRenderWindow"))
-  {
-    return;
-  }
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
-  {
-    throw RuntimeError("no X display (DISPLAY is not set): run it under 'xvfb-run -a'");
-  }
-  const std::string name = display;
-  if (name.size() > 1 && name[0] == ':')
-  {
-    const std::string number = name.substr(1, name.find('.') - 1);
-    long long n = 0;
-    if (ParseInt(number, n) && !fs::exists("/tmp/.X11-unix/X" + number))
-    {
-      throw RuntimeError(
-        "no X server for DISPLAY=" + name + ": start one or run it under 'xvfb-run -a'");
-    }
-  }
-}
-
-/** Collects the first VTK error reported while rendering (they are still printed). */
-class RenderErrors : public vtkCommand
-{
-public:
-  static RenderErrors* New() { return new RenderErrors; }
-  vtkTypeMacro(RenderErrors, vtkCommand);
-  void Execute(vtkObject*, unsigned long, void* callData) override
-  {
-    if (this->First.empty())
-    {
-      std::istringstream lines(callData ? static_cast<const char*>(callData) : "unknown error");
-      std::string line;
-      while (std::getline(lines, line))
-      {
-        if (line.find_first_not_of(" \t\r") != std::string::npos &&
-          line.rfind("ERROR: In ", 0) != 0)
-        {
-          this->First = line;
-          break;
-        }
-      }
-      if (this->First.empty())
-      {
-        this->First = "unknown error";
-      }
-    }
-  }
-  std::string First;
-};
-
 struct GLInfo
 {
   std::string Vendor, Renderer, Version;
@@ -1439,28 +1298,16 @@ GLInfo QueryGLInfo(vtkRenderWindow* window)
   return info;
 }
 
+/** Render, then read the frame back. */
 vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
 {
   window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
+  return CaptureImage(window);
 }
 
-void WritePNG(vtkImageData* image, const std::string& path)
+void Write(vtkImageData* image, const std::string& path)
 {
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(path.c_str());
-  writer->SetInputData(image);
-  writer->Write();
-  std::error_code ec;
-  if (writer->GetErrorCode() != 0 || !fs::exists(path, ec) || fs::file_size(path, ec) == 0)
+  if (!WritePNG(image, path))
   {
     throw RuntimeError("writing '" + path + "' failed");
   }
@@ -1622,13 +1469,12 @@ int Run(const Options& o)
   ArrangeCamera(o, renderer, bounds);
 
   vtkNew<RenderErrors> errors;
-  vtkOutputWindow* vtkOutput = vtkOutputWindow::GetInstance();
-  const unsigned long tag = vtkOutput->AddObserver(vtkCommand::ErrorEvent, errors);
+  errors->Start();
   auto imageOurs = Capture(window);
   const GLInfo gl = QueryGLInfo(window);
   volume->SetMapper(theirs);
   auto imageVTK = Capture(window);
-  vtkOutput->RemoveObserver(tag);
+  errors->Stop();
   if (!errors->First.empty())
   {
     throw RuntimeError("rendering failed: " + errors->First);
@@ -1656,14 +1502,14 @@ int Run(const Options& o)
   std::vector<std::string> written;
   if (writeImages)
   {
-    WritePNG(imageOurs, prefix + "-raymarch.png");
-    WritePNG(imageVTK, prefix + "-vtk.png");
+    Write(imageOurs, prefix + "-raymarch.png");
+    Write(imageVTK, prefix + "-vtk.png");
     auto heat = vtkRayMarchImageMetrics::HeatMap(imageOurs, imageVTK, o.HeatScale);
     if (!heat)
     {
       throw RuntimeError("cannot make the heat map");
     }
-    WritePNG(heat, prefix + "-diff.png");
+    Write(heat, prefix + "-diff.png");
     written = { prefix + "-raymarch.png", prefix + "-vtk.png", prefix + "-diff.png" };
   }
 

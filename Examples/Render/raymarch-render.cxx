@@ -3,66 +3,45 @@
 //
 // Exit codes: 0 success, 1 runtime error (input, output, rendering), 2 usage error.
 
+#include "raymarchCommandLine.h"
 #include "raymarchPresets.h"
 #include "raymarchVolumeIO.h"
 
 #include "vtkRayMarchVolumeMapper.h"
 
-#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkImageData.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
-#include <vtkOutputWindow.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <unistd.h> // access
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <limits>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <system_error>
+#include <vector>
 
 namespace fs = std::filesystem;
 
 namespace
 {
 
-constexpr int ExitRuntimeError = 1;
-constexpr int ExitUsageError = 2;
-constexpr int MinSize = 16;
-constexpr int MaxSize = 4096;
 const char* const Program = "raymarch-render";
-
-/** A bad command line: exit code 2. */
-struct UsageError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
-
-/** Anything else that stops the program: exit code 1. */
-struct RuntimeError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
 
 struct Options
 {
@@ -93,7 +72,7 @@ void PrintUsage(std::ostream& os)
      << "\n"
         "  --output OUT.png        the image to write (its folder must exist)\n"
         "  --size WxH | N          image size in pixels, each side in "
-     << MinSize << ".." << MaxSize
+     << MinImageSize << ".." << MaxImageSize
      << " (default 512x512)\n"
         "  --step S                sample distance along the rays, in the volume's physical\n"
         "                          units (> 0; default: half the smallest voxel spacing)\n"
@@ -118,43 +97,9 @@ void PrintUsage(std::ostream& os)
         "Exit status: 0 success, 1 runtime error, 2 usage error.\n";
 }
 
-bool ParseInt(const std::string& text, long long& value)
+int Side(const std::string& option, const std::string& text, const std::string& whole)
 {
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
-  {
-    return false;
-  }
-  errno = 0;
-  char* end = nullptr;
-  value = std::strtoll(text.c_str(), &end, 10);
-  return errno == 0 && end == text.c_str() + text.size();
-}
-
-bool ParseDouble(const std::string& text, double& value)
-{
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())))
-  {
-    return false;
-  }
-  // An overflow gives +-HUGE_VAL (infinite), which the callers reject as out of range.
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
-}
-
-int ParseSide(const std::string& option, const std::string& text, const std::string& whole)
-{
-  long long value = 0;
-  if (!ParseInt(text, value))
-  {
-    throw UsageError(option + ": '" + whole + "' is not a size (WxH or N, whole numbers)");
-  }
-  if (value < MinSize || value > MaxSize)
-  {
-    throw UsageError(option + ": " + text + " is out of range (" + std::to_string(MinSize) + ".." +
-      std::to_string(MaxSize) + ")");
-  }
-  return static_cast<int>(value);
+  return ParseSide(option, text, whole, MinImageSize, MaxImageSize, "WxH or N");
 }
 
 void ParseSize(const std::string& option, const std::string& text, Options& options)
@@ -162,25 +107,13 @@ void ParseSize(const std::string& option, const std::string& text, Options& opti
   const auto x = text.find_first_of("xX");
   if (x == std::string::npos)
   {
-    options.Width = options.Height = ParseSide(option, text, text);
+    options.Width = options.Height = Side(option, text, text);
   }
   else
   {
-    options.Width = ParseSide(option, text.substr(0, x), text);
-    options.Height = ParseSide(option, text.substr(x + 1), text);
+    options.Width = Side(option, text.substr(0, x), text);
+    options.Height = Side(option, text.substr(x + 1), text);
   }
-}
-
-std::string CheckChoice(const std::string& option,
-  const std::string& value,
-  const std::vector<std::string>& choices)
-{
-  if (std::find(choices.begin(), choices.end(), value) == choices.end())
-  {
-    throw UsageError(
-      option + ": unknown value '" + value + "' (one of " + JoinPresetNames(choices, ", ") + ")");
-  }
-  return value;
 }
 
 Options ParseArguments(int argc, char* argv[])
@@ -308,12 +241,7 @@ Options ParseArguments(int argc, char* argv[])
   {
     throw UsageError("--output is required (see --help)");
   }
-  std::string extension = fs::path(options.Output).extension().string();
-  std::transform(extension.begin(),
-    extension.end(),
-    extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (extension != ".png")
+  if (Lower(fs::path(options.Output).extension().string()) != ".png")
   {
     throw UsageError("--output: '" + options.Output + "' must end with .png");
   }
@@ -357,70 +285,6 @@ fs::path CheckOutput(const std::string& output)
     throw RuntimeError("--output: '" + path.string() + "' exists and is not writable");
   }
   return path;
-}
-
-/**
- * With an X11 render window, check that DISPLAY names a display; for a local ":N" display,
- * that its server socket exists (VTK aborts the process when it cannot connect).
- */
-void CheckDisplay(vtkRenderWindow* window)
-{
-  if (!window->IsA("vtkXOpenGLRenderWindow"))
-  {
-    return;
-  }
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
-  {
-    throw RuntimeError("no X display (DISPLAY is not set): run it under 'xvfb-run -a'");
-  }
-  const std::string name = display;
-  if (name.size() > 1 && name[0] == ':')
-  {
-    const std::string number = name.substr(1, name.find('.') - 1);
-    long long n = 0;
-    if (ParseInt(number, n) && !fs::exists("/tmp/.X11-unix/X" + number))
-    {
-      throw RuntimeError(
-        "no X server for DISPLAY=" + name + ": start one or run it under 'xvfb-run -a'");
-    }
-  }
-}
-
-/** Collects the VTK errors reported while rendering (they are still printed). */
-class RenderErrors : public vtkCommand
-{
-public:
-  static RenderErrors* New() { return new RenderErrors; }
-  vtkTypeMacro(RenderErrors, vtkCommand);
-  void Execute(vtkObject*, unsigned long, void* callData) override
-  {
-    if (this->First.empty())
-    {
-      std::string text = callData ? static_cast<const char*>(callData) : "unknown error";
-      std::istringstream lines(text);
-      std::string line;
-      std::string last;
-      while (std::getline(lines, line))
-      {
-        if (line.find_first_not_of(" \t\r") != std::string::npos &&
-          line.rfind("ERROR: In ", 0) != 0)
-        {
-          last = line;
-          break;
-        }
-      }
-      this->First = last.empty() ? std::string("unknown error") : last;
-    }
-  }
-  std::string First;
-};
-
-std::string Join3(const double v[3])
-{
-  std::ostringstream os;
-  os << v[0] << " " << v[1] << " " << v[2];
-  return os.str();
 }
 
 int Run(const Options& options)
@@ -525,8 +389,7 @@ int Run(const Options& options)
   CheckDisplay(window);
 
   vtkNew<RenderErrors> errors;
-  vtkOutputWindow* vtkOutput = vtkOutputWindow::GetInstance();
-  const unsigned long tag = vtkOutput->AddObserver(vtkCommand::ErrorEvent, errors);
+  errors->Start();
 
   std::cout << "input: " << fs::absolute(options.Input).lexically_normal().string() << " ("
             << dims[0] << "x" << dims[1] << "x" << dims[2] << ", spacing " << Join3(spacing)
@@ -544,28 +407,17 @@ int Run(const Options& options)
   const auto stop = std::chrono::steady_clock::now();
   if (!errors->First.empty())
   {
-    vtkOutput->RemoveObserver(tag);
+    errors->Stop();
     throw RuntimeError("rendering failed: " + errors->First);
   }
 
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(window);
-  capture->SetInputBufferTypeToRGB();
-  capture->ReadFrontBufferOff();
-  capture->ShouldRerenderOff();
-  capture->Update();
-
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(output.c_str());
-  writer->SetInputConnection(capture->GetOutputPort());
-  writer->Write();
-  vtkOutput->RemoveObserver(tag);
+  const bool written = WritePNG(CaptureImage(window), output.string());
+  errors->Stop();
   if (!errors->First.empty())
   {
     throw RuntimeError("writing '" + output.string() + "' failed: " + errors->First);
   }
-  std::error_code ec;
-  if (writer->GetErrorCode() != 0 || !fs::exists(output, ec) || fs::file_size(output, ec) == 0)
+  if (!written)
   {
     throw RuntimeError("writing '" + output.string() + "' failed");
   }
