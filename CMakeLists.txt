@@ -26,7 +26,7 @@ option(RAYMARCH_BUILD_EXAMPLES "Build the render, compare and viewer programs" O
 # Step 1: find VTK with every module this project uses (the mapper, the tests, the examples).
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem CommonTransforms
-  FiltersSources IOImage IOXML ImagingCore InteractionStyle
+  FiltersSources IOImage IOXML ImagingCore InteractionStyle InteractionWidgets
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 opengl glew)
 
 # Put every program and library of the build tree in one place.

@@ -4,7 +4,7 @@
 add_subdirectory(Common)
 
 # Each program lives in its own folder; a folder is built once it has its CMakeLists.txt.
-foreach (program_dir IN ITEMS Render Compare Viewer)
+foreach (program_dir IN ITEMS Render Compare Viewer Benchmark)
   if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${program_dir}/CMakeLists.txt")
     add_subdirectory(${program_dir})
   endif ()

@@ -36,20 +36,55 @@ void vtkRayMarchTransferFunctionTable::Bake(vtkVolumeProperty* property,
   // A zero range still gets a table (all entries at the one scalar value).
   const double hi = range[1] > range[0] ? range[1] : range[0];
 
-  if (property->GetColorChannels(0) == 1)
+  vtkPiecewiseFunction* gray =
+    property->GetColorChannels(0) == 1 ? property->GetGrayTransferFunction(0) : nullptr;
+  vtkColorTransferFunction* rgb = gray ? nullptr : property->GetRGBTransferFunction(0);
+  vtkPiecewiseFunction* scalarOpacity = property->GetScalarOpacity(0);
+  if (std::isfinite(hi - lo))
   {
-    std::vector<double> gray(static_cast<size_t>(width));
-    property->GetGrayTransferFunction(0)->GetTable(lo, hi, width, gray.data());
-    for (int i = 0; i < width; ++i)
+    // VTK's own sampling (x_i = lo + i (hi - lo) / (W - 1)), as its mapper's tables.
+    if (gray)
     {
-      color[3 * i] = color[3 * i + 1] = color[3 * i + 2] = gray[i];
+      std::vector<double> values(static_cast<size_t>(width));
+      gray->GetTable(lo, hi, width, values.data());
+      for (int i = 0; i < width; ++i)
+      {
+        color[3 * i] = color[3 * i + 1] = color[3 * i + 2] = values[i];
+      }
     }
+    else
+    {
+      rgb->GetTable(lo, hi, width, color.data());
+    }
+    scalarOpacity->GetTable(lo, hi, width, opacity.data());
   }
   else
   {
-    property->GetRGBTransferFunction(0)->GetTable(lo, hi, width, color.data());
+    // A range wider than the largest double (data at its type's limits): the same positions,
+    // x_i = lo (1 - f) + hi f with f = i / (W - 1), without the overflow.
+    for (int i = 0; i < width; ++i)
+    {
+      const double f = static_cast<double>(i) / (width - 1);
+      const double x = lo * (1.0 - f) + hi * f;
+      if (gray)
+      {
+        color[3 * i] = color[3 * i + 1] = color[3 * i + 2] = gray->GetValue(x);
+      }
+      else
+      {
+        rgb->GetColor(x, &color[3 * i]);
+      }
+      opacity[i] = scalarOpacity->GetValue(x);
+    }
   }
-  property->GetScalarOpacity(0)->GetTable(lo, hi, width, opacity.data());
+  for (double& v : color)
+  {
+    v = std::isfinite(v) ? v : 0.0;
+  }
+  for (double& v : opacity)
+  {
+    v = std::isfinite(v) ? v : 0.0;
+  }
 
   rgba.resize(4 * static_cast<size_t>(width));
   for (int i = 0; i < width; ++i)

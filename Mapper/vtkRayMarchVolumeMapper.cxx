@@ -16,6 +16,7 @@
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
+#include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -37,6 +38,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 // The mapper draws with OpenGL: make sure the OpenGL render window factory is registered
@@ -71,6 +73,7 @@ public:
   std::array<double, 2> WarnedTruncation{ { -1.0, -1.0 } };
   // The step the "longer than every ray" warning was last given for.
   double WarnedLongStep = -1.0;
+  double WarnedIsoValue = std::numeric_limits<double>::quiet_NaN();
 
   void Release(vtkWindow* window)
   {
@@ -207,6 +210,49 @@ const char* vtkRayMarchVolumeMapper::GetLastFragmentShaderSource() const
 }
 
 //------------------------------------------------------------------------------
+double* vtkRayMarchVolumeMapper::GetBounds()
+{
+  this->Superclass::GetBounds();
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());
+  if (!image || image->GetNumberOfPoints() == 0)
+  {
+    return this->Bounds;
+  }
+  // The box the rays march: the points' box, and one voxel wide across an axis of one
+  // point (vtkRayMarchRaySetup), so that VTK's automatic clipping range holds it.
+  int extent[6];
+  image->GetExtent(extent);
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const bool single = extent[2 * a] == extent[2 * a + 1];
+    lo[a] = extent[2 * a] - (single ? 0.5 : 0.0);
+    hi[a] = extent[2 * a + 1] + (single ? 0.5 : 0.0);
+  }
+  vtkMath::UninitializeBounds(this->Bounds);
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double index[3] = {
+      (corner & 1) ? hi[0] : lo[0], (corner & 2) ? hi[1] : lo[1], (corner & 4) ? hi[2] : lo[2]
+    };
+    double x[3];
+    image->TransformContinuousIndexToPhysicalPoint(index, x);
+    for (int a = 0; a < 3; ++a)
+    {
+      if (corner == 0 || x[a] < this->Bounds[2 * a])
+      {
+        this->Bounds[2 * a] = x[a];
+      }
+      if (corner == 0 || x[a] > this->Bounds[2 * a + 1])
+      {
+        this->Bounds[2 * a + 1] = x[a];
+      }
+    }
+  }
+  return this->Bounds;
+}
+
+//------------------------------------------------------------------------------
 void vtkRayMarchVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internals->Release(window);
@@ -334,6 +380,20 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       isoValues.push_back(values->GetValue(i));
     }
     std::sort(isoValues.begin(), isoValues.end());
+    const double* range = in.Volume.GetScalarRange();
+    for (double v : isoValues)
+    {
+      // VTK's model needs the density to pass the value (strictly); the lab's to reach it.
+      const bool lab = this->IsoSurfaceModel == LAB_ISOSURFACE;
+      const bool unreachable = lab ? v > range[1] : (v <= range[0] || v >= range[1]);
+      if (unreachable && in.WarnedIsoValue != v)
+      {
+        vtkWarningMacro("iso value "
+          << v << " is at or beyond the end of the data's range [" << range[0] << ", " << range[1]
+          << "]: no density " << (lab ? "reaches" : "passes") << " it, so it may draw nothing");
+        in.WarnedIsoValue = v;
+      }
+    }
     if (this->IsoSurfaceModel == LAB_ISOSURFACE)
     {
       features.Blend = Blend::IsoSurfaceLab;
@@ -444,9 +504,14 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (cap < needed &&
     (in.WarnedTruncation[0] != cap || in.WarnedTruncation[1] != this->SampleDistance))
   {
-    vtkWarningMacro("rays are cut at " << cap << " samples but the longest needs " << needed
-                                       << "; set MaximumNumberOfSamples to 0 (or more) to "
-                                          "march every ray to its end");
+    const bool capped = this->MaximumNumberOfSamples == 0 || cap < this->MaximumNumberOfSamples;
+    vtkWarningMacro("rays are cut at " << static_cast<long long>(cap)
+                                       << " samples but the longest needs "
+                                       << static_cast<long long>(needed) << "; "
+                                       << (capped ? "that is the most a ray may take "
+                                                    "(HardSampleLimit): use a larger SampleDistance"
+                                                  : "set MaximumNumberOfSamples to 0 (or more) to "
+                                                    "march every ray to its end"));
     in.WarnedTruncation = { { cap, this->SampleDistance } };
   }
 
@@ -492,9 +557,15 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   program->SetUniformi("in_maximumNumberOfSamples", static_cast<int>(cap));
   program->SetUniformf("in_opacityThreshold", 1.0f - 1.0f / 255.0f);
   program->SetUniformf("in_nearCapNDC", static_cast<float>(rays.NearCapNDC));
-  const float scaleBias[2] = { static_cast<float>(in.Volume.GetDensityScale()),
-    static_cast<float>(in.Volume.GetDensityBias()) };
-  program->SetUniform2f("in_densityScaleBias", scaleBias);
+  // density = (texel - texel of the minimum) * scale: the subtraction of two nearby floats
+  // is exact (Sterbenz), so the density keeps float precision near 1 too, where
+  // texel * scale + bias would cancel (1e-6 off for 16-bit data).
+  const double densityScale = in.Volume.GetDensityScale();
+  const float offsetScale[2] = {
+    static_cast<float>(densityScale != 0.0 ? -in.Volume.GetDensityBias() / densityScale : 0.0),
+    static_cast<float>(densityScale)
+  };
+  program->SetUniform2f("in_densityOffsetScale", offsetScale);
   if (!features.TransferFunction && features.OpacityCorrected && !features.PreIntegrated)
   {
     program->SetUniformf("in_opacityExponent", static_cast<float>(opacityExponent));
@@ -539,12 +610,11 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!isoValues.empty())
   {
     // Iso values as normalized densities, padded so every density has a bracket.
-    const double* range = in.Volume.GetScalarRange();
-    const double width = range[1] > range[0] ? range[1] - range[0] : 1.0;
     std::vector<float> normalized{ -1e20f };
     for (double v : isoValues)
     {
-      normalized.push_back(static_cast<float>((v - range[0]) / width));
+      normalized.push_back(static_cast<float>(
+        vtkRayMarchVolumeTexture::NormalizedDensity(v, in.Volume.GetScalarRange())));
     }
     normalized.push_back(1e20f);
     program->SetUniform1fv("in_isoValues", static_cast<int>(normalized.size()), normalized.data());

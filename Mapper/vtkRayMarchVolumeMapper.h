@@ -274,6 +274,13 @@ public:
    */
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
 
+  /**
+   * The box the rays march, in the input's physical coordinates: the points' bounds, one
+   * voxel wide across an axis with a single point (a 1 x N x N slice still has a box).
+   */
+  double* GetBounds() override;
+  void GetBounds(double bounds[6]) override { this->vtkVolumeMapper::GetBounds(bounds); }
+
   /** Free every OpenGL object the mapper holds for this window. */
   void ReleaseGraphicsResources(vtkWindow* window) override;
 

@@ -51,11 +51,35 @@ vtkRayMarchVolumeTexture::Storage vtkRayMarchVolumeTexture::ChooseStorage(int vt
 }
 
 //------------------------------------------------------------------------------
+double vtkRayMarchVolumeTexture::NormalizedDensity(double value, const double range[2])
+{
+  if (std::isnan(value))
+  {
+    return 0.0;
+  }
+  // Halves, so that neither the difference nor the width overflows near +-DBL_MAX.
+  const double width = 0.5 * range[1] - 0.5 * range[0];
+  if (!(width > 0.0))
+  {
+    return 0.0; // a constant volume
+  }
+  const double clamped = std::min(std::max(value, range[0]), range[1]);
+  return std::min(std::max((0.5 * clamped - 0.5 * range[0]) / width, 0.0), 1.0);
+}
+
+//------------------------------------------------------------------------------
 void vtkRayMarchVolumeTexture::DensityScaleBias(const Storage& storage,
   const double range[2],
   double& scale,
   double& bias)
 {
+  if (storage.VTKType == VTK_FLOAT)
+  {
+    // 32-bit float storage holds the normalized density itself.
+    scale = 1.0;
+    bias = 0.0;
+    return;
+  }
   const double width = range[1] - range[0];
   if (!(width > 0.0) || !std::isfinite(width))
   {
@@ -87,16 +111,10 @@ void vtkRayMarchVolumeTexture::Convert(vtkDataArray* scalars,
         [&](double v) { return static_cast<std::uint16_t>(v - storage.ValueOffset); });
       break;
     default:
-      ConvertInto<float>(scalars,
-        buffer,
-        [&](double v)
-        {
-          if (std::isnan(v))
-          {
-            return static_cast<float>(range[0]);
-          }
-          return static_cast<float>(std::min(std::max(v, range[0]), range[1]));
-        });
+      // Stored already normalized, computed in double: a narrow range far from zero
+      // (2e9 + 0..4095) or one near the limits of double keeps its precision.
+      ConvertInto<float>(
+        scalars, buffer, [&](double v) { return static_cast<float>(NormalizedDensity(v, range)); });
       break;
   }
 }

@@ -5,8 +5,10 @@
  * Storage keeps the data's precision without growing it: 8-bit types stay 8-bit normalized
  * (GL_R8) and 16-bit types 16-bit normalized (GL_R16); signed types are shifted into the
  * unsigned range on upload (exact). Every other type (int, long, float, double) is stored as
- * GL_R32F; non-finite values are replaced on upload (NaN and -Inf by the finite minimum,
- * +Inf by the finite maximum) so that no NaN ever reaches the shader.
+ * GL_R32F holding the normalized density itself, computed in double on upload (so a narrow
+ * range far from zero, or values near the limits of double, keep their precision);
+ * non-finite values are replaced (NaN and -Inf by density 0, +Inf by 1), so that no NaN
+ * ever reaches the shader.
  *
  * The shader turns a texel t into the normalized density d = t * scale + bias, with
  * d = (value - min) / (max - min) over the finite scalar range. A constant volume (min = max)
@@ -20,6 +22,7 @@
 #include "vtkRayMarchMapperModule.h" // for export macro
 #include "vtkSmartPointer.h"         // for vtkSmartPointer
 #include "vtkTimeStamp.h"            // for vtkTimeStamp
+#include "vtkType.h"                 // for VTK_FLOAT
 
 #include <string> // for std::string
 #include <vector> // for std::vector
@@ -45,7 +48,12 @@ public:
   /// The storage of a VTK scalar type.
   static Storage ChooseStorage(int vtkScalarType);
 
-  /// scale and bias such that density = texel * scale + bias = (value - min) / (max - min).
+  /// (value - min) / (max - min) in [0, 1], in double without overflow; NaN and a constant
+  /// volume give 0.
+  static double NormalizedDensity(double value, const double range[2]);
+
+  /// scale and bias such that density = texel * scale + bias = (value - min) / (max - min)
+  /// (1 and 0 for float storage, which holds the density).
   static void DensityScaleBias(const Storage& storage,
     const double range[2],
     double& scale,

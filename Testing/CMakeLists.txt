@@ -98,4 +98,7 @@ if (RAYMARCH_WRAP_PYTHON)
   set_tests_properties(Python.raymarch PROPERTIES LABELS "python;render" TIMEOUT 120
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/${RAYMARCH_PYTHON_SITE};RAYMARCH_CPP_SCENE=$<TARGET_FILE:RenderPythonScene>")
 endif ()
+include(Reference.cmake)
 include(ParityMatrix.cmake)
+include(Stability.cmake)
+include(Viewer.cmake)

@@ -9,7 +9,9 @@ float g_previousDensity;
 bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec4 color)
 {
   float threshold = in_isoValues[1];
-  if (density >= threshold)
+  // Reaching the threshold counts, up to float rounding (a voxel at the threshold, or at the
+  // data's maximum, computes to within a few ulps of it).
+  if (density >= threshold - 1e-6)
   {
 #ifdef RAYMARCH_GRAYSCALE
     vec3 surface = vec3(1.0);

@@ -22,7 +22,7 @@ uniform float in_opacityThreshold;   // early ray termination, 1 - 1/255 as VTK
 uniform float in_nearCapNDC;         // NDC depth where rays may start (near plane, or VTK's cap)
 
 uniform sampler3D in_volume;
-uniform vec2 in_densityScaleBias;    // density = texel * scale + bias, in [0, 1]
+uniform vec2 in_densityOffsetScale;  // density = (texel - offset) * scale, in [0, 1]
 
 vec3 g_rayOriginTC;
 vec3 g_rayDirTC;   // TC displacement per MC unit
@@ -32,7 +32,7 @@ float g_segmentLengthMC; // from the near to the far plane
 // Normalized density at a point: the scalar mapped to [0, 1] by the scalar range.
 float sampleDensity(vec3 posTC)
 {
-  return texture(in_volume, posTC).r * in_densityScaleBias.x + in_densityScaleBias.y;
+  return (texture(in_volume, posTC).r - in_densityOffsetScale.x) * in_densityOffsetScale.y;
 }
 
 // Slab test (Kay and Kajiya 1986): the t interval where p(t) is inside the box.

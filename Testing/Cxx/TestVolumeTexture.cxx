@@ -147,9 +147,12 @@ TEST(VolumeTexture, NonFiniteValuesNeverReachTheShader)
   std::vector<unsigned char> buffer;
   vtkRayMarchVolumeTexture::Convert(values, storage, range, buffer);
   const float* f = reinterpret_cast<const float*>(buffer.data());
-  EXPECT_EQ(f[1], 1.0f); // NaN -> minimum
-  EXPECT_EQ(f[2], 3.0f); // +Inf -> maximum
-  EXPECT_EQ(f[3], 1.0f); // -Inf -> minimum
+  // Float storage holds the normalized density: 1 -> 0, 3 -> 1.
+  EXPECT_EQ(f[0], 0.0f);
+  EXPECT_EQ(f[1], 0.0f); // NaN -> the minimum
+  EXPECT_EQ(f[2], 1.0f); // +Inf -> the maximum
+  EXPECT_EQ(f[3], 0.0f); // -Inf -> the minimum
+  EXPECT_EQ(f[4], 1.0f);
 }
 
 TEST(VolumeTexture, ConstantVolumeHasNoDivisionByZero)
@@ -157,7 +160,21 @@ TEST(VolumeTexture, ConstantVolumeHasNoDivisionByZero)
   const double range[2] = { 7.0, 7.0 };
   double scale = -1, bias = -1;
   vtkRayMarchVolumeTexture::DensityScaleBias(
-    vtkRayMarchVolumeTexture::ChooseStorage(VTK_FLOAT), range, scale, bias);
+    vtkRayMarchVolumeTexture::ChooseStorage(VTK_SHORT), range, scale, bias);
   EXPECT_EQ(scale, 0.0);
   EXPECT_EQ(bias, 0.0);
+}
+
+TEST(VolumeTexture, ExtremeAndNarrowRangesKeepTheirPrecision)
+{
+  // Near the limits of double the width would overflow; far from zero, float values would
+  // lose the range: the density is computed in double before it is stored.
+  const double huge[2] = { -std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max() };
+  EXPECT_DOUBLE_EQ(vtkRayMarchVolumeTexture::NormalizedDensity(0.0, huge), 0.5);
+  EXPECT_DOUBLE_EQ(vtkRayMarchVolumeTexture::NormalizedDensity(huge[1], huge), 1.0);
+  const double narrow[2] = { 2e9, 2e9 + 4095 };
+  EXPECT_NEAR(vtkRayMarchVolumeTexture::NormalizedDensity(2e9 + 1, narrow), 1.0 / 4095, 1e-15);
+  const double constant[2] = { 5, 5 };
+  EXPECT_EQ(vtkRayMarchVolumeTexture::NormalizedDensity(5, constant), 0.0);
 }

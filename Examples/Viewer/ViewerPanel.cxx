@@ -1,0 +1,591 @@
+// The lab's control panel: ViewerApp's Dear ImGui widgets (one frame of them per call).
+//
+// The layout is fixed, so that a scripted session can click at known places and a screenshot
+// can be compared with a baseline: the window sits at (0, 0), PanelWidth wide and as high as
+// the render window, with ImGui's default font (ProggyClean, 13 px) and style; nothing is
+// loaded from or saved to imgui.ini. Each widget's rectangle is recorded under its label
+// (Track), for the scripts' "click LABEL" and for masking the texts that change every run.
+
+#include "ViewerApp.h"
+
+#include "raymarchPresets.h"
+
+#include <vtkCamera.h>
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+/** A combo box of names; each entry is tracked as "<id>:<name>" while the list is open. */
+template<typename Track>
+bool NamedCombo(const char* id, int& current, const char* const* names, int count, Track track)
+{
+  bool changed = false;
+  if (ImGui::BeginCombo(id, names[current]))
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      if (ImGui::Selectable(names[i], i == current))
+      {
+        current = i;
+        changed = true;
+      }
+      track(std::string(id) + ":" + names[i]);
+    }
+    ImGui::EndCombo();
+  }
+  else
+  {
+    track(id);
+  }
+  return changed;
+}
+
+/** A tooltip on the last item for the settings only vtkRayMarchVolumeMapper has. */
+void OursOnly(const char* what)
+{
+  if (ImGui::IsItemHovered())
+  {
+    ImGui::SetTooltip("%s\n(vtkRayMarchVolumeMapper only: VTK's mapper ignores it)", what);
+  }
+}
+
+double Length3(const double v[3])
+{
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+} // namespace
+
+void ViewerApp::Track(const std::string& key, bool dynamic)
+{
+  const ImVec2 a = ImGui::GetItemRectMin();
+  const ImVec2 b = ImGui::GetItemRectMax();
+  this->Items[key] = { a.x, a.y, b.x - a.x, b.y - a.y };
+  if (dynamic)
+  {
+    this->DynamicItems.insert(key);
+  }
+}
+
+void ViewerApp::TrackField(const std::string& key)
+{
+  // A slider's or a drag's frame (ImGui writes the label to its right, where a click does
+  // nothing): the item width that was in force, from the item's left edge.
+  const ImVec2 a = ImGui::GetItemRectMin();
+  const ImVec2 b = ImGui::GetItemRectMax();
+  this->Items[key] = { a.x, a.y, ImGui::CalcItemWidth(), b.y - a.y };
+}
+
+void ViewerApp::BuildPanel()
+{
+  this->Items.clear();
+  ViewerSettings& s = this->Settings;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(PanelWidth), io.DisplaySize.y));
+  ImGui::Begin("raymarch-viewer: lab panel",
+    nullptr,
+    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::PushItemWidth(150.0f);
+
+  // The volume, the file field, the progress, the status.
+  ImGui::TextUnformatted(this->Image ? this->VolumeLabel.c_str() : "no volume");
+  Track("volume");
+  if (this->Image)
+  {
+    ImGui::TextDisabled("%s", this->VolumeInfo.c_str());
+  }
+  ImGui::SetNextItemWidth(-56.0f);
+  if (ImGui::InputTextWithHint("##path",
+        "path of a volume (.nii.gz, .mhd, .vti, ...)",
+        this->PathBuffer,
+        sizeof(this->PathBuffer),
+        ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll))
+  {
+    this->OpenRequested = true;
+  }
+  Track("path");
+  ImGui::SameLine();
+  if (ImGui::Button("Open", ImVec2(-1.0f, 0.0f)))
+  {
+    this->OpenRequested = true;
+  }
+  Track("Open");
+  if (this->Progress >= 0.0)
+  {
+    char overlay[32];
+    std::snprintf(overlay, sizeof(overlay), "%.0f%%", 100.0 * this->Progress);
+    ImGui::ProgressBar(static_cast<float>(this->Progress), ImVec2(-1.0f, 0.0f), overlay);
+    Track("progress");
+    ImGui::TextWrapped("%s", this->LoadStage.c_str());
+    Track("stage");
+  }
+  if (!this->Status.empty())
+  {
+    if (this->StatusIsError)
+    {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.42f, 0.35f, 1.0f));
+    }
+    ImGui::TextWrapped("%s", this->Status.c_str());
+    if (this->StatusIsError)
+    {
+      ImGui::PopStyleColor();
+    }
+    Track("status", !this->StatusIsError); // "read in 12 ms" changes from run to run
+  }
+
+  // Which mapper draws, and how long a frame takes.
+  ImGui::Separator();
+  ImGui::TextUnformatted("Mapper");
+  int mode = static_cast<int>(s.Mode);
+  ImGui::RadioButton("ours", &mode, 0);
+  Track("ours");
+  ImGui::SameLine(140.0f);
+  ImGui::RadioButton("VTK", &mode, 1);
+  Track("VTK");
+  ImGui::RadioButton("side by side", &mode, 2);
+  Track("side by side");
+  ImGui::SameLine(140.0f);
+  ImGui::RadioButton("difference", &mode, 3);
+  Track("difference");
+  s.Mode = static_cast<MapperMode>(mode);
+  if (s.Mode == MapperMode::Difference)
+  {
+    ImGui::Text("Frame %.1f ms (ours %.1f, VTK %.1f)", this->FrameMs, this->OurMs, this->VtkMs);
+    Track("frame-time", true);
+    if (this->Difference.Valid)
+    {
+      ImGui::TextWrapped("PSNR %.1f dB, max %d, %.1f%% within 2/255",
+        this->Difference.PSNR,
+        this->Difference.MaxDifference,
+        100.0 * this->Difference.Within2);
+      Track("metrics");
+    }
+  }
+  else
+  {
+    ImGui::Text("Frame %.1f ms (%.1f fps)",
+      this->FrameMs,
+      this->FrameMs > 0.0 ? 1000.0 / this->FrameMs : 0.0);
+    Track("frame-time", true);
+    if (ImGui::IsItemHovered())
+    {
+      ImGui::SetTooltip("the last frame that drew the scene (GPU work included);\n"
+                        "a frame where only the panel changed: %.1f ms",
+        this->PanelMs);
+    }
+  }
+
+  // The scene's nodes, and the selected one's inspector.
+  ImGui::Separator();
+  ImGui::TextUnformatted("Entities");
+  const char* entities[] = { "Volume", "Camera", "Clip plane 1", "Clip plane 2" };
+  for (int i = 0; i < 4; ++i)
+  {
+    if (i % 2 == 1)
+    {
+      ImGui::SameLine(140.0f);
+    }
+    if (ImGui::Selectable(entities[i], this->Entity == i, 0, ImVec2(125.0f, 0.0f)))
+    {
+      this->Entity = i;
+    }
+    Track(entities[i]);
+  }
+  ImGui::Separator();
+  switch (this->Entity)
+  {
+    case 1:
+      this->BuildCameraPanel();
+      break;
+    case 2:
+    case 3:
+      this->BuildPlanePanel(this->Entity - 2);
+      break;
+    default:
+      this->BuildVolumePanel();
+      break;
+  }
+  ImGui::PopItemWidth();
+  ImGui::End();
+  this->BuildViewLabels();
+}
+
+void ViewerApp::BuildVolumePanel()
+{
+  ViewerSettings& s = this->Settings;
+  if (!this->Image)
+  {
+    ImGui::TextDisabled("Open a volume first.");
+    return;
+  }
+  double spacing[3];
+  this->Image->GetSpacing(spacing);
+  const double smallest =
+    std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
+  const double largest =
+    std::max({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
+  double bounds[6];
+  this->Image->GetBounds(bounds);
+  const double size =
+    std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4], 1e-6 });
+
+  const bool transformOpen = ImGui::TreeNode("Transform");
+  Track("Transform");
+  if (transformOpen)
+  {
+    ImGui::DragScalarN("Translate",
+      ImGuiDataType_Double,
+      s.Translate,
+      3,
+      static_cast<float>(size / 200.0),
+      nullptr,
+      nullptr,
+      "%.1f");
+    TrackField("Translate");
+    const double angle[2] = { -180.0, 180.0 };
+    ImGui::DragScalarN(
+      "Rotate", ImGuiDataType_Double, s.Rotate, 3, 0.5f, &angle[0], &angle[1], "%.0f");
+    TrackField("Rotate");
+    const double scale[2] = { 0.05, 20.0 };
+    ImGui::DragScalarN(
+      "Scale", ImGuiDataType_Double, s.Scale, 3, 0.005f, &scale[0], &scale[1], "%.2f");
+    TrackField("Scale");
+    if (ImGui::Button("Reset transform"))
+    {
+      std::fill(s.Translate, s.Translate + 3, 0.0);
+      std::fill(s.Rotate, s.Rotate + 3, 0.0);
+      std::fill(s.Scale, s.Scale + 3, 1.0);
+    }
+    Track("Reset transform");
+    ImGui::TreePop();
+  }
+
+  ImGui::TextUnformatted("Material");
+  ImGui::Checkbox("Threshold", &s.Threshold);
+  Track("Threshold");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1.0f);
+  const double unit[2] = { 0.0, 1.0 };
+  ImGui::SliderScalar(
+    "##threshold", ImGuiDataType_Double, &s.ThresholdValue, &unit[0], &unit[1], "%.3f");
+  Track("threshold-value");
+  int model = s.LabIsoSurface ? 1 : 0;
+  ImGui::Indent();
+  ImGui::RadioButton("lab model", &model, 1);
+  Track("lab model");
+  OursOnly("the lab's isosurface: composite up to the threshold, then the shaded hit");
+  ImGui::SameLine();
+  ImGui::RadioButton("VTK model", &model, 0);
+  Track("VTK model");
+  ImGui::Unindent();
+  s.LabIsoSurface = model == 1;
+  const double stepRange[2] = { 0.1 * smallest, 4.0 * largest };
+  ImGui::SliderScalar("Step length",
+    ImGuiDataType_Double,
+    &s.Step,
+    &stepRange[0],
+    &stepRange[1],
+    "%.3f",
+    ImGuiSliderFlags_Logarithmic);
+  TrackField("Step length");
+  const double hRange[2] = { 0.1, 4.0 };
+  ImGui::SliderScalar("h (gradient step)",
+    ImGuiDataType_Double,
+    &s.GradientStep,
+    &hRange[0],
+    &hRange[1],
+    "%.2f",
+    ImGuiSliderFlags_Logarithmic);
+  TrackField("h (gradient step)");
+  OursOnly("central differences' step, in voxels");
+
+  ImGui::Checkbox("Jitter", &s.Jitter);
+  Track("Jitter");
+  ImGui::SameLine(160.0f);
+  ImGui::SetNextItemWidth(-1.0f);
+  const char* noises[] = { "blue noise", "white noise" };
+  int noise = s.Noise == 1 ? 1 : 0;
+  NamedCombo("##noise", noise, noises, 2, [this](const std::string& key) { this->Track(key); });
+  s.Noise = noise;
+
+  ImGui::Checkbox("Transfer function", &s.TransferFunction);
+  Track("Transfer function");
+  ImGui::SameLine(160.0f);
+  ImGui::SetNextItemWidth(-1.0f);
+  const char* presets[] = { "lab tissue", "ct-bone-skin", "grayscale" };
+  int preset = static_cast<int>(s.Preset);
+  NamedCombo("##preset", preset, presets, 3, [this](const std::string& key) { this->Track(key); });
+  s.Preset = static_cast<TissuePreset>(preset);
+
+  ImGui::Checkbox("Shade", &s.Shade);
+  Track("Shade");
+  ImGui::SameLine(140.0f);
+  ImGui::Checkbox("First order", &s.FirstOrder);
+  Track("First order");
+  OursOnly("the lab's first-order compositing, C += ds (1 - A) c");
+  ImGui::DragInt(
+    "Max samples", &s.MaxSamples, 10.0f, 0, 1 << 20, s.MaxSamples == 0 ? "as needed" : "%d");
+  TrackField("Max samples");
+
+  ImGui::Checkbox("Clipping", &s.Clipping);
+  Track("Clipping");
+  int wedge = s.Wedge ? 1 : 0;
+  ImGui::SameLine(100.0f);
+  ImGui::RadioButton("VTK planes", &wedge, 0);
+  Track("VTK planes");
+  ImGui::SameLine();
+  ImGui::RadioButton("wedge", &wedge, 1);
+  Track("wedge");
+  OursOnly("the lab's wedge: removes what lies behind both planes (VTK's mapper keeps what "
+           "lies in front of both)");
+  s.Wedge = wedge == 1;
+  ImGui::Checkbox("VTK-compatible planes", &s.VtkCompatibleClipping);
+  Track("VTK-compatible planes");
+  OursOnly("place the planes as VTK 9.1 does (up to half a voxel off at the faces)");
+}
+
+void ViewerApp::BuildCameraPanel()
+{
+  vtkCamera* camera = this->Left->GetActiveCamera();
+  const double size = this->SceneSize();
+  bool moved = false;
+
+  int parallel = camera->GetParallelProjection() ? 1 : 0;
+  ImGui::RadioButton("Perspective", &parallel, 0);
+  Track("Perspective");
+  ImGui::SameLine(140.0f);
+  ImGui::RadioButton("Orthographic", &parallel, 1);
+  Track("Orthographic");
+  if (parallel != camera->GetParallelProjection())
+  {
+    camera->SetParallelProjection(parallel);
+    moved = true;
+  }
+
+  double position[3];
+  camera->GetPosition(position);
+  if (ImGui::DragScalarN("Position",
+        ImGuiDataType_Double,
+        position,
+        3,
+        static_cast<float>(size / 200.0),
+        nullptr,
+        nullptr,
+        "%.1f"))
+  {
+    camera->SetPosition(position);
+    camera->OrthogonalizeViewUp();
+    moved = true;
+  }
+  TrackField("Position");
+  double focal[3];
+  camera->GetFocalPoint(focal);
+  if (ImGui::DragScalarN("Focal point",
+        ImGuiDataType_Double,
+        focal,
+        3,
+        static_cast<float>(size / 200.0),
+        nullptr,
+        nullptr,
+        "%.1f"))
+  {
+    camera->SetFocalPoint(focal);
+    camera->OrthogonalizeViewUp();
+    moved = true;
+  }
+  TrackField("Focal point");
+  if (!parallel)
+  {
+    double angle = camera->GetViewAngle();
+    const double range[2] = { 1.0, 150.0 };
+    if (ImGui::SliderScalar(
+          "Field of view", ImGuiDataType_Double, &angle, &range[0], &range[1], "%.1f deg"))
+    {
+      camera->SetViewAngle(angle);
+    }
+    TrackField("Field of view");
+  }
+  else
+  {
+    double scale = camera->GetParallelScale();
+    const double range[2] = { 1e-3 * size, 10.0 * size };
+    if (ImGui::DragScalar("Parallel scale",
+          ImGuiDataType_Double,
+          &scale,
+          static_cast<float>(size / 200.0),
+          &range[0],
+          &range[1],
+          "%.1f"))
+    {
+      camera->SetParallelScale(scale);
+    }
+    TrackField("Parallel scale");
+  }
+
+  if (ImGui::Checkbox("Auto near/far", &this->AutoClippingRange) && this->AutoClippingRange)
+  {
+    moved = true;
+  }
+  Track("Auto near/far");
+  double clip[2];
+  camera->GetClippingRange(clip);
+  const double nearRange[2] = { 1e-6 * size, clip[1] };
+  const double farRange[2] = { clip[0], 1000.0 * size };
+  bool clipEdited = ImGui::DragScalar("Near",
+    ImGuiDataType_Double,
+    &clip[0],
+    static_cast<float>(size / 500.0),
+    &nearRange[0],
+    &nearRange[1],
+    "%.2f");
+  TrackField("Near");
+  clipEdited |= ImGui::DragScalar("Far",
+    ImGuiDataType_Double,
+    &clip[1],
+    static_cast<float>(size / 500.0),
+    &farRange[0],
+    &farRange[1],
+    "%.2f");
+  TrackField("Far");
+  if (clipEdited)
+  {
+    this->AutoClippingRange = false; // the style would reset them at the next rotation
+    camera->SetClippingRange(clip[0], std::max(clip[1], clip[0] * 1.0001));
+  }
+
+  ImGui::TextUnformatted("Presets");
+  const std::vector<std::string> presets = CameraPresetNames();
+  for (size_t i = 0; i < presets.size(); ++i)
+  {
+    if (i % 3 != 0)
+    {
+      ImGui::SameLine();
+    }
+    if (ImGui::Button(presets[i].c_str(), ImVec2(86.0f, 0.0f)))
+    {
+      this->ApplyCameraPreset(presets[i]);
+    }
+    Track("camera:" + presets[i]);
+  }
+  if (moved && this->AutoClippingRange)
+  {
+    this->Left->ResetCameraClippingRange();
+  }
+}
+
+void ViewerApp::BuildPlanePanel(int index)
+{
+  ViewerSettings& s = this->Settings;
+  ViewerPlane& plane = s.Planes[index];
+  const std::string prefix = "plane" + std::to_string(index + 1) + "/";
+  if (!this->Image)
+  {
+    ImGui::TextDisabled("Open a volume first.");
+    return;
+  }
+  ImGui::PushID(index);
+  const double size = this->SceneSize();
+
+  ImGui::Checkbox("Clipping", &s.Clipping);
+  Track(prefix + "Clipping");
+  ImGui::SameLine(140.0f);
+  ImGui::TextDisabled(s.Wedge ? "mode: wedge" : "mode: VTK planes");
+  ImGui::Checkbox("Enabled", &plane.Enabled);
+  Track(prefix + "Enabled");
+  ImGui::SameLine(140.0f);
+  ImGui::Checkbox("Widget", &plane.ShowWidget);
+  Track(prefix + "Widget");
+  if (s.Wedge)
+  {
+    ImGui::TextDisabled("The wedge always uses both planes.");
+  }
+  ImGui::DragScalarN("Origin",
+    ImGuiDataType_Double,
+    plane.Origin,
+    3,
+    static_cast<float>(size / 200.0),
+    nullptr,
+    nullptr,
+    "%.1f");
+  TrackField(prefix + "Origin");
+  double normal[3] = { plane.Normal[0], plane.Normal[1], plane.Normal[2] };
+  const double unit[2] = { -1.0, 1.0 };
+  if (ImGui::DragScalarN(
+        "Normal", ImGuiDataType_Double, normal, 3, 0.01f, &unit[0], &unit[1], "%.2f"))
+  {
+    const double length = Length3(normal);
+    if (length > 1e-6)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        plane.Normal[i] = normal[i] / length;
+      }
+    }
+  }
+  TrackField(prefix + "Normal");
+  const char* axes[] = { "x", "y", "z" };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (axis > 0)
+    {
+      ImGui::SameLine();
+    }
+    const std::string label = std::string("normal ") + axes[axis];
+    if (ImGui::Button(label.c_str()))
+    {
+      const double sign = plane.Normal[axis] > 0.0 ? -1.0 : 1.0; // again: flips it
+      std::fill(plane.Normal, plane.Normal + 3, 0.0);
+      plane.Normal[axis] = sign;
+    }
+    Track(prefix + label);
+  }
+  if (ImGui::Button("Reset both planes"))
+  {
+    this->ResetPlanes();
+  }
+  Track(prefix + "Reset both planes");
+  ImGui::TextDisabled(
+    "In the view: drag the faint plane to push\nit along its normal, the arrow to turn\n"
+    "it, the sphere to slide its origin.");
+  ImGui::PopID();
+}
+
+void ViewerApp::BuildViewLabels()
+{
+  const std::array<int, 4> view = this->GetViewRect();
+  ImDrawList* draw = ImGui::GetForegroundDrawList();
+  const ImU32 color = IM_COL32(255, 255, 255, 200);
+  const float x = static_cast<float>(view[0]) + 8.0f;
+  switch (this->Settings.Mode)
+  {
+    case MapperMode::SideBySide:
+      draw->AddText(ImVec2(x, 6.0f), color, "ours");
+      draw->AddText(ImVec2(static_cast<float>(view[0] + view[2] / 2) + 8.0f, 6.0f), color, "VTK");
+      break;
+    case MapperMode::Difference:
+      draw->AddText(ImVec2(x, 6.0f), color, "|ours - VTK| (full scale: 8/255)");
+      break;
+    case MapperMode::Vtk:
+      draw->AddText(ImVec2(x, 6.0f), color, "VTK: vtkGPUVolumeRayCastMapper");
+      break;
+    default:
+      draw->AddText(ImVec2(x, 6.0f), color, "ours: vtkRayMarchVolumeMapper");
+      break;
+  }
+  if (!this->Image)
+  {
+    draw->AddText(
+      ImVec2(x, static_cast<float>(view[3]) * 0.5f), color, "no volume: open one in the panel");
+  }
+}

@@ -1,0 +1,67 @@
+/**
+ * @file ViewerSettings.h
+ * @brief What the viewer's panel edits: the mapper mode and the volume's transform and material.
+ *
+ * Plain values, no VTK objects: the panel writes them, ViewerApp::ApplySettings() pushes them
+ * to the mappers, the volume property, the vtkVolume props and the clipping planes. The camera
+ * is not copied here: the panel edits the vtkCamera itself.
+ */
+#ifndef ViewerSettings_h
+#define ViewerSettings_h
+
+/** Which mapper draws the view. */
+enum class MapperMode
+{
+  Ours = 0,       ///< vtkRayMarchVolumeMapper
+  Vtk = 1,        ///< vtkGPUVolumeRayCastMapper
+  SideBySide = 2, ///< ours on the left, VTK's on the right, one camera
+  Difference = 3  ///< |ours - VTK| as a heat map (vtkRayMarchImageMetrics::HeatMap)
+};
+
+/** The transfer-function presets of the panel (when the transfer function is on). */
+enum class TissuePreset
+{
+  LabTissue = 0,  ///< vtkRayMarchTissuePreset: the lab's 1 x 100 table (ours), steps (VTK's)
+  CtBoneSkin = 1, ///< raymarchPresets' "ct-bone-skin"
+  Grayscale = 2   ///< raymarchPresets' "grayscale-ramp"
+};
+
+/** One clipping plane, in world coordinates. */
+struct ViewerPlane
+{
+  bool Enabled = true;    ///< given to the mappers when clipping is on
+  bool ShowWidget = true; ///< its vtkImplicitPlaneWidget2 in the 3D view
+  double Origin[3] = { 0.0, 0.0, 0.0 };
+  double Normal[3] = { 1.0, 0.0, 0.0 };
+};
+
+struct ViewerSettings
+{
+  MapperMode Mode = MapperMode::Ours;
+
+  // The volume's model transform (vtkVolume position, orientation in degrees, scale), about
+  // the centre of the data's bounds.
+  double Translate[3] = { 0.0, 0.0, 0.0 };
+  double Rotate[3] = { 0.0, 0.0, 0.0 };
+  double Scale[3] = { 1.0, 1.0, 1.0 };
+
+  // Material.
+  bool Threshold = false;       ///< ISOSURFACE_BLEND at ThresholdValue
+  double ThresholdValue = 0.5;  ///< normalized density in [0, 1]
+  bool LabIsoSurface = true;    ///< LAB_ISOSURFACE (else VTK_ISOSURFACE); ours only
+  double Step = 1.0;            ///< SampleDistance, physical units
+  double GradientStep = 1.0;    ///< h, voxels; ours only
+  bool Jitter = false;          ///< UseJittering (both mappers)
+  int Noise = 0;                ///< vtkRayMarchVolumeMapper::JitterNoise (blue or white)
+  bool TransferFunction = true; ///< off: ours GRAYSCALE, VTK's the grayscale ramp
+  TissuePreset Preset = TissuePreset::CtBoneSkin;
+  bool Shade = false;      ///< vtkVolumeProperty::Shade
+  bool FirstOrder = false; ///< FIRST_ORDER compositing (else OPACITY_CORRECTED); ours only
+  int MaxSamples = 0;      ///< MaximumNumberOfSamples (0: as many as a ray needs)
+  bool Clipping = false;   ///< the enabled planes cut the volume
+  bool Wedge = true;       ///< CLIP_WEDGE (else CLIP_ALL_PLANES); ours only
+  bool VtkCompatibleClipping = false; ///< VTKCompatibleClipping of ours
+  ViewerPlane Planes[2];
+};
+
+#endif
