@@ -702,16 +702,19 @@ void vtkRayMarchReferenceRenderer::vtkInternals::Trace(const double p0[3],
   // composited on its own, so that a step or a kink of the functions falls on a piece's end
   // (second order even for step-like functions) instead of inside a midpoint's segment.
   const bool split = this->SplitAtNodes && !this->Nodes.empty();
-  auto compositeSegment = [&](double ta, double tb, double va, double vb)
+  // A node strictly inside [lo, hi]?
+  auto nodeBetween = [&](double lo, double hi)
+  {
+    auto first = std::upper_bound(this->Nodes.begin(), this->Nodes.end(), lo);
+    return first != this->Nodes.end() && *first < hi;
+  };
+  // Cut [ta, tb] where the scalar (va, vb at the ends) crosses the nodes between va and vb,
+  // each crossing found by bisection, and composite the pieces.
+  auto compositeCut = [&](double ta, double tb, double va, double vb)
   {
     const double lo = std::min(va, vb), hi = std::max(va, vb);
     auto first = std::upper_bound(this->Nodes.begin(), this->Nodes.end(), lo);
     auto last = std::lower_bound(first, this->Nodes.end(), hi);
-    if (first == last)
-    {
-      composite(at(0.5 * (ta + tb)), tb - ta);
-      return;
-    }
     const bool rising = vb > va;
     const std::ptrdiff_t count = last - first;
     double start = ta;
@@ -737,6 +740,35 @@ void vtkRayMarchReferenceRenderer::vtkInternals::Trace(const double p0[3],
     {
       composite(at(0.5 * (start + tb)), tb - start);
     }
+  };
+  // A segment whose ends or midpoint show a node of the functions in its scalar range is
+  // halved (down to 1/2^SplitDepth of it) so that a thin band of the functions that the
+  // scalar enters and leaves within the segment is not missed; the pieces are then cut at
+  // the crossings. Segments without a node in range are composited as they are.
+  constexpr int SplitDepth = 5;
+  auto compositeSegment = [&](double ta, double tb, double va, double vb)
+  {
+    auto recurse = [&](auto& self, double a, double b, double fa, double fb, int depth) -> void
+    {
+      const double m = 0.5 * (a + b);
+      const double fm = this->Sample(at(m));
+      samples += 1;
+      const double lo = std::min({ fa, fm, fb }), hi = std::max({ fa, fm, fb });
+      if (!nodeBetween(lo, hi))
+      {
+        composite(at(m), b - a);
+        return;
+      }
+      if (depth < SplitDepth)
+      {
+        self(self, a, m, fa, fm, depth + 1);
+        self(self, m, b, fm, fb, depth + 1);
+        return;
+      }
+      compositeCut(a, m, fa, fm);
+      compositeCut(m, b, fm, fb);
+    };
+    recurse(recurse, ta, tb, va, vb, 0);
   };
 
   if (this->Blend == vtkVolumeMapper::COMPOSITE_BLEND)

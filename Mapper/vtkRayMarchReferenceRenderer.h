@@ -35,10 +35,11 @@
  *       tau = -ln(1 - alpha) / ScalarOpacityUnitDistance     (OPACITY_EXTINCTION, default)
  *       a   = 1 - exp(-tau h),  C += T a c,  T *= 1 - a        (T: transmittance)
  *
- *   so a constant medium gives T = exp(-tau L) to rounding. Where the scalar crosses a node
- *   of the transfer functions inside a segment, the crossing is found by bisection and the
- *   segment split there (SplitAtTransferFunctionNodes), so step-like functions stay second
- *   order too. LINEAR_EXTINCTION uses
+ *   so a constant medium gives T = exp(-tau L) to rounding. Where the scalar over a segment
+ *   (its ends and midpoint) reaches a node of the transfer functions, the segment is halved
+ *   (down to 1/32 of it) and cut where the scalar crosses the nodes, found by bisection
+ *   (SplitAtTransferFunctionNodes), so step-like functions stay second order too.
+ *   LINEAR_EXTINCTION uses
  *   tau = alpha / ScalarOpacityUnitDistance instead: the continuum limit of the lab's
  *   first-order compositing (which therefore does not converge to the default integral as
  *   its step shrinks; see docs/performance.md).
@@ -218,9 +219,10 @@ public:
   ///@{
   /**
    * Split a segment where the scalar crosses a node of the colour or opacity function (found
-   * by BisectionSteps bisections) and integrate each piece on its own (default on): steps
-   * and kinks of the functions (the lab's preset is made of steps) then fall on a piece's
-   * end, and the integral stays second order in the step instead of first.
+   * by BisectionSteps bisections, after halving the segment up to 5 times where its ends and
+   * midpoint span a node) and integrate each piece on its own (default on): steps and kinks
+   * of the functions (the lab's preset is made of steps) then fall on a piece's end, and the
+   * integral stays second order in the step instead of first.
    */
   vtkSetMacro(SplitAtTransferFunctionNodes, vtkTypeBool);
   vtkGetMacro(SplitAtTransferFunctionNodes, vtkTypeBool);

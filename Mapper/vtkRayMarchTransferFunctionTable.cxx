@@ -2,6 +2,7 @@
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkMath.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkTextureObject.h"
@@ -20,6 +21,34 @@ double vtkRayMarchTransferFunctionTable::CorrectOpacity(double a, double r)
     return 1.0;
   }
   return -std::expm1(r * std::log1p(-a));
+}
+
+//------------------------------------------------------------------------------
+int vtkRayMarchTransferFunctionTable::TableWidth(vtkVolumeProperty* property,
+  const double range[2],
+  int maximumWidth)
+{
+  if (!(range[1] > range[0]) || !std::isfinite(range[1] - range[0]))
+  {
+    return DefaultWidth;
+  }
+  int samples = property->GetScalarOpacity(0)->EstimateMinNumberOfSamples(range[0], range[1]);
+  if (property->GetColorChannels(0) == 1)
+  {
+    samples = std::max(samples,
+      property->GetGrayTransferFunction(0)->EstimateMinNumberOfSamples(range[0], range[1]));
+  }
+  else
+  {
+    samples = std::max(
+      samples, property->GetRGBTransferFunction(0)->EstimateMinNumberOfSamples(range[0], range[1]));
+  }
+  int width = std::max(DefaultWidth, vtkMath::NearestPowerOfTwo(std::max(samples, 1)));
+  if (maximumWidth > 0)
+  {
+    width = std::min(width, maximumWidth);
+  }
+  return std::max(width, 2);
 }
 
 //------------------------------------------------------------------------------
@@ -181,8 +210,9 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
   if (changed)
   {
     std::vector<float> rgba;
-    Bake(property, range, DefaultWidth, opacityExponent, rgba);
-    this->Upload(window, rgba, DefaultWidth);
+    const int width = TableWidth(property, range, vtkTextureObject::GetMaximumTextureSize(window));
+    Bake(property, range, width, opacityExponent, rgba);
+    this->Upload(window, rgba, width);
     this->BuiltSource = property;
     this->BuiltFunctions[0] = color;
     this->BuiltFunctions[1] = opacity;

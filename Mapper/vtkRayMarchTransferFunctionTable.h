@@ -36,8 +36,15 @@ class vtkWindow;
 class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchTransferFunctionTable
 {
 public:
-  /// Width of the table (VTK 9.1's tables are at least 1024 wide).
+  /// Narrowest table (VTK 9.1's tables are at least 1024 wide).
   static constexpr int DefaultWidth = 1024;
+
+  /**
+   * VTK 9.1's width rule: max(1024, the power of two nearest to the functions' own
+   * EstimateMinNumberOfSamples over `range`), at most `maximumWidth` (the context's largest
+   * texture). Functions with steep steps get wide tables, so their edges stay sharp.
+   */
+  static int TableWidth(vtkVolumeProperty* property, const double range[2], int maximumWidth);
 
   /// Opacity of one step: 1 - (1 - a)^r, exact in double, a clamped to [0, 1].
   static double CorrectOpacity(double a, double r);
