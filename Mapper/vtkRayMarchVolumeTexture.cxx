@@ -161,6 +161,8 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
   Convert(scalars, storage, this->ScalarRange, buffer);
 
   this->Texture->SetContext(window);
+  // vtkTextureObject keeps the GL type of its first upload: forget it, the type may change.
+  this->Texture->ResetFormatAndType();
   this->Texture->SetInternalFormat(storage.InternalFormat);
   this->Texture->SetFormat(GL_RED);
   this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);

@@ -7,5 +7,7 @@ add_executable(RayMarchReferenceTests Cxx/TestReferenceRenderer.cxx)
 target_link_libraries(RayMarchReferenceTests PRIVATE RayMarch::Mapper GTest::gtest
   GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::RenderingCore
   VTK::RenderingVolume)
+# (A list value would be split by gtest_discover_tests; LABELS given twice adds both, as
+# ctest appends labels: CMake issue 17812.)
 gtest_discover_tests(RayMarchReferenceTests
-  PROPERTIES LABELS "unit;reference" TIMEOUT 60)
+  PROPERTIES LABELS unit LABELS reference TIMEOUT 60)

@@ -28,6 +28,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <set>
 #include <string>
 #include <vector>
@@ -295,6 +297,33 @@ TEST(MapperBehaviour, DepthIsReadOnlyWithOtherProps)
   stage.Window->Render();
   EXPECT_NE(std::string(stage.Mapper->GetLastFragmentShaderSource()).find("in_opaqueDepth"),
     std::string::npos);
+}
+
+TEST(MapperBehaviour, ANewScalarTypeIsUploadedAsSuch)
+{
+  // One mapper given a short volume, then the same phantom as float and as unsigned char:
+  // each image equals a fresh mapper's (the texture's format follows the data).
+  Stage stage(Phantom(24));
+  stage.Window->Render();
+  for (int type : { VTK_FLOAT, VTK_UNSIGNED_CHAR, VTK_INT })
+  {
+    vtkNew<vtkRayMarchPhantomSource> source;
+    source->SetDimensions(24, 24, 24);
+    source->SetOutputScalarType(type);
+    source->Update();
+    stage.Mapper->SetInputData(source->GetOutput());
+    auto reused = raymarch_test::Capture(stage.Window);
+    Stage fresh(source->GetOutput());
+    auto expected = raymarch_test::Capture(fresh.Window);
+    const auto* a = static_cast<unsigned char*>(reused->GetScalarPointer());
+    const auto* b = static_cast<unsigned char*>(expected->GetScalarPointer());
+    int largest = 0;
+    for (vtkIdType i = 0; i < 3 * reused->GetNumberOfPoints(); ++i)
+    {
+      largest = std::max(largest, std::abs(a[i] - b[i]));
+    }
+    EXPECT_LE(largest, 1) << "scalar type " << type;
+  }
 }
 
 TEST(MapperBehaviour, SecondWindowAndRelease)
