@@ -1,6 +1,7 @@
 #include "RayMarchTestUtilities.h"
 
 #include "vtkAbstractVolumeMapper.h"
+#include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -17,6 +18,36 @@
 
 namespace raymarch_test
 {
+Messages::Messages(vtkObject* object)
+{
+  this->Callback->SetClientData(this);
+  this->Callback->SetCallback(
+    [](vtkObject*, unsigned long event, void* client, void* data)
+    {
+      auto* self = static_cast<Messages*>(client);
+      const std::string text = data ? static_cast<const char*>(data) : "";
+      (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings) += text + "\n";
+    });
+  object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  object->AddObserver(vtkCommand::WarningEvent, this->Callback);
+}
+
+size_t Messages::Count(const std::string& text, const std::string& what)
+{
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+  {
+    ++n;
+  }
+  return n;
+}
+
+void Messages::Clear()
+{
+  this->Errors.clear();
+  this->Warnings.clear();
+}
+
 vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
 {
   window->Render();

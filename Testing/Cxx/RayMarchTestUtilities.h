@@ -2,7 +2,9 @@
 #ifndef RayMarchTestUtilities_h
 #define RayMarchTestUtilities_h
 
+#include "vtkCallbackCommand.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
 #include <string>
@@ -14,6 +16,19 @@ class vtkVolume;
 
 namespace raymarch_test
 {
+/// The errors and warnings an object emits, kept as text (observers on it).
+struct Messages
+{
+  std::string Errors;
+  std::string Warnings;
+  vtkNew<vtkCallbackCommand> Callback;
+
+  explicit Messages(vtkObject* object);
+  /// How many times `what` occurs in `text`.
+  static size_t Count(const std::string& text, const std::string& what);
+  void Clear();
+};
+
 /// Render `window` and read back its RGB pixels.
 vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window);
 

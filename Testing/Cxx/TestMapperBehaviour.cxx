@@ -36,27 +36,7 @@
 
 namespace
 {
-// Records the errors and warnings an object emits.
-struct Messages
-{
-  std::string Errors;
-  std::string Warnings;
-  vtkNew<vtkCallbackCommand> Callback;
-
-  explicit Messages(vtkObject* object)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback(
-      [](vtkObject*, unsigned long event, void* client, void* data)
-      {
-        auto* self = static_cast<Messages*>(client);
-        const std::string text = data ? static_cast<const char*>(data) : "";
-        (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings) += text + "\n";
-      });
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-    object->AddObserver(vtkCommand::WarningEvent, this->Callback);
-  }
-};
+using raymarch_test::Messages;
 
 // Share of pixels that are not black.
 double LitShare(vtkImageData* image)

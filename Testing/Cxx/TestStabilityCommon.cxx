@@ -55,42 +55,7 @@ namespace stability
 /// One 8-bit level: the tolerance for "the same image".
 constexpr double Level = 1.0 / 255.0;
 
-/// Errors and warnings an object emits, kept as text.
-struct Messages
-{
-  std::string Errors;
-  std::string Warnings;
-  vtkNew<vtkCallbackCommand> Callback;
-
-  explicit Messages(vtkObject* object)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback(
-      [](vtkObject*, unsigned long event, void* client, void* data)
-      {
-        auto* self = static_cast<Messages*>(client);
-        const std::string text = data ? static_cast<const char*>(data) : "";
-        (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings) += text + "\n";
-      });
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-    object->AddObserver(vtkCommand::WarningEvent, this->Callback);
-  }
-
-  static size_t Count(const std::string& text, const std::string& what)
-  {
-    size_t n = 0;
-    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
-    {
-      ++n;
-    }
-    return n;
-  }
-  void Clear()
-  {
-    this->Errors.clear();
-    this->Warnings.clear();
-  }
-};
+using raymarch_test::Messages;
 
 /// A float RGBA readback, rows bottom to top, and the OpenGL error flag after the render.
 struct Frame
