@@ -6,6 +6,10 @@
  * vtkRayMarchShaderComposer turns it into GLSL that holds only the features that are on.
  * Two equal feature sets give the same source, so VTK's shader cache compiles each variant
  * once.
+ *
+ * Perspective and parallel projection are not a feature here: every ray is built by
+ * unprojecting its pixel's near and far points through one NDC -> texture matrix
+ * (raymarch_fs.glsl), which serves both projections with the same code.
  */
 #ifndef vtkRayMarchFeatureSet_h
 #define vtkRayMarchFeatureSet_h
