@@ -71,7 +71,8 @@ target_link_libraries(RayMarchLabTests PRIVATE RayMarch::Mapper raymarch_test_ut
   GTest::gtest GTest::gtest_main VTK::RenderingVolumeOpenGL2 VTK::CommonDataModel)
 vtk_module_autoinit(TARGETS RayMarchLabTests MODULES VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2)
-gtest_discover_tests(RayMarchLabTests TEST_PREFIX "Lab." PROPERTIES LABELS render LABELS lab TIMEOUT 180)
+gtest_discover_tests(RayMarchLabTests TEST_PREFIX "Lab." PROPERTIES LABELS render LABELS lab
+  TIMEOUT 180 ENVIRONMENT "RAYMARCH_TEST_OUTPUT=${raymarch_test_output}")
 
 # Regression images of the lab's feature combinations on the trunk CT (baselines looked at).
 add_executable(TestLabGallery Cxx/TestLabGallery.cxx)

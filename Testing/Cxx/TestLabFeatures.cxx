@@ -447,15 +447,19 @@ TEST(LabFeatures, WedgeRemovesOnlyWhatIsBehindBothPlanes)
   Stage reference(masked);
   airClear(reference);
   auto expected = raymarch_test::Capture(reference.Window);
-  const std::string dir = raymarch_test::OutputDirectory();
-  raymarch_test::WritePNG(wedge, dir + "/Lab-wedge.png");
-  raymarch_test::WritePNG(expected, dir + "/Lab-wedge-expected.png");
-  raymarch_test::WritePNG(onePlane, dir + "/Lab-wedge-one-plane.png");
   const auto m = vtkRayMarchImageMetrics::Compare(wedge, expected);
   std::cout << "wedge vs masked volume: " << vtkRayMarchImageMetrics::Format(m) << "\n";
   EXPECT_GE(m.PSNR, 30.0);
   EXPECT_GE(m.Within2, 0.95);
   EXPECT_LT(vtkRayMarchImageMetrics::Compare(onePlane, expected).PSNR, m.PSNR - 3.0);
+  if (::testing::Test::HasFailure())
+  {
+    // The three images, to look at.
+    const std::string dir = raymarch_test::OutputDirectory();
+    raymarch_test::WritePNG(wedge, dir + "/Lab-wedge.png");
+    raymarch_test::WritePNG(expected, dir + "/Lab-wedge-expected.png");
+    raymarch_test::WritePNG(onePlane, dir + "/Lab-wedge-one-plane.png");
+  }
   // The wedge needs two planes.
   clipped.Mapper->SetClipMode(vtkRayMarchVolumeMapper::CLIP_WEDGE);
   testing::internal::CaptureStderr();
