@@ -61,10 +61,29 @@ vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
   return image;
 }
 
+unsigned int DrainGLErrors()
+{
+  unsigned int first = GL_NO_ERROR;
+  for (int i = 0; i < 32; ++i)
+  {
+    const GLenum e = glGetError();
+    if (e == GL_NO_ERROR)
+    {
+      break;
+    }
+    if (first == GL_NO_ERROR)
+    {
+      first = e;
+    }
+  }
+  return first;
+}
+
 std::vector<float> RenderVolumeToFloat(vtkRenderWindow* window,
   vtkRenderer* renderer,
   vtkVolume* volume,
-  std::vector<float>* depth)
+  std::vector<float>* depth,
+  unsigned int* glError)
 {
   window->Render(); // a context, a camera clipping range
   auto* gl = vtkOpenGLRenderWindow::SafeDownCast(window);
@@ -72,9 +91,14 @@ std::vector<float> RenderVolumeToFloat(vtkRenderWindow* window,
   std::vector<float> pixels(4 * static_cast<size_t>(size[0]) * size[1], -1.0f);
   if (!gl)
   {
+    if (glError)
+    {
+      *glError = GL_INVALID_OPERATION;
+    }
     return pixels;
   }
   gl->MakeCurrent();
+  unsigned int error = DrainGLErrors(); // raised by the window's render
   vtkOpenGLState* state = gl->GetState();
   state->PushFramebufferBindings();
   vtkNew<vtkOpenGLFramebufferObject> target;
@@ -88,7 +112,10 @@ std::vector<float> RenderVolumeToFloat(vtkRenderWindow* window,
   state->vtkglClearDepth(1.0);
   state->vtkglDepthMask(GL_TRUE);
   state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  DrainGLErrors(); // the framebuffer's set-up is not the mapper's
   volume->GetMapper()->Render(renderer, volume);
+  const unsigned int mapperError = DrainGLErrors();
+  error = error != GL_NO_ERROR ? error : mapperError;
   glReadPixels(0, 0, size[0], size[1], GL_RGBA, GL_FLOAT, pixels.data());
   if (depth)
   {
@@ -96,6 +123,11 @@ std::vector<float> RenderVolumeToFloat(vtkRenderWindow* window,
     glReadPixels(0, 0, size[0], size[1], GL_DEPTH_COMPONENT, GL_FLOAT, depth->data());
   }
   state->PopFramebufferBindings();
+  DrainGLErrors();
+  if (glError)
+  {
+    *glError = error;
+  }
   return pixels;
 }
 

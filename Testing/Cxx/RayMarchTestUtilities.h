@@ -36,12 +36,18 @@ vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window);
  * Render only `volume`'s mapper into a float RGBA framebuffer of the window's size (cleared
  * to 0, depth 1) with `renderer`'s camera, and read it back: the shader's own output,
  * unclamped, premultiplied. Rows bottom to top, 4 floats a pixel. `depth`, when given,
- * receives the depth buffer (window coordinates in [0, 1], 1 where nothing was written).
+ * receives the depth buffer (window coordinates in [0, 1], 1 where nothing was written);
+ * `glError`, when given, the first OpenGL error raised by the window's render or by the
+ * mapper's draw (GL_NO_ERROR when none; the framebuffer's own set-up is not counted).
  */
 std::vector<float> RenderVolumeToFloat(vtkRenderWindow* window,
   vtkRenderer* renderer,
   vtkVolume* volume,
-  std::vector<float>* depth = nullptr);
+  std::vector<float>* depth = nullptr,
+  unsigned int* glError = nullptr);
+
+/// Drain every OpenGL error flag; returns the first one (GL_NO_ERROR when none).
+unsigned int DrainGLErrors();
 
 /// Write `image` as PNG to `path`; returns false on failure.
 bool WritePNG(vtkImageData* image, const std::string& path);

@@ -73,24 +73,7 @@ struct Frame
   size_t Pixels() const { return this->RGBA.size() / 4; }
 };
 
-/// Drain every OpenGL error flag; returns the first one (GL_NO_ERROR when none).
-inline unsigned int DrainGLErrors()
-{
-  unsigned int first = GL_NO_ERROR;
-  for (int i = 0; i < 32; ++i)
-  {
-    const GLenum e = glGetError();
-    if (e == GL_NO_ERROR)
-    {
-      break;
-    }
-    if (first == GL_NO_ERROR)
-    {
-      first = e;
-    }
-  }
-  return first;
-}
+using raymarch_test::DrainGLErrors;
 
 /**
  * Render `volume`'s mapper alone into a float RGBA framebuffer of the window's size (cleared
@@ -101,44 +84,11 @@ inline unsigned int DrainGLErrors()
 inline Frame RenderFloat(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume)
 {
   Frame frame;
-  window->Render(); // a context, a camera clipping range; the normal path
-  auto* gl = vtkOpenGLRenderWindow::SafeDownCast(window);
   const int* size = window->GetSize();
   frame.Width = size[0];
   frame.Height = size[1];
-  frame.RGBA.assign(4 * static_cast<size_t>(size[0]) * size[1], -1.0f);
-  if (!gl)
-  {
-    frame.GLError = GL_INVALID_OPERATION;
-    return frame;
-  }
-  gl->MakeCurrent();
-  frame.GLError = DrainGLErrors();
-  vtkOpenGLState* state = gl->GetState();
-  state->PushFramebufferBindings();
-  {
-    vtkNew<vtkOpenGLFramebufferObject> target;
-    target->SetContext(gl);
-    target->PopulateFramebuffer(size[0], size[1], true, 1, VTK_FLOAT, true, 32, 0);
-    target->Bind();
-    target->ActivateDrawBuffer(0);
-    target->ActivateReadBuffer(0);
-    state->vtkglViewport(0, 0, size[0], size[1]);
-    state->vtkglClearColor(0, 0, 0, 0);
-    state->vtkglClearDepth(1.0);
-    state->vtkglDepthMask(GL_TRUE);
-    state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    DrainGLErrors(); // the framebuffer's set-up is not the mapper's
-    volume->GetMapper()->Render(renderer, volume);
-    const unsigned int mapperError = DrainGLErrors();
-    if (frame.GLError == GL_NO_ERROR)
-    {
-      frame.GLError = mapperError;
-    }
-    glReadPixels(0, 0, size[0], size[1], GL_RGBA, GL_FLOAT, frame.RGBA.data());
-  }
-  state->PopFramebufferBindings();
-  DrainGLErrors();
+  frame.RGBA =
+    raymarch_test::RenderVolumeToFloat(window, renderer, volume, nullptr, &frame.GLError);
   return frame;
 }
 
