@@ -1944,99 +1944,97 @@ void WriteJSON(const fs::path& path,
   out << "  ]\n}\n";
 }
 
-// The summary: one markdown table of the sweeps (jitter off) and the ceiling figure.
+// One section of the summary: `header` before the first record `selected` keeps (nothing
+// when it keeps none), then one row a kept record.
+template<typename Select, typename Row>
+void WriteSection(std::ostream& os,
+  const std::vector<Record>& records,
+  const std::string& header,
+  Select selected,
+  Row row)
+{
+  bool first = true;
+  for (const Record& r : records)
+  {
+    if (!selected(r))
+    {
+      continue;
+    }
+    if (first)
+    {
+      os << header;
+      first = false;
+    }
+    row(r);
+  }
+}
+
+// The summary: the sweeps (jitter off, then on), the reference's own convergence, the
+// scaling, the ceiling and the per-feature cost.
 std::string Summary(const std::vector<Record>& records)
 {
   std::ostringstream os;
-  os << "| scene | mapper | setting | step (voxel) | median ms | ours / VTK | PSNR dB | RMSE "
-        "| SSIM | max |\n";
-  os << "|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const Record& r : records)
+  const std::string sweepColumns =
+    "| scene | mapper | setting | step (voxel) | median ms | ours / VTK | PSNR dB | RMSE "
+    "| SSIM | max |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  auto sweepRow = [&os](const Record& r)
   {
-    if (r.Kind != "sweep" || r.Jitter)
-    {
-      continue;
-    }
-    const std::string setting = SettingName(r);
-    os << "| " << r.Scene << " | " << (r.Mapper == "raymarch" ? "ours" : "VTK") << " | " << setting
-       << " | " << StepLabel(r.StepVoxels) << " | " << Fixed(r.MedianMs, 1) << " | "
-       << (r.Mapper == "raymarch" ? Fixed(r.RatioToVTK, 2) : std::string("")) << " | "
-       << Fixed(r.Metrics.PSNR, 1) << " | " << Fixed(r.Metrics.RMSE, 2) << " | "
-       << Fixed(r.Metrics.SSIM, 4) << " | " << r.Metrics.MaxDifference << " |\n";
-  }
-  bool jitterHeader = false;
-  for (const Record& r : records)
-  {
-    if (r.Kind != "sweep" || !r.Jitter)
-    {
-      continue;
-    }
-    if (!jitterHeader)
-    {
-      os << "\nWith jitter (one frame, JitterRotation 0):\n\n";
-      os << "| scene | mapper | setting | step (voxel) | median ms | ours / VTK | PSNR dB | "
-            "RMSE | SSIM | max |\n|---|---|---|---|---|---|---|---|---|---|\n";
-      jitterHeader = true;
-    }
     os << "| " << r.Scene << " | " << (r.Mapper == "raymarch" ? "ours" : "VTK") << " | "
        << SettingName(r) << " | " << StepLabel(r.StepVoxels) << " | " << Fixed(r.MedianMs, 1)
        << " | " << (r.Mapper == "raymarch" ? Fixed(r.RatioToVTK, 2) : std::string("")) << " | "
        << Fixed(r.Metrics.PSNR, 1) << " | " << Fixed(r.Metrics.RMSE, 2) << " | "
        << Fixed(r.Metrics.SSIM, 4) << " | " << r.Metrics.MaxDifference << " |\n";
-  }
-  bool checkHeader = false;
+  };
+  os << sweepColumns;
   for (const Record& r : records)
   {
-    if (r.Kind != "reference-check")
+    if (r.Kind == "sweep" && !r.Jitter)
     {
-      continue;
+      sweepRow(r);
     }
-    if (!checkHeader)
-    {
-      os << "\nThe reference against itself at twice its step (how converged it is):\n\n"
-            "| scene | h | compared | seconds | PSNR dB | RMSE | max "
-            "|\n|---|---|---|---|---|---|---|\n";
-      checkHeader = true;
-    }
-    os << "| " << r.Scene << " | " << Fixed(r.GradientStep, 1) << " | " << r.Series << " | "
-       << Fixed(r.MedianMs / 1000.0, 1) << " | " << Fixed(r.Metrics.PSNR, 1) << " | "
-       << Fixed(r.Metrics.RMSE, 3) << " | " << r.Metrics.MaxDifference << " |\n";
   }
-  bool scalingHeader = false;
-  for (const Record& r : records)
-  {
-    if (r.Kind != "scaling")
+  WriteSection(
+    os,
+    records,
+    "\nWith jitter (one frame, JitterRotation 0):\n\n" + sweepColumns,
+    [](const Record& r) { return r.Kind == "sweep" && r.Jitter; },
+    sweepRow);
+  WriteSection(
+    os,
+    records,
+    "\nThe reference against itself at twice its step (how converged it is):\n\n"
+    "| scene | h | compared | seconds | PSNR dB | RMSE | max |\n|---|---|---|---|---|---|---|\n",
+    [](const Record& r) { return r.Kind == "reference-check"; },
+    [&os](const Record& r)
     {
-      continue;
-    }
-    if (!scalingHeader)
+      os << "| " << r.Scene << " | " << Fixed(r.GradientStep, 1) << " | " << r.Series << " | "
+         << Fixed(r.MedianMs / 1000.0, 1) << " | " << Fixed(r.Metrics.PSNR, 1) << " | "
+         << Fixed(r.Metrics.RMSE, 3) << " | " << r.Metrics.MaxDifference << " |\n";
+    });
+  WriteSection(
+    os,
+    records,
+    "\nScaling (phantom, 1 voxel, corrected, no jitter):\n\n"
+    "| volume | image | mapper | median ms | ours / VTK | PSNR dB |\n|---|---|---|---|---|---|\n",
+    [](const Record& r) { return r.Kind == "scaling"; },
+    [&os](const Record& r)
     {
-      os << "\nScaling (phantom, 1 voxel, corrected, no jitter):\n\n"
-            "| volume | image | mapper | median ms | ours / VTK | PSNR dB |\n"
-            "|---|---|---|---|---|---|\n";
-      scalingHeader = true;
-    }
-    os << "| " << r.VolumeSize << "^3 | " << r.ImageSize << "^2 | "
-       << (r.Mapper == "raymarch" ? "ours" : "VTK") << " | " << Fixed(r.MedianMs, 1) << " | "
-       << (r.Mapper == "raymarch" ? Fixed(r.RatioToVTK, 2) : std::string("")) << " | "
-       << Fixed(r.Metrics.PSNR, 1) << " |\n";
-  }
-  bool ceilingHeader = false;
-  for (const Record& r : records)
-  {
-    if (r.Kind != "ceiling")
+      os << "| " << r.VolumeSize << "^3 | " << r.ImageSize << "^2 | "
+         << (r.Mapper == "raymarch" ? "ours" : "VTK") << " | " << Fixed(r.MedianMs, 1) << " | "
+         << (r.Mapper == "raymarch" ? Fixed(r.RatioToVTK, 2) : std::string("")) << " | "
+         << Fixed(r.Metrics.PSNR, 1) << " |\n";
+    });
+  WriteSection(
+    os,
+    records,
+    "\nCeiling (same context, bare draw calls into one framebuffer object):\n\n"
+    "| marcher | median ms | M samples/s |\n|---|---|---|\n",
+    [](const Record& r) { return r.Kind == "ceiling"; },
+    [&os](const Record& r)
     {
-      continue;
-    }
-    if (!ceilingHeader)
-    {
-      os << "\nCeiling (same context, bare draw calls into one framebuffer object):\n\n"
-            "| marcher | median ms | M samples/s |\n|---|---|---|\n";
-      ceilingHeader = true;
-    }
-    os << "| " << r.Series << " | " << Fixed(r.MedianMs, 1) << " | "
-       << Fixed(r.MSamplesPerSecond, 1) << " |\n";
-  }
+      os << "| " << r.Series << " | " << Fixed(r.MedianMs, 1) << " | "
+         << Fixed(r.MSamplesPerSecond, 1) << " |\n";
+    });
   double bareMs = NaN;
   for (const Record& r : records)
   {
