@@ -78,7 +78,7 @@ if [[ -z "${DISPLAY:-}" ]]; then
   command -v xvfb-run > /dev/null || die "no DISPLAY and no xvfb-run (apt-get install xvfb)"
   [[ -z "${RAYMARCH_REPORT_UNDER_XVFB:-}" ]] || die "xvfb-run gave no DISPLAY"
   export RAYMARCH_REPORT_UNDER_XVFB=1
-  exec xvfb-run -a -s "-screen 0 1280x1024x24" "$0" "${build_dir}" --output "${output}"
+  exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$0" "${build_dir}" --output "${output}"
 fi
 
 # Data paths, as the build configured them.
@@ -245,7 +245,7 @@ file, rendered by \`raymarch-compare\` (\`Examples/Compare\`) with \`vtkRayMarch
 and with VTK's \`vtkGPUVolumeRayCastMapper\` in the same window, with the same camera, and
 compared pixel by pixel. The same scenes are the ctest matrix \`ParityMatrix.<scene>\`
 (\`Testing/ParityMatrix.cmake\`, labels \`render;parity;matrix\`; run them with
-\`xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir BUILD_DIR -L matrix\`).
+\`xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --test-dir BUILD_DIR -L matrix\`).
 
 | | |
 |---|---|
