@@ -170,9 +170,8 @@ void vtkRayMarchTransferFunctionTable::Upload(vtkOpenGLRenderWindow* window,
   }
   this->Texture->SetContext(window);
   this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
   this->Texture->SetInternalFormat(GL_RGBA32F);
-  this->Texture->Create2DFromRaw(width, 1, 4, VTK_FLOAT, const_cast<float*>(rgba.data()));
+  this->Texture->Create1DFromRaw(width, 4, VTK_FLOAT, const_cast<float*>(rgba.data()));
   this->BuiltWidth = width;
   this->Data = rgba;
   this->BuildTime.Modified();

@@ -11,7 +11,6 @@
 // physical units), so that the step is exactly in_sampleDistance, as VTK's SampleDistance.
 
 // Set up by vtkRayMarchRaySetup; every matrix is composed in double on the CPU.
-uniform mat4 in_ndcToTC;     // normalized device coordinates -> texture coordinates
 uniform mat3 in_tcToMC;      // linear part of texture -> model coordinates (for lengths)
 uniform vec4 in_viewport;    // lower-left corner and size of the viewport, window pixels
 uniform vec3 in_boxMinTC;    // the box that holds the data: point data lie at texel centres,
@@ -19,9 +18,12 @@ uniform vec3 in_boxMaxTC;    // so the box is [0.5 / N, 1 - 0.5 / N] on each axi
 uniform float in_sampleDistance;     // MC units
 uniform int in_maximumNumberOfSamples;
 uniform float in_opacityThreshold;   // early ray termination, 1 - 1/255 as VTK
-uniform float in_nearCapNDC;         // NDC depth where rays may start (near plane, or VTK's cap)
 
 uniform sampler3D in_volume;
+
+in vec4 v_nearTC; // in_ndcToTC * (x, y, -1, 1), interpolated (raymarch_vs.glsl)
+in vec4 v_farTC;  // in_ndcToTC * (x, y, +1, 1)
+in vec4 v_capTC;  // in_ndcToTC * (x, y, in_nearCapNDC, 1)
 uniform vec2 in_densityOffsetScale;  // density = (texel - offset) * scale, in [0, 1]
 
 vec3 g_rayOriginTC;
@@ -65,10 +67,8 @@ void main()
 {
   // The pixel's ray: from the near plane (NDC z = -1) to the far plane (z = +1).
   vec2 ndcXY = 2.0 * (gl_FragCoord.xy - in_viewport.xy) / in_viewport.zw - 1.0;
-  vec4 nearTC = in_ndcToTC * vec4(ndcXY, -1.0, 1.0);
-  vec4 farTC = in_ndcToTC * vec4(ndcXY, 1.0, 1.0);
-  g_rayOriginTC = nearTC.xyz / nearTC.w;
-  vec3 segmentTC = farTC.xyz / farTC.w - g_rayOriginTC;
+  g_rayOriginTC = v_nearTC.xyz / v_nearTC.w;
+  vec3 segmentTC = v_farTC.xyz / v_farTC.w - g_rayOriginTC;
   float segmentLengthMC = length(in_tcToMC * segmentTC);
   g_segmentLengthMC = segmentLengthMC;
   g_rayDirTC = segmentTC / segmentLengthMC;
@@ -82,8 +82,7 @@ void main()
   // Only what lies beyond the near plane is seen. When the camera is inside the box, VTK
   // starts the rays on the near plane pushed in by max(0.001 (far - near), 1.19e-4), a plane
   // of constant NDC depth in_nearCapNDC.
-  vec4 capTC = in_ndcToTC * vec4(ndcXY, in_nearCapNDC, 1.0);
-  tEnter = max(tEnter, length(in_tcToMC * (capTC.xyz / capTC.w - g_rayOriginTC)));
+  tEnter = max(tEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
   tExit = min(tExit, segmentLengthMC);
 
   // Opaque geometry and the clipping planes end the ray at tStop.
@@ -103,7 +102,9 @@ void main()
   float tFirst = tEnter + rayStartOffset() * in_sampleDistance;
   vec4 color = vec4(0.0);
   bool firstSample = true;
-  for (int i = 0; i < in_maximumNumberOfSamples; ++i)
+  int firstIndex = 0;
+  skipEmptyEnds(tFirst, firstIndex, tExit);
+  for (int i = firstIndex; i < in_maximumNumberOfSamples; ++i)
   {
     float t = tFirst + float(i) * in_sampleDistance;
     if (t > tExit || t - in_sampleDistance >= tStop)
@@ -111,12 +112,6 @@ void main()
       break;
     }
     vec3 posTC = g_rayOriginTC + t * g_rayDirTC;
-    int next = skipEmptySpace(i, posTC, tFirst);
-    if (next != i)
-    {
-      i = next - 1;
-      continue;
-    }
     if (sampleIsClipped(posTC))
     {
       firstSample = true; // clipped samples are skipped, and a crossing needs two samples

@@ -1,31 +1,67 @@
-// Empty-space skipping (vtkRayMarchOccupancyGrid): when the sample falls in a block whose
-// densities the classification makes fully transparent, jump to the first sample index past
-// that block. Samples stay on the lattice tFirst + i * step, so no sample that counts moves.
+// Empty-space skipping (vtkRayMarchOccupancyGrid): samples that fall in a block whose
+// densities the classification makes fully transparent are not taken. Samples stay on the
+// lattice tFirst + i * step, so no sample that counts moves and the image is unchanged.
 // Voxel index x = posTC * N - 0.5; block b covers x in [b B, (b + 1) B).
 uniform sampler3D in_occupancy;
 uniform vec3 in_volumeSize;  // N per axis
 uniform float in_blockSize;  // B voxels
-vec3 g_occupiedBlock = vec3(-1.0); // the last block found occupied: no fetch while inside it
 
-int skipEmptySpace(int index, vec3 posTC, float tFirst)
+vec3 blockOf(vec3 posTC)
 {
   vec3 blocks = vec3(textureSize(in_occupancy, 0));
-  vec3 block = clamp(floor((posTC * in_volumeSize - 0.5) / in_blockSize), vec3(0.0), blocks - 1.0);
-  if (block == g_occupiedBlock)
-  {
-    return index;
-  }
-  if (texelFetch(in_occupancy, ivec3(block), 0).r > 0.0)
-  {
-    g_occupiedBlock = block;
-    return index;
-  }
-  // Where the ray leaves this block's box (in TC), by the slab test.
+  return clamp(floor((posTC * in_volumeSize - 0.5) / in_blockSize), vec3(0.0), blocks - 1.0);
+}
+
+bool blockIsOccupied(vec3 block)
+{
+  return texelFetch(in_occupancy, ivec3(block), 0).r > 0.0;
+}
+
+// Where the ray enters (tBlockEnter) and leaves (tBlockExit) a block's box, by the slab test.
+void blockInterval(vec3 block, out float tBlockEnter, out float tBlockExit)
+{
   vec3 lowTC = (block * in_blockSize + 0.5) / in_volumeSize;
   vec3 highTC = ((block + 1.0) * in_blockSize + 0.5) / in_volumeSize;
   vec3 dir = g_rayDirTC;
   vec3 safeDir = mix(dir, sign(dir + 1e-30) * 1e-30, lessThan(abs(dir), vec3(1e-30)));
-  vec3 tExits = (mix(lowTC, highTC, greaterThan(dir, vec3(0.0))) - g_rayOriginTC) / safeDir;
-  float tLeave = min(min(tExits.x, tExits.y), tExits.z);
-  return max(index + 1, int(ceil((tLeave - tFirst) / in_sampleDistance)));
+  vec3 t0 = (lowTC - g_rayOriginTC) / safeDir;
+  vec3 t1 = (highTC - g_rayOriginTC) / safeDir;
+  vec3 tNear = min(t0, t1);
+  vec3 tFar = max(t0, t1);
+  tBlockEnter = max(max(tNear.x, tNear.y), tNear.z);
+  tBlockExit = min(min(tFar.x, tFar.y), tFar.z);
+}
+
+// Before marching: leap from the entry over the run of empty blocks to the first sample in
+// an occupied block, and back from the exit to the last such sample. Done once per ray, so
+// the loop between pays nothing per sample.
+void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit)
+{
+  int first = firstIndex;
+  int last = int(floor((tExit - tFirst) / in_sampleDistance));
+  while (first <= last)
+  {
+    vec3 block = blockOf(g_rayOriginTC + (tFirst + float(first) * in_sampleDistance) * g_rayDirTC);
+    if (blockIsOccupied(block))
+    {
+      break;
+    }
+    float tBlockEnter, tBlockExit;
+    blockInterval(block, tBlockEnter, tBlockExit);
+    first = max(first + 1, int(ceil((tBlockExit - tFirst) / in_sampleDistance)));
+  }
+  while (last >= first)
+  {
+    vec3 block = blockOf(g_rayOriginTC + (tFirst + float(last) * in_sampleDistance) * g_rayDirTC);
+    if (blockIsOccupied(block))
+    {
+      break;
+    }
+    float tBlockEnter, tBlockExit;
+    blockInterval(block, tBlockEnter, tBlockExit);
+    last = min(last - 1, int(floor((tBlockEnter - tFirst) / in_sampleDistance)));
+  }
+  firstIndex = first;
+  // The loop takes sample i while tFirst + i step <= tExit: end it at the last one kept.
+  tExit = min(tExit, tFirst + float(last) * in_sampleDistance);
 }

@@ -1,5 +1,4 @@
-// No empty-space skipping: every sample index is visited.
-int skipEmptySpace(int index, vec3 posTC, float tFirst)
+// No empty-space skipping: the ray keeps its whole interval.
+void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit)
 {
-  return index;
 }

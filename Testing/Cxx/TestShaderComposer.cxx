@@ -33,7 +33,7 @@ TEST(ShaderComposer, ClassificationVariants)
   vtkRayMarchFeatureSet features;
   features.TransferFunction = true;
   const std::string table = vtkRayMarchShaderComposer::FragmentShader(features);
-  EXPECT_TRUE(Has(table, "uniform sampler2D in_transferFunction;"));
+  EXPECT_TRUE(Has(table, "uniform sampler1D in_transferFunction;"));
   features.TransferFunction = false;
   const std::string gray = vtkRayMarchShaderComposer::FragmentShader(features);
   EXPECT_FALSE(Has(gray, "in_transferFunction"));
