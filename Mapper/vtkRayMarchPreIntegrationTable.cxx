@@ -63,63 +63,92 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
         for (int front = 0; front < size; ++front)
         {
           float* out = &table[4 * (static_cast<size_t>(back) * size + front)];
-          const int lo = std::min<int>(front, back), hi = std::max<int>(front, back);
-          if (opaqueBefore[hi + 1] - opaqueBefore[lo] > 0)
+          double result[4] = { 0, 0, 0, 0 };
+          if (front == back)
           {
-            // An opaque density on the way: the segment is opaque. What lies before the first
-            // opaque density met from the front (a fraction phi of the segment) shines through
-            // as usual; the opaque density's colour fills the rest of the transmittance.
-            int first = front;
-            const int step = back >= front ? 1 : -1;
-            while (!opaque[first])
+            const double alpha = opaque[front] ? 1.0 : -std::expm1(-tau[front] * stepOverUnit);
+            for (int c = 0; c < 3; ++c)
             {
-              first += step;
+              result[c] = color[3 * front + c] * alpha;
             }
-            double before[3] = { 0, 0, 0 };
+            result[3] = alpha;
+          }
+          else
+          {
+            // The segment is linear in density, so the part between densities k and m takes
+            // the fraction |m - k| / |b - f| of the step: its optical depth is
+            // (L / u0) |T(m) - T(k)| / (|b - f| dd), its colour the extinction-weighted mean
+            // over [k, m]. The segment is cut into n such parts on table entries, n chosen so
+            // that each part has an optical depth of at most 1/16 (then taking each part's
+            // mean colour errs by at most about 3 % of the colour change across it), and the
+            // parts are composited front to back: the absorption inside the segment counts.
+            // An opaque entry on the way ends the segment with its colour.
+            const int span = static_cast<int>(std::abs(back - front));
+            const int dir = back > front ? 1 : -1;
+            const double scale = stepOverUnit / (span * dd);
+            const int lo = std::min<int>(front, back), hi = std::max<int>(front, back);
+            const double depth = scale * (T[hi] - T[lo]);
+            const int parts =
+              static_cast<int>(std::min<double>(span, std::ceil(16.0 * depth) + 1.0));
             double transmittance = 1.0;
-            if (first != front)
+            int k = front;
+            for (int part = 1; part <= parts && transmittance > 1e-6; ++part)
             {
-              const double phi = static_cast<double>(first - front) / (back - front);
-              const int a = std::min(front, first), b = std::max(front, first);
+              const int m =
+                front + dir * static_cast<int>(std::lround(double(part) * span / parts));
+              const int a = std::min(k, m), b = std::max(k, m);
+              if (opaqueBefore[b + 1] - opaqueBefore[a] > 0)
+              {
+                // The first opaque entry from k on: what lies before it, then its colour.
+                int first = k;
+                while (!opaque[first])
+                {
+                  first += dir;
+                }
+                const int a2 = std::min(k, first), b2 = std::max(k, first);
+                const double optical = T[b2] - T[a2];
+                if (optical > 0.0)
+                {
+                  const double alpha = -std::expm1(-scale * optical);
+                  for (int c = 0; c < 3; ++c)
+                  {
+                    result[c] += transmittance * alpha * (E[3 * b2 + c] - E[3 * a2 + c]) / optical;
+                  }
+                  transmittance *= 1.0 - alpha;
+                }
+                for (int c = 0; c < 3; ++c)
+                {
+                  result[c] += transmittance * color[3 * first + c];
+                }
+                transmittance = 0.0;
+                break;
+              }
               const double optical = T[b] - T[a];
-              const double meanTau = optical / ((b - a) * dd);
-              const double alpha = -std::expm1(-meanTau * stepOverUnit * phi);
+              if (optical > 0.0)
+              {
+                const double alpha = -std::expm1(-scale * optical);
+                for (int c = 0; c < 3; ++c)
+                {
+                  result[c] += transmittance * alpha * (E[3 * b + c] - E[3 * a + c]) / optical;
+                }
+                transmittance *= 1.0 - alpha;
+              }
+              k = m;
+            }
+            if (transmittance > 0.0 && opaque[back])
+            {
               for (int c = 0; c < 3; ++c)
               {
-                before[c] = optical > 0 ? (E[3 * b + c] - E[3 * a + c]) / optical * alpha : 0.0;
+                result[c] += transmittance * color[3 * back + c];
               }
-              transmittance = 1.0 - alpha;
+              transmittance = 0.0;
             }
-            for (int c = 0; c < 3; ++c)
-            {
-              out[c] =
-                static_cast<float>(std::min(before[c] + transmittance * color[3 * first + c], 1.0));
-            }
-            out[3] = 1.0f;
-            continue;
+            result[3] = 1.0 - transmittance;
           }
-          // Mean extinction along the segment (the density is linear between the samples):
-          // tau_mean = (T(d_b) - T(d_f)) / (d_b - d_f); at equal densities, tau(d).
-          double meanTau = tau[front];
-          double meanColor[3] = { color[3 * front], color[3 * front + 1], color[3 * front + 2] };
-          if (hi > lo)
+          for (int c = 0; c < 4; ++c)
           {
-            const double span = (hi - lo) * dd;
-            const double optical = T[hi] - T[lo];
-            meanTau = optical / span;
-            for (int c = 0; c < 3; ++c)
-            {
-              // Emission weighted by extinction; absorption inside the segment is neglected
-              // for the colour (exact when the segment is uniform).
-              meanColor[c] = optical > 0 ? (E[3 * hi + c] - E[3 * lo + c]) / optical : 0.0;
-            }
+            out[c] = static_cast<float>(std::min(result[c], 1.0));
           }
-          const double alpha = -std::expm1(-meanTau * stepOverUnit);
-          for (int c = 0; c < 3; ++c)
-          {
-            out[c] = static_cast<float>(std::min(meanColor[c], 1.0) * alpha);
-          }
-          out[3] = static_cast<float>(alpha);
         }
       }
     });

@@ -11,13 +11,17 @@
  *
  * with c and alpha the classification (colour, and opacity per unit distance u0 =
  * ScalarOpacityUnitDistance). C is premultiplied. The table is built from prefix integrals
- * over density of tau and of c tau (Engel et al., section 4): A is exact for the linear
- * profile, C takes the extinction-weighted mean colour times A (it neglects absorption
- * inside the segment; exact for a uniform one). A density of opacity 1 on the way makes
- * the segment opaque with that density's colour. A narrow band of the transfer function
+ * over density of tau and of c tau (Engel et al., section 4). A is exact for the linear
+ * profile. For C the segment is cut, on table entries, into parts of optical depth at most
+ * 1/16 each, every part taking its extinction-weighted mean colour, and the parts are
+ * composited front to back: the absorption inside the segment counts (what lies in front
+ * hides what lies behind), to within about 3 % of the colour change across one part. A
+ * segment of small optical depth is one part. A density of opacity 1 on the way ends the
+ * segment: what lies before it, then its colour. A narrow band of the transfer function
  * (the lab's muscle band, 0.25 to 0.28) thus contributes even when a step jumps over it.
- * O(1) per entry, W^2 entries (W = 1024, stored as half floats), rebuilt when the
- * classification or the step change, never per frame.
+ * W^2 entries (W = 1024, stored as half floats), at most min(|b - f|, 16 L tau + 1) parts
+ * each; rebuilt when the classification or the step change, never per frame (30 to 250 ms
+ * on 2 cores).
  */
 #ifndef vtkRayMarchPreIntegrationTable_h
 #define vtkRayMarchPreIntegrationTable_h

@@ -36,6 +36,7 @@ add_executable(RayMarchUnitTests
   Cxx/TestNoiseTexture.cxx
   Cxx/TestOccupancyGrid.cxx
   Cxx/TestPhantomSource.cxx
+  Cxx/TestPreIntegrationTable.cxx
   Cxx/TestRaySetup.cxx
   Cxx/TestShaderComposer.cxx
   Cxx/TestTransferFunctionTable.cxx

@@ -2,16 +2,23 @@
 // each step, from the previous sample's density (front) to this one's (back), is looked up
 // as a whole: premultiplied colour and opacity of the segment, composited front to back,
 //   C += (1 - A) C_segment,  A += (1 - A) A_segment.
-// The first sample of a ray has no front: its segment is taken at constant density.
+// The first sample's segment starts where the ray enters what is kept of the box (one whole
+// step before it without jitter; with jitter the segment is shorter and is taken as a whole
+// step, as post-classification takes the first sample). After clipped samples the segment
+// is taken at constant density: what lies between was clipped away.
 // Table texels sit at densities i / (W - 1): coordinate = d (W - 1) / W + 0.5 / W.
 uniform sampler2D in_preIntegrated;
 uniform float in_preIntegratedSize;
-float g_frontDensity;
+float g_frontDensity = -1.0; // below 0: no sample taken on this ray yet
 
 bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec4 color)
 {
   float back = clamp(density, 0.0, 1.0);
   float front = firstSample ? back : g_frontDensity;
+  if (g_frontDensity < 0.0 && t - in_sampleDistance <= g_tEnter)
+  {
+    front = clamp(sampleDensity(g_entryTC), 0.0, 1.0);
+  }
   float scale = (in_preIntegratedSize - 1.0) / in_preIntegratedSize;
   float offset = 0.5 / in_preIntegratedSize;
   vec4 segment = texture(in_preIntegrated, vec2(front, back) * scale + offset);

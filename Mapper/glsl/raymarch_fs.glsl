@@ -29,6 +29,7 @@ uniform vec2 in_densityOffsetScale;  // density = (texel - offset) * scale, in [
 vec3 g_rayOriginTC;
 vec3 g_rayDirTC;   // TC displacement per MC unit
 vec3 g_entryTC;    // where the ray enters what is kept of the box
+float g_tEnter;    // its distance along the ray
 float g_segmentLengthMC; // from the near to the far plane
 
 // Normalized density at a point: the scalar mapped to [0, 1] by the scalar range.
@@ -97,6 +98,7 @@ void main()
   // the first sample lies one whole step inside, as in vtkGPUVolumeRayCastMapper. A sample
   // is taken while it is inside the box, and (as VTK counts its steps to the depth or clip
   // point) while the sample before it lies in front of tStop.
+  g_tEnter = tEnter;
   g_entryTC = g_rayOriginTC + tEnter * g_rayDirTC;
   initShading();
   float tFirst = tEnter + rayStartOffset() * in_sampleDistance;
