@@ -104,12 +104,13 @@ vtkRayMarchImageMetrics::Result vtkRayMarchImageMetrics::Compare(vtkImageData* a
   const auto* pb = static_cast<const unsigned char*>(b->GetScalarPointer());
   const size_t pixels = static_cast<size_t>(w) * h;
 
-  double sumSquares = 0.0;
-  size_t within1 = 0, within2 = 0, covered = 0;
+  double sumSquares = 0.0, outlierSquares = 0.0;
+  size_t within1 = 0, within2 = 0, covered = 0, outliers = 0;
   std::vector<unsigned char> rgbA(3 * pixels), rgbB(3 * pixels);
   for (size_t p = 0; p < pixels; ++p)
   {
     int largest = 0;
+    double squares = 0.0;
     bool lit = false;
     for (int c = 0; c < 3; ++c)
     {
@@ -118,8 +119,14 @@ vtkRayMarchImageMetrics::Result vtkRayMarchImageMetrics::Compare(vtkImageData* a
       rgbB[3 * p + c] = static_cast<unsigned char>(vb);
       const int d = std::abs(va - vb);
       largest = std::max(largest, d);
-      sumSquares += static_cast<double>(d) * d;
+      squares += static_cast<double>(d) * d;
       lit = lit || va > 0 || vb > 0;
+    }
+    sumSquares += squares;
+    if (largest > OutlierLevels)
+    {
+      ++outliers;
+      outlierSquares += squares;
     }
     r.MaxDifference = std::max(r.MaxDifference, largest);
     within1 += largest <= 1;
@@ -131,6 +138,11 @@ vtkRayMarchImageMetrics::Result vtkRayMarchImageMetrics::Compare(vtkImageData* a
   r.Within1 = static_cast<double>(within1) / pixels;
   r.Within2 = static_cast<double>(within2) / pixels;
   r.Coverage = static_cast<double>(covered) / pixels;
+  r.OutlierShare = static_cast<double>(outliers) / pixels;
+  r.OutlierErrorShare = sumSquares > 0 ? outlierSquares / sumSquares : 0.0;
+  r.RMSEWithoutOutliers = outliers < pixels
+    ? std::sqrt((sumSquares - outlierSquares) / (3.0 * (pixels - outliers)))
+    : 0.0;
   double ssim = 0.0;
   for (int c = 0; c < 3; ++c)
   {

@@ -8,6 +8,9 @@
  *   the images are equal);
  * - the largest per-channel difference, in levels;
  * - the share of pixels whose every channel is within 1 and within 2 levels;
+ * - outliers: pixels whose largest channel differs by more than OutlierLevels (32, an
+ *   eighth of the range), a feature one image has and the other misses rather than a shade
+ *   off; their share of the pixels and of the squared error, and the RMSE over the rest;
  * - mean SSIM (Wang et al. 2004) over 7 x 7 windows, per channel, averaged, with
  *   C1 = (0.01 * 255)^2 and C2 = (0.03 * 255)^2.
  * HeatMap() draws |a - b| (largest channel) as a colour map from black (0) through red to
@@ -38,7 +41,13 @@ public:
     double SSIM = 1.0;
     /// Share of pixels that are not black in either image (how much the scene covers).
     double Coverage = 0.0;
+    double OutlierShare = 0.0;      ///< share of pixels beyond OutlierLevels
+    double OutlierErrorShare = 0.0; ///< their share of the squared error (0 when equal)
+    double RMSEWithoutOutliers = 0.0;
   };
+
+  /// A pixel whose largest channel differs by more than this is an outlier.
+  static constexpr int OutlierLevels = 32;
 
   static Result Compare(vtkImageData* a, vtkImageData* b);
 

@@ -1861,7 +1861,8 @@ struct Machine
 const char* const CsvHeader =
   "kind,scene,mapper,series,jitter,compositing,step_voxels,sample_distance,gradient_step,"
   "volume_size,image_size,frames,median_ms,min_ms,max_ms,gl_median_ms,rmse,psnr_db,ssim,"
-  "max_difference,within1,within2,coverage,ours_over_vtk,samples_per_frame,msamples_per_s";
+  "max_difference,within1,within2,coverage,outlier_share,outlier_error_share,"
+  "rmse_without_outliers,ours_over_vtk,samples_per_frame,msamples_per_s";
 
 void WriteCSV(const fs::path& path, const std::vector<Record>& records)
 {
@@ -1880,7 +1881,10 @@ void WriteCSV(const fs::path& path, const std::vector<Record>& records)
         << "," << (r.HaveMetrics ? num(m.SSIM) : "") << ","
         << (r.HaveMetrics ? std::to_string(m.MaxDifference) : "") << ","
         << (r.HaveMetrics ? num(m.Within1) : "") << "," << (r.HaveMetrics ? num(m.Within2) : "")
-        << "," << (r.HaveMetrics ? num(m.Coverage) : "") << "," << num(r.RatioToVTK) << ","
+        << "," << (r.HaveMetrics ? num(m.Coverage) : "") << ","
+        << (r.HaveMetrics ? num(m.OutlierShare) : "") << ","
+        << (r.HaveMetrics ? num(m.OutlierErrorShare) : "") << ","
+        << (r.HaveMetrics ? num(m.RMSEWithoutOutliers) : "") << "," << num(r.RatioToVTK) << ","
         << num(r.Samples) << "," << num(r.MSamplesPerSecond) << "\n";
   }
 }
@@ -1934,7 +1938,10 @@ void WriteJSON(const fs::path& path,
           << ", \"ssim\": " << JsonNumber(m.SSIM) << ", \"max_difference\": " << m.MaxDifference
           << ", \"within1\": " << JsonNumber(m.Within1)
           << ", \"within2\": " << JsonNumber(m.Within2)
-          << ", \"coverage\": " << JsonNumber(m.Coverage);
+          << ", \"coverage\": " << JsonNumber(m.Coverage)
+          << ", \"outlier_share\": " << JsonNumber(m.OutlierShare)
+          << ", \"outlier_error_share\": " << JsonNumber(m.OutlierErrorShare)
+          << ", \"rmse_without_outliers\": " << JsonNumber(m.RMSEWithoutOutliers);
     }
     out << ", \"ours_over_vtk\": " << JsonNumber(r.RatioToVTK)
         << ", \"samples_per_frame\": " << JsonNumber(r.Samples)
@@ -1966,6 +1973,96 @@ void WriteSection(std::ostream& os,
       first = false;
     }
     row(r);
+  }
+}
+
+// The targets of the "ahead of VTK" issue, from the sweep rows (jitter off). Speed: for each
+// of VTK's steps, the fastest of our settings (plain, skipping, pre-integrated; first-order
+// converges to another integral and is left out) whose RMSE against the reference is at most
+// VTK's (0.5 % relative slack: the two take the same samples at the same step and differ by
+// float rounding). Accuracy: pre-integrated against post-classified RMSE at a 2-voxel step.
+void WriteTargets(std::ostream& os, const std::vector<Record>& records)
+{
+  auto sweep = [](const Record& r, const std::string& scene)
+  { return r.Kind == "sweep" && r.Scene == scene && !r.Jitter && r.HaveMetrics; };
+  const std::pair<const char*, double> speedTargets[] = { { "trunk-ct", 2.0 },
+    { "trunk-lab", 1.1 } };
+  for (const auto& [scene, target] : speedTargets)
+  {
+    std::ostringstream rows;
+    std::vector<std::string> missed;
+    double lowest = NaN;
+    for (const Record& vtk : records)
+    {
+      if (!sweep(vtk, scene) || vtk.Mapper != "vtk")
+      {
+        continue;
+      }
+      const Record* best = nullptr;
+      for (const Record& ours : records)
+      {
+        if (sweep(ours, scene) && ours.Mapper == "raymarch" && ours.Compositing != "first-order" &&
+          ours.Metrics.RMSE <= 1.005 * vtk.Metrics.RMSE &&
+          (!best || ours.MedianMs < best->MedianMs))
+        {
+          best = &ours;
+        }
+      }
+      const double speedUp = best ? vtk.MedianMs / best->MedianMs : NaN;
+      lowest = std::isnan(lowest) || !(speedUp >= lowest) ? speedUp : lowest;
+      if (!(speedUp >= target))
+      {
+        missed.push_back(StepLabel(vtk.StepVoxels));
+      }
+      rows << "| " << StepLabel(vtk.StepVoxels) << " | " << Fixed(vtk.MedianMs, 1) << " | "
+           << Fixed(vtk.Metrics.RMSE, 2) << " | "
+           << (best ? SettingName(*best) + ", " + StepLabel(best->StepVoxels) : std::string("none"))
+           << " | " << (best ? Fixed(best->MedianMs, 1) : "-") << " | "
+           << (best ? Fixed(best->Metrics.RMSE, 2) : "-") << " | " << Fixed(speedUp, 2) << " x |\n";
+    }
+    if (rows.str().empty())
+    {
+      continue;
+    }
+    os << "\nTarget: at least " << Fixed(target, 1) << " x VTK's speed on " << scene
+       << " at the same error: " << (missed.empty() ? "met" : "missed") << " (lowest "
+       << Fixed(lowest, 2) << " x";
+    for (size_t i = 0; i < missed.size(); ++i)
+    {
+      os << (i ? ", " : "; below at ") << missed[i] << (i + 1 == missed.size() ? " voxel" : "");
+    }
+    os << ")\n\n| VTK step (voxel) | VTK ms | VTK RMSE | ours: fastest at <= that RMSE | ours ms "
+          "| ours RMSE | speed-up |\n|---|---|---|---|---|---|---|\n"
+       << rows.str();
+  }
+  const Record* post = nullptr;
+  const Record* pre = nullptr;
+  for (const Record& r : records)
+  {
+    if (sweep(r, "trunk-lab") && r.Mapper == "raymarch" && r.StepVoxels == 2.0)
+    {
+      post = r.Series == "ours corrected" ? &r : post;
+      pre = r.Series == "ours pre-integrated" ? &r : pre;
+    }
+  }
+  if (post && pre)
+  {
+    const double ratio = pre->Metrics.RMSE / post->Metrics.RMSE;
+    os << "\nTarget: on trunk-lab at a 2-voxel step, pre-integrated RMSE at most half of "
+          "post-classified: "
+       << (ratio <= 0.5 ? "met" : "missed") << " (ratio " << Fixed(ratio, 2) << ")\n\n"
+       << "| trunk-lab, 2 voxels | RMSE | outliers (> " << vtkRayMarchImageMetrics::OutlierLevels
+       << " levels): pixels | their share of the squared error | RMSE without them |\n"
+          "|---|---|---|---|---|\n";
+    for (const Record* r : { post, pre })
+    {
+      os << "| " << SettingName(*r) << " | " << Fixed(r->Metrics.RMSE, 2) << " | "
+         << Fixed(100.0 * r->Metrics.OutlierShare, 2) << " % | "
+         << Fixed(100.0 * r->Metrics.OutlierErrorShare, 1) << " % | "
+         << Fixed(r->Metrics.RMSEWithoutOutliers, 2) << " |\n";
+    }
+    os << "| ratio | " << Fixed(ratio, 2) << " | | | "
+       << Fixed(pre->Metrics.RMSEWithoutOutliers / post->Metrics.RMSEWithoutOutliers, 2) << " |\n";
   }
 }
 
@@ -2035,6 +2132,7 @@ std::string Summary(const std::vector<Record>& records)
       os << "| " << r.Series << " | " << Fixed(r.MedianMs, 1) << " | "
          << Fixed(r.MSamplesPerSecond, 1) << " |\n";
     });
+  WriteTargets(os, records);
   double bareMs = NaN;
   for (const Record& r : records)
   {

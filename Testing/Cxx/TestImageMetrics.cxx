@@ -64,6 +64,29 @@ TEST(ImageMetrics, OnePixelOff)
   EXPECT_NEAR(r.Coverage, 2.0 / (w * h), 1e-12);
 }
 
+TEST(ImageMetrics, OutliersAreCountedApart)
+{
+  // 10 x 10 pixels, every channel 1 level off; one pixel 100 levels off in one channel, one
+  // exactly 32 off (not beyond the bound).
+  const int w = 10, h = 10;
+  auto a = Image(w, h, 50);
+  auto b = Image(w, h, 51);
+  Pixel(b, 2, 3)[2] = 150;
+  Pixel(b, 5, 5)[0] = 82;
+  const auto r = vtkRayMarchImageMetrics::Compare(a, b);
+  ASSERT_TRUE(r.Valid);
+  const double outlier = 1.0 + 1.0 + 100.0 * 100.0;
+  const double rest = 99 * 3.0 + (32.0 * 32.0 - 1.0);
+  EXPECT_DOUBLE_EQ(r.OutlierShare, 0.01);
+  EXPECT_NEAR(r.OutlierErrorShare, outlier / (outlier + rest), 1e-12);
+  EXPECT_NEAR(r.RMSEWithoutOutliers, std::sqrt(rest / (3.0 * 99)), 1e-12);
+  EXPECT_NEAR(r.RMSE, std::sqrt((outlier + rest) / (3.0 * 100)), 1e-12);
+  const auto same = vtkRayMarchImageMetrics::Compare(a, a);
+  EXPECT_EQ(same.OutlierShare, 0.0);
+  EXPECT_EQ(same.OutlierErrorShare, 0.0);
+  EXPECT_EQ(same.RMSEWithoutOutliers, 0.0);
+}
+
 TEST(ImageMetrics, SSIMFallsWithNoise)
 {
   auto a = Image(40, 40, 128);
