@@ -48,7 +48,7 @@ struct vtkRayMarchFeatureSet
   int RefinementSteps = 0;
   /// The first isosurface hit writes the depth buffer.
   bool IsoSurfaceDepth = false;
-  /// Rays leap over blocks the classification leaves empty (composite blend).
+  /// Rays leap over the runs of empty blocks at their two ends (composite blend).
   bool EmptySpaceSkipping = false;
   /// Each step classified as a whole from a 2D pre-integrated table (composite, unshaded).
   bool PreIntegrated = false;

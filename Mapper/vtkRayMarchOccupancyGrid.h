@@ -8,8 +8,8 @@
  * changes, a block is marked empty when the opacity is zero over its whole [min, max]: for
  * a lookup table, every entry that a lookup in that range can touch (one more entry on each
  * side for linear filtering) has alpha 0; for grayscale, max is 0. Rays leap over empty
- * blocks and resume on the same sample lattice, so skipping changes no sample that counts:
- * the image is the same as without it.
+ * blocks (Mapper/glsl/skip_blocks.glsl) and resume on the same sample lattice, so skipping
+ * changes no sample that counts: the image is the same as without it.
  *
  * The occupancy is an R8 3D texture (1 = occupied), one texel a block.
  */

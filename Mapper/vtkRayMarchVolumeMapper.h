@@ -211,11 +211,14 @@ public:
 
   ///@{
   /**
-   * Empty-space skipping (composite blend): rays leap over blocks of 8^3 voxels that the
-   * classification leaves fully transparent (vtkRayMarchOccupancyGrid), and resume on the
-   * same sample lattice, so the image does not change. The blocks' density ranges are taken
-   * once per volume, their occupancy again only when the classification changes. Off by
-   * default.
+   * Empty-space skipping (composite blend): before marching, each ray leaps over the run of
+   * blocks of 8^3 voxels that the classification leaves fully transparent
+   * (vtkRayMarchOccupancyGrid) from where it enters, and back over the run before where it
+   * leaves; it then marches the samples between, on the same sample lattice, so the image
+   * does not change. Empty blocks inside (lungs, say) are marched: a block test per sample
+   * cost more than it saved on llvmpipe (docs/performance.md). The blocks' density ranges are
+   * taken once per volume, their occupancy again only when the classification changes. Off
+   * by default.
    */
   vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
   vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);
@@ -228,7 +231,7 @@ public:
   /**
    * Pre-integrated classification (Engel, Kraus, Ertl 2001; vtkRayMarchPreIntegrationTable):
    * each step between two samples is classified as a whole, for a linear density between
-   * them, from a 256 x 256 table rebuilt when the classification or the step change. Thin
+   * them, from a 1024 x 1024 table rebuilt when the classification or the step change. Thin
    * features of the transfer function (the lab's muscle band) then survive large steps.
    * Applies to the unshaded composite blend with opacity-corrected compositing; it replaces
    * empty-space skipping there. Off by default.
