@@ -78,10 +78,11 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
             // The segment is linear in density, so the part between densities k and m takes
             // the fraction |m - k| / |b - f| of the step: its optical depth is
             // (L / u0) |T(m) - T(k)| / (|b - f| dd), its colour the extinction-weighted mean
-            // over [k, m]. The segment is cut into n such parts on table entries, n chosen so
-            // that each part has an optical depth of at most 1/16 (then taking each part's
-            // mean colour errs by at most about 3 % of the colour change across it), and the
-            // parts are composited front to back: the absorption inside the segment counts.
+            // over [k, m]. The segment is cut into n such parts of equal length on table
+            // entries, n = 16 times its optical depth, plus one (at most one part a table
+            // entry), and the parts are composited front to back: the absorption inside the
+            // segment counts. A part of optical depth 1/16 taken at its mean colour errs by
+            // about 3 % of the colour change across it.
             // An opaque entry on the way ends the segment with its colour.
             const int span = static_cast<int>(std::abs(back - front));
             const int dir = back > front ? 1 : -1;
@@ -91,6 +92,21 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
             const int parts =
               static_cast<int>(std::min<double>(span, std::ceil(16.0 * depth) + 1.0));
             double transmittance = 1.0;
+            // Composite the part of the segment between table entries k and m.
+            auto addPart = [&](int from, int to)
+            {
+              const int a = std::min(from, to), b = std::max(from, to);
+              const double optical = T[b] - T[a];
+              if (optical > 0.0)
+              {
+                const double alpha = -std::expm1(-scale * optical);
+                for (int c = 0; c < 3; ++c)
+                {
+                  result[c] += transmittance * alpha * (E[3 * b + c] - E[3 * a + c]) / optical;
+                }
+                transmittance *= 1.0 - alpha;
+              }
+            };
             int k = front;
             for (int part = 1; part <= parts && transmittance > 1e-6; ++part)
             {
@@ -105,17 +121,7 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
                 {
                   first += dir;
                 }
-                const int a2 = std::min(k, first), b2 = std::max(k, first);
-                const double optical = T[b2] - T[a2];
-                if (optical > 0.0)
-                {
-                  const double alpha = -std::expm1(-scale * optical);
-                  for (int c = 0; c < 3; ++c)
-                  {
-                    result[c] += transmittance * alpha * (E[3 * b2 + c] - E[3 * a2 + c]) / optical;
-                  }
-                  transmittance *= 1.0 - alpha;
-                }
+                addPart(k, first);
                 for (int c = 0; c < 3; ++c)
                 {
                   result[c] += transmittance * color[3 * first + c];
@@ -123,16 +129,7 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
                 transmittance = 0.0;
                 break;
               }
-              const double optical = T[b] - T[a];
-              if (optical > 0.0)
-              {
-                const double alpha = -std::expm1(-scale * optical);
-                for (int c = 0; c < 3; ++c)
-                {
-                  result[c] += transmittance * alpha * (E[3 * b + c] - E[3 * a + c]) / optical;
-                }
-                transmittance *= 1.0 - alpha;
-              }
+              addPart(k, m);
               k = m;
             }
             if (transmittance > 0.0 && opaque[back])

@@ -38,18 +38,25 @@ float sampleDensity(vec3 posTC)
   return (texture(in_volume, posTC).r - in_densityOffsetScale.x) * in_densityOffsetScale.y;
 }
 
-// Slab test (Kay and Kajiya 1986): the t interval where p(t) is inside the box.
-bool intersectBox(out float tEnter, out float tExit)
+// Slab test (Kay and Kajiya 1986): the t interval where p(t) is inside the box [lowTC,
+// highTC]; empty when tEnter > tExit.
+void intersectSlabs(vec3 lowTC, vec3 highTC, out float tEnter, out float tExit)
 {
   // Keep the sign of each direction component but never divide by zero.
   vec3 dir = g_rayDirTC;
   vec3 safeDir = mix(dir, sign(dir + 1e-30) * 1e-30, lessThan(abs(dir), vec3(1e-30)));
-  vec3 t0 = (in_boxMinTC - g_rayOriginTC) / safeDir;
-  vec3 t1 = (in_boxMaxTC - g_rayOriginTC) / safeDir;
+  vec3 t0 = (lowTC - g_rayOriginTC) / safeDir;
+  vec3 t1 = (highTC - g_rayOriginTC) / safeDir;
   vec3 tNear = min(t0, t1);
   vec3 tFar = max(t0, t1);
   tEnter = max(max(tNear.x, tNear.y), tNear.z);
   tExit = min(min(tFar.x, tFar.y), tFar.z);
+}
+
+// The t interval where the ray is inside the box that holds the data.
+bool intersectBox(out float tEnter, out float tExit)
+{
+  intersectSlabs(in_boxMinTC, in_boxMaxTC, tEnter, tExit);
   return tEnter <= tExit;
 }
 

@@ -17,19 +17,12 @@ bool blockIsOccupied(vec3 block)
   return texelFetch(in_occupancy, ivec3(block), 0).r > 0.0;
 }
 
-// Where the ray enters (tBlockEnter) and leaves (tBlockExit) a block's box, by the slab test.
+// Where the ray enters (tBlockEnter) and leaves (tBlockExit) a block's box.
 void blockInterval(vec3 block, out float tBlockEnter, out float tBlockExit)
 {
   vec3 lowTC = (block * in_blockSize + 0.5) / in_volumeSize;
   vec3 highTC = ((block + 1.0) * in_blockSize + 0.5) / in_volumeSize;
-  vec3 dir = g_rayDirTC;
-  vec3 safeDir = mix(dir, sign(dir + 1e-30) * 1e-30, lessThan(abs(dir), vec3(1e-30)));
-  vec3 t0 = (lowTC - g_rayOriginTC) / safeDir;
-  vec3 t1 = (highTC - g_rayOriginTC) / safeDir;
-  vec3 tNear = min(t0, t1);
-  vec3 tFar = max(t0, t1);
-  tBlockEnter = max(max(tNear.x, tNear.y), tNear.z);
-  tBlockExit = min(min(tFar.x, tFar.y), tFar.z);
+  intersectSlabs(lowTC, highTC, tBlockEnter, tBlockExit);
 }
 
 // Before marching: leap from the entry over the run of empty blocks to the first sample in
