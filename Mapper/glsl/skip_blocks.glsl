@@ -27,7 +27,9 @@ void blockInterval(vec3 block, out float tBlockEnter, out float tBlockExit)
 
 // Before marching: leap from the entry over the run of empty blocks to the first sample in
 // an occupied block, and back from the exit to the last such sample. Done once per ray, so
-// the loop between pays nothing per sample.
+// the loop between pays nothing per sample. A leap stops a thousandth of a step short of
+// the block's face, so that rounding never leaps a sample that lies just past it; such a
+// sample is then tested on its own.
 void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit)
 {
   int first = firstIndex;
@@ -41,7 +43,7 @@ void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit)
     }
     float tBlockEnter, tBlockExit;
     blockInterval(block, tBlockEnter, tBlockExit);
-    first = max(first + 1, int(ceil((tBlockExit - tFirst) / in_sampleDistance)));
+    first = max(first + 1, int(ceil((tBlockExit - tFirst) / in_sampleDistance - 1e-3)));
   }
   while (last >= first)
   {
@@ -52,9 +54,10 @@ void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit)
     }
     float tBlockEnter, tBlockExit;
     blockInterval(block, tBlockEnter, tBlockExit);
-    last = min(last - 1, int(floor((tBlockEnter - tFirst) / in_sampleDistance)));
+    last = min(last - 1, int(floor((tBlockEnter - tFirst) / in_sampleDistance + 1e-3)));
   }
   firstIndex = first;
-  // The loop takes sample i while tFirst + i step <= tExit: end it at the last one kept.
-  tExit = min(tExit, tFirst + float(last) * in_sampleDistance);
+  // The loop takes sample i while tFirst + i step <= tExit: end it half a step after the
+  // last one kept (not on it, where rounding could drop it).
+  tExit = min(tExit, tFirst + (float(last) + 0.5) * in_sampleDistance);
 }
