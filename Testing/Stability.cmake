@@ -13,6 +13,7 @@ set(raymarch_stability_families
   Data 60
   Clipping 60
   Camera 60
+  Skipping 60
   Soak 150)
 
 # gtest_discover_tests flattens a list-valued PROPERTIES entry ("render;stability" would set

@@ -12,6 +12,19 @@ vec3 blockOf(vec3 posTC)
   return clamp(floor((posTC * in_volumeSize - 0.5) / in_blockSize), vec3(0.0), blocks - 1.0);
 }
 
+// The sample index at a distance t along the ray, rounded down or up, kept within
+// [-1, in_maximumNumberOfSamples] (no sample beyond that is taken) before it becomes an int:
+// at a tiny step the quotient can exceed any int.
+int sampleIndexBefore(float t, float tFirst)
+{
+  return int(clamp(floor((t - tFirst) / in_sampleDistance), -1.0, float(in_maximumNumberOfSamples)));
+}
+
+int sampleIndexAfter(float t, float tFirst)
+{
+  return int(clamp(ceil((t - tFirst) / in_sampleDistance), -1.0, float(in_maximumNumberOfSamples)));
+}
+
 bool blockIsOccupied(vec3 block)
 {
   return texelFetch(in_occupancy, ivec3(block), 0).r > 0.0;
@@ -33,7 +46,7 @@ void blockInterval(vec3 block, out float tBlockEnter, out float tBlockExit)
 void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit)
 {
   int first = firstIndex;
-  int last = int(floor((tExit - tFirst) / in_sampleDistance));
+  int last = sampleIndexBefore(tExit, tFirst);
   while (first <= last)
   {
     vec3 block = blockOf(g_rayOriginTC + (tFirst + float(first) * in_sampleDistance) * g_rayDirTC);
@@ -43,7 +56,7 @@ void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit)
     }
     float tBlockEnter, tBlockExit;
     blockInterval(block, tBlockEnter, tBlockExit);
-    first = max(first + 1, int(ceil((tBlockExit - tFirst) / in_sampleDistance - 1e-3)));
+    first = max(first + 1, sampleIndexAfter(tBlockExit - 1e-3 * in_sampleDistance, tFirst));
   }
   while (last >= first)
   {
@@ -54,7 +67,7 @@ void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit)
     }
     float tBlockEnter, tBlockExit;
     blockInterval(block, tBlockEnter, tBlockExit);
-    last = min(last - 1, int(floor((tBlockEnter - tFirst) / in_sampleDistance + 1e-3)));
+    last = min(last - 1, sampleIndexBefore(tBlockEnter + 1e-3 * in_sampleDistance, tFirst));
   }
   firstIndex = first;
   // The loop takes sample i while tFirst + i step <= tExit: end it half a step after the

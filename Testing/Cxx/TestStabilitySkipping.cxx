@@ -1,0 +1,145 @@
+// Stability family "skipping": empty-space skipping at the extremes gives exactly the frame
+// without it (it only leaps samples in blocks the classification leaves transparent, on the
+// same sample lattice): steps from 1e-4 voxel (the cap cuts the rays) to ten times the
+// volume, spacings from 1e-6 to 1e6, the origin at 1e6, the near plane inside the volume, a
+// one-voxel slab, parallel projection, and a volume where every block is empty.
+#include "TestStabilityCommon.cxx"
+
+using namespace stability;
+
+namespace
+{
+// Transparent below 30 % of the range (the phantom's air and fat), then a ramp to
+// `opacity`: whole blocks are empty, as skipping needs.
+void AirTransparent(Scene& scene, const double range[2], double opacity = 0.2)
+{
+  scene.Ramp(range, opacity);
+  scene.Opacity->RemoveAllPoints();
+  scene.Opacity->AddPoint(range[0], 0.0);
+  scene.Opacity->AddPoint(range[0] + 0.3 * (range[1] - range[0]), 0.0);
+  scene.Opacity->AddPoint(range[1], opacity);
+}
+
+// The frame with skipping off and on: both checked (no OpenGL error, bounded), no error
+// message, and the largest difference between them returned.
+double SkippingDifference(Scene& scene, const std::string& label, double* emptyShare = nullptr)
+{
+  scene.Mapper->EmptySpaceSkippingOff();
+  const Frame plain = Checked(scene, label + ", skipping off", 0);
+  scene.Mapper->EmptySpaceSkippingOn();
+  const Frame skipped = Checked(scene, label + ", skipping on", 0);
+  EXPECT_NE(std::string(scene.Mapper->GetLastFragmentShaderSource()).find("skipEmptyEnds"),
+    std::string::npos);
+  EXPECT_NE(std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_occupancy"),
+    std::string::npos)
+    << label << ": the skipping shader was not used";
+  if (emptyShare)
+  {
+    *emptyShare = scene.Mapper->GetEmptyBlockShare();
+  }
+  scene.Mapper->EmptySpaceSkippingOff();
+  EXPECT_EQ(scene.Log->Errors, "") << label;
+  return MaxDifference(plain, skipped);
+}
+}
+
+TEST(Skipping, StepsFromATenThousandthOfAVoxelToTenVolumes)
+{
+  // Phantom 24^3; at 1e-4 voxel the default cap (1000) cuts the rays, and the sample index of
+  // a block's far face is far beyond any int before it is clamped.
+  auto image = Phantom(24);
+  Scene scene(image, 48);
+  AirTransparent(scene, image->GetScalarRange());
+  std::string figures;
+  const std::pair<double, int> settings[] = {
+    { 1e-4, 1000 }, { 0.01, 0 }, { 0.5, 0 }, { 3.0, 0 }, { 7.0, 0 }, { 400.0, 0 }
+  };
+  for (const auto& [step, cap] : settings)
+  {
+    scene.Mapper->SetSampleDistance(step);
+    scene.Mapper->SetMaximumNumberOfSamples(cap);
+    double empty = 0.0;
+    const std::string label = "step " + Fmt(step) + " voxel, cap " + std::to_string(cap);
+    const double difference = SkippingDifference(scene, label, &empty);
+    EXPECT_EQ(difference, 0.0) << label;
+    figures += "\n  " + label + ": max |on - off| " + Fmt(difference * 255, 3) + "/255, " +
+      Fmt(100 * empty, 3) + " % of blocks empty";
+  }
+  Report("skipping vs not, steps:" + figures);
+}
+
+TEST(Skipping, SpacingOriginSlabAndCamerasAtTheExtremes)
+{
+  auto base = Phantom(24);
+  std::string figures;
+  auto check = [&figures](Scene& scene, const std::string& label)
+  {
+    const double difference = SkippingDifference(scene, label);
+    EXPECT_EQ(difference, 0.0) << label;
+    figures += "\n  " + label + ": " + Fmt(difference * 255, 3) + "/255";
+  };
+  for (double s : { 1e-6, 1e6 })
+  {
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->ShallowCopy(base);
+    image->SetSpacing(s, s, s);
+    Scene scene(image, 48);
+    AirTransparent(scene, image->GetScalarRange());
+    scene.Property->SetScalarOpacityUnitDistance(s);
+    scene.Mapper->SetSampleDistance(0.5 * s);
+    check(scene, "spacing " + Fmt(s));
+  }
+  {
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->ShallowCopy(base);
+    image->SetOrigin(1e6, 1e6, 1e6);
+    Scene scene(image, 48);
+    AirTransparent(scene, image->GetScalarRange());
+    check(scene, "origin 1e6");
+  }
+  {
+    // The near plane through the middle of the volume: rays start inside it.
+    Scene scene(base, 48);
+    AirTransparent(scene, base->GetScalarRange());
+    vtkCamera* camera = scene.Renderer->GetActiveCamera();
+    camera->SetFocalPoint(11.5, 11.5, 11.5);
+    camera->SetPosition(11.5 + 30.0, 11.5 + 15.0, 11.5 + 40.0);
+    camera->SetViewUp(0, 1, 0);
+    camera->SetClippingRange(camera->GetDistance() - 2.0, camera->GetDistance() + 50.0);
+    check(scene, "near plane inside");
+  }
+  {
+    // A slab one voxel thick (24 x 24 x 1), seen obliquely and along its normal.
+    auto slab = Phantom(24, 24, 1);
+    Scene scene(slab, 48);
+    AirTransparent(scene, slab->GetScalarRange());
+    check(scene, "24 x 24 x 1 slab, oblique");
+    scene.LookAlong(2, 1, 14.0);
+    check(scene, "24 x 24 x 1 slab, along z, parallel");
+  }
+  {
+    Scene scene(base, 48);
+    AirTransparent(scene, base->GetScalarRange());
+    scene.LookAlong(0, -1, 14.0);
+    check(scene, "along -x, parallel (rays parallel to block faces)");
+  }
+  Report("skipping vs not, geometry:" + figures);
+}
+
+TEST(Skipping, EveryBlockEmptyDrawsNothingAndSaysWhy)
+{
+  // Opacity 0 everywhere: every block is empty, every ray leaps its whole length; the frame
+  // is transparent black, as without skipping.
+  auto image = Phantom(24);
+  Scene scene(image, 48);
+  const double black[3] = { 1, 1, 1 };
+  scene.Uniform(black, 0.0);
+  double empty = 0.0;
+  EXPECT_EQ(SkippingDifference(scene, "opacity 0", &empty), 0.0);
+  EXPECT_EQ(empty, 1.0);
+  scene.Mapper->EmptySpaceSkippingOn();
+  const Frame frame = scene.Float();
+  EXPECT_EQ(Coverage(frame), 0.0);
+  Report("every block empty: " + Fmt(100 * empty, 3) + " % of blocks empty, coverage " +
+    Fmt(Coverage(frame), 3));
+}
