@@ -142,7 +142,7 @@ vtkRayMarchImageMetrics::Result vtkRayMarchImageMetrics::Compare(vtkImageData* a
   r.OutlierErrorShare = sumSquares > 0 ? outlierSquares / sumSquares : 0.0;
   r.RMSEWithoutOutliers = outliers < pixels
     ? std::sqrt((sumSquares - outlierSquares) / (3.0 * (pixels - outliers)))
-    : 0.0;
+    : std::numeric_limits<double>::quiet_NaN();
   double ssim = 0.0;
   for (int c = 0; c < 3; ++c)
   {

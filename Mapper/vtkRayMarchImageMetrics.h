@@ -41,9 +41,9 @@ public:
     double SSIM = 1.0;
     /// Share of pixels that are not black in either image (how much the scene covers).
     double Coverage = 0.0;
-    double OutlierShare = 0.0;      ///< share of pixels beyond OutlierLevels
-    double OutlierErrorShare = 0.0; ///< their share of the squared error (0 when equal)
-    double RMSEWithoutOutliers = 0.0;
+    double OutlierShare = 0.0;        ///< share of pixels beyond OutlierLevels
+    double OutlierErrorShare = 0.0;   ///< their share of the squared error (0 when equal)
+    double RMSEWithoutOutliers = 0.0; ///< NaN when every pixel is an outlier
   };
 
   /// A pixel whose largest channel differs by more than this is an outlier.

@@ -46,7 +46,7 @@ void vtkRayMarchOccupancyGrid::ComputeBlockRanges(vtkDataArray* scalars,
         for (int a = 0; a < 3; ++a)
         {
           lo[a] = std::max(0, block[a] * BlockSize - 1);
-          hi[a] = std::min(dims[a] - 1, (block[a] + 1) * BlockSize);
+          hi[a] = std::min(dims[a] - 1, (block[a] + 1) * BlockSize + 1);
         }
         double dmin = 1.0, dmax = 0.0;
         for (int k = lo[2]; k <= hi[2]; ++k)

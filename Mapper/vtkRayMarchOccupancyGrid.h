@@ -3,8 +3,9 @@
  * @brief   Empty-space skipping: which blocks of the volume the transfer function leaves empty.
  *
  * The volume is cut into blocks of BlockSize^3 voxels. Once per volume, each block's
- * [min, max] normalized density is taken over its voxels and a one-voxel apron (the voxels a
- * trilinear or nearest sample inside the block can reach). Whenever the classification
+ * [min, max] normalized density is taken over its voxels and a one-voxel apron on every side
+ * (the voxels a trilinear or nearest sample inside the block can reach, and those a sample a
+ * rounding error outside its faces can reach). Whenever the classification
  * changes, a block is marked empty when the opacity is zero over its whole [min, max]: for
  * a lookup table, every entry that a lookup in that range can touch (one more entry on each
  * side for linear filtering) has alpha 0; for grayscale, max is 0. Rays leap over empty

@@ -79,10 +79,12 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
             // the fraction |m - k| / |b - f| of the step: its optical depth is
             // (L / u0) |T(m) - T(k)| / (|b - f| dd), its colour the extinction-weighted mean
             // over [k, m]. The segment is cut into n such parts of equal length on table
-            // entries, n = 16 times its optical depth, plus one (at most one part a table
+            // entries, n = 8 times its optical depth, plus one (at most one part a table
             // entry), and the parts are composited front to back: the absorption inside the
-            // segment counts. A part of optical depth 1/16 taken at its mean colour errs by
-            // about 3 % of the colour change across it.
+            // segment counts. A part of optical depth 1/8 taken at its mean colour errs by
+            // about 6 % of the colour change across it. Once less than 1e-4 of the light is
+            // left (below what 8 bits or the half-float table can show) the colour is
+            // complete; the opacity is exact either way, 1 - exp(-depth).
             // An opaque entry on the way ends the segment with its colour.
             const int span = static_cast<int>(std::abs(back - front));
             const int dir = back > front ? 1 : -1;
@@ -90,7 +92,7 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
             const int lo = std::min<int>(front, back), hi = std::max<int>(front, back);
             const double depth = scale * (T[hi] - T[lo]);
             const int parts =
-              static_cast<int>(std::min<double>(span, std::ceil(16.0 * depth) + 1.0));
+              static_cast<int>(std::min<double>(span, std::ceil(8.0 * depth) + 1.0));
             double transmittance = 1.0;
             // Composite the part of the segment between table entries k and m.
             auto addPart = [&](int from, int to)
@@ -108,7 +110,7 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
               }
             };
             int k = front;
-            for (int part = 1; part <= parts && transmittance > 1e-6; ++part)
+            for (int part = 1; part <= parts && transmittance > 1e-4; ++part)
             {
               const int m =
                 front + dir * static_cast<int>(std::lround(double(part) * span / parts));
@@ -126,21 +128,14 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
                 {
                   result[c] += transmittance * color[3 * first + c];
                 }
-                transmittance = 0.0;
                 break;
               }
               addPart(k, m);
               k = m;
             }
-            if (transmittance > 0.0 && opaque[back])
-            {
-              for (int c = 0; c < 3; ++c)
-              {
-                result[c] += transmittance * color[3 * back + c];
-              }
-              transmittance = 0.0;
-            }
-            result[3] = 1.0 - transmittance;
+            // (The last part ends on the back entry, so an opaque back entry was met above.)
+            const bool anyOpaque = opaqueBefore[hi + 1] - opaqueBefore[lo] > 0;
+            result[3] = anyOpaque ? 1.0 : -std::expm1(-depth);
           }
           for (int c = 0; c < 4; ++c)
           {

@@ -12,17 +12,19 @@
  * with c and alpha the classification (colour, and opacity per unit distance u0 =
  * ScalarOpacityUnitDistance). C is premultiplied. The table is built from prefix integrals
  * over density of tau and of c tau (Engel et al., section 4). A is exact for the linear
- * profile. For C the segment is cut, on table entries, into equal parts, 16 per unit of its
+ * profile. For C the segment is cut, on table entries, into equal parts, 8 per unit of its
  * optical depth (plus one), each taking its extinction-weighted mean colour, and the parts
- * are composited front to back: the absorption inside the segment counts (what lies in
- * front hides what lies behind); a part of optical depth 1/16 errs by about 3 % of the
- * colour change across it. A segment of small optical depth is one part. A density of
- * opacity 1 on the way ends the segment: what lies before it, then its colour. A narrow
- * band of the transfer function (the lab's muscle band, 0.25 to 0.28) thus contributes
- * even when a step jumps over it.
- * W^2 entries (W = 1024, stored as half floats), at most min(|b - f|, 16 L tau + 1) parts
- * each; rebuilt when the classification or the step change, never per frame (30 to 250 ms
- * on 2 cores).
+ * are composited front to back until less than 1e-4 of the light is left: the absorption
+ * inside the segment counts (what lies in front hides what lies behind); a part of optical
+ * depth 1/8 errs by about 6 % of the colour change across it. A segment of small optical
+ * depth is one part. A density of opacity 1 on the way ends the segment: what lies before
+ * it, then its colour. A narrow band of the transfer function (the lab's muscle band, 0.25
+ * to 0.28) thus contributes even when a step jumps over it.
+ * W^2 entries (W = 1024, stored as half floats), at most about 75 parts each (fewer where
+ * the segment is thin); rebuilt when the classification or the step change, never per
+ * frame. Build time on 2 cores: tens of milliseconds for thin classifications, about half a
+ * second for one dense everywhere (alpha 0.99 per unit distance, three unit distances a
+ * step).
  */
 #ifndef vtkRayMarchPreIntegrationTable_h
 #define vtkRayMarchPreIntegrationTable_h

@@ -546,11 +546,14 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const auto tcToMC = ColumnMajor<3>(rays.TCToMC.data());
   program->SetUniformMatrix4x4("in_ndcToTC", const_cast<float*>(ndcToTC.data()));
   program->SetUniformMatrix3x3("in_tcToMC", const_cast<float*>(tcToMC.data()));
-  const float viewport[4] = { static_cast<float>(originX),
-    static_cast<float>(originY),
-    static_cast<float>(width),
-    static_cast<float>(height) };
-  program->SetUniform4f("in_viewport", viewport);
+  if (features.OpaqueDepth)
+  {
+    const float viewport[4] = { static_cast<float>(originX),
+      static_cast<float>(originY),
+      static_cast<float>(width),
+      static_cast<float>(height) };
+    program->SetUniform4f("in_viewport", viewport);
+  }
   program->SetUniform3f("in_boxMinTC", rays.BoxMinTC.data());
   program->SetUniform3f("in_boxMaxTC", rays.BoxMaxTC.data());
   program->SetUniformf("in_sampleDistance", static_cast<float>(this->SampleDistance));

@@ -2009,7 +2009,10 @@ void WriteTargets(std::ostream& os, const std::vector<Record>& records)
         }
       }
       const double speedUp = best ? vtk.MedianMs / best->MedianMs : NaN;
-      lowest = std::isnan(lowest) || !(speedUp >= lowest) ? speedUp : lowest;
+      if (best && (std::isnan(lowest) || speedUp < lowest))
+      {
+        lowest = speedUp; // over the steps where some setting of ours reached VTK's error
+      }
       if (!(speedUp >= target))
       {
         missed.push_back(StepLabel(vtk.StepVoxels));
@@ -2047,7 +2050,7 @@ void WriteTargets(std::ostream& os, const std::vector<Record>& records)
   }
   if (post && pre)
   {
-    const double ratio = pre->Metrics.RMSE / post->Metrics.RMSE;
+    const double ratio = post->Metrics.RMSE > 0 ? pre->Metrics.RMSE / post->Metrics.RMSE : NaN;
     os << "\nTarget: on trunk-lab at a 2-voxel step, pre-integrated RMSE at most half of "
           "post-classified: "
        << (ratio <= 0.5 ? "met" : "missed") << " (ratio " << Fixed(ratio, 2) << ")\n\n"
@@ -2062,7 +2065,10 @@ void WriteTargets(std::ostream& os, const std::vector<Record>& records)
          << Fixed(r->Metrics.RMSEWithoutOutliers, 2) << " |\n";
     }
     os << "| ratio | " << Fixed(ratio, 2) << " | | | "
-       << Fixed(pre->Metrics.RMSEWithoutOutliers / post->Metrics.RMSEWithoutOutliers, 2) << " |\n";
+       << (post->Metrics.RMSEWithoutOutliers > 0
+              ? Fixed(pre->Metrics.RMSEWithoutOutliers / post->Metrics.RMSEWithoutOutliers, 2)
+              : std::string("-"))
+       << " |\n";
   }
 }
 

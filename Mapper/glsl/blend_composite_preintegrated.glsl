@@ -4,8 +4,10 @@
 //   C += (1 - A) C_segment,  A += (1 - A) A_segment.
 // The first sample's segment starts where the ray enters what is kept of the box (one whole
 // step before it without jitter; with jitter the segment is shorter and is taken as a whole
-// step, as post-classification takes the first sample). After clipped samples the segment
-// is taken at constant density: what lies between was clipped away.
+// step, as post-classification takes the first sample; t = tFirst + 0 * step is exactly
+// g_tFirst). When the first sample is clipped, the first one kept takes its segment at
+// constant density, as after any clipped sample: what lies between was clipped away. (With
+// the wedge, part of the first segment may lie in the removed region; it is taken whole.)
 // Table texels sit at densities i / (W - 1): coordinate = d (W - 1) / W + 0.5 / W.
 uniform sampler2D in_preIntegrated;
 uniform float in_preIntegratedSize;
@@ -15,7 +17,7 @@ bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec
 {
   float back = clamp(density, 0.0, 1.0);
   float front = firstSample ? back : g_frontDensity;
-  if (g_frontDensity < 0.0 && t - in_sampleDistance <= g_tEnter)
+  if (g_frontDensity < 0.0 && t <= g_tFirst)
   {
     front = clamp(sampleDensity(g_entryTC), 0.0, 1.0);
   }

@@ -1,6 +1,7 @@
 // Opaque geometry stops the rays: the depth buffer, copied before the volume is drawn, gives
 // the NDC depth of the nearest surface; unprojected, it is a point on this pixel's ray.
 uniform sampler2D in_opaqueDepth;
+uniform vec4 in_viewport; // lower-left corner and size of the viewport, window pixels
 uniform mat4 in_ndcToTC; // normalized device -> texture coordinates (raymarch_vs.glsl)
 
 float opaqueGeometryDistance(vec2 ndcXY)

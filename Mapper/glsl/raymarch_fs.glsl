@@ -12,7 +12,6 @@
 
 // Set up by vtkRayMarchRaySetup; every matrix is composed in double on the CPU.
 uniform mat3 in_tcToMC;      // linear part of texture -> model coordinates (for lengths)
-uniform vec4 in_viewport;    // lower-left corner and size of the viewport, window pixels
 uniform vec3 in_boxMinTC;    // the box that holds the data: point data lie at texel centres,
 uniform vec3 in_boxMaxTC;    // so the box is [0.5 / N, 1 - 0.5 / N] on each axis
 uniform float in_sampleDistance;     // MC units
@@ -21,15 +20,16 @@ uniform float in_opacityThreshold;   // early ray termination, 1 - 1/255 as VTK
 
 uniform sampler3D in_volume;
 
-in vec4 v_nearTC; // in_ndcToTC * (x, y, -1, 1), interpolated (raymarch_vs.glsl)
-in vec4 v_farTC;  // in_ndcToTC * (x, y, +1, 1)
-in vec4 v_capTC;  // in_ndcToTC * (x, y, in_nearCapNDC, 1)
+noperspective in vec2 v_ndcXY;  // this fragment's NDC x, y (raymarch_vs.glsl)
+noperspective in vec4 v_nearTC; // in_ndcToTC * (x, y, -1, 1)
+noperspective in vec4 v_farTC;  // in_ndcToTC * (x, y, +1, 1)
+noperspective in vec4 v_capTC;  // in_ndcToTC * (x, y, in_nearCapNDC, 1)
 uniform vec2 in_densityOffsetScale;  // density = (texel - offset) * scale, in [0, 1]
 
 vec3 g_rayOriginTC;
 vec3 g_rayDirTC;   // TC displacement per MC unit
 vec3 g_entryTC;    // where the ray enters what is kept of the box
-float g_tEnter;    // its distance along the ray
+float g_tFirst;    // the distance of the ray's first sample (sample index 0)
 float g_segmentLengthMC; // from the near to the far plane
 
 // Normalized density at a point: the scalar mapped to [0, 1] by the scalar range.
@@ -74,7 +74,7 @@ bool intersectBox(out float tEnter, out float tExit)
 void main()
 {
   // The pixel's ray: from the near plane (NDC z = -1) to the far plane (z = +1).
-  vec2 ndcXY = 2.0 * (gl_FragCoord.xy - in_viewport.xy) / in_viewport.zw - 1.0;
+  vec2 ndcXY = v_ndcXY;
   g_rayOriginTC = v_nearTC.xyz / v_nearTC.w;
   vec3 segmentTC = v_farTC.xyz / v_farTC.w - g_rayOriginTC;
   float segmentLengthMC = length(in_tcToMC * segmentTC);
@@ -105,10 +105,10 @@ void main()
   // the first sample lies one whole step inside, as in vtkGPUVolumeRayCastMapper. A sample
   // is taken while it is inside the box, and (as VTK counts its steps to the depth or clip
   // point) while the sample before it lies in front of tStop.
-  g_tEnter = tEnter;
   g_entryTC = g_rayOriginTC + tEnter * g_rayDirTC;
   initShading();
   float tFirst = tEnter + rayStartOffset() * in_sampleDistance;
+  g_tFirst = tFirst;
   vec4 color = vec4(0.0);
   bool firstSample = true;
   int firstIndex = 0;

@@ -1,6 +1,7 @@
-// Empty-space skipping (vtkRayMarchOccupancyGrid): samples that fall in a block whose
-// densities the classification makes fully transparent are not taken. Samples stay on the
-// lattice tFirst + i * step, so no sample that counts moves and the image is unchanged.
+// Empty-space skipping (vtkRayMarchOccupancyGrid): at the two ends of a ray, samples that
+// fall in blocks whose densities the classification makes fully transparent are not taken.
+// Samples stay on the lattice tFirst + i * step and each leap stops short of the block's
+// face, so no sample that counts is lost or moved and the image is unchanged.
 // Voxel index x = posTC * N - 0.5; block b covers x in [b B, (b + 1) B).
 uniform sampler3D in_occupancy;
 uniform vec3 in_volumeSize;  // N per axis
@@ -38,15 +39,28 @@ void blockInterval(vec3 block, out float tBlockEnter, out float tBlockExit)
   intersectSlabs(lowTC, highTC, tBlockEnter, tBlockExit);
 }
 
+// How far short of a block's face a leap stops: a thousandth of a step, or more where t is
+// large (about 8 float ulps of t), so that rounding in t, the face or the sample position
+// never leaps a sample that lies just past the face; such a sample is tested on its own.
+// The blocks' ranges include a one-voxel apron on every side besides.
+float leapMargin(float t)
+{
+  return max(1e-3 * in_sampleDistance, 1e-6 * abs(t));
+}
+
 // Before marching: leap from the entry over the run of empty blocks to the first sample in
 // an occupied block, and back from the exit to the last such sample. Done once per ray, so
-// the loop between pays nothing per sample. A leap stops a thousandth of a step short of
-// the block's face, so that rounding never leaps a sample that lies just past it; such a
-// sample is then tested on its own.
+// the loop between pays nothing per sample.
 void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit)
 {
   int first = firstIndex;
+  // The last sample the loop would take, by the loop's own test (t <= tExit).
   int last = sampleIndexBefore(tExit, tFirst);
+  if (tFirst + float(last + 1) * in_sampleDistance <= tExit)
+  {
+    ++last;
+  }
+  int lastOfRay = last;
   while (first <= last)
   {
     vec3 block = blockOf(g_rayOriginTC + (tFirst + float(first) * in_sampleDistance) * g_rayDirTC);
@@ -56,7 +70,7 @@ void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit)
     }
     float tBlockEnter, tBlockExit;
     blockInterval(block, tBlockEnter, tBlockExit);
-    first = max(first + 1, sampleIndexAfter(tBlockExit - 1e-3 * in_sampleDistance, tFirst));
+    first = max(first + 1, sampleIndexAfter(tBlockExit - leapMargin(tBlockExit), tFirst));
   }
   while (last >= first)
   {
@@ -67,10 +81,13 @@ void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit)
     }
     float tBlockEnter, tBlockExit;
     blockInterval(block, tBlockEnter, tBlockExit);
-    last = min(last - 1, sampleIndexBefore(tBlockEnter + 1e-3 * in_sampleDistance, tFirst));
+    last = min(last - 1, sampleIndexBefore(tBlockEnter + leapMargin(tBlockEnter), tFirst));
   }
   firstIndex = first;
-  // The loop takes sample i while tFirst + i step <= tExit: end it half a step after the
-  // last one kept (not on it, where rounding could drop it).
-  tExit = min(tExit, tFirst + (float(last) + 0.5) * in_sampleDistance);
+  // Only when samples at the end were leapt: end the ray half a step after the last one
+  // kept, between two samples, so that rounding in the loop's test cannot drop that one.
+  if (last < lastOfRay)
+  {
+    tExit = min(tExit, tFirst + (float(last) + 0.5) * in_sampleDistance);
+  }
 }

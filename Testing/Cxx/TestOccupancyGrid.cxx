@@ -38,11 +38,11 @@ TEST(OccupancyGrid, BlockRangesIncludeTheApron)
   EXPECT_EQ(blocks[1], 2);
   EXPECT_EQ(blocks[2], 1);
   ASSERT_EQ(minMax.size(), 2u * 6u);
-  // Block 0: i in [0, 8] (apron 8), block 1: [7, 16], block 2: [15, 19].
+  // Block 0: i in [0, 9] (apron 8, 9), block 1: [7, 17], block 2: [15, 19].
   EXPECT_FLOAT_EQ(minMax[0], 0.0f);
-  EXPECT_FLOAT_EQ(minMax[1], 8.0f / 19);
+  EXPECT_FLOAT_EQ(minMax[1], 9.0f / 19);
   EXPECT_FLOAT_EQ(minMax[2], 7.0f / 19);
-  EXPECT_FLOAT_EQ(minMax[3], 16.0f / 19);
+  EXPECT_FLOAT_EQ(minMax[3], 17.0f / 19);
   EXPECT_FLOAT_EQ(minMax[4], 15.0f / 19);
   EXPECT_FLOAT_EQ(minMax[5], 1.0f);
 }

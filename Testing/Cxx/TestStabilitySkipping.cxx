@@ -126,6 +126,46 @@ TEST(Skipping, SpacingOriginSlabAndCamerasAtTheExtremes)
   Report("skipping vs not, geometry:" + figures);
 }
 
+TEST(Skipping, SamplesOnTheBoxFacesAreKept)
+{
+  // Only the first and last slices along z are occupied (a CT cut by the volume's edge), the
+  // rest is empty; parallel rays along z with steps that divide the box's 23 voxels, so a
+  // ray's first and last samples lie on the box's faces (within rounding). Those samples
+  // must be taken as without skipping.
+  const int n = 24;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->AllocateScalars(VTK_SHORT, 1);
+  auto* v = static_cast<short*>(image->GetScalarPointer());
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    const vtkIdType k = i / (n * n);
+    v[i] = (k == 0 || k == n - 1) ? 1000 : 0;
+  }
+  Scene scene(image, 32);
+  scene.Opacity->RemoveAllPoints();
+  scene.Opacity->AddPoint(0.0, 0.0);
+  scene.Opacity->AddPoint(500.0, 0.0);
+  scene.Opacity->AddPoint(1000.0, 0.3);
+  std::string figures;
+  for (int sign : { 1, -1 })
+  {
+    scene.LookAlong(2, sign, 10.0);
+    for (double step : { 0.5, 1.0, 23.0 / 16, 23.0 / 4, 23.0, 0.23, 23.0 / 7, 23.0 / 3, 2.3 })
+    {
+      scene.Mapper->SetSampleDistance(step);
+      const std::string label =
+        std::string(sign > 0 ? "+z" : "-z") + ", step " + Fmt(step) + " voxel";
+      double empty = 0.0;
+      const double difference = SkippingDifference(scene, label, &empty);
+      EXPECT_EQ(difference, 0.0) << label;
+      figures += "\n  " + label + ": " + Fmt(difference * 255, 3) + "/255 (" + Fmt(100 * empty, 3) +
+        " % of blocks empty)";
+    }
+  }
+  Report("skipping vs not, occupied box faces:" + figures);
+}
+
 TEST(Skipping, EveryBlockEmptyDrawsNothingAndSaysWhy)
 {
   // Opacity 0 everywhere: every block is empty, every ray leaps its whole length; the frame
