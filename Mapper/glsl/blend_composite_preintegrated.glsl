@@ -23,7 +23,7 @@ bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec
   }
   float scale = (in_preIntegratedSize - 1.0) / in_preIntegratedSize;
   float offset = 0.5 / in_preIntegratedSize;
-  vec4 segment = texture(in_preIntegrated, vec2(front, back) * scale + offset);
+  vec4 segment = textureLod(in_preIntegrated, vec2(front, back) * scale + offset, 0.0);
   color += (1.0 - color.a) * segment;
   g_frontDensity = back;
   return true;

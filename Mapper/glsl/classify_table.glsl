@@ -5,5 +5,5 @@ uniform sampler1D in_transferFunction;
 
 vec4 classify(float density)
 {
-  return texture(in_transferFunction, density);
+  return textureLod(in_transferFunction, density, 0.0);
 }

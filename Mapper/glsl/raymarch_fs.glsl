@@ -32,10 +32,12 @@ vec3 g_entryTC;    // where the ray enters what is kept of the box
 float g_tFirst;    // the distance of the ray's first sample (sample index 0)
 float g_segmentLengthMC; // from the near to the far plane
 
-// Normalized density at a point: the scalar mapped to [0, 1] by the scalar range.
+// Normalized density at a point: the scalar mapped to [0, 1] by the scalar range. The
+// textures have no mipmaps, so every lookup reads level 0 explicitly (textureLod): no
+// implicit derivatives, which are undefined inside the marching loop's non-uniform flow.
 float sampleDensity(vec3 posTC)
 {
-  return (texture(in_volume, posTC).r - in_densityOffsetScale.x) * in_densityOffsetScale.y;
+  return (textureLod(in_volume, posTC, 0.0).r - in_densityOffsetScale.x) * in_densityOffsetScale.y;
 }
 
 // Slab test (Kay and Kajiya 1986): the t interval where p(t) is inside the box [lowTC,
