@@ -20,6 +20,7 @@ foreach (session IN ITEMS
     "camera 48"        # projection, FOV, near/far; mouse and keys: style vs panel
     "file 40"          # the file field: errors in the panel, a .vti with progress
     "x11 48"           # clicks, drags, keys through the X server and VTK's X interactor
+    "beyond 48"        # skipping (same image), pre-integration, hit refinement
     "baseline 48")     # the window against Testing/Viewer/Baselines/viewer-panel.png
   separate_arguments(session)
   list(GET session 0 name)

@@ -736,6 +736,9 @@ void ViewerApp::ApplySettings()
   this->OurMapper->SetGradientStep(s.GradientStep);
   this->OurMapper->SetCompositing(s.FirstOrder ? vtkRayMarchVolumeMapper::FIRST_ORDER
                                                : vtkRayMarchVolumeMapper::OPACITY_CORRECTED);
+  this->OurMapper->SetEmptySpaceSkipping(s.EmptySpaceSkipping);
+  this->OurMapper->SetPreIntegration(s.PreIntegration);
+  this->OurMapper->SetIsoSurfaceRefinementSteps(s.RefinementSteps);
 
   // Threshold: the isosurface blend at one value, in the data's units.
   const int blend =
@@ -1062,6 +1065,27 @@ bool ViewerApp::GetState(const std::string& key, std::string& value)
   else if (key == "shade")
   {
     flag(s.Shade);
+  }
+  else if (key == "skipping")
+  {
+    flag(s.EmptySpaceSkipping);
+  }
+  else if (key == "preintegration")
+  {
+    flag(s.PreIntegration);
+  }
+  else if (key == "refinement")
+  {
+    os << s.RefinementSteps;
+  }
+  else if (key == "shader.skipping" || key == "shader.preintegration")
+  {
+    // Whether our mapper's last fragment shader has the feature's code.
+    const char* source = this->OurMapper->GetLastFragmentShaderSource();
+    const std::string text = source ? source : "";
+    flag(text.find(key == "shader.skipping"
+             ? "uniform sampler3D in_occupancy"
+             : "uniform sampler2D in_preIntegrated") != std::string::npos);
   }
   else if (key == "clipping")
   {

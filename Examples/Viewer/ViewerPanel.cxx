@@ -337,6 +337,16 @@ void ViewerApp::BuildVolumePanel()
   ImGui::DragInt(
     "Max samples", &s.MaxSamples, 10.0f, 0, 1 << 20, s.MaxSamples == 0 ? "as needed" : "%d");
   TrackField("Max samples");
+  ImGui::Checkbox("Skip empty space", &s.EmptySpaceSkipping);
+  Track("Skip empty space");
+  OursOnly("leaps the transparent 8^3 blocks at both ends of each ray: the same image, sooner");
+  ImGui::SameLine(140.0f);
+  ImGui::Checkbox("Pre-integration", &s.PreIntegration);
+  Track("Pre-integration");
+  OursOnly("each step classified as a whole, so thin bands survive large steps (unshaded)");
+  ImGui::SliderInt("Hit refinement", &s.RefinementSteps, 0, 8);
+  TrackField("Hit refinement");
+  OursOnly("bisections of each isosurface hit (threshold on): within step / 2^(n + 1)");
 
   ImGui::Checkbox("Clipping", &s.Clipping);
   Track("Clipping");
