@@ -4,3 +4,13 @@ bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec
   composite(color, classify(density));
   return true;
 }
+
+// Every sample is composited as it comes: nothing is deferred.
+bool blendIsFull()
+{
+  return false;
+}
+
+void flushBlend(inout vec4 color)
+{
+}

@@ -1,10 +1,15 @@
 // The lab's isosurface: the ray composites as usual until the density first reaches the
 // threshold; there the hit, coloured by the classification at the threshold (white in
 // grayscale) and diffusely shaded, is added onto what lies in front of it, alpha becomes 1
-// and the ray ends.
+// and the ray ends. The hit is refined and shaded after the loop (flushBlend), once per
+// ray: with the gradient's taps inside the marching loop, llvmpipe ran the loop 3 x slower
+// even where no ray hit (measured on the isosurface benchmark scene).
 uniform float in_isoValues[RAYMARCH_NUMBER_OF_ISO_VALUES + 2];
 float g_previousT;
 float g_previousDensity;
+vec4 g_hitBracket; // (t before, density before, t after, density after) of the hit
+vec3 g_hitSurface;
+float g_hitWeight = -1.0; // the light left for the hit, 1 - A; below 0: no hit
 
 bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec4 color)
 {
@@ -18,11 +23,12 @@ bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec
 #else
     vec3 surface = classify(threshold).rgb;
 #endif
-    // The hit lies between the previous sample and this one (refined when asked; without a
-    // previous sample the ray starts inside, at this sample).
-    float tHit = firstSample ? t : refineHit(g_previousT, g_previousDensity, t, density, threshold);
-    recordHit(tHit);
-    color.rgb += (1.0 - color.a) * shadeSample(surface, g_rayOriginTC + tHit * g_rayDirTC);
+    // The hit lies between the previous sample and this one (without a previous sample the
+    // ray starts inside, at this sample).
+    g_hitBracket = firstSample ? vec4(t, density, t, density)
+                               : vec4(g_previousT, g_previousDensity, t, density);
+    g_hitSurface = surface;
+    g_hitWeight = 1.0 - color.a;
     color.a = 1.0;
     return false;
   }
@@ -30,4 +36,24 @@ bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec
   g_previousT = t;
   g_previousDensity = density;
   return true;
+}
+
+// The hit ends the ray: no pause is needed.
+bool blendIsFull()
+{
+  return false;
+}
+
+// The hit, refined when asked (not when the ray started inside) and shaded.
+void flushBlend(inout vec4 color)
+{
+  if (g_hitWeight < 0.0)
+  {
+    return;
+  }
+  float tHit = g_hitBracket.x == g_hitBracket.z
+    ? g_hitBracket.z
+    : refineHit(g_hitBracket.x, g_hitBracket.y, g_hitBracket.z, g_hitBracket.w, in_isoValues[1]);
+  recordHit(tHit);
+  color.rgb += g_hitWeight * shadeSample(g_hitSurface, g_rayOriginTC + tHit * g_rayDirTC);
 }

@@ -113,27 +113,43 @@ void main()
   g_tFirst = tFirst;
   vec4 color = vec4(0.0);
   bool firstSample = true;
-  int firstIndex = 0;
-  skipEmptyEnds(tFirst, firstIndex, tExit);
-  for (int i = firstIndex; i < in_maximumNumberOfSamples; ++i)
+  int i = 0;
+  skipEmptyEnds(tFirst, i, tExit);
+  // The marching loop, in passes: a blend that defers work (the isosurface's hits, shaded
+  // outside the loop, where their gradient taps cost nothing to the samples that need
+  // none) asks for a pause when its buffer is full, is flushed, and the loop goes on at the
+  // next sample. Other blends march in one pass.
+  bool paused = true;
+  while (paused)
   {
-    float t = tFirst + float(i) * in_sampleDistance;
-    if (t > tExit || t - in_sampleDistance >= tStop)
+    paused = false;
+    for (; i < in_maximumNumberOfSamples; ++i)
     {
-      break;
+      float t = tFirst + float(i) * in_sampleDistance;
+      if (t > tExit || t - in_sampleDistance >= tStop)
+      {
+        break;
+      }
+      vec3 posTC = g_rayOriginTC + t * g_rayDirTC;
+      if (sampleIsClipped(posTC))
+      {
+        firstSample = true; // clipped samples are skipped, and a crossing needs two samples
+        continue;
+      }
+      if (!blendSample(t, posTC, sampleDensity(posTC), firstSample, color) ||
+        color.a > in_opacityThreshold)
+      {
+        break;
+      }
+      firstSample = false;
+      if (blendIsFull())
+      {
+        ++i;
+        paused = true;
+        break;
+      }
     }
-    vec3 posTC = g_rayOriginTC + t * g_rayDirTC;
-    if (sampleIsClipped(posTC))
-    {
-      firstSample = true; // clipped samples are skipped, and a crossing needs two samples
-      continue;
-    }
-    if (!blendSample(t, posTC, sampleDensity(posTC), firstSample, color) ||
-      color.a > in_opacityThreshold)
-    {
-      break;
-    }
-    firstSample = false;
+    flushBlend(color);
   }
   finishRay();
   // Premultiplied colour, blended with (ONE, ONE_MINUS_SRC_ALPHA).

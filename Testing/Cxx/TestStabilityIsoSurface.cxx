@@ -287,3 +287,47 @@ TEST(IsoSurface, ThinFeaturesMissRate)
   }
   Report("miss rate of thin features (iso d = 0.4):" + figures);
 }
+
+TEST(IsoSurface, ManyCrossingsAlongARayMatchVTK)
+{
+  // Stripes along z (density 0.5 + 0.5 sin, 12 periods in 48 voxels): every ray seen along z
+  // crosses the iso value 0.5 about 24 times, each crossing composited with opacity 0.12 and
+  // shaded. Our VTK model shades its hits after the marching loop, 8 at a time (the loop
+  // pauses when its buffer is full): every crossing's colour must count, as in
+  // vtkGPUVolumeRayCastMapper (<= 1 % of values differing by > 2/255), where 8 crossings of
+  // 0.12 would give at most 1 - 0.88^8 = 0.64.
+  const int n = 48;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  auto* v = static_cast<float*>(image->GetScalarPointer());
+  const double pi = 3.14159265358979323846;
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    const double z = static_cast<double>(i / (n * n)) + 0.3;
+    v[i] = static_cast<float>(0.5 + 0.5 * std::sin(2.0 * pi * 12.0 * z / n));
+  }
+  Scene scene(image, 48);
+  IsoScene(scene, 0.5, vtkRayMarchVolumeMapper::VTK_ISOSURFACE, 0.12);
+  scene.LookAlong(2, 1, 20.0);
+  scene.Mapper->SetSampleDistance(0.25);
+  const Frame ours = Checked(scene, "24 crossings a ray", 0);
+  EXPECT_EQ(scene.Log->Errors, "");
+  auto vtk = VTKMapper(image, 0.25);
+  vtk->SetBlendModeToIsoSurface();
+  const Frame theirs = scene.FloatWith(vtk);
+  // Centre pixel: alpha of about 24 crossings, and a colour above what 8 could give.
+  const size_t centre = 4 * (static_cast<size_t>(24) * 48 + 24);
+  const double alpha = ours.RGBA[centre + 3];
+  EXPECT_GT(alpha, 1.0 - std::pow(0.88, 16)) << "fewer than 16 crossings composited";
+  // The headlight looks along the stripes' normals: each crossing's shaded red is 1
+  // (diffuse 1, N.L = 1), so red equals alpha when every crossing's colour counts.
+  EXPECT_GT(ours.RGBA[centre], 1.0 - std::pow(0.88, 8) + 0.1)
+    << "the colour holds no more than 8 crossings";
+  const double difference = MaxDifference(ours, theirs);
+  const double share = ShareAbove(ours, theirs, 2 * Level);
+  Report("24 crossings a ray: centre alpha " + Fmt(alpha, 4) + ", red " +
+    Fmt(ours.RGBA[centre], 4) + "; against vtkGPUVolumeRayCastMapper max " +
+    Fmt(difference * 255, 3) + "/255, values differing by > 2/255: " + Fmt(share, 4));
+  EXPECT_LE(share, 0.01);
+}
