@@ -206,6 +206,21 @@ inline vtkSmartPointer<vtkImageData> Phantom(int n, int type = VTK_SHORT)
   return Phantom(n, n, n, type);
 }
 
+/// An n^3 float volume whose value depends on the slice only: value(k), k = 0 ... n - 1.
+template<typename Value>
+vtkSmartPointer<vtkImageData> Layers(int n, Value value)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  auto* v = static_cast<float*>(image->GetScalarPointer());
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    v[i] = static_cast<float>(value(static_cast<int>(i / (static_cast<vtkIdType>(n) * n))));
+  }
+  return image;
+}
+
 /// An image of `dims` points and `type`, every scalar `value`.
 inline vtkSmartPointer<vtkImageData> Constant(int nx,
   int ny,

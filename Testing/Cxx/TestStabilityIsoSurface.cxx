@@ -297,16 +297,9 @@ TEST(IsoSurface, ManyCrossingsAlongARayMatchVTK)
   // vtkGPUVolumeRayCastMapper (<= 1 % of values differing by > 2/255), where 8 crossings of
   // 0.12 would give at most 1 - 0.88^8 = 0.64.
   const int n = 48;
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->AllocateScalars(VTK_FLOAT, 1);
-  auto* v = static_cast<float*>(image->GetScalarPointer());
   const double pi = 3.14159265358979323846;
-  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
-  {
-    const double z = static_cast<double>(i / (n * n)) + 0.3;
-    v[i] = static_cast<float>(0.5 + 0.5 * std::sin(2.0 * pi * 12.0 * z / n));
-  }
+  auto image =
+    Layers(n, [n, pi](int k) { return 0.5 + 0.5 * std::sin(2.0 * pi * 12.0 * (k + 0.3) / n); });
   Scene scene(image, 48);
   IsoScene(scene, 0.5, vtkRayMarchVolumeMapper::VTK_ISOSURFACE, 0.12);
   scene.LookAlong(2, 1, 20.0);

@@ -133,15 +133,7 @@ TEST(Skipping, SamplesOnTheBoxFacesAreKept)
   // ray's first and last samples lie on the box's faces (within rounding). Those samples
   // must be taken as without skipping.
   const int n = 24;
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->AllocateScalars(VTK_SHORT, 1);
-  auto* v = static_cast<short*>(image->GetScalarPointer());
-  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
-  {
-    const vtkIdType k = i / (n * n);
-    v[i] = (k == 0 || k == n - 1) ? 1000 : 0;
-  }
+  auto image = Layers(n, [n](int k) { return (k == 0 || k == n - 1) ? 1000.0 : 0.0; });
   Scene scene(image, 32);
   scene.Opacity->RemoveAllPoints();
   scene.Opacity->AddPoint(0.0, 0.0);
