@@ -64,6 +64,6 @@ foreach (usage IN ITEMS
   add_test(NAME Viewer.usage-${name}
     COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:raymarch-viewer>"
       "-DARGS=${arguments}" -DEXPECTED_EXIT=2 "-DEXPECTED_OUTPUT=${expected}"
-      -P "${raymarch_viewer_scripts}/ExpectExit.cmake")
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake")
   set_tests_properties(Viewer.usage-${name} PROPERTIES LABELS "viewer" TIMEOUT 30)
 endforeach ()

@@ -57,6 +57,8 @@ struct Options
   int MaxSamples = 0;
   bool MaxSamplesGiven = false;
   bool Jitter = false;
+  bool SkipEmptySpace = false;
+  bool PreIntegration = false;
   bool Help = false;
 };
 
@@ -90,6 +92,11 @@ void PrintUsage(std::ostream& os)
         "  --max-samples N         most samples per ray, >= 0; 0 = as many as the ray needs\n"
         "                          (default 0; raymarch only)\n"
         "  --jitter                offset each ray's first sample by a random fraction of a step\n"
+        "  --skip-empty-space      leap the transparent blocks at both ends of each ray (the\n"
+        "                          same image, sooner; raymarch only)\n"
+        "  --pre-integration       classify each step as a whole (pre-integrated table; thin\n"
+        "                          bands of the transfer function survive large steps;\n"
+        "                          raymarch only)\n"
         "  --help                  print this help and exit\n"
         "\n"
         "Options take their value as the next argument or after '=' (--size=800x600).\n"
@@ -136,13 +143,18 @@ Options ParseArguments(int argc, char* argv[])
       hasInlineValue = true;
     }
 
-    if (arg == "--help" || arg == "--jitter")
+    bool* flag = arg == "--help"    ? &options.Help
+      : arg == "--jitter"           ? &options.Jitter
+      : arg == "--skip-empty-space" ? &options.SkipEmptySpace
+      : arg == "--pre-integration"  ? &options.PreIntegration
+                                    : nullptr;
+    if (flag)
     {
       if (hasInlineValue)
       {
         throw UsageError(arg + " takes no value");
       }
-      (arg == "--help" ? options.Help : options.Jitter) = true;
+      *flag = true;
       continue;
     }
 
@@ -254,6 +266,12 @@ Options ParseArguments(int argc, char* argv[])
   {
     throw UsageError("--max-samples needs --mapper raymarch");
   }
+  if (options.Mapper == "vtk" && (options.SkipEmptySpace || options.PreIntegration))
+  {
+    throw UsageError(
+      std::string(options.SkipEmptySpace ? "--skip-empty-space" : "--pre-integration") +
+      " needs --mapper raymarch (vtkGPUVolumeRayCastMapper has no such option)");
+  }
   return options;
 }
 
@@ -349,6 +367,8 @@ int Run(const Options& options)
     rayMarch->SetSampleDistance(step);
     rayMarch->SetMaximumNumberOfSamples(options.MaxSamples);
     rayMarch->SetUseJittering(options.Jitter ? 1 : 0);
+    rayMarch->SetEmptySpaceSkipping(options.SkipEmptySpace ? 1 : 0);
+    rayMarch->SetPreIntegration(options.PreIntegration ? 1 : 0);
     rayMarch->SetClassification(options.Classification == "grayscale"
         ? vtkRayMarchVolumeMapper::GRAYSCALE
         : vtkRayMarchVolumeMapper::TRANSFER_FUNCTION);
@@ -397,7 +417,9 @@ int Run(const Options& options)
             << "settings: mapper " << options.Mapper << ", step " << step << ", camera "
             << options.Camera << ", preset " << options.Preset << ", classification "
             << options.Classification << ", max-samples " << options.MaxSamples << ", jitter "
-            << (options.Jitter ? "on" : "off") << ", size " << options.Width << "x"
+            << (options.Jitter ? "on" : "off") << ", skip-empty-space "
+            << (options.SkipEmptySpace ? "on" : "off") << ", pre-integration "
+            << (options.PreIntegration ? "on" : "off") << ", size " << options.Width << "x"
             << options.Height << "\n"
             << std::flush;
 
