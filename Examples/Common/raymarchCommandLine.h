@@ -1,8 +1,9 @@
 /**
  * @file raymarchCommandLine.h
- * @brief What the command-line example programs (raymarch-render, raymarch-compare) share:
- * exit codes and error types, value parsing, the X display check, the collector of VTK
- * errors, and reading back and writing the rendered image.
+ * @brief What the command-line example programs (raymarch-render, raymarch-compare,
+ * raymarch-viewer) share: exit codes and error types, their main(), value parsing, the X
+ * display check, the collector of VTK errors, and reading back and writing the rendered
+ * image.
  *
  * Part of the static library raymarch_examples_common.
  */
@@ -12,6 +13,8 @@
 #include <vtkCommand.h>
 #include <vtkSmartPointer.h>
 
+#include <exception>
+#include <iostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,6 +45,41 @@ struct RuntimeError : std::runtime_error
 {
   using std::runtime_error::runtime_error;
 };
+
+/**
+ * A program's main(): @p parse the arguments (a UsageError prints "program: message" and
+ * exits with ExitUsageError), print the usage to stdout when the options ask for Help, else
+ * @p run them (any other exception prints "program: error: message" and exits with
+ * ExitRuntimeError); returns the exit status.
+ */
+template<typename Parse, typename PrintUsage, typename Run>
+int RunProgram(const char* program, Parse parse, PrintUsage printUsage, Run run)
+{
+  decltype(parse()) options;
+  try
+  {
+    options = parse();
+  }
+  catch (const UsageError& e)
+  {
+    std::cerr << program << ": " << e.what() << "\n";
+    return ExitUsageError;
+  }
+  if (options.Help)
+  {
+    printUsage(std::cout);
+    return 0;
+  }
+  try
+  {
+    return run(options);
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << program << ": error: " << e.what() << "\n";
+    return ExitRuntimeError;
+  }
+}
 
 /**
  * A whole decimal integer (strtoll): false when @p text is empty, starts with a blank, has

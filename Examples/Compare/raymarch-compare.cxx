@@ -1655,33 +1655,20 @@ int PrintGLInfo()
 
 int main(int argc, char* argv[])
 {
-  Options options;
-  try
-  {
-    options = ParseArguments(argc, argv);
-  }
-  catch (const UsageError& e)
-  {
-    std::cerr << Program << ": " << e.what() << "\n";
-    return ExitUsageError;
-  }
-  if (options.Help)
-  {
-    PrintUsage(std::cout);
-    return 0;
-  }
-  try
-  {
-    return options.PrintGLInfo ? PrintGLInfo() : Run(options);
-  }
-  catch (const Skipped& e)
-  {
-    std::cout << "skipped: " << e.what() << "\n";
-    return ExitSkipped;
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << Program << ": error: " << e.what() << "\n";
-    return ExitRuntimeError;
-  }
+  return RunProgram(
+    Program,
+    [&] { return ParseArguments(argc, argv); },
+    PrintUsage,
+    [](const Options& options)
+    {
+      try
+      {
+        return options.PrintGLInfo ? PrintGLInfo() : Run(options);
+      }
+      catch (const Skipped& e)
+      {
+        std::cout << "skipped: " << e.what() << "\n";
+        return ExitSkipped;
+      }
+    });
 }

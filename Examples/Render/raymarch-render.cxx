@@ -455,29 +455,6 @@ int Run(const Options& options)
 
 int main(int argc, char* argv[])
 {
-  Options options;
-  try
-  {
-    options = ParseArguments(argc, argv);
-  }
-  catch (const UsageError& e)
-  {
-    std::cerr << Program << ": " << e.what() << "\n";
-    return ExitUsageError;
-  }
-  if (options.Help)
-  {
-    PrintUsage(std::cout);
-    return 0;
-  }
-
-  try
-  {
-    return Run(options);
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << Program << ": error: " << e.what() << "\n";
-    return ExitRuntimeError;
-  }
+  return RunProgram(
+    Program, [&] { return ParseArguments(argc, argv); }, PrintUsage, Run);
 }

@@ -5,11 +5,10 @@
 
 #include "ViewerApp.h"
 
+#include "raymarchCommandLine.h"
 #include "raymarchPresets.h"
 #include "raymarchVolumeIO.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <exception>
@@ -23,15 +22,9 @@ namespace fs = std::filesystem;
 namespace
 {
 
-constexpr int ExitUsageError = 2;
 constexpr int MinSize = 320;
 constexpr int MaxSize = 4096;
 const char* const Program = "raymarch-viewer";
-
-struct UsageError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
 
 void PrintUsage(std::ostream& os)
 {
@@ -65,6 +58,8 @@ void PrintUsage(std::ostream& os)
         "quits). Needs an X display for OpenGL; without one run it under 'xvfb-run -a'.\n";
 }
 
+// The viewer's whole numbers: strtoll as it is, leading blanks allowed (raymarchCommandLine's
+// ParseInt, for the other tools, refuses them).
 bool ParseInt(const std::string& text, long long& value)
 {
   if (text.empty())
@@ -79,11 +74,7 @@ bool ParseInt(const std::string& text, long long& value)
 
 void ParseSize(const std::string& text, ViewerOptions& options)
 {
-  std::string lower = text;
-  std::transform(lower.begin(),
-    lower.end(),
-    lower.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string lower = Lower(text);
   const auto x = lower.find('x');
   long long w = 0;
   long long h = 0;
@@ -168,12 +159,7 @@ ViewerOptions ParseArguments(int argc, char* argv[])
     else if (arg == "--screenshot")
     {
       options.Screenshot = next();
-      std::string extension = fs::path(options.Screenshot).extension().string();
-      std::transform(extension.begin(),
-        extension.end(),
-        extension.begin(),
-        [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-      if (extension != ".png")
+      if (Lower(fs::path(options.Screenshot).extension().string()) != ".png")
       {
         throw UsageError("--screenshot: '" + options.Screenshot + "' must end with .png");
       }
@@ -202,29 +188,13 @@ ViewerOptions ParseArguments(int argc, char* argv[])
 
 int main(int argc, char* argv[])
 {
-  ViewerOptions options;
-  try
-  {
-    options = ParseArguments(argc, argv);
-  }
-  catch (const UsageError& e)
-  {
-    std::cerr << Program << ": " << e.what() << "\n";
-    return ExitUsageError;
-  }
-  if (options.Help)
-  {
-    PrintUsage(std::cout);
-    return 0;
-  }
-  try
-  {
-    ViewerApp app;
-    return app.Run(options);
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << Program << ": error: " << e.what() << "\n";
-    return 1;
-  }
+  return RunProgram(
+    Program,
+    [&] { return ParseArguments(argc, argv); },
+    PrintUsage,
+    [](const ViewerOptions& options)
+    {
+      ViewerApp app;
+      return app.Run(options);
+    });
 }
