@@ -2280,7 +2280,20 @@ void PlotAll(const fs::path& dir,
   std::vector<std::string>& notes)
 {
 #ifdef RAYMARCH_BENCHMARK_PLOTS
-  using Series = std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>>;
+  using Points = std::vector<std::pair<double, double>>;
+  using Series = std::vector<std::pair<std::string, Points>>;
+  // The points of the curve named `name`, a new curve at the end when there is none yet.
+  auto curve = [](Series& series, const std::string& name) -> Points&
+  {
+    auto it =
+      std::find_if(series.begin(), series.end(), [&](const auto& s) { return s.first == name; });
+    if (it == series.end())
+    {
+      series.push_back({ name, {} });
+      it = series.end() - 1;
+    }
+    return it->second;
+  };
   std::vector<std::string> scenes;
   for (const Record& r : records)
   {
@@ -2298,15 +2311,8 @@ void PlotAll(const fs::path& dir,
       {
         continue;
       }
-      auto it = std::find_if(
-        series.begin(), series.end(), [&](const auto& s) { return s.first == r.Series; });
-      if (it == series.end())
-      {
-        series.push_back({ r.Series, {} });
-        it = series.end() - 1;
-      }
       // RMSE 0 cannot go on a log axis: floor at 0.01 levels.
-      it->second.push_back({ r.MedianMs, std::max(r.Metrics.RMSE, 0.01) });
+      curve(series, r.Series).push_back({ r.MedianMs, std::max(r.Metrics.RMSE, 0.01) });
     }
     double largest = 0.0, smallest = VTK_DOUBLE_MAX;
     for (const Record& r : records)
@@ -2335,14 +2341,7 @@ void PlotAll(const fs::path& dir,
     {
       continue;
     }
-    auto it = std::find_if(
-      scaling.begin(), scaling.end(), [&](const auto& s) { return s.first == r.Series; });
-    if (it == scaling.end())
-    {
-      scaling.push_back({ r.Series, {} });
-      it = scaling.end() - 1;
-    }
-    it->second.push_back({ static_cast<double>(r.VolumeSize), r.MedianMs });
+    curve(scaling, r.Series).push_back({ static_cast<double>(r.VolumeSize), r.MedianMs });
   }
   if (!scaling.empty())
   {
