@@ -1,14 +1,18 @@
 #include "vtkRayMarchPhantomSource.h"
 
+#include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkVolumeProperty.h"
 
 #include <algorithm>   // for std::min, std::max
 #include <cmath>       // for std::floor
@@ -328,4 +332,40 @@ void vtkRayMarchPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
      << this->Origin[2] << ")\n";
   os << indent << "OutputScalarType: " << this->OutputScalarType << " ("
      << vtkImageScalarTypeNameMacro(this->OutputScalarType) << ")\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchPhantomSource::ApplyTransferFunction(vtkVolumeProperty* property,
+  const double range[2],
+  bool isoSurface)
+{
+  if (!property)
+  {
+    return;
+  }
+  auto s = [&](double d) { return range[0] + d * (range[1] - range[0]); };
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(s(0.0), 0.0, 0.0, 0.0);
+  color->AddRGBPoint(s(0.15), 0.8, 0.3, 0.2);
+  color->AddRGBPoint(s(0.265), 0.3, 0.8, 0.3);
+  color->AddRGBPoint(s(0.6), 1.0, 1.0, 0.9);
+  color->AddRGBPoint(s(1.0), 1.0, 1.0, 1.0);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  if (isoSurface)
+  {
+    opacity->AddPoint(s(0.0), 0.0);
+    opacity->AddPoint(s(0.2), 0.35);
+    opacity->AddPoint(s(1.0), 1.0);
+  }
+  else
+  {
+    opacity->AddPoint(s(0.0), 0.0);
+    opacity->AddPoint(s(0.05), 0.0);
+    opacity->AddPoint(s(0.15), 0.02);
+    opacity->AddPoint(s(0.265), 0.08);
+    opacity->AddPoint(s(0.6), 0.3);
+    opacity->AddPoint(s(1.0), 0.6);
+  }
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
 }

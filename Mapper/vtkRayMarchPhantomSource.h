@@ -38,6 +38,8 @@
 #include "vtkImageAlgorithm.h"
 #include "vtkRayMarchMapperModule.h" // for export macro
 
+class vtkVolumeProperty;
+
 class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchPhantomSource : public vtkImageAlgorithm
 {
 public:
@@ -107,6 +109,18 @@ public:
    * following the model described above.
    */
   static double DensityAt(double u, double v, double w);
+
+  /**
+   * The phantom's smooth CT-like transfer function, its densities d placed on `range` (the
+   * data's scalar range), as the parity tests, raymarch-compare and the benchmark use it:
+   * colour black at air, faint red at tissue (0.15), green at muscle (0.265), white from
+   * bone (0.6) on; opacity 0 up to d = 0.05, then 0.02, 0.08, 0.3 at bone and 0.6 at the
+   * core. With `isoSurface`, the isosurface scenes' opacity instead: 0 at air, 0.35 at
+   * d = 0.2, 1 at the core. Replaces the property's colour and scalar opacity (component 0).
+   */
+  static void ApplyTransferFunction(vtkVolumeProperty* property,
+    const double range[2],
+    bool isoSurface = false);
 
   ///@{
   /**

@@ -1024,37 +1024,6 @@ int PhantomScalarType(const std::string& name)
   return types.at(name);
 }
 
-/** TestParity's smooth CT-like transfer function on the normalized density d. */
-void PhantomTransferFunction(vtkVolumeProperty* property, const double range[2], bool iso)
-{
-  auto s = [&](double d) { return range[0] + d * (range[1] - range[0]); };
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(s(0.0), 0.0, 0.0, 0.0);
-  color->AddRGBPoint(s(0.15), 0.8, 0.3, 0.2);
-  color->AddRGBPoint(s(0.265), 0.3, 0.8, 0.3);
-  color->AddRGBPoint(s(0.6), 1.0, 1.0, 0.9);
-  color->AddRGBPoint(s(1.0), 1.0, 1.0, 1.0);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  if (iso)
-  {
-    // TestParity's isosurface scenes.
-    opacity->AddPoint(s(0.0), 0.0);
-    opacity->AddPoint(s(0.2), 0.35);
-    opacity->AddPoint(s(1.0), 1.0);
-  }
-  else
-  {
-    opacity->AddPoint(s(0.0), 0.0);
-    opacity->AddPoint(s(0.05), 0.0);
-    opacity->AddPoint(s(0.15), 0.02);
-    opacity->AddPoint(s(0.265), 0.08);
-    opacity->AddPoint(s(0.6), 0.3);
-    opacity->AddPoint(s(1.0), 0.6);
-  }
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-}
-
 /**
  * Opacities at or below 1e-4 (which VTK 9.1 leaves uncorrected): soft tissue faint and
  * white at 8e-5 per unit, bone (d >= 0.5) at 0.05.
@@ -1173,7 +1142,8 @@ Scene MakeScene(const Options& o)
   vtkVolumeProperty* property = scene.Property;
   if (o.TransferFunction == "phantom" || o.TransferFunction == "phantom-iso")
   {
-    PhantomTransferFunction(property, scene.Range, o.TransferFunction == "phantom-iso");
+    vtkRayMarchPhantomSource::ApplyTransferFunction(
+      property, scene.Range, o.TransferFunction == "phantom-iso");
   }
   else if (o.TransferFunction == "faint")
   {

@@ -69,27 +69,11 @@ vtkSmartPointer<vtkImageData> Phantom(int n, int type)
   return source->GetOutput();
 }
 
-// A smooth CT-like transfer function on the phantom's normalized density d, placed on the
-// scalar range: tissue faint red, muscle green, bone white and dense.
+// The phantom's smooth CT-like transfer function (vtkRayMarchPhantomSource), linear.
 vtkSmartPointer<vtkVolumeProperty> PhantomProperty(const double range[2])
 {
-  auto s = [&](double d) { return range[0] + d * (range[1] - range[0]); };
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(s(0.0), 0.0, 0.0, 0.0);
-  color->AddRGBPoint(s(0.15), 0.8, 0.3, 0.2);
-  color->AddRGBPoint(s(0.265), 0.3, 0.8, 0.3);
-  color->AddRGBPoint(s(0.6), 1.0, 1.0, 0.9);
-  color->AddRGBPoint(s(1.0), 1.0, 1.0, 1.0);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(s(0.0), 0.0);
-  opacity->AddPoint(s(0.05), 0.0);
-  opacity->AddPoint(s(0.15), 0.02);
-  opacity->AddPoint(s(0.265), 0.08);
-  opacity->AddPoint(s(0.6), 0.3);
-  opacity->AddPoint(s(1.0), 0.6);
   auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
+  vtkRayMarchPhantomSource::ApplyTransferFunction(property, range);
   property->SetInterpolationTypeToLinear();
   property->ShadeOff();
   return property;
@@ -266,11 +250,7 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     scene.Property->SetDiffuse(0.75);
     scene.Property->SetSpecular(0.25);
     scene.Property->SetSpecularPower(16);
-    vtkNew<vtkPiecewiseFunction> opacity;
-    opacity->AddPoint(s(0.0), 0.0);
-    opacity->AddPoint(s(0.2), 0.35);
-    opacity->AddPoint(s(1.0), 1.0);
-    scene.Property->SetScalarOpacity(opacity);
+    vtkRayMarchPhantomSource::ApplyTransferFunction(scene.Property, range, true);
     scene.Property->GetIsoSurfaceValues()->SetValue(0, s(0.45));
     if (name == "isosurface-multi")
     {
