@@ -23,6 +23,7 @@
 // performance-<scene>.png (error versus frame time, one curve per mapper and setting) and
 // performance-scaling.png. Exit codes: 0 success, 1 runtime error, 2 usage error.
 
+#include "raymarchCommandLine.h"
 #include "raymarchPresets.h"
 #include "raymarchVolumeIO.h"
 
@@ -117,11 +118,6 @@ double Seconds(Clock::time_point since)
 {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
-
-struct UsageError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
 
 //------------------------------------------------------------------------------
 // Options
@@ -751,15 +747,7 @@ public:
   {
     this->Show(ours);
     this->Window->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(this->Window);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->ShouldRerenderOff();
-    grab->Update();
-    auto image = vtkSmartPointer<vtkImageData>::New();
-    image->DeepCopy(grab->GetOutput());
-    return image;
+    return CaptureImage(this->Window);
   }
 };
 

@@ -94,6 +94,12 @@ std::string Lower(std::string text)
   return text;
 }
 
+bool EndsWith(const std::string& text, const std::string& suffix)
+{
+  return text.size() >= suffix.size() &&
+    text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 std::string Join3(const double v[3])
 {
   std::ostringstream os;

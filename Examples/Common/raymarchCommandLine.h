@@ -116,6 +116,9 @@ std::string Trim(const std::string& text);
 /** @p text in lower case (ASCII). */
 std::string Lower(std::string text);
 
+/** Whether @p text ends with @p suffix (case matters: Lower() it first for file names). */
+bool EndsWith(const std::string& text, const std::string& suffix);
+
 /** "x y z", with the stream's default format. */
 std::string Join3(const double v[3]);
 

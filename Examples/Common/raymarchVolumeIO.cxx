@@ -1,6 +1,6 @@
 #include "raymarchVolumeIO.h"
 
-#include "raymarchCommandLine.h" // Lower, Trim
+#include "raymarchCommandLine.h" // EndsWith, Lower, Trim
 
 #include <vtkAlgorithm.h>
 #include <vtkCommand.h>
@@ -91,12 +91,6 @@ public:
   std::string Message; // the first error
   std::string Warning; // the first warning
 };
-
-bool EndsWith(const std::string& text, const std::string& suffix)
-{
-  return text.size() >= suffix.size() &&
-    text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 enum class Format
 {

@@ -3,6 +3,7 @@
 #include "ViewerLoader.h"
 #include "ViewerScript.h"
 
+#include "raymarchCommandLine.h"
 #include "raymarchPresets.h"
 #include "vtkRayMarchPhantomSource.h"
 #include "vtkRayMarchTissuePreset.h"
@@ -51,28 +52,6 @@ double Now()
 bool Same3(const double a[3], const double b[3])
 {
   return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
-}
-
-std::string Join3(const double v[3])
-{
-  std::ostringstream os;
-  os << v[0] << " " << v[1] << " " << v[2];
-  return os.str();
-}
-
-std::string Lower(std::string text)
-{
-  std::transform(text.begin(),
-    text.end(),
-    text.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
-bool EndsWith(const std::string& text, const std::string& suffix)
-{
-  return text.size() >= suffix.size() &&
-    text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 /** Copy the colour of one framebuffer into another (same size, no scissor). */

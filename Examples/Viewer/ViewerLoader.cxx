@@ -1,5 +1,6 @@
 #include "ViewerLoader.h"
 
+#include "raymarchCommandLine.h"
 #include "raymarchVolumeIO.h"
 
 #include <vtkAlgorithm.h>
@@ -26,21 +27,6 @@ namespace fs = std::filesystem;
 
 namespace
 {
-
-std::string Lower(std::string text)
-{
-  std::transform(text.begin(),
-    text.end(),
-    text.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
-bool EndsWith(const std::string& text, const std::string& suffix)
-{
-  return text.size() >= suffix.size() &&
-    text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 /** The reader ReadVolume would make for @p path, or null (MetaImage, unknown, missing). */
 vtkSmartPointer<vtkAlgorithm> MakeProgressReader(const std::string& path,
