@@ -757,6 +757,15 @@ struct Timing
   double Median = NaN, Min = NaN, Max = NaN, GpuMedian = NaN;
 };
 
+// A record's times from the frames' timing.
+void SetTiming(Record& r, const Timing& t)
+{
+  r.MedianMs = t.Median;
+  r.MinMs = t.Min;
+  r.MaxMs = t.Max;
+  r.GpuMedianMs = t.GpuMedian;
+}
+
 void FillTiming(Timing& t, const std::vector<double>& wall, const std::vector<double>& gl)
 {
   if (wall.empty())
@@ -1052,10 +1061,7 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
       r.VolumeSize = LargestDimension(scene.Image);
       r.ImageSize = o.Image;
       r.Frames = o.Frames;
-      r.MedianMs = t.Median;
-      r.MinMs = t.Min;
-      r.MaxMs = t.Max;
-      r.GpuMedianMs = t.GpuMedian;
+      SetTiming(r, t);
       auto image = bench.Capture(isOurs);
       r.Metrics = vtkRayMarchImageMetrics::Compare(image, reference.RGB);
       r.HaveMetrics = r.Metrics.Valid;
@@ -1140,10 +1146,7 @@ void RunScaling(Bench& bench, const Options& o, std::vector<Record>& records)
         r.VolumeSize = n;
         r.ImageSize = size;
         r.Frames = o.Frames;
-        r.MedianMs = t.Median;
-        r.MinMs = t.Min;
-        r.MaxMs = t.Max;
-        r.GpuMedianMs = t.GpuMedian;
+        SetTiming(r, t);
         r.Metrics = vtkRayMarchImageMetrics::Compare(bench.Capture(isOurs), reference.RGB);
         r.HaveMetrics = r.Metrics.Valid;
         if (o.WithVTK)
@@ -1745,10 +1748,7 @@ void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records)
     r.VolumeSize = n;
     r.ImageSize = o.Image;
     r.Frames = o.Frames;
-    r.MedianMs = t.Median;
-    r.MinMs = t.Min;
-    r.MaxMs = t.Max;
-    r.GpuMedianMs = t.GpuMedian;
+    SetTiming(r, t);
     records.push_back(r);
     std::cout << "   " << std::left << std::setw(52) << r.Series << std::right << std::setw(8)
               << Fixed(r.MedianMs, 1) << " ms  " << Fixed(r.MedianMs / bare.Median, 2)

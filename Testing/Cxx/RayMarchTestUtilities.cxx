@@ -48,6 +48,25 @@ void Messages::Clear()
   this->Warnings.clear();
 }
 
+vtkSmartPointer<vtkImageData> ShelledBlock(int n, double inside)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const bool shell = i == 0 || j == 0 || k == 0 || i == n - 1 || j == n - 1 || k == n - 1;
+        image->SetScalarComponentFromDouble(i, j, k, 0, shell ? 0.0 : inside);
+      }
+    }
+  }
+  return image;
+}
+
 vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
 {
   window->Render();

@@ -29,6 +29,10 @@ struct Messages
   void Clear();
 };
 
+/// An n^3 float volume: a block of value `inside` in a one-voxel shell of 0 (air); inside,
+/// the gradient is zero.
+vtkSmartPointer<vtkImageData> ShelledBlock(int n, double inside);
+
 /// Render `window` and read back its RGB pixels.
 vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window);
 

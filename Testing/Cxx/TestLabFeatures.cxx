@@ -367,20 +367,7 @@ TEST(LabFeatures, ZeroGradientNeverGivesNaN)
 {
   // A constant block in a one-voxel shell of air: past the step at the shell, samples (and
   // with a small h their central differences) lie in the flat interior, gradient zero.
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(16, 16, 16);
-  image->AllocateScalars(VTK_FLOAT, 1);
-  for (int k = 0; k < 16; ++k)
-  {
-    for (int j = 0; j < 16; ++j)
-    {
-      for (int i = 0; i < 16; ++i)
-      {
-        const bool shell = i == 0 || j == 0 || k == 0 || i == 15 || j == 15 || k == 15;
-        image->SetScalarComponentFromDouble(i, j, k, 0, shell ? 0.0 : 5.0);
-      }
-    }
-  }
+  auto image = raymarch_test::ShelledBlock(16, 5.0);
   for (int model :
     { vtkRayMarchVolumeMapper::LAB_ISOSURFACE, vtkRayMarchVolumeMapper::VTK_ISOSURFACE })
   {

@@ -171,20 +171,7 @@ TEST(IsoSurface, InAFlatRegion)
   // A constant block in a one-voxel shell of air, iso value half-way: at a large step the hit
   // sample lies in the flat interior, where the gradient is zero at every h. VTK's model then
   // lights only the ambient term, the lab's lights as if facing the light: never NaN.
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(16, 16, 16);
-  image->AllocateScalars(VTK_FLOAT, 1);
-  for (int k = 0; k < 16; ++k)
-  {
-    for (int j = 0; j < 16; ++j)
-    {
-      for (int i = 0; i < 16; ++i)
-      {
-        const bool shell = i == 0 || j == 0 || k == 0 || i == 15 || j == 15 || k == 15;
-        image->SetScalarComponentFromDouble(i, j, k, 0, shell ? 0.0 : 5.0);
-      }
-    }
-  }
+  auto image = raymarch_test::ShelledBlock(16, 5.0);
   for (int model :
     { vtkRayMarchVolumeMapper::VTK_ISOSURFACE, vtkRayMarchVolumeMapper::LAB_ISOSURFACE })
   {
