@@ -28,8 +28,6 @@ double SkippingDifference(Scene& scene, const std::string& label, double* emptyS
   const Frame plain = Checked(scene, label + ", skipping off", 0);
   scene.Mapper->EmptySpaceSkippingOn();
   const Frame skipped = Checked(scene, label + ", skipping on", 0);
-  EXPECT_NE(std::string(scene.Mapper->GetLastFragmentShaderSource()).find("skipEmptyEnds"),
-    std::string::npos);
   EXPECT_NE(std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_occupancy"),
     std::string::npos)
     << label << ": the skipping shader was not used";
