@@ -235,6 +235,7 @@ public:
   double NormalMatrix[9] = {};                    // inverse transpose of IndexToWorld's linear part
   std::vector<std::array<double, 4>> PlanesIndex; // kept where n.q + w >= 0
   double Step = 1.0;                              // model units
+  double LinearScalarStep = 0.0;                  // model units; 0: the data's own scalar
   double UnitDistance = 1.0;
   int Blend = vtkVolumeMapper::COMPOSITE_BLEND;
   int IsoModel = VTK_ISOSURFACE;
@@ -629,15 +630,40 @@ void vtkRayMarchReferenceRenderer::vtkInternals::Trace(const double p0[3],
   double T = 1.0;
   double C[3] = { 0.0, 0.0, 0.0 };
   double samples = 0.0;
-  const bool skipping = this->Skipping;
   const bool shadeComposite = this->Shade;
 
-  // Composite one segment of length hs around the point qm (opacity per unit distance a).
+  // The scalar at t. With LinearScalarStep L (composite blend), the straight line between
+  // the data's values at the multiples of L from the entry (the last at the ray's end): what
+  // pre-integration assumes of a segment between two samples L apart.
+  const double linearStep =
+    this->Blend == vtkVolumeMapper::COMPOSITE_BLEND ? this->LinearScalarStep : 0.0;
+  // Block flags bound the data, not that line between two blocks' samples.
+  const bool skipping = this->Skipping && !(linearStep > 0.0);
+  double lineT0 = 0.0, lineT1 = -1.0, lineV0 = 0.0, lineV1 = 0.0;
+  auto scalarAt = [&](double t)
+  {
+    if (!(linearStep > 0.0))
+    {
+      return this->Sample(at(t));
+    }
+    if (!(t >= lineT0 && t < lineT1))
+    {
+      lineT0 = std::floor(t / linearStep) * linearStep;
+      lineT1 = std::min(lineT0 + linearStep, length);
+      lineV0 = this->Sample(at(lineT0));
+      lineV1 = this->Sample(at(lineT1));
+      samples += 2;
+    }
+    return lineT1 > lineT0 ? lineV0 + (lineV1 - lineV0) * (t - lineT0) / (lineT1 - lineT0) : lineV0;
+  };
+
+  // Composite one segment of length hs around t = tm (opacity per unit distance a).
   double lastV = std::numeric_limits<double>::quiet_NaN();
   double lastAlpha = 0.0, lastRGB[3] = { 0, 0, 0 }, lastOpacity = 0.0, lastH = -1.0;
-  auto composite = [&](const Vec3& qm, double hs)
+  auto composite = [&](double tm, double hs)
   {
-    const double v = this->Sample(qm);
+    const Vec3 qm = at(tm);
+    const double v = scalarAt(tm);
     samples += 1;
     if (!(v == lastV))
     {
@@ -725,20 +751,20 @@ void vtkRayMarchReferenceRenderer::vtkInternals::Trace(const double p0[3],
       for (int it = 0; it < this->Bisections; ++it)
       {
         const double m = 0.5 * (a + b);
-        const double v = this->Sample(at(m));
+        const double v = scalarAt(m);
         samples += 1;
         ((v < x) == rising ? a : b) = m;
       }
       const double cut = 0.5 * (a + b);
       if (cut > start)
       {
-        composite(at(0.5 * (start + cut)), cut - start);
+        composite(0.5 * (start + cut), cut - start);
         start = cut;
       }
     }
     if (tb > start)
     {
-      composite(at(0.5 * (start + tb)), tb - start);
+      composite(0.5 * (start + tb), tb - start);
     }
   };
   // A segment whose ends or midpoint show a node of the functions in its scalar range is
@@ -751,12 +777,12 @@ void vtkRayMarchReferenceRenderer::vtkInternals::Trace(const double p0[3],
     auto recurse = [&](auto& self, double a, double b, double fa, double fb, int depth) -> void
     {
       const double m = 0.5 * (a + b);
-      const double fm = this->Sample(at(m));
+      const double fm = scalarAt(m);
       samples += 1;
       const double lo = std::min({ fa, fm, fb }), hi = std::max({ fa, fm, fb });
       if (!nodeBetween(lo, hi))
       {
-        composite(at(m), b - a);
+        composite(m, b - a);
         return;
       }
       if (depth < SplitDepth)
@@ -792,17 +818,17 @@ void vtkRayMarchReferenceRenderer::vtkInternals::Trace(const double p0[3],
       {
         if (std::isnan(va))
         {
-          va = this->Sample(at(k * h));
+          va = scalarAt(k * h);
           samples += 1;
         }
-        const double vb = this->Sample(at((k + 1) * h));
+        const double vb = scalarAt((k + 1) * h);
         samples += 1;
         compositeSegment(k * h, (k + 1) * h, va, vb);
         va = vb;
       }
       else
       {
-        composite(qm, h);
+        composite((k + 0.5) * h, h);
       }
       if (T < this->Cutoff)
       {
@@ -848,7 +874,7 @@ void vtkRayMarchReferenceRenderer::vtkInternals::Trace(const double p0[3],
           }
           else
           {
-            composite(at(0.5 * (ta + tHit)), tHit - ta);
+            composite(0.5 * (ta + tHit), tHit - ta);
           }
         }
         break;
@@ -859,7 +885,7 @@ void vtkRayMarchReferenceRenderer::vtkInternals::Trace(const double p0[3],
       }
       else
       {
-        composite(at((k + 0.5) * h), h);
+        composite((k + 0.5) * h, h);
       }
       va = vb;
       ++k;
@@ -1293,6 +1319,7 @@ bool vtkRayMarchReferenceRenderer::Prepare(bool needCamera)
     minSpacing = std::min(minSpacing, std::abs(image->GetSpacing()[a]));
   }
   in.Step = this->StepSize * minSpacing;
+  in.LinearScalarStep = this->LinearScalarStep * minSpacing;
 
   // Iso values as normalized densities (as the mapper: a constant volume divides by 1), and
   // the colour and opacity the functions give at each.
@@ -1525,6 +1552,7 @@ void vtkRayMarchReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IsoSurfaceModel: " << this->IsoSurfaceModel << "\n";
   os << indent << "Extinction: " << this->Extinction << "\n";
   os << indent << "StepSize: " << this->StepSize << " voxels\n";
+  os << indent << "LinearScalarStep: " << this->LinearScalarStep << " voxels\n";
   os << indent << "GradientStep: " << this->GradientStep << " voxels\n";
   os << indent << "BisectionSteps: " << this->BisectionSteps << "\n";
   os << indent << "TerminationTransmittance: " << this->TerminationTransmittance << "\n";

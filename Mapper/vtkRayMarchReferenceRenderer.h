@@ -199,6 +199,20 @@ public:
   ///@}
 
   ///@{
+  /**
+   * 0 (default): the data's own scalar. L > 0, in voxels of the smallest spacing (composite
+   * blend only): along each ray the scalar is replaced by the straight line between the
+   * data's values at points L apart (from where the ray enters the kept box; the last at its
+   * end), and that line is integrated as finely as StepSize. This is the integral that
+   * pre-integrated classification computes with samples L apart, free of its table's
+   * resolution: the best any table over (front, back) can do at that step. Empty-space
+   * skipping is not used with it (the block flags bound the data, not the line).
+   */
+  vtkSetClampMacro(LinearScalarStep, double, 0.0, 1000.0);
+  vtkGetMacro(LinearScalarStep, double);
+  ///@}
+
+  ///@{
   /** Central differences' step h, in voxels along each index axis (default 1, as VTK). */
   vtkSetClampMacro(GradientStep, double, 1e-6, 1000.0);
   vtkGetMacro(GradientStep, double);
@@ -309,6 +323,7 @@ protected:
   int IsoSurfaceModel = VTK_ISOSURFACE;
   int Extinction = OPACITY_EXTINCTION;
   double StepSize = 1.0 / 32.0;
+  double LinearScalarStep = 0.0;
   double GradientStep = 1.0;
   int BisectionSteps = 30;
   double TerminationTransmittance = 1e-6;

@@ -818,9 +818,11 @@ Reference RenderReference(Bench& bench,
   const Scene& scene,
   double stepVoxels,
   double gradientStep,
-  int classification = vtkRayMarchReferenceRenderer::TRANSFER_FUNCTION)
+  int classification = vtkRayMarchReferenceRenderer::TRANSFER_FUNCTION,
+  double linearScalarStep = 0.0)
 {
   vtkNew<vtkRayMarchReferenceRenderer> reference;
+  reference->SetLinearScalarStep(linearScalarStep);
   reference->SetInputData(scene.Image);
   reference->SetProperty(scene.Property);
   reference->SetCamera(bench.Renderer->GetActiveCamera());
@@ -938,6 +940,40 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
     {
       WritePNG(references[h].RGB,
         fs::path(o.Output) / ("reference-" + scene.Name + "-h" + Fixed(h, 1) + ".png"));
+    }
+  }
+
+  // What pre-integration can reach at each step: the reference with the scalar taken as
+  // linear between samples one step apart (LinearScalarStep), which is the integral an exact
+  // table over (front, back) computes. Its distance from the reference is the part of the
+  // error that no such table removes.
+  if (!scene.Iso)
+  {
+    for (double step : o.Steps)
+    {
+      const Reference line = RenderReference(
+        bench, scene, o.ReferenceStep, 1.0, vtkRayMarchReferenceRenderer::TRANSFER_FUNCTION, step);
+      Record bound;
+      bound.Kind = "pre-integration-bound";
+      bound.Scene = scene.Name;
+      bound.Mapper = "reference";
+      bound.Series = "exact pre-integration";
+      bound.Compositing = "pre-integrated";
+      bound.StepVoxels = step;
+      bound.SampleDistance = step * SmallestSpacing(scene.Image);
+      bound.VolumeSize = LargestDimension(scene.Image);
+      bound.ImageSize = o.Image;
+      bound.MedianMs = 1000.0 * line.Seconds;
+      bound.Metrics = vtkRayMarchImageMetrics::Compare(line.RGB, references[1.0].RGB);
+      bound.HaveMetrics = bound.Metrics.Valid;
+      bound.Samples = line.Samples;
+      records.push_back(bound);
+      if (o.KeepImages)
+      {
+        WritePNG(line.RGB,
+          fs::path(o.Output) /
+            ("reference-" + scene.Name + "-linear-step" + Fixed(step, 3) + ".png"));
+      }
     }
   }
 
@@ -2009,12 +2045,18 @@ void WriteTargets(std::ostream& os, const std::vector<Record>& records)
   }
   const Record* post = nullptr;
   const Record* pre = nullptr;
+  const Record* exact = nullptr;
   for (const Record& r : records)
   {
     if (sweep(r, "trunk-lab") && r.Mapper == "raymarch" && r.StepVoxels == 2.0)
     {
       post = r.Series == "ours corrected" ? &r : post;
       pre = r.Series == "ours pre-integrated" ? &r : pre;
+    }
+    if (r.Kind == "pre-integration-bound" && r.Scene == "trunk-lab" && r.StepVoxels == 2.0 &&
+      r.HaveMetrics)
+    {
+      exact = &r;
     }
   }
   if (post && pre)
@@ -2038,6 +2080,16 @@ void WriteTargets(std::ostream& os, const std::vector<Record>& records)
               ? Fixed(pre->Metrics.RMSEWithoutOutliers / post->Metrics.RMSEWithoutOutliers, 2)
               : std::string("-"))
        << " |\n";
+    if (exact)
+    {
+      os
+        << "\nExact pre-integration at 2 voxels (the reference with the scalar linear between "
+           "samples 2 voxels apart): RMSE "
+        << Fixed(exact->Metrics.RMSE, 2) << ", "
+        << Fixed(exact->Metrics.RMSE / post->Metrics.RMSE, 2)
+        << " of post-classified: what an exact table over (front, back) reaches, pre-integration's "
+           "own limit at this step.\n";
+    }
   }
 }
 
@@ -2082,6 +2134,30 @@ std::string Summary(const std::vector<Record>& records)
       os << "| " << r.Scene << " | " << Fixed(r.GradientStep, 1) << " | " << r.Series << " | "
          << Fixed(r.MedianMs / 1000.0, 1) << " | " << Fixed(r.Metrics.PSNR, 1) << " | "
          << Fixed(r.Metrics.RMSE, 3) << " | " << r.Metrics.MaxDifference << " |\n";
+    });
+  WriteSection(
+    os,
+    records,
+    "\nPre-integration against its exact integral (the reference with the scalar linear "
+    "between samples one step apart; RMSE against the reference):\n\n"
+    "| scene | step (voxel) | exact pre-integration RMSE | ours pre-integrated RMSE | ours "
+    "post-classified RMSE | exact / post-classified |\n|---|---|---|---|---|---|\n",
+    [](const Record& r) { return r.Kind == "pre-integration-bound"; },
+    [&os, &records](const Record& r)
+    {
+      double pre = NaN, post = NaN;
+      for (const Record& q : records)
+      {
+        if (q.Kind == "sweep" && q.Scene == r.Scene && q.Mapper == "raymarch" &&
+          q.StepVoxels == r.StepVoxels && q.HaveMetrics)
+        {
+          pre = q.Series == "ours pre-integrated" ? q.Metrics.RMSE : pre;
+          post = q.Series == "ours corrected" ? q.Metrics.RMSE : post;
+        }
+      }
+      os << "| " << r.Scene << " | " << StepLabel(r.StepVoxels) << " | " << Fixed(r.Metrics.RMSE, 2)
+         << " | " << Fixed(pre, 2) << " | " << Fixed(post, 2) << " | "
+         << Fixed(r.Metrics.RMSE / post, 2) << " |\n";
     });
   WriteSection(
     os,
@@ -2145,6 +2221,11 @@ void StyleFor(const std::string& series, unsigned char rgb[3], int& lineType)
   else if (series.find("skipping") != std::string::npos)
   {
     rgb[0] = 148, rgb[1] = 103, rgb[2] = 189;
+  }
+  else if (series.find("exact") != std::string::npos)
+  {
+    rgb[0] = 96, rgb[1] = 96, rgb[2] = 96;
+    lineType = vtkPen::DASH_LINE;
   }
   else if (series.find("pre-integrated") != std::string::npos ||
     series.find("refined") != std::string::npos)
@@ -2299,6 +2380,43 @@ void PlotAll(const fs::path& dir,
           "median frame time (ms)",
           "RMSE against the reference (8-bit levels)",
           series))
+    {
+      notes.push_back("plot " + path.string());
+    }
+  }
+  // Per composite scene: error versus step, post-classified, pre-integrated and
+  // pre-integration's exact integral.
+  for (const std::string& scene : scenes)
+  {
+    Series steps;
+    for (const Record& r : records)
+    {
+      if (r.Scene != scene || !r.HaveMetrics)
+      {
+        continue;
+      }
+      const bool sweep = r.Kind == "sweep" && r.Mapper == "raymarch";
+      const char* name = r.Kind == "pre-integration-bound" ? "exact pre-integration"
+        : sweep && r.Series == "ours pre-integrated"       ? "pre-integrated (ours)"
+        : sweep && r.Series == "ours corrected"            ? "post-classified (ours)"
+                                                           : nullptr;
+      if (name)
+      {
+        curve(steps, name).push_back({ r.StepVoxels, std::max(r.Metrics.RMSE, 0.01) });
+      }
+    }
+    if (steps.size() < 3)
+    {
+      continue; // the isosurface scene, or a run without the bound
+    }
+    const fs::path path = dir / ("pre-integration-" + scene + ".png");
+    if (Plot(path,
+          "Error versus step: " + scene +
+            ", post-classified, pre-integrated and pre-integration's exact integral",
+          "step (voxels)",
+          "RMSE against the reference (8-bit levels)",
+          steps,
+          true))
     {
       notes.push_back("plot " + path.string());
     }

@@ -874,6 +874,58 @@ TEST(ReferenceRenderer, EmptySpaceSkippingChangesNothing)
 }
 
 //------------------------------------------------------------------------------
+// LinearScalarStep L integrates the straight line between the data's values at points L
+// apart along the ray. A tent v = max(0, 1 - |x - 4|) on x in [0, 8] (one voxel = 1) under a
+// step opacity alpha = 1/2 from v = 1/2 on, along the x axis from the entry at x = 0:
+// - the data itself is above 1/2 on [3.5, 4.5]: chord 1;
+// - L = 2 (samples 0, 2, 4, 6, 8 read 0, 0, 1, 0, 0): the line is above 1/2 on [3, 5], chord 2;
+// - L = 4 (0, 4, 8 read 0, 1, 0): above 1/2 on [2, 6], chord 4;
+// - L = 3 (0, 3, 6 and the end 8 all read 0) and L = 8: the line is 0, nothing is seen.
+// On the ramp, linear along x, the line is the data: the transmittance does not change.
+TEST(ReferenceRenderer, LinearScalarStepIntegratesTheLineBetweenSamples)
+{
+  const int dims[3] = { 9, 3, 3 };
+  const double spacing[3] = { 1.0, 1.0, 1.0 };
+  const double origin[3] = { 0.0, 0.0, 0.0 };
+  auto tent = MakeImage(
+    dims, spacing, origin, [](int i, int, int) { return std::max(0.0, 1.0 - std::abs(i - 4.0)); });
+  const double alpha = 0.5;
+  vtkNew<vtkPiecewiseFunction> step; // StepOpacity's 1e-3 wide edge would shift the chords
+  step->AddPoint(-1.0, 0.0);
+  step->AddPoint(0.5 - 1e-9, 0.0);
+  step->AddPoint(0.5, alpha);
+  step->AddPoint(2.0, alpha);
+  auto property = MakeProperty({ 1.0, 1.0, 1.0 }, step, 1.0);
+  const double tau = -std::log(1.0 - alpha);
+  vtkNew<vtkRayMarchReferenceRenderer> renderer;
+  renderer->SetInputData(tent);
+  renderer->SetProperty(property);
+  const double p0[3] = { -5.0, 1.0, 1.0 }, p1[3] = { 13.0, 1.0, 1.0 };
+  const std::pair<double, double> cases[] = {
+    { 0.0, 1.0 }, { 2.0, 2.0 }, { 4.0, 4.0 }, { 3.0, 0.0 }, { 8.0, 0.0 }
+  };
+  for (const auto& [step, chord] : cases)
+  {
+    renderer->SetLinearScalarStep(step);
+    double rgba[4];
+    ASSERT_TRUE(renderer->TraceRay(p0, p1, rgba));
+    EXPECT_NEAR(1.0 - rgba[3], std::exp(-tau * chord), 1e-6) << "L = " << step;
+  }
+
+  vtkNew<vtkRayMarchReferenceRenderer> ramp;
+  ramp->SetInputData(Ramp());
+  ramp->SetProperty(MakeProperty({ 0.9, 0.4, 0.1 }, RampOpacity(0.5), 4.0));
+  double data[4], line[4];
+  TraceRamp(ramp, data);
+  ramp->SetLinearScalarStep(4.0); // voxels of 0.5: samples 2 apart on the 16 long ray
+  TraceRamp(ramp, line);
+  for (int c = 0; c < 4; ++c)
+  {
+    EXPECT_NEAR(line[c], data[c], 1e-12) << "channel " << c;
+  }
+}
+
+//------------------------------------------------------------------------------
 // Bad input is refused with an error, never a crash.
 TEST(ReferenceRenderer, BadInputIsRefused)
 {
