@@ -142,8 +142,14 @@ struct Options
   std::string Replot; // a results.csv to draw the plots from, without rendering
 };
 
-const char* const
-  AllScenes[] = { "phantom", "trunk-lab", "trunk-ct", "iso", "scaling", "ceiling", "features" };
+const char* const AllScenes[] = { "phantom",
+  "phantom-lab",
+  "trunk-lab",
+  "trunk-ct",
+  "iso",
+  "scaling",
+  "ceiling",
+  "features" };
 
 void PrintUsage(std::ostream& os)
 {
@@ -442,6 +448,19 @@ void TrunkCamera(vtkRenderer* ren)
   ren->GetActiveCamera()->Azimuth(20);
 }
 
+double SmallestSpacing(vtkImageData* image)
+{
+  const double* s = image->GetSpacing();
+  return std::min({ std::abs(s[0]), std::abs(s[1]), std::abs(s[2]) });
+}
+
+int LargestDimension(vtkImageData* image)
+{
+  int d[3];
+  image->GetDimensions(d);
+  return std::max({ d[0], d[1], d[2] });
+}
+
 Scene PhantomScene(int n)
 {
   Scene scene;
@@ -450,6 +469,21 @@ Scene PhantomScene(int n)
   scene.Description = "analytic phantom " + std::to_string(n) + "^3 (int16), smooth CT-like TF";
   scene.Property = PhantomProperty(scene.Image->GetScalarRange());
   scene.Camera = ObliqueCamera;
+  return scene;
+}
+
+// The lab's tissue preset on the phantom, whose densities fall in the preset's bands (air and
+// tissue skin, the shell muscle, the rest bone), opacity per 50 voxels as trunk-lab's 150 mm.
+Scene PhantomLabScene(int n)
+{
+  Scene scene = PhantomScene(n);
+  scene.Name = "phantom-lab";
+  scene.Description = "analytic phantom " + std::to_string(n) +
+    "^3 (int16), the lab's tissue preset (opacity per 50 voxels)";
+  scene.Property = vtkSmartPointer<vtkVolumeProperty>::New();
+  scene.Property->SetInterpolationTypeToLinear();
+  vtkRayMarchTissuePreset::ApplyToProperty(scene.Property, scene.Image->GetScalarRange());
+  scene.Property->SetScalarOpacityUnitDistance(50.0 * SmallestSpacing(scene.Image));
   return scene;
 }
 
@@ -515,19 +549,6 @@ bool TrunkScene(const std::string& name, const Options& o, Scene& scene, std::st
     scene.Description = "trunk CT " + size + ", ct-bone-skin (air transparent)";
   }
   return true;
-}
-
-double SmallestSpacing(vtkImageData* image)
-{
-  const double* s = image->GetSpacing();
-  return std::min({ std::abs(s[0]), std::abs(s[1]), std::abs(s[2]) });
-}
-
-int LargestDimension(vtkImageData* image)
-{
-  int d[3];
-  image->GetDimensions(d);
-  return std::max({ d[0], d[1], d[2] });
 }
 
 //------------------------------------------------------------------------------
@@ -2587,6 +2608,10 @@ int Run(const Options& o)
   if (wanted("phantom"))
   {
     RunSweep(bench, PhantomScene(o.SweepPhantomSize), o, records);
+  }
+  if (wanted("phantom-lab"))
+  {
+    RunSweep(bench, PhantomLabScene(o.SweepPhantomSize), o, records);
   }
   for (const char* trunk : { "trunk-lab", "trunk-ct" })
   {

@@ -14,3 +14,8 @@ bool blendIsFull()
 void flushBlend(inout vec4 color)
 {
 }
+
+// Nothing lies beyond the last sample for this blend.
+void endBlend(float tEnd, inout vec4 color)
+{
+}

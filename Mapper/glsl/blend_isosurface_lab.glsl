@@ -57,3 +57,8 @@ void flushBlend(inout vec4 color)
   recordHit(tHit);
   color.rgb += g_hitWeight * shadeSample(g_hitSurface, g_rayOriginTC + tHit * g_rayDirTC);
 }
+
+// Nothing lies beyond the last sample for this blend.
+void endBlend(float tEnd, inout vec4 color)
+{
+}

@@ -93,3 +93,8 @@ void flushBlend(inout vec4 color)
   }
   g_hitCount = 0;
 }
+
+// Nothing lies beyond the last sample for this blend.
+void endBlend(float tEnd, inout vec4 color)
+{
+}

@@ -29,6 +29,7 @@ uniform vec2 in_densityOffsetScale;  // density = (texel - offset) * scale, in [
 vec3 g_rayOriginTC;
 vec3 g_rayDirTC;   // TC displacement per MC unit
 vec3 g_entryTC;    // where the ray enters what is kept of the box
+float g_tEnter;    // and its distance
 float g_tFirst;    // the distance of the ray's first sample (sample index 0)
 float g_segmentLengthMC; // from the near to the far plane
 
@@ -108,6 +109,8 @@ void main()
   // is taken while it is inside the box, and (as VTK counts its steps to the depth or clip
   // point) while the sample before it lies in front of tStop.
   g_entryTC = g_rayOriginTC + tEnter * g_rayDirTC;
+  g_tEnter = tEnter;
+  float tEnd = min(tExit, tStop); // the ray's end, before skipping moves tExit
   initShading();
   float tFirst = tEnter + rayStartOffset() * in_sampleDistance;
   g_tFirst = tFirst;
@@ -151,6 +154,7 @@ void main()
     }
     flushBlend(color);
   }
+  endBlend(tEnd, color);
   finishRay();
   // Premultiplied colour, blended with (ONE, ONE_MINUS_SRC_ALPHA).
   gl_FragData[0] = color;

@@ -641,3 +641,54 @@ TEST(LabFeatures, PreIntegrationKeepsTheMuscleBandAtLargeSteps)
   stage.Mapper->SetSampleDistance(1.0 / 16);
   EXPECT_LT(RMSE(stage.Float(), reference), 0.01);
 }
+
+TEST(LabFeatures, PreIntegrationIntegratesTheWholeRay)
+{
+  // A constant medium, whose every ray's transmittance is exp(-tau L), L its chord. Post-
+  // classification at a 4-voxel step counts whole steps only (L rounded to the lattice: the
+  // wood grain at the box's faces); pre-integration takes the segments at the two ends for
+  // their lengths, the first one shorter than a step under jitter, and a ray shorter than
+  // its first sample's distance as one segment: exact at any step.
+  // Against the same mapper at a 1/16-voxel step (post-classified, off by at most 1/16 voxel).
+  const int n = 48;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  image->GetPointData()->GetScalars()->Fill(0.5);
+  vtkNew<vtkFloatArray> constant;
+  constant->SetNumberOfComponents(4);
+  for (int i = 0; i < 100; ++i)
+  {
+    constant->InsertNextTuple4(0.8, 0.5, 0.2, 0.03);
+  }
+  Stage stage(image);
+  stage.Mapper->SetClassificationToLookupTable();
+  stage.Mapper->SetLookupTable(constant);
+  stage.Property->SetScalarOpacityUnitDistance(1.0);
+  stage.Mapper->SetSampleDistance(1.0 / 16);
+  const auto reference = stage.Float();
+  ASSERT_GT(CoveredShare(reference), 0.3);
+  auto largestAlphaError = [&](const std::vector<float>& image)
+  {
+    double largest = 0.0;
+    for (size_t p = 3; p < image.size(); p += 4)
+    {
+      largest = std::max(largest, static_cast<double>(std::abs(image[p] - reference[p])));
+    }
+    return largest;
+  };
+  stage.Mapper->SetSampleDistance(4.0);
+  for (bool jitter : { false, true })
+  {
+    stage.Mapper->SetUseJittering(jitter);
+    stage.Mapper->PreIntegrationOff();
+    const double post = largestAlphaError(stage.Float());
+    stage.Mapper->PreIntegrationOn();
+    const double pre = largestAlphaError(stage.Float());
+    std::cout << "constant medium, step 4 voxels" << (jitter ? ", jitter" : "")
+              << ": largest alpha error post-classified " << post << ", pre-integrated " << pre
+              << "\n";
+    EXPECT_GT(post, 0.03) << "jitter " << jitter << ": the lattice must show";
+    EXPECT_LT(pre, 0.004) << "jitter " << jitter;
+  }
+}
