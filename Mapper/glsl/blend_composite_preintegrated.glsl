@@ -33,21 +33,24 @@ vec4 partialSegment(vec4 segment, float f)
   return vec4(segment.rgb * scale, opacity);
 }
 
+// The first segment, from the entry to the first sample (index 0), worked out once before
+// the loop: inside it a branch would cost every sample its work (SIMD lanes run both sides).
+vec4 g_firstSegment;
+
+void beginBlend(float tFirst)
+{
+  float front = clamp(sampleDensity(g_entryTC), 0.0, 1.0);
+  float back = clamp(sampleDensity(g_rayOriginTC + tFirst * g_rayDirTC), 0.0, 1.0);
+  float f = (tFirst - g_tEnter) / in_sampleDistance;
+  vec4 segment = segmentBetween(front, back);
+  g_firstSegment = f < 1.0 ? partialSegment(segment, max(f, 0.0)) : segment;
+}
+
 bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec4 color)
 {
   float back = clamp(density, 0.0, 1.0);
-  vec4 segment;
-  if (g_frontDensity < 0.0 && t <= g_tFirst)
-  {
-    float front = clamp(sampleDensity(g_entryTC), 0.0, 1.0);
-    float f = (t - g_tEnter) / in_sampleDistance;
-    segment = segmentBetween(front, back);
-    segment = f < 1.0 ? partialSegment(segment, max(f, 0.0)) : segment;
-  }
-  else
-  {
-    segment = segmentBetween(firstSample ? back : g_frontDensity, back);
-  }
+  vec4 segment = segmentBetween(firstSample ? back : g_frontDensity, back);
+  segment = g_frontDensity < 0.0 && t <= g_tFirst ? g_firstSegment : segment;
   color += (1.0 - color.a) * segment;
   g_frontDensity = back;
   g_backT = t;

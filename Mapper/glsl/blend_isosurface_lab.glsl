@@ -58,7 +58,11 @@ void flushBlend(inout vec4 color)
   color.rgb += g_hitWeight * shadeSample(g_hitSurface, g_rayOriginTC + tHit * g_rayDirTC);
 }
 
-// Nothing lies beyond the last sample for this blend.
+// Nothing to do before the first sample or after the last for this blend.
+void beginBlend(float tFirst)
+{
+}
+
 void endBlend(float tEnd, inout vec4 color)
 {
 }

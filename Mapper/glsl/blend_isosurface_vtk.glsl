@@ -94,7 +94,11 @@ void flushBlend(inout vec4 color)
   g_hitCount = 0;
 }
 
-// Nothing lies beyond the last sample for this blend.
+// Nothing to do before the first sample or after the last for this blend.
+void beginBlend(float tFirst)
+{
+}
+
 void endBlend(float tEnd, inout vec4 color)
 {
 }

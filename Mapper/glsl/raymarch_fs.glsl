@@ -117,6 +117,7 @@ void main()
   vec4 color = vec4(0.0);
   bool firstSample = true;
   int i = 0;
+  beginBlend(tFirst);
   skipEmptyEnds(tFirst, i, tExit);
   // The marching loop, in passes: a blend that defers work (the isosurface's hits, shaded
   // outside the loop, where their gradient taps cost nothing to the samples that need
