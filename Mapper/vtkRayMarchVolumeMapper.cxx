@@ -488,12 +488,16 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // A step longer than every ray through the box: no ray takes a sample (the first lies one
-  // whole step in). Say so rather than draw nothing without a word.
+  // whole step in); pre-integration takes each ray as one segment between its two ends. Say
+  // so rather than draw nothing (or next to nothing) without a word.
   if (this->SampleDistance >= rays.BoxDiagonalMC && in.WarnedLongStep != this->SampleDistance)
   {
-    vtkWarningMacro("SampleDistance " << this->SampleDistance
-                                      << " is not shorter than the longest ray through the volume ("
-                                      << rays.BoxDiagonalMC << "): no ray takes a sample");
+    vtkWarningMacro("SampleDistance "
+      << this->SampleDistance << " is not shorter than the longest ray through the volume ("
+      << rays.BoxDiagonalMC << "): "
+      << (features.PreIntegrated ? "each ray is one pre-integrated segment, from where it enters "
+                                   "to where it leaves"
+                                 : "no ray takes a sample"));
     in.WarnedLongStep = this->SampleDistance;
   }
 

@@ -232,7 +232,10 @@ public:
    * Pre-integrated classification (Engel, Kraus, Ertl 2001; vtkRayMarchPreIntegrationTable):
    * each step between two samples is classified as a whole, for a linear density between
    * them, from a 1024 x 1024 table rebuilt when the classification or the step change. Thin
-   * features of the transfer function (the lab's muscle band) then survive large steps.
+   * features of the transfer function (the lab's muscle band) then survive large steps. The
+   * segments at a ray's two ends, from where it enters to its first sample and from its last
+   * sample to where it leaves (shorter than a step), count for their length, so a constant
+   * medium's transmittance is exp(-tau L) at any step, without the wood grain of whole steps.
    * Applies to the unshaded composite blend with opacity-corrected compositing; it replaces
    * empty-space skipping there. Off by default.
    */

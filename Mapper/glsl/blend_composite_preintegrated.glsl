@@ -28,7 +28,8 @@ vec4 segmentBetween(float front, float back)
 // where the functions are constant between the two densities; the table holds whole steps).
 vec4 partialSegment(vec4 segment, float f)
 {
-  float opacity = 1.0 - pow(max(1.0 - segment.a, 0.0), f);
+  // pow(0, 0) is undefined in GLSL: an opaque segment of length 0 must give 0.
+  float opacity = f > 0.0 ? 1.0 - pow(max(1.0 - segment.a, 0.0), f) : 0.0;
   float scale = segment.a > 0.0 ? opacity / segment.a : f;
   return vec4(segment.rgb * scale, opacity);
 }

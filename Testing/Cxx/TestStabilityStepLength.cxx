@@ -213,6 +213,36 @@ TEST(StepLength, FirstOrderIsBoundedAtEveryStep)
   }
 }
 
+TEST(StepLength, PreIntegrationIsBoundedAtEveryStep)
+{
+  // Pre-integration scales the segments at a ray's two ends to their length (1 - (1 - A)^f):
+  // from 1e-4 voxel (capped at 1000 samples) to ten times the volume, where every ray is one
+  // such segment, jitter off and on (a first segment of any fraction of a step, 0 included),
+  // on a dense classification: bounded, alpha non-decreasing along the rays, no error.
+  auto image = Phantom(32);
+  Scene scene(image, 48);
+  scene.Mapper->PreIntegrationOn();
+  scene.Mapper->SetMaximumNumberOfSamples(1000);
+  scene.Ramp(image->GetScalarRange(), 1.0);
+  for (bool jitter : { false, true })
+  {
+    scene.Mapper->SetUseJittering(jitter);
+    for (double step : { 1e-4, 1.0, 31.0, 310.0 })
+    {
+      scene.Mapper->SetSampleDistance(step);
+      const std::string label =
+        std::string("pre-integrated") + (jitter ? ", jitter" : "") + ", step " + Fmt(step);
+      Frame frame = CheckedAlongRays(scene, label, 64);
+      EXPECT_EQ(scene.Log->Errors, "") << label;
+      EXPECT_EQ(NonFinite(frame), 0u) << label;
+      EXPECT_NE(std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_preIntegrated"),
+        std::string::npos)
+        << label;
+      Report(label + ": coverage " + Fmt(Coverage(frame), 3));
+    }
+  }
+}
+
 TEST(StepLength, ConvergesAsTheStepShrinks)
 {
   // Opacity-corrected compositing is consistent: halving the step changes the image less and
