@@ -11,10 +11,15 @@
 //------------------------------------------------------------------------------
 std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<float>& rgba,
   double stepOverUnit,
-  int size)
+  int size,
+  std::vector<float>* opticalDepth)
 {
   const int n = static_cast<int>(rgba.size() / 4);
-  std::vector<float> table(4 * static_cast<size_t>(size) * size, 0.0f);
+  std::vector<float> table(4 * static_cast<size_t>(std::max(size, 0)) * std::max(size, 0), 0.0f);
+  if (opticalDepth)
+  {
+    opticalDepth->assign(table.size() / 4, 0.0f);
+  }
   if (n < 2 || size < 2)
   {
     return table;
@@ -62,10 +67,13 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
       {
         for (int front = 0; front < size; ++front)
         {
-          float* out = &table[4 * (static_cast<size_t>(back) * size + front)];
+          const size_t entry = static_cast<size_t>(back) * size + front;
+          float* out = &table[4 * entry];
           double result[4] = { 0, 0, 0, 0 };
+          double segmentDepth = 0.0;
           if (front == back)
           {
+            segmentDepth = opaque[front] ? OpaqueDepth : tau[front] * stepOverUnit;
             const double alpha = opaque[front] ? 1.0 : -std::expm1(-tau[front] * stepOverUnit);
             for (int c = 0; c < 3; ++c)
             {
@@ -136,6 +144,12 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
             // (The last part ends on the back entry, so an opaque back entry was met above.)
             const bool anyOpaque = opaqueBefore[hi + 1] - opaqueBefore[lo] > 0;
             result[3] = anyOpaque ? 1.0 : -std::expm1(-depth);
+            segmentDepth = anyOpaque ? OpaqueDepth : depth;
+          }
+          if (opticalDepth)
+          {
+            (*opticalDepth)[entry] =
+              static_cast<float>(std::min<double>(segmentDepth, OpaqueDepth));
           }
           for (int c = 0; c < 4; ++c)
           {
@@ -162,10 +176,12 @@ void vtkRayMarchPreIntegrationTable::Update(vtkOpenGLRenderWindow* window,
   {
     return;
   }
-  const std::vector<float> table = Integrate(rgba, stepOverUnit, this->Size);
+  std::vector<float> depth;
+  const std::vector<float> table = Integrate(rgba, stepOverUnit, this->Size, &depth);
   if (!this->Texture)
   {
     this->Texture = vtkSmartPointer<vtkTextureObject>::New();
+    this->DepthTexture = vtkSmartPointer<vtkTextureObject>::New();
   }
   this->Texture->SetContext(window);
   this->Texture->SetInternalFormat(GL_RGBA16F);
@@ -175,6 +191,13 @@ void vtkRayMarchPreIntegrationTable::Update(vtkOpenGLRenderWindow* window,
   this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
   this->Texture->Create2DFromRaw(
     this->Size, this->Size, 4, VTK_FLOAT, const_cast<float*>(table.data()));
+  this->DepthTexture->SetContext(window);
+  this->DepthTexture->SetInternalFormat(GL_R32F);
+  this->DepthTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->DepthTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->DepthTexture->SetMinificationFilter(vtkTextureObject::Linear);
+  this->DepthTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+  this->DepthTexture->Create2DFromRaw(this->Size, this->Size, 1, VTK_FLOAT, depth.data());
   this->BuiltSource = rgba;
   this->BuiltStep = stepOverUnit;
   ++this->BuildCount;
@@ -186,12 +209,18 @@ vtkTextureObject* vtkRayMarchPreIntegrationTable::GetTexture() const
   return this->Texture;
 }
 
+vtkTextureObject* vtkRayMarchPreIntegrationTable::GetDepthTexture() const
+{
+  return this->DepthTexture;
+}
+
 //------------------------------------------------------------------------------
 void vtkRayMarchPreIntegrationTable::ReleaseGraphicsResources(vtkWindow* window)
 {
   if (this->Texture)
   {
     this->Texture->ReleaseGraphicsResources(window);
+    this->DepthTexture->ReleaseGraphicsResources(window);
   }
   this->BuiltSource.clear();
 }

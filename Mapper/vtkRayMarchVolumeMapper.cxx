@@ -659,6 +659,9 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     in.PreIntegration.GetTexture()->Activate();
     program->SetUniformi("in_preIntegrated", in.PreIntegration.GetTexture()->GetTextureUnit());
+    in.PreIntegration.GetDepthTexture()->Activate();
+    program->SetUniformi(
+      "in_preIntegratedDepth", in.PreIntegration.GetDepthTexture()->GetTextureUnit());
     program->SetUniformf("in_preIntegratedSize", static_cast<float>(in.PreIntegration.GetSize()));
   }
   if (features.EmptySpaceSkipping)
@@ -745,6 +748,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (features.PreIntegrated)
   {
     in.PreIntegration.GetTexture()->Deactivate();
+    in.PreIntegration.GetDepthTexture()->Deactivate();
   }
   if (features.OpaqueDepth)
   {

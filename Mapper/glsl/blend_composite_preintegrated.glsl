@@ -10,26 +10,33 @@
 // density, as after any clipped sample: what lies between was clipped away. (With the
 // wedge, part of an end segment may lie in the removed region; it is taken whole.)
 // Table texels sit at densities i / (W - 1): coordinate = d (W - 1) / W + 0.5 / W.
-uniform sampler2D in_preIntegrated;
+uniform sampler2D in_preIntegrated;      // premultiplied colour and opacity of a step
+uniform sampler2D in_preIntegratedDepth; // its optical depth (1e30 where it meets opacity 1)
 uniform float in_preIntegratedSize;
 float g_frontDensity = -1.0; // below 0: no sample taken on this ray yet
 float g_backT = 0.0;         // t of the last sample composited
 
+vec2 tableCoordinate(float front, float back)
+{
+  float scale = (in_preIntegratedSize - 1.0) / in_preIntegratedSize;
+  return vec2(front, back) * scale + 0.5 / in_preIntegratedSize;
+}
+
 // The table's whole-step segment from density `front` to density `back`.
 vec4 segmentBetween(float front, float back)
 {
-  float scale = (in_preIntegratedSize - 1.0) / in_preIntegratedSize;
-  float offset = 0.5 / in_preIntegratedSize;
-  return textureLod(in_preIntegrated, vec2(front, back) * scale + offset, 0.0);
+  return textureLod(in_preIntegrated, tableCoordinate(front, back), 0.0);
 }
 
-// The segment over a fraction f of a step, from the whole step's: the opacity corrected as
-// for a constant medium, A_f = 1 - (1 - A)^f, the premultiplied colour scaled with it (exact
+// The segment over a fraction f of a step: optical depth f T, T the whole step's, so the
+// opacity is 1 - exp(-f T) (f = 0 gives 0; a step that meets opacity 1 is opaque over any
+// f > 0), and the premultiplied colour is the whole step's scaled with the opacity (exact
 // where the functions are constant between the two densities; the table holds whole steps).
-vec4 partialSegment(vec4 segment, float f)
+vec4 partialSegment(float front, float back, float f)
 {
-  // pow(0, 0) is undefined in GLSL: an opaque segment of length 0 must give 0.
-  float opacity = f > 0.0 ? 1.0 - pow(max(1.0 - segment.a, 0.0), f) : 0.0;
+  vec2 coordinate = tableCoordinate(front, back);
+  vec4 segment = textureLod(in_preIntegrated, coordinate, 0.0);
+  float opacity = 1.0 - exp(-f * textureLod(in_preIntegratedDepth, coordinate, 0.0).r);
   float scale = segment.a > 0.0 ? opacity / segment.a : f;
   return vec4(segment.rgb * scale, opacity);
 }
@@ -43,8 +50,7 @@ void beginBlend(float tFirst)
   float front = clamp(sampleDensity(g_entryTC), 0.0, 1.0);
   float back = clamp(sampleDensity(g_rayOriginTC + tFirst * g_rayDirTC), 0.0, 1.0);
   float f = (tFirst - g_tEnter) / in_sampleDistance;
-  vec4 segment = segmentBetween(front, back);
-  g_firstSegment = f < 1.0 ? partialSegment(segment, max(f, 0.0)) : segment;
+  g_firstSegment = f < 1.0 ? partialSegment(front, back, max(f, 0.0)) : segmentBetween(front, back);
 }
 
 bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec4 color)
@@ -68,21 +74,23 @@ void flushBlend(inout vec4 color)
 {
 }
 
-// The last segment, from the last sample to tEnd (where the ray leaves the box or meets
-// geometry), when that is less than a step away; or the whole ray, from its entry, when it
-// ends before its first sample. A ray that ended otherwise (opaque, at the sample cap, its
-// last samples clipped) has none.
+// The last segment, from the last sample to tEnd = min(tExit, tStop), when that lies less
+// than a step beyond it (f up to 1 + 1e-3, for the float rounding of t: then one whole
+// step); or the whole ray, from its entry, when it ends before its first sample. A ray that
+// ended otherwise (opaque, at the sample cap, its last samples clipped) has none; nor has
+// one whose last sample lies past tStop (the loop's rule, as VTK's: a sample is taken while
+// the one before it lies in front of the geometry or the clipping end).
 void endBlend(float tEnd, inout vec4 color)
 {
   bool noSample = g_frontDensity < 0.0;
   float f = (tEnd - (noSample ? g_tEnter : g_backT)) / in_sampleDistance;
   vec3 endTC = g_rayOriginTC + tEnd * g_rayDirTC;
-  if ((noSample && !(g_tFirst > tEnd)) || !(f > 0.0) || !(f < 1.0) ||
+  if ((noSample && !(g_tFirst > tEnd)) || !(f > 0.0) || !(f < 1.001) ||
     color.a > in_opacityThreshold || sampleIsClipped(endTC))
   {
     return;
   }
   float front = noSample ? clamp(sampleDensity(g_entryTC), 0.0, 1.0) : g_frontDensity;
   float back = clamp(sampleDensity(endTC), 0.0, 1.0);
-  color += (1.0 - color.a) * partialSegment(segmentBetween(front, back), f);
+  color += (1.0 - color.a) * partialSegment(front, back, min(f, 1.0));
 }

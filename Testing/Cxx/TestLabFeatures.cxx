@@ -5,6 +5,7 @@
 #include "vtkRayMarchImageMetrics.h"
 #include "vtkRayMarchNoiseTexture.h"
 #include "vtkRayMarchPhantomSource.h"
+#include "vtkRayMarchReferenceRenderer.h"
 #include "vtkRayMarchTissuePreset.h"
 #include "vtkRayMarchVolumeMapper.h"
 
@@ -644,51 +645,67 @@ TEST(LabFeatures, PreIntegrationKeepsTheMuscleBandAtLargeSteps)
 
 TEST(LabFeatures, PreIntegrationIntegratesTheWholeRay)
 {
-  // A constant medium, whose every ray's transmittance is exp(-tau L), L its chord. Post-
-  // classification at a 4-voxel step counts whole steps only (L rounded to the lattice: the
-  // wood grain at the box's faces); pre-integration takes the segments at the two ends for
-  // their lengths, the first one shorter than a step under jitter, and a ray shorter than
-  // its first sample's distance as one segment: exact at any step.
-  // Against the same mapper at a 1/16-voxel step (post-classified, off by at most 1/16 voxel).
+  // A constant medium, whose every ray's transmittance is exp(-tau L), L its chord (the
+  // reference renderer: exact for it). Post-classification at a 4-voxel step counts whole
+  // steps only (L rounded to the lattice: the wood grain at the box's faces); pre-integration
+  // takes the segments at the two ends for their length, the first one shorter than a step
+  // under jitter, and a ray shorter than its first sample's distance as one segment: exact
+  // at any step. A thin medium (alpha 0.03 a voxel) and a dense one (0.97: a step's opacity
+  // rounds to 1 in the half-float table, so its end segments need the stored optical depth).
   const int n = 48;
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(n, n, n);
   image->AllocateScalars(VTK_FLOAT, 1);
   image->GetPointData()->GetScalars()->Fill(0.5);
-  vtkNew<vtkFloatArray> constant;
-  constant->SetNumberOfComponents(4);
-  for (int i = 0; i < 100; ++i)
-  {
-    constant->InsertNextTuple4(0.8, 0.5, 0.2, 0.03);
-  }
   Stage stage(image);
-  stage.Mapper->SetClassificationToLookupTable();
-  stage.Mapper->SetLookupTable(constant);
-  stage.Property->SetScalarOpacityUnitDistance(1.0);
-  stage.Mapper->SetSampleDistance(1.0 / 16);
-  const auto reference = stage.Float();
-  ASSERT_GT(CoveredShare(reference), 0.3);
-  auto largestAlphaError = [&](const std::vector<float>& image)
-  {
-    double largest = 0.0;
-    for (size_t p = 3; p < image.size(); p += 4)
-    {
-      largest = std::max(largest, static_cast<double>(std::abs(image[p] - reference[p])));
-    }
-    return largest;
-  };
   stage.Mapper->SetSampleDistance(4.0);
-  for (bool jitter : { false, true })
+  for (double alpha : { 0.03, 0.97 })
   {
-    stage.Mapper->SetUseJittering(jitter);
-    stage.Mapper->PreIntegrationOff();
-    const double post = largestAlphaError(stage.Float());
-    stage.Mapper->PreIntegrationOn();
-    const double pre = largestAlphaError(stage.Float());
-    std::cout << "constant medium, step 4 voxels" << (jitter ? ", jitter" : "")
-              << ": largest alpha error post-classified " << post << ", pre-integrated " << pre
-              << "\n";
-    EXPECT_GT(post, 0.03) << "jitter " << jitter << ": the lattice must show";
-    EXPECT_LT(pre, 0.004) << "jitter " << jitter;
+    vtkNew<vtkColorTransferFunction> color;
+    color->AddRGBPoint(0.0, 0.8, 0.5, 0.2);
+    color->AddRGBPoint(1.0, 0.8, 0.5, 0.2);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(0.0, alpha);
+    opacity->AddPoint(1.0, alpha);
+    stage.Property->SetColor(color);
+    stage.Property->SetScalarOpacity(opacity);
+    stage.Property->SetScalarOpacityUnitDistance(1.0);
+    stage.Window->Render();
+
+    vtkNew<vtkRayMarchReferenceRenderer> exact;
+    exact->SetInputData(image);
+    exact->SetProperty(stage.Property);
+    exact->SetCamera(stage.Renderer->GetActiveCamera());
+    exact->SetVolumeMatrix(stage.Volume->GetMatrix());
+    exact->SetImageSize(ImageSize, ImageSize);
+    exact->SetAspect(1.0);
+    ASSERT_TRUE(exact->Render());
+    const std::vector<float>& reference = exact->GetRGBA();
+    ASSERT_GT(CoveredShare(reference), 0.3);
+    auto largestAlphaError = [&](const std::vector<float>& image)
+    {
+      double largest = 0.0;
+      for (size_t p = 3; p < image.size(); p += 4)
+      {
+        largest = std::max(largest, static_cast<double>(std::abs(image[p] - reference[p])));
+      }
+      return largest;
+    };
+    for (bool jitter : { false, true })
+    {
+      stage.Mapper->SetUseJittering(jitter);
+      stage.Mapper->PreIntegrationOff();
+      const double post = largestAlphaError(stage.Float());
+      stage.Mapper->PreIntegrationOn();
+      const double pre = largestAlphaError(stage.Float());
+      const std::string label =
+        "alpha " + std::to_string(alpha) + " a voxel, step 4 voxels" + (jitter ? ", jitter" : "");
+      std::cout << "constant medium, " << label << ": largest alpha error post-classified " << post
+                << ", pre-integrated " << pre << "\n";
+      EXPECT_GT(post, 0.03) << label << ": the lattice must show";
+      // Rays stop once their alpha passes 1 - 1/255 (early termination, as VTK's): in the
+      // dense medium that leaves up to 1/255 of alpha untaken.
+      EXPECT_LT(pre, alpha < 0.5 ? 1e-3 : 1.0 / 255 + 1e-3) << label;
+    }
   }
 }
