@@ -119,14 +119,17 @@ void main()
   int i = 0;
   beginBlend(tFirst);
   skipEmptyEnds(tFirst, i, tExit);
-  // The marching loop, in passes: a blend that defers work (the isosurface's hits, shaded
-  // outside the loop, where their gradient taps cost nothing to the samples that need
-  // none) asks for a pause when its buffer is full, is flushed, and the loop goes on at the
-  // next sample. Other blends march in one pass.
+  // The marching loop, in passes where the blend defines RAYMARCH_LOOP_PAUSES: a blend that
+  // defers work (the isosurface's hits, shaded outside the loop, where their gradient taps
+  // cost nothing to the samples that need none) asks for a pause when its buffer is full, is
+  // flushed, and the loop goes on at the next sample. Other blends march in one pass,
+  // without the outer loop (on llvmpipe it cost 0.2 ms a frame at 256 x 256, marching or not).
+#ifdef RAYMARCH_LOOP_PAUSES
   bool paused = true;
   while (paused)
   {
     paused = false;
+#endif
     for (; i < in_maximumNumberOfSamples; ++i)
     {
       float t = tFirst + float(i) * in_sampleDistance;
@@ -146,15 +149,19 @@ void main()
         break;
       }
       firstSample = false;
+#ifdef RAYMARCH_LOOP_PAUSES
       if (blendIsFull())
       {
         ++i;
         paused = true;
         break;
       }
+#endif
     }
     flushBlend(color);
+#ifdef RAYMARCH_LOOP_PAUSES
   }
+#endif
   endBlend(tEnd, color);
   finishRay();
   // Premultiplied colour, blended with (ONE, ONE_MINUS_SRC_ALPHA).
