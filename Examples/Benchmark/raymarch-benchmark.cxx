@@ -159,8 +159,8 @@ void PrintUsage(std::ostream& os)
         "image compared with vtkRayMarchReferenceRenderer. Run under a display (xvfb-run).\n"
         "\n"
         "  --quick               a short run (under 2 minutes on 2 cores with llvmpipe)\n"
-        "  --scenes LIST         comma-separated, from: phantom, trunk-lab, trunk-ct, iso,\n"
-        "                        scaling, ceiling, features (default: all)\n"
+        "  --scenes LIST         comma-separated, from: phantom, phantom-lab, trunk-lab,\n"
+        "                        trunk-ct, iso, scaling, ceiling, features (default: all)\n"
         "  --features            only the per-feature cost (phantom, 1/2 voxel, ours alone:\n"
         "                        each feature over the bare composite shader); with --scenes,\n"
         "                        added to them\n"
@@ -2103,13 +2103,12 @@ void WriteTargets(std::ostream& os, const std::vector<Record>& records)
        << " |\n";
     if (exact)
     {
-      os
-        << "\nExact pre-integration at 2 voxels (the reference with the scalar linear between "
-           "samples 2 voxels apart): RMSE "
-        << Fixed(exact->Metrics.RMSE, 2) << ", "
-        << Fixed(exact->Metrics.RMSE / post->Metrics.RMSE, 2)
-        << " of post-classified: what an exact table over (front, back) reaches, pre-integration's "
-           "own limit at this step.\n";
+      os << "\nExact pre-integration at 2 voxels (the reference with the scalar linear between "
+            "samples 2 voxels apart): RMSE "
+         << Fixed(exact->Metrics.RMSE, 2) << ", "
+         << Fixed(exact->Metrics.RMSE / post->Metrics.RMSE, 2)
+         << " of post-classified: pre-integration computed exactly misses the target too; what is "
+            "left is the straight line between samples, not the table.\n";
     }
   }
 }
