@@ -643,6 +643,76 @@ TEST(LabFeatures, PreIntegrationKeepsTheMuscleBandAtLargeSteps)
   EXPECT_LT(RMSE(stage.Float(), reference), 0.01);
 }
 
+TEST(LabFeatures, PreIntegrationMatchesItsExactIntegral)
+{
+  // The reference renderer with LinearScalarStep L integrates the straight line between the
+  // data's values at points L apart from each ray's entry: what pre-integration computes with
+  // samples L apart (the mapper's lie at the entry plus whole steps, without jitter), with no
+  // table. On the phantom under the lab's preset at a 2-voxel step, with the ray's end
+  // segments, a clipping plane that moves the entry, and the camera inside the volume, the
+  // mapper's image must match it; post-classification at the same step must not. With the
+  // camera inside, the mapper's rays start on VTK's near cap, 0.001 (far - near) beyond the
+  // near plane where the reference's start: the slab between is missing and the sample
+  // lattice shifted by its depth (the error grows with far: 0.018 at far = 120, 0.042 at
+  // 1000, measured), hence the looser bound there.
+  auto image = Phantom(64);
+  Stage stage(image);
+  stage.Property->SetScalarOpacityUnitDistance(8.0);
+  stage.Mapper->SetSampleDistance(2.0);
+  struct Case
+  {
+    const char* Name;
+    bool Plane;
+    bool Inside;
+    double Bound; // largest pre-integrated RMSE, as a share of post-classified's
+  };
+  for (const Case& c : { Case{ "oblique", false, false, 0.25 },
+         Case{ "clipping plane", true, false, 0.25 },
+         Case{ "camera inside", false, true, 0.5 } })
+  {
+    vtkCamera* camera = stage.Renderer->GetActiveCamera();
+    stage.Mapper->RemoveAllClippingPlanes();
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(31.5, 31.5, 31.5);
+    plane->SetNormal(0.3, -0.5, 0.8);
+    if (c.Plane)
+    {
+      stage.Mapper->AddClippingPlane(plane);
+    }
+    stage.Renderer->ResetCamera();
+    camera->Azimuth(30);
+    camera->Elevation(20);
+    if (c.Inside)
+    {
+      camera->SetPosition(40.0, 28.0, 45.0); // inside the body, looking at the bone sphere
+      camera->SetFocalPoint(31.5, 31.5, 31.5);
+    }
+    stage.Renderer->ResetCameraClippingRange();
+    stage.Mapper->PreIntegrationOn();
+    const auto pre = stage.Float();
+    stage.Mapper->PreIntegrationOff();
+    const auto post = stage.Float();
+
+    vtkNew<vtkRayMarchReferenceRenderer> exact;
+    exact->SetInputData(image);
+    exact->SetProperty(stage.Property);
+    exact->SetCamera(camera);
+    exact->SetVolumeMatrix(stage.Volume->GetMatrix());
+    exact->SetClippingPlanes(stage.Mapper->GetClippingPlanes());
+    exact->SetImageSize(ImageSize, ImageSize);
+    exact->SetAspect(1.0);
+    exact->SetLinearScalarStep(2.0);
+    ASSERT_TRUE(exact->Render());
+    const std::vector<float>& reference = exact->GetRGBA();
+    ASSERT_GT(CoveredShare(reference), 0.2) << c.Name;
+    const double preError = RMSE(pre, reference), postError = RMSE(post, reference);
+    std::cout << c.Name << ", 2 voxels, RMSE to the exact pre-integral: pre-integrated " << preError
+              << ", post-classified " << postError << "\n";
+    EXPECT_TRUE(Bounded(pre)) << c.Name;
+    EXPECT_LT(preError, c.Bound * postError) << c.Name;
+  }
+}
+
 TEST(LabFeatures, PreIntegrationIntegratesTheWholeRay)
 {
   // A constant medium, whose every ray's transmittance is exp(-tau L), L its chord (the
