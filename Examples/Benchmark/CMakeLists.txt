@@ -8,7 +8,21 @@
 find_package(VTK QUIET COMPONENTS ChartsCore ViewsContext2D RenderingContext2D
   RenderingContextOpenGL2)
 
-add_executable(raymarch-benchmark raymarch-benchmark.cxx)
+# raymarch-benchmark.cxx holds main() and lists which file holds what.
+add_executable(raymarch-benchmark
+  raymarch-benchmark.cxx
+  BenchmarkBench.cxx
+  BenchmarkBench.h
+  BenchmarkCeiling.cxx
+  BenchmarkCommon.h
+  BenchmarkFeatures.cxx
+  BenchmarkOptions.cxx
+  BenchmarkPlots.cxx
+  BenchmarkRecords.cxx
+  BenchmarkScenes.cxx
+  BenchmarkScenes.h
+  BenchmarkSummary.cxx
+  BenchmarkSweeps.cxx)
 target_link_libraries(raymarch-benchmark
   PRIVATE
     raymarch_examples_common

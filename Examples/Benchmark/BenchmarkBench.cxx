@@ -1,0 +1,231 @@
+// raymarch-benchmark's bench: one off-screen render window with both mappers, finished frames
+// timed (glFinish, GL timer queries), and the CPU reference renderer's image of a scene.
+
+#include "BenchmarkBench.h"
+
+#include "raymarchCommandLine.h"
+
+#include <vtkCamera.h>
+#include <vtkVolumeMapper.h>
+#include <vtk_glew.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace raymarchBenchmark
+{
+void Bench::Initialize(int size)
+{
+  this->Window->SetSize(size, size);
+  this->Window->SetMultiSamples(0);
+  this->Window->SetOffScreenRendering(1);
+  this->Renderer->SetBackground(0, 0, 0);
+  this->Window->AddRenderer(this->Renderer);
+  this->Renderer->AddVolume(this->VolumeOurs);
+  this->Renderer->AddVolume(this->VolumeTheirs);
+  this->NewMappers();
+  // No input yet: render an empty frame, only to have a context to ask about.
+  this->VolumeOurs->SetVisibility(0);
+  this->VolumeTheirs->SetVisibility(0);
+  this->Window->Render();
+  this->Window->MakeCurrent();
+  auto text = [](GLenum name)
+  {
+    const GLubyte* s = glGetString(name);
+    return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("unknown");
+  };
+  this->GLRenderer = text(GL_RENDERER);
+  this->GLVersion = text(GL_VERSION);
+  this->GLVendor = text(GL_VENDOR);
+  GLint major = 0, minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  this->TimerQueries = major > 3 || (major == 3 && minor >= 3);
+  if (this->TimerQueries)
+  {
+    glGenQueries(1, &this->Query);
+    glGetError();
+  }
+}
+
+Bench::~Bench()
+{
+  if (this->Query)
+  {
+    this->Window->MakeCurrent();
+    glDeleteQueries(1, &this->Query);
+  }
+  this->ReleaseMappers();
+}
+
+void Bench::ReleaseMappers()
+{
+  if (this->Ours)
+  {
+    this->Ours->ReleaseGraphicsResources(this->Window);
+  }
+  if (this->Theirs)
+  {
+    this->Theirs->ReleaseGraphicsResources(this->Window);
+  }
+}
+
+void Bench::NewMappers()
+{
+  this->ReleaseMappers();
+  this->Ours = vtkSmartPointer<vtkRayMarchVolumeMapper>::New();
+  this->Theirs = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+  this->Ours->SetMaximumNumberOfSamples(0); // march every ray to its end, as VTK
+  this->Theirs->SetAutoAdjustSampleDistances(0);
+  this->Theirs->SetLockSampleDistanceToInputSpacing(0);
+  this->VolumeOurs->SetMapper(this->Ours);
+  this->VolumeTheirs->SetMapper(this->Theirs);
+}
+
+void Bench::SetScene(const Scene& scene)
+{
+  this->NewMappers();
+  this->Ours->SetInputData(scene.Image);
+  this->Theirs->SetInputData(scene.Image);
+  this->VolumeOurs->SetProperty(scene.Property);
+  this->VolumeTheirs->SetProperty(scene.Property);
+  const int blend =
+    scene.Iso ? vtkVolumeMapper::ISOSURFACE_BLEND : vtkVolumeMapper::COMPOSITE_BLEND;
+  this->Ours->SetBlendMode(blend);
+  this->Theirs->SetBlendMode(blend);
+  this->Renderer->GetActiveCamera()->SetPosition(0, 0, 1);
+  this->Renderer->GetActiveCamera()->SetFocalPoint(0, 0, 0);
+  this->Renderer->GetActiveCamera()->SetViewUp(0, 1, 0);
+  this->Renderer->GetActiveCamera()->SetParallelProjection(0);
+  this->VolumeOurs->SetVisibility(1);
+  this->VolumeTheirs->SetVisibility(0);
+  this->Renderer->ResetCamera();
+  if (scene.Camera)
+  {
+    scene.Camera(this->Renderer);
+  }
+  this->Renderer->ResetCameraClippingRange();
+}
+
+void Bench::Show(bool ours)
+{
+  this->VolumeOurs->SetVisibility(ours ? 1 : 0);
+  this->VolumeTheirs->SetVisibility(ours ? 0 : 1);
+}
+
+double Bench::Frame(bool ours, double& gpuMs)
+{
+  this->Show(ours);
+  this->Window->MakeCurrent();
+  glFinish();
+  const auto start = Clock::now();
+  if (this->TimerQueries)
+  {
+    glBeginQuery(GL_TIME_ELAPSED, this->Query);
+  }
+  this->Window->Render();
+  this->Window->MakeCurrent();
+  if (this->TimerQueries)
+  {
+    glEndQuery(GL_TIME_ELAPSED);
+  }
+  glFinish();
+  const double ms = 1000.0 * Seconds(start);
+  gpuMs = NaN;
+  if (this->TimerQueries)
+  {
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(this->Query, GL_QUERY_RESULT, &ns);
+    gpuMs = glGetError() == GL_NO_ERROR ? ns * 1e-6 : NaN;
+  }
+  return ms;
+}
+
+vtkSmartPointer<vtkImageData> Bench::Capture(bool ours)
+{
+  this->Show(ours);
+  this->Window->Render();
+  return CaptureImage(this->Window);
+}
+
+// A record's times from the frames' timing.
+void SetTiming(Record& r, const Timing& t)
+{
+  r.MedianMs = t.Median;
+  r.MinMs = t.Min;
+  r.MaxMs = t.Max;
+  r.GpuMedianMs = t.GpuMedian;
+}
+
+void FillTiming(Timing& t, const std::vector<double>& wall, const std::vector<double>& gl)
+{
+  if (wall.empty())
+  {
+    return;
+  }
+  t.Median = Median(wall);
+  t.Min = *std::min_element(wall.begin(), wall.end());
+  t.Max = *std::max_element(wall.begin(), wall.end());
+  if (std::none_of(gl.begin(), gl.end(), [](double v) { return std::isnan(v); }))
+  {
+    t.GpuMedian = Median(gl);
+  }
+}
+
+void TimeFrames(Bench& bench, bool withVTK, int frames, Timing& ours, Timing& theirs)
+{
+  double gpu = 0.0;
+  bench.Frame(true, gpu); // warm-up: shader compilation, uploads, tables
+  if (withVTK)
+  {
+    bench.Frame(false, gpu);
+  }
+  std::vector<double> a, b, ga, gb;
+  for (int i = 0; i < frames; ++i)
+  {
+    a.push_back(bench.Frame(true, gpu));
+    ga.push_back(gpu);
+    if (withVTK)
+    {
+      b.push_back(bench.Frame(false, gpu));
+      gb.push_back(gpu);
+    }
+  }
+  FillTiming(ours, a, ga);
+  FillTiming(theirs, b, gb);
+}
+
+Reference RenderReference(Bench& bench,
+  const Scene& scene,
+  double stepVoxels,
+  double gradientStep,
+  int classification,
+  double linearScalarStep)
+{
+  vtkNew<vtkRayMarchReferenceRenderer> reference;
+  reference->SetLinearScalarStep(linearScalarStep);
+  reference->SetInputData(scene.Image);
+  reference->SetProperty(scene.Property);
+  reference->SetCamera(bench.Renderer->GetActiveCamera());
+  reference->SetVolumeMatrix(bench.VolumeOurs->GetMatrix());
+  const int* size = bench.Window->GetSize();
+  reference->SetImageSize(size[0], size[1]);
+  reference->SetAspect(bench.Renderer->GetTiledAspectRatio());
+  reference->SetBlendMode(
+    scene.Iso ? vtkVolumeMapper::ISOSURFACE_BLEND : vtkVolumeMapper::COMPOSITE_BLEND);
+  reference->SetClassification(classification);
+  reference->SetStepSize(stepVoxels);
+  reference->SetGradientStep(gradientStep);
+  const auto start = Clock::now();
+  Reference out;
+  if (!reference->Render())
+  {
+    throw std::runtime_error("the reference renderer failed on scene " + scene.Name);
+  }
+  out.Seconds = Seconds(start);
+  out.Samples = reference->GetNumberOfSamples();
+  out.RGB = reference->GetRGBImage();
+  out.Lengths = reference->GetRayLengths();
+  return out;
+}
+} // namespace raymarchBenchmark

@@ -1,0 +1,127 @@
+/**
+ * @file BenchmarkBench.h
+ * @brief The bench (BenchmarkBench.cxx): one render window with both mappers, finished
+ * frames timed, the CPU reference; and the runs that use it: the sweeps and the scaling
+ * (BenchmarkSweeps.cxx), the ceiling (BenchmarkCeiling.cxx), the per-feature cost
+ * (BenchmarkFeatures.cxx).
+ */
+#ifndef BenchmarkBench_h
+#define BenchmarkBench_h
+
+#include "BenchmarkCommon.h"
+#include "BenchmarkScenes.h"
+
+#include "vtkRayMarchReferenceRenderer.h"
+#include "vtkRayMarchVolumeMapper.h"
+
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolume.h>
+
+#include <string>
+#include <vector>
+
+namespace raymarchBenchmark
+{
+//------------------------------------------------------------------------------
+// One window, both mappers, frames timed.
+class Bench
+{
+public:
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkRayMarchVolumeMapper> Ours;
+  vtkSmartPointer<vtkGPUVolumeRayCastMapper> Theirs;
+  vtkNew<vtkVolume> VolumeOurs;
+  vtkNew<vtkVolume> VolumeTheirs;
+  bool TimerQueries = false;
+  unsigned int Query = 0; // the GL_TIME_ELAPSED query (a GLuint)
+  std::string GLRenderer, GLVersion, GLVendor;
+
+  /// The window (off screen, @p size^2), the mappers, and what the context is (GL_RENDERER,
+  /// timer queries).
+  void Initialize(int size);
+
+  ~Bench();
+
+  void ReleaseMappers();
+
+  /**
+   * A fresh pair of mappers. Each scene gets its own: vtkRayMarchVolumeMapper renders garbage
+   * when one instance is given a volume of another storage type (int16 -> int32, say) after
+   * it rendered one, because vtkTextureObject keeps the GL data type of its first upload
+   * (vtkRayMarchVolumeTexture::Update does not reset it); see docs/performance.md.
+   */
+  void NewMappers();
+
+  /// New mappers with the scene's image, property and blend mode; the scene's camera.
+  void SetScene(const Scene& scene);
+
+  /// Our volume visible (@p ours) or VTK's.
+  void Show(bool ours);
+
+  /// One finished frame with one mapper: wall milliseconds (and GPU ones, NaN without).
+  double Frame(bool ours, double& gpuMs);
+
+  /// A frame of one mapper, read back as RGB.
+  vtkSmartPointer<vtkImageData> Capture(bool ours);
+};
+
+/// Median frame times of one or two mappers, alternating A B A B after a warm-up.
+struct Timing
+{
+  double Median = NaN, Min = NaN, Max = NaN, GpuMedian = NaN;
+};
+
+/// A record's times from the frames' timing.
+void SetTiming(Record& r, const Timing& t);
+
+/// @p t from the frames' wall times and GL times (no GPU median when one of them is NaN).
+void FillTiming(Timing& t, const std::vector<double>& wall, const std::vector<double>& gl);
+
+/// @p frames timed frames of ours (and VTK's, @p withVTK), alternating, after a warm-up.
+void TimeFrames(Bench& bench, bool withVTK, int frames, Timing& ours, Timing& theirs);
+
+//------------------------------------------------------------------------------
+// The reference
+struct Reference
+{
+  vtkSmartPointer<vtkImageData> RGB;
+  double Seconds = 0.0;
+  double Samples = 0.0;
+  std::vector<double> Lengths;
+};
+
+/// vtkRayMarchReferenceRenderer's image of the scene as the bench's camera sees it, at
+/// @p stepVoxels; throws std::runtime_error when it fails.
+Reference RenderReference(Bench& bench,
+  const Scene& scene,
+  double stepVoxels,
+  double gradientStep,
+  int classification = vtkRayMarchReferenceRenderer::TRANSFER_FUNCTION,
+  double linearScalarStep = 0.0);
+
+//------------------------------------------------------------------------------
+// The runs: each appends its records and prints its lines.
+
+/// Sample distance x jitter x compositing (composite scenes), sample distance x gradient step
+/// (isosurface scene), both mappers, each image against the reference (BenchmarkSweeps.cxx).
+void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Record>& records);
+
+/// One setting (1 voxel, corrected, no jitter), phantom sizes x image sizes
+/// (BenchmarkSweeps.cxx).
+void RunScaling(Bench& bench, const Options& o, std::vector<Record>& records);
+
+/// Samples per second of our mapper against a minimal GLSL ray marcher (BenchmarkCeiling.cxx).
+void RunCeiling(Bench& bench, const Options& o, std::vector<Record>& records);
+
+/// The cost of each feature of ours alone over the bare composite shader
+/// (BenchmarkFeatures.cxx).
+void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records);
+} // namespace raymarchBenchmark
+
+#endif

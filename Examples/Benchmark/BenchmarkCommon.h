@@ -1,0 +1,137 @@
+/**
+ * @file BenchmarkCommon.h
+ * @brief What every part of raymarch-benchmark shares: the clock and NaN, the options, the
+ * records (one row of results.csv each) with their number formatting, and the output: CSV,
+ * JSON, the summary and the plots.
+ *
+ * Everything of the program lives in the namespace raymarchBenchmark; raymarch-benchmark.cxx
+ * lists which file holds what. The scenes are in BenchmarkScenes.h, the render window, its
+ * timing and the runs in BenchmarkBench.h.
+ */
+#ifndef BenchmarkCommon_h
+#define BenchmarkCommon_h
+
+#include "vtkRayMarchImageMetrics.h"
+
+#include <chrono>
+#include <filesystem>
+#include <limits>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace raymarchBenchmark
+{
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Seconds from @p since to now.
+inline double Seconds(Clock::time_point since)
+{
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+//------------------------------------------------------------------------------
+// Options (BenchmarkOptions.cxx)
+struct Options
+{
+  bool Quick = false;
+  std::vector<std::string> Scenes;
+  std::vector<double> Steps{ 4, 2, 1, 0.5, 0.25, 0.125 }; // voxels
+  std::vector<double> IsoSteps{ 2, 1, 0.5, 0.25, 0.125 };
+  std::vector<double> GradientSteps{ 0.5, 1, 2 };
+  std::vector<int> PhantomSizes{ 64, 128, 256 };
+  std::vector<int> ImageSizes{ 128, 256, 512 };
+  int SweepPhantomSize = 128;
+  int Image = 256;
+  int Frames = 5;
+  double ReferenceStep = 1.0 / 32;
+  double ScalingReferenceStep = 1.0 / 8;
+  std::string CT = RAYMARCH_BENCHMARK_DEFAULT_CT;
+  std::string Output = "benchmark-results";
+  bool WithVTK = true;
+  bool KeepImages = false;
+  std::string Replot; // a results.csv to draw the plots from, without rendering
+};
+
+/// The --help text.
+void PrintUsage(std::ostream& os);
+
+/// The options of the command line; @p help is set (and nothing else parsed) on --help or -h.
+/// Throws UsageError (raymarchCommandLine.h) on a bad command line.
+Options ParseOptions(int argc, char* argv[], bool& help);
+
+//------------------------------------------------------------------------------
+// Records (BenchmarkRecords.cxx): one measurement each, one row of results.csv.
+struct Record
+{
+  std::string Kind; // sweep, reference-check, pre-integration-bound, scaling, ceiling, features
+  std::string Scene;
+  std::string Mapper; // raymarch, vtk, minimal
+  std::string Series; // the curve: mapper and setting without the step
+  bool Jitter = false;
+  std::string Compositing = "corrected";
+  double StepVoxels = 0.0;
+  double SampleDistance = 0.0;
+  double GradientStep = 1.0;
+  int VolumeSize = 0;
+  int ImageSize = 0;
+  int Frames = 0;
+  double MedianMs = NaN, MinMs = NaN, MaxMs = NaN, GpuMedianMs = NaN;
+  bool HaveMetrics = false;
+  vtkRayMarchImageMetrics::Result Metrics;
+  double RatioToVTK = NaN;
+  double Samples = NaN; // per frame, ceiling only
+  double MSamplesPerSecond = NaN;
+};
+
+/// The median of @p v (NaN when empty).
+double Median(std::vector<double> v);
+
+/// @p v with @p digits decimals; "-" for NaN, "inf" for an infinity.
+std::string Fixed(double v, int digits);
+
+/// A step in voxels as the tables write it: "2", "1.50", "1/8", or 3 decimals.
+std::string StepLabel(double voxels);
+
+/// The machine a run measured, for results.json and summary.md.
+struct Machine
+{
+  std::string CPU, System, GLRenderer, GLVersion, GLVendor, Date;
+  unsigned int Threads = 0;
+  bool TimerQueries = false;
+};
+
+/// The CPU's model name from /proc/cpuinfo ("unknown" without).
+std::string CpuModel();
+
+/// results.csv: one line a record.
+void WriteCSV(const fs::path& path, const std::vector<Record>& records);
+
+/// results.json: the machine, the options, the notes and the records.
+void WriteJSON(const fs::path& path,
+  const Machine& machine,
+  const Options& o,
+  const std::vector<std::string>& notes,
+  const std::vector<Record>& records,
+  double totalSeconds);
+
+/// The records a results.csv holds (what the plots need); throws std::runtime_error.
+std::vector<Record> ReadCSV(const std::string& path);
+
+//------------------------------------------------------------------------------
+// The summary (BenchmarkSummary.cxx) and the plots (BenchmarkPlots.cxx)
+
+/// summary.md's tables (Markdown): the sweeps, the reference's convergence, pre-integration's
+/// bound, the scaling, the ceiling, the targets and the per-feature cost.
+std::string Summary(const std::vector<Record>& records);
+
+/// The PNG plots of @p records into @p dir; a note for each plot written (or one saying the
+/// program was built without plots).
+void PlotAll(const fs::path& dir,
+  const std::vector<Record>& records,
+  std::vector<std::string>& notes);
+} // namespace raymarchBenchmark
+
+#endif

@@ -1,0 +1,296 @@
+// raymarch-benchmark's records: number formatting (Median, Fixed, StepLabel), results.csv
+// and results.json written, and results.csv read back for --replot.
+
+#include "BenchmarkCommon.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace raymarchBenchmark
+{
+namespace
+{
+std::string JsonString(const std::string& s)
+{
+  std::string out = "\"";
+  for (char c : s)
+  {
+    switch (c)
+    {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20)
+        {
+          char buffer[8];
+          std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
+          out += buffer;
+        }
+        else
+        {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string JsonNumber(double v)
+{
+  if (!std::isfinite(v))
+  {
+    return "null";
+  }
+  std::ostringstream os;
+  os << std::setprecision(8) << v;
+  return os.str();
+}
+
+const char* const CsvHeader =
+  "kind,scene,mapper,series,jitter,compositing,step_voxels,sample_distance,gradient_step,"
+  "volume_size,image_size,frames,median_ms,min_ms,max_ms,gl_median_ms,rmse,psnr_db,ssim,"
+  "max_difference,within1,within2,coverage,outlier_share,outlier_error_share,"
+  "rmse_without_outliers,ours_over_vtk,samples_per_frame,msamples_per_s";
+
+// One CSV line into fields (fields may be quoted, with "" for a quote).
+std::vector<std::string> CsvFields(const std::string& line)
+{
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i)
+  {
+    const char c = line[i];
+    if (quoted)
+    {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+      {
+        fields.back() += '"';
+        ++i;
+      }
+      else if (c == '"')
+      {
+        quoted = false;
+      }
+      else
+      {
+        fields.back() += c;
+      }
+    }
+    else if (c == '"')
+    {
+      quoted = true;
+    }
+    else if (c == ',')
+    {
+      fields.emplace_back();
+    }
+    else
+    {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+} // namespace
+
+double Median(std::vector<double> v)
+{
+  if (v.empty())
+  {
+    return NaN;
+  }
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string Fixed(double v, int digits)
+{
+  if (std::isnan(v))
+  {
+    return "-";
+  }
+  if (std::isinf(v))
+  {
+    return "inf";
+  }
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
+std::string StepLabel(double voxels)
+{
+  if (voxels >= 1.0)
+  {
+    return Fixed(voxels, voxels == std::floor(voxels) ? 0 : 2);
+  }
+  const double inverse = 1.0 / voxels;
+  if (std::abs(inverse - std::round(inverse)) < 1e-9)
+  {
+    return "1/" + std::to_string(static_cast<int>(std::round(inverse)));
+  }
+  return Fixed(voxels, 3);
+}
+
+std::string CpuModel()
+{
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (line.rfind("model name", 0) == 0)
+    {
+      const auto colon = line.find(':');
+      return colon == std::string::npos ? line : line.substr(colon + 2);
+    }
+  }
+  return "unknown";
+}
+
+void WriteCSV(const fs::path& path, const std::vector<Record>& records)
+{
+  std::ofstream out(path);
+  out << CsvHeader << "\n";
+  auto num = [](double v) { return std::isfinite(v) ? JsonNumber(v) : std::string(); };
+  for (const Record& r : records)
+  {
+    const auto& m = r.Metrics;
+    out << r.Kind << "," << r.Scene << "," << r.Mapper << ",\"" << r.Series << "\","
+        << (r.Jitter ? 1 : 0) << "," << r.Compositing << "," << num(r.StepVoxels) << ","
+        << num(r.SampleDistance) << "," << num(r.GradientStep) << "," << r.VolumeSize << ","
+        << r.ImageSize << "," << r.Frames << "," << num(r.MedianMs) << "," << num(r.MinMs) << ","
+        << num(r.MaxMs) << "," << num(r.GpuMedianMs) << "," << (r.HaveMetrics ? num(m.RMSE) : "")
+        << "," << (r.HaveMetrics ? (std::isinf(m.PSNR) ? std::string("inf") : num(m.PSNR)) : "")
+        << "," << (r.HaveMetrics ? num(m.SSIM) : "") << ","
+        << (r.HaveMetrics ? std::to_string(m.MaxDifference) : "") << ","
+        << (r.HaveMetrics ? num(m.Within1) : "") << "," << (r.HaveMetrics ? num(m.Within2) : "")
+        << "," << (r.HaveMetrics ? num(m.Coverage) : "") << ","
+        << (r.HaveMetrics ? num(m.OutlierShare) : "") << ","
+        << (r.HaveMetrics ? num(m.OutlierErrorShare) : "") << ","
+        << (r.HaveMetrics ? num(m.RMSEWithoutOutliers) : "") << "," << num(r.RatioToVTK) << ","
+        << num(r.Samples) << "," << num(r.MSamplesPerSecond) << "\n";
+  }
+}
+
+void WriteJSON(const fs::path& path,
+  const Machine& machine,
+  const Options& o,
+  const std::vector<std::string>& notes,
+  const std::vector<Record>& records,
+  double totalSeconds)
+{
+  std::ofstream out(path);
+  out << "{\n  \"machine\": {\"cpu\": " << JsonString(machine.CPU)
+      << ", \"threads\": " << machine.Threads << ", \"system\": " << JsonString(machine.System)
+      << ",\n    \"gl_renderer\": " << JsonString(machine.GLRenderer)
+      << ", \"gl_version\": " << JsonString(machine.GLVersion)
+      << ", \"gl_vendor\": " << JsonString(machine.GLVendor)
+      << ", \"gl_timer_queries\": " << (machine.TimerQueries ? "true" : "false") << "},\n";
+  out << "  \"date\": " << JsonString(machine.Date) << ",\n";
+  out << "  \"options\": {\"quick\": " << (o.Quick ? "true" : "false") << ", \"image\": " << o.Image
+      << ", \"phantom\": " << o.SweepPhantomSize << ", \"frames\": " << o.Frames
+      << ", \"reference_step_voxels\": " << JsonNumber(o.ReferenceStep)
+      << ", \"scaling_reference_step_voxels\": " << JsonNumber(o.ScalingReferenceStep)
+      << ", \"with_vtk\": " << (o.WithVTK ? "true" : "false") << "},\n";
+  out << "  \"total_seconds\": " << JsonNumber(totalSeconds) << ",\n";
+  out << "  \"notes\": [";
+  for (size_t i = 0; i < notes.size(); ++i)
+  {
+    out << (i ? ", " : "") << JsonString(notes[i]);
+  }
+  out << "],\n  \"results\": [\n";
+  for (size_t i = 0; i < records.size(); ++i)
+  {
+    const Record& r = records[i];
+    const auto& m = r.Metrics;
+    out << "    {\"kind\": " << JsonString(r.Kind) << ", \"scene\": " << JsonString(r.Scene)
+        << ", \"mapper\": " << JsonString(r.Mapper) << ", \"series\": " << JsonString(r.Series)
+        << ", \"jitter\": " << (r.Jitter ? "true" : "false")
+        << ", \"compositing\": " << JsonString(r.Compositing)
+        << ", \"step_voxels\": " << JsonNumber(r.StepVoxels)
+        << ", \"sample_distance\": " << JsonNumber(r.SampleDistance)
+        << ", \"gradient_step\": " << JsonNumber(r.GradientStep)
+        << ", \"volume_size\": " << r.VolumeSize << ", \"image_size\": " << r.ImageSize
+        << ", \"frames\": " << r.Frames << ", \"median_ms\": " << JsonNumber(r.MedianMs)
+        << ", \"min_ms\": " << JsonNumber(r.MinMs) << ", \"max_ms\": " << JsonNumber(r.MaxMs)
+        << ", \"gl_median_ms\": " << JsonNumber(r.GpuMedianMs);
+    if (r.HaveMetrics)
+    {
+      out << ", \"rmse\": " << JsonNumber(m.RMSE)
+          << ", \"psnr_db\": " << (std::isinf(m.PSNR) ? std::string("\"inf\"") : JsonNumber(m.PSNR))
+          << ", \"ssim\": " << JsonNumber(m.SSIM) << ", \"max_difference\": " << m.MaxDifference
+          << ", \"within1\": " << JsonNumber(m.Within1)
+          << ", \"within2\": " << JsonNumber(m.Within2)
+          << ", \"coverage\": " << JsonNumber(m.Coverage)
+          << ", \"outlier_share\": " << JsonNumber(m.OutlierShare)
+          << ", \"outlier_error_share\": " << JsonNumber(m.OutlierErrorShare)
+          << ", \"rmse_without_outliers\": " << JsonNumber(m.RMSEWithoutOutliers);
+    }
+    out << ", \"ours_over_vtk\": " << JsonNumber(r.RatioToVTK)
+        << ", \"samples_per_frame\": " << JsonNumber(r.Samples)
+        << ", \"msamples_per_s\": " << JsonNumber(r.MSamplesPerSecond) << "}"
+        << (i + 1 < records.size() ? "," : "") << "\n";
+  }
+  out << "  ]\n}\n";
+}
+
+// The records a results.csv holds (what the plots need).
+std::vector<Record> ReadCSV(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw std::runtime_error("cannot read " + path);
+  }
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = CsvFields(line);
+  auto column = [&](const char* name)
+  {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end())
+    {
+      throw std::runtime_error(path + " has no column " + name);
+    }
+    return static_cast<size_t>(it - header.begin());
+  };
+  const size_t kind = column("kind"), scene = column("scene"), mapper = column("mapper"),
+               series = column("series"), step = column("step_voxels"),
+               volume = column("volume_size"), median = column("median_ms"), rmse = column("rmse");
+  auto number = [](const std::string& s) { return s.empty() ? NaN : std::stod(s); };
+  std::vector<Record> records;
+  while (std::getline(in, line))
+  {
+    const std::vector<std::string> f = CsvFields(line);
+    if (f.size() != header.size())
+    {
+      continue;
+    }
+    Record r;
+    r.Kind = f[kind];
+    r.Scene = f[scene];
+    r.Mapper = f[mapper];
+    r.Series = f[series];
+    r.StepVoxels = number(f[step]);
+    r.VolumeSize = static_cast<int>(number(f[volume]));
+    r.MedianMs = number(f[median]);
+    r.Metrics.RMSE = number(f[rmse]);
+    r.HaveMetrics = !std::isnan(r.Metrics.RMSE);
+    records.push_back(r);
+  }
+  return records;
+}
+} // namespace raymarchBenchmark
