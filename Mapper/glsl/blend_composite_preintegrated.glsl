@@ -4,8 +4,10 @@
 //   C += (1 - A) C_segment,  A += (1 - A) A_segment.
 // The ray's two end segments are shorter than a step: the first, from where the ray enters
 // what is kept of the box to its first sample (a whole step without jitter, a fraction of
-// one with it), and the last, from its last sample to where it leaves the box. Each takes
-// the table's segment between its end densities and scales it to its length (partialSegment).
+// one with it), and the last, from its last sample to the ray's end (where it leaves the
+// box, or meets opaque geometry or a clipping plane; a last sample past that end, which the
+// loop takes as VTK's does, has its segment cut there). Each takes the table's segment
+// between its end densities and scales it to its length (partialSegment).
 // When the first sample is clipped, the first one kept takes its segment at constant
 // density, as after any clipped sample: what lies between was clipped away. (With the
 // wedge, part of an end segment may lie in the removed region; it is taken whole.)
@@ -44,20 +46,31 @@ vec4 partialSegment(float front, float back, float f)
 // The first segment, from the entry to the first sample (index 0), worked out once before
 // the loop: inside it a branch would cost every sample its work (SIMD lanes run both sides).
 vec4 g_firstSegment;
+float g_entryDensity;
+// The last segment composited: the colour before it, where it starts and its front density,
+// so that endBlend can redo it when its sample lies past the ray's end.
+vec4 g_colourBeforeLast = vec4(0.0);
+float g_lastStart = 0.0;
+float g_lastFront = 0.0;
 
 void beginBlend(float tFirst)
 {
-  float front = clamp(sampleDensity(g_entryTC), 0.0, 1.0);
+  g_entryDensity = clamp(sampleDensity(g_entryTC), 0.0, 1.0);
   float back = clamp(sampleDensity(g_rayOriginTC + tFirst * g_rayDirTC), 0.0, 1.0);
   float f = (tFirst - g_tEnter) / in_sampleDistance;
-  g_firstSegment = f < 1.0 ? partialSegment(front, back, max(f, 0.0)) : segmentBetween(front, back);
+  g_firstSegment = f < 1.0 ? partialSegment(g_entryDensity, back, max(f, 0.0))
+                           : segmentBetween(g_entryDensity, back);
 }
 
 bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec4 color)
 {
   float back = clamp(density, 0.0, 1.0);
-  vec4 segment = segmentBetween(firstSample ? back : g_frontDensity, back);
-  segment = g_frontDensity < 0.0 && t <= g_tFirst ? g_firstSegment : segment;
+  float front = firstSample ? back : g_frontDensity;
+  bool first = g_frontDensity < 0.0 && t <= g_tFirst;
+  vec4 segment = first ? g_firstSegment : segmentBetween(front, back);
+  g_colourBeforeLast = color;
+  g_lastStart = first ? g_tEnter : t - in_sampleDistance;
+  g_lastFront = first ? g_entryDensity : front;
   color += (1.0 - color.a) * segment;
   g_frontDensity = back;
   g_backT = t;
@@ -74,23 +87,41 @@ void flushBlend(inout vec4 color)
 {
 }
 
-// The last segment, from the last sample to tEnd = min(tExit, tStop), when that lies less
-// than a step beyond it (f up to 1 + 1e-3, for the float rounding of t: then one whole
-// step); or the whole ray, from its entry, when it ends before its first sample. A ray that
-// ended otherwise (opaque, at the sample cap, its last samples clipped) has none; nor has
-// one whose last sample lies past tStop (the loop's rule, as VTK's: a sample is taken while
-// the one before it lies in front of the geometry or the clipping end).
+// The ray's end, tEnd = min(tExit, tStop) (the box, the geometry or a clipping plane):
+// - its last sample lies past tEnd (the loop takes one sample past tStop, as VTK's): that
+//   sample's segment is redone from where it starts to tEnd;
+// - it lies less than a step before tEnd (f up to 1 + 1e-3, for the float rounding of t:
+//   then one whole step): the segment from it to tEnd is added;
+// - the ray ended before its first sample: it is one segment from its entry to tEnd.
+// A ray that ended otherwise (opaque, at the sample cap, its last samples clipped, its end
+// clipped by the wedge) has none.
 void endBlend(float tEnd, inout vec4 color)
 {
-  bool noSample = g_frontDensity < 0.0;
-  float f = (tEnd - (noSample ? g_tEnter : g_backT)) / in_sampleDistance;
   vec3 endTC = g_rayOriginTC + tEnd * g_rayDirTC;
-  if ((noSample && !(g_tFirst > tEnd)) || !(f > 0.0) || !(f < 1.001) ||
-    color.a > in_opacityThreshold || sampleIsClipped(endTC))
+  if (sampleIsClipped(endTC))
   {
     return;
   }
-  float front = noSample ? clamp(sampleDensity(g_entryTC), 0.0, 1.0) : g_frontDensity;
-  float back = clamp(sampleDensity(endTC), 0.0, 1.0);
-  color += (1.0 - color.a) * partialSegment(front, back, min(f, 1.0));
+  float endDensity = clamp(sampleDensity(endTC), 0.0, 1.0);
+  if (g_frontDensity < 0.0)
+  {
+    float f = (tEnd - g_tEnter) / in_sampleDistance;
+    if (g_tFirst > tEnd && f > 0.0 && f < 1.001)
+    {
+      color = partialSegment(g_entryDensity, endDensity, min(f, 1.0));
+    }
+    return;
+  }
+  if (g_backT > tEnd)
+  {
+    float f = clamp((tEnd - g_lastStart) / in_sampleDistance, 0.0, 1.0);
+    color = g_colourBeforeLast +
+      (1.0 - g_colourBeforeLast.a) * partialSegment(g_lastFront, endDensity, f);
+    return;
+  }
+  float f = (tEnd - g_backT) / in_sampleDistance;
+  if (f > 0.0 && f < 1.001 && color.a <= in_opacityThreshold)
+  {
+    color += (1.0 - color.a) * partialSegment(g_frontDensity, endDensity, min(f, 1.0));
+  }
 }

@@ -650,7 +650,9 @@ TEST(LabFeatures, PreIntegrationMatchesItsExactIntegral)
   // samples L apart (the mapper's lie at the entry plus whole steps, without jitter), with no
   // table. On the phantom under the lab's preset at a 2-voxel step, with the ray's end
   // segments, a clipping plane that moves the entry, and the camera inside the volume, the
-  // mapper's image must match it; post-classification at the same step must not. With the
+  // mapper's image must match it; post-classification at the same step must not. A plane
+  // that ends the rays ends the pre-integral exactly there, though the loop takes one sample
+  // past it (as VTK's does): that sample's segment is cut at the plane. With the
   // camera inside, the mapper's rays start on VTK's near cap, 0.001 (far - near) beyond the
   // near plane where the reference's start: the slab between is missing and the sample
   // lattice shifted by its depth (the error grows with far: 0.018 at far = 120, 0.042 at
@@ -662,20 +664,21 @@ TEST(LabFeatures, PreIntegrationMatchesItsExactIntegral)
   struct Case
   {
     const char* Name;
-    bool Plane;
+    double Plane; // 0: none; +1 or -1: the plane below keeps the far or the near half
     bool Inside;
     double Bound; // largest pre-integrated RMSE, as a share of post-classified's
   };
-  for (const Case& c : { Case{ "oblique", false, false, 0.25 },
-         Case{ "clipping plane", true, false, 0.25 },
-         Case{ "camera inside", false, true, 0.5 } })
+  for (const Case& c : { Case{ "oblique", 0.0, false, 0.25 },
+         Case{ "plane keeping the far half (moves the entry)", 1.0, false, 0.25 },
+         Case{ "plane keeping the near half (ends the rays)", -1.0, false, 0.25 },
+         Case{ "camera inside", 0.0, true, 0.5 } })
   {
     vtkCamera* camera = stage.Renderer->GetActiveCamera();
     stage.Mapper->RemoveAllClippingPlanes();
     vtkNew<vtkPlane> plane;
     plane->SetOrigin(31.5, 31.5, 31.5);
-    plane->SetNormal(0.3, -0.5, 0.8);
-    if (c.Plane)
+    plane->SetNormal(0.3 * c.Plane, -0.5 * c.Plane, 0.8 * c.Plane);
+    if (c.Plane != 0.0)
     {
       stage.Mapper->AddClippingPlane(plane);
     }
