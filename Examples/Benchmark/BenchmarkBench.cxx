@@ -14,8 +14,24 @@
 
 namespace raymarchBenchmark
 {
+namespace
+{
+// Keeps the first error message a mapper reports in Bench::MapperError.
+void KeepMapperError(vtkObject* caller, unsigned long, void* clientData, void* callData)
+{
+  auto* bench = static_cast<Bench*>(clientData);
+  if (bench->MapperError.empty())
+  {
+    bench->MapperError = std::string(caller ? caller->GetClassName() : "a mapper") + ": " +
+      (callData ? static_cast<const char*>(callData) : "an error");
+  }
+}
+}
+
 void Bench::Initialize(int size)
 {
+  this->ErrorObserver->SetCallback(KeepMapperError);
+  this->ErrorObserver->SetClientData(this);
   this->Window->SetSize(size, size);
   this->Window->SetMultiSamples(0);
   this->Window->SetOffScreenRendering(1);
@@ -80,6 +96,16 @@ void Bench::NewMappers()
   this->Theirs->SetLockSampleDistanceToInputSpacing(0);
   this->VolumeOurs->SetMapper(this->Ours);
   this->VolumeTheirs->SetMapper(this->Theirs);
+  this->Ours->AddObserver(vtkCommand::ErrorEvent, this->ErrorObserver);
+  this->Theirs->AddObserver(vtkCommand::ErrorEvent, this->ErrorObserver);
+}
+
+void Bench::ThrowOnMapperError() const
+{
+  if (!this->MapperError.empty())
+  {
+    throw std::runtime_error(this->MapperError);
+  }
 }
 
 void Bench::SetScene(const Scene& scene)
@@ -138,6 +164,7 @@ double Bench::Frame(bool ours, double& gpuMs)
     glGetQueryObjectui64v(this->Query, GL_QUERY_RESULT, &ns);
     gpuMs = glGetError() == GL_NO_ERROR ? ns * 1e-6 : NaN;
   }
+  this->ThrowOnMapperError();
   return ms;
 }
 
@@ -145,6 +172,7 @@ vtkSmartPointer<vtkImageData> Bench::Capture(bool ours)
 {
   this->Show(ours);
   this->Window->Render();
+  this->ThrowOnMapperError();
   return CaptureImage(this->Window);
 }
 

@@ -14,6 +14,7 @@
 #include "vtkRayMarchReferenceRenderer.h"
 #include "vtkRayMarchVolumeMapper.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -41,6 +42,9 @@ public:
   bool TimerQueries = false;
   unsigned int Query = 0; // the GL_TIME_ELAPSED query (a GLuint)
   std::string GLRenderer, GLVersion, GLVendor;
+  /// The first error a mapper reported (vtkErrorMacro), e.g. a shader that did not compile.
+  std::string MapperError;
+  vtkNew<vtkCallbackCommand> ErrorObserver;
 
   /// The window (off screen, @p size^2), the mappers, and what the context is (GL_RENDERER,
   /// timer queries).
@@ -51,10 +55,10 @@ public:
   void ReleaseMappers();
 
   /**
-   * A fresh pair of mappers. Each scene gets its own: vtkRayMarchVolumeMapper renders garbage
-   * when one instance is given a volume of another storage type (int16 -> int32, say) after
-   * it rendered one, because vtkTextureObject keeps the GL data type of its first upload
-   * (vtkRayMarchVolumeTexture::Update does not reset it); see docs/performance.md.
+   * A fresh pair of mappers. Each scene gets its own, so that nothing one scene left in a
+   * mapper (textures, tables, compiled variants) is timed in the next. (A mapper given a
+   * volume of another scalar type uploads it as such:
+   * MapperBehaviour.ANewScalarTypeIsUploadedAsSuch.)
    */
   void NewMappers();
 
@@ -69,6 +73,10 @@ public:
 
   /// A frame of one mapper, read back as RGB.
   vtkSmartPointer<vtkImageData> Capture(bool ours);
+
+  /// Throws std::runtime_error when a mapper reported an error: the frame it drew (if any)
+  /// is not the scene's, and neither its time nor its image may enter the results.
+  void ThrowOnMapperError() const;
 };
 
 /// Median frame times of one or two mappers, alternating A B A B after a warm-up.
