@@ -12,13 +12,13 @@
 std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<float>& rgba,
   double stepOverUnit,
   int size,
-  std::vector<float>* opticalDepth)
+  std::vector<float>* transmittance)
 {
   const int n = static_cast<int>(rgba.size() / 4);
   std::vector<float> table(4 * static_cast<size_t>(std::max(size, 0)) * std::max(size, 0), 0.0f);
-  if (opticalDepth)
+  if (transmittance)
   {
-    opticalDepth->assign(table.size() / 4, 0.0f);
+    transmittance->assign(table.size() / 4, 1.0f);
   }
   if (n < 2 || size < 2)
   {
@@ -70,10 +70,10 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
           const size_t entry = static_cast<size_t>(back) * size + front;
           float* out = &table[4 * entry];
           double result[4] = { 0, 0, 0, 0 };
-          double segmentDepth = 0.0;
+          double segmentDepth = 0.0; // infinite where the segment meets an opaque density
           if (front == back)
           {
-            segmentDepth = opaque[front] ? OpaqueDepth : tau[front] * stepOverUnit;
+            segmentDepth = opaque[front] ? HUGE_VAL : tau[front] * stepOverUnit;
             const double alpha = opaque[front] ? 1.0 : -std::expm1(-tau[front] * stepOverUnit);
             for (int c = 0; c < 3; ++c)
             {
@@ -144,12 +144,11 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
             // (The last part ends on the back entry, so an opaque back entry was met above.)
             const bool anyOpaque = opaqueBefore[hi + 1] - opaqueBefore[lo] > 0;
             result[3] = anyOpaque ? 1.0 : -std::expm1(-depth);
-            segmentDepth = anyOpaque ? OpaqueDepth : depth;
+            segmentDepth = anyOpaque ? HUGE_VAL : depth;
           }
-          if (opticalDepth)
+          if (transmittance)
           {
-            (*opticalDepth)[entry] =
-              static_cast<float>(std::min<double>(segmentDepth, OpaqueDepth));
+            (*transmittance)[entry] = static_cast<float>(std::exp(-segmentDepth));
           }
           for (int c = 0; c < 4; ++c)
           {
@@ -176,12 +175,12 @@ void vtkRayMarchPreIntegrationTable::Update(vtkOpenGLRenderWindow* window,
   {
     return;
   }
-  std::vector<float> depth;
-  const std::vector<float> table = Integrate(rgba, stepOverUnit, this->Size, &depth);
+  std::vector<float> transmittance;
+  const std::vector<float> table = Integrate(rgba, stepOverUnit, this->Size, &transmittance);
   if (!this->Texture)
   {
     this->Texture = vtkSmartPointer<vtkTextureObject>::New();
-    this->DepthTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->TransmittanceTexture = vtkSmartPointer<vtkTextureObject>::New();
   }
   this->Texture->SetContext(window);
   this->Texture->SetInternalFormat(GL_RGBA16F);
@@ -191,13 +190,14 @@ void vtkRayMarchPreIntegrationTable::Update(vtkOpenGLRenderWindow* window,
   this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
   this->Texture->Create2DFromRaw(
     this->Size, this->Size, 4, VTK_FLOAT, const_cast<float*>(table.data()));
-  this->DepthTexture->SetContext(window);
-  this->DepthTexture->SetInternalFormat(GL_R32F);
-  this->DepthTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->DepthTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->DepthTexture->SetMinificationFilter(vtkTextureObject::Linear);
-  this->DepthTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-  this->DepthTexture->Create2DFromRaw(this->Size, this->Size, 1, VTK_FLOAT, depth.data());
+  this->TransmittanceTexture->SetContext(window);
+  this->TransmittanceTexture->SetInternalFormat(GL_R32F);
+  this->TransmittanceTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->TransmittanceTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->TransmittanceTexture->SetMinificationFilter(vtkTextureObject::Linear);
+  this->TransmittanceTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+  this->TransmittanceTexture->Create2DFromRaw(
+    this->Size, this->Size, 1, VTK_FLOAT, transmittance.data());
   this->BuiltSource = rgba;
   this->BuiltStep = stepOverUnit;
   ++this->BuildCount;
@@ -209,9 +209,9 @@ vtkTextureObject* vtkRayMarchPreIntegrationTable::GetTexture() const
   return this->Texture;
 }
 
-vtkTextureObject* vtkRayMarchPreIntegrationTable::GetDepthTexture() const
+vtkTextureObject* vtkRayMarchPreIntegrationTable::GetTransmittanceTexture() const
 {
-  return this->DepthTexture;
+  return this->TransmittanceTexture;
 }
 
 //------------------------------------------------------------------------------
@@ -220,7 +220,7 @@ void vtkRayMarchPreIntegrationTable::ReleaseGraphicsResources(vtkWindow* window)
   if (this->Texture)
   {
     this->Texture->ReleaseGraphicsResources(window);
-    this->DepthTexture->ReleaseGraphicsResources(window);
+    this->TransmittanceTexture->ReleaseGraphicsResources(window);
   }
   this->BuiltSource.clear();
 }

@@ -20,10 +20,13 @@
  * depth is one part. A density of opacity 1 on the way ends the segment: what lies before
  * it, then its colour. A narrow band of the transfer function (the lab's muscle band, 0.25
  * to 0.28) thus contributes even when a step jumps over it.
- * Beside it, each entry's optical depth T(L) (32-bit float, a second texture): the segments
- * at a ray's two ends are shorter than a step, and their opacity 1 - exp(-f T(L)) for a
- * fraction f of the step needs the depth itself wherever A rounds to 1 (about T > 7.6 in
- * half floats, where any fraction of such a step would turn opaque).
+ * Beside it, each entry's transmittance exp(-T(L)) (32-bit float, a second texture): the
+ * segments at a ray's two ends are shorter than a step, and their opacity for a fraction f
+ * of the step, 1 - exp(-T(L))^f, needs more than the half-float A, which rounds to 1 from
+ * about T = 8.3 on (any fraction of such a step would turn opaque). 32-bit floats keep
+ * exp(-T) above 0 up to T = 87 (103 with denormals); opaque densities give 0. It is
+ * interpolated like A between entries, so an end segment near an opaque density is as
+ * opaque as the whole step's table says, not more.
  * W^2 entries (W = 1024, stored as half floats), at most about 75 parts each (fewer where
  * the segment is thin); rebuilt when the classification or the step change, never per
  * frame. Build time on 2 cores: tens of milliseconds for thin classifications, about half a
@@ -48,20 +51,17 @@ public:
   /// Side of the table: as fine as the 1D classification it comes from.
   static constexpr int DefaultSize = 1024;
 
-  /// The optical depth stored for a segment that meets a density of opacity 1.
-  static constexpr float OpaqueDepth = 1e30f;
-
   /**
    * The W x W RGBA table (row-major, front density along x) for a classification given as
    * `rgba`, N x RGBA samples of (colour, alpha per unit distance) at densities i / (N - 1),
-   * linearly interpolated, and `stepOverUnit` = L / u0. When `opticalDepth` is given it
-   * receives the W x W optical depths T(L) of the same segments (OpaqueDepth where one
-   * meets an opaque density).
+   * linearly interpolated, and `stepOverUnit` = L / u0. When `transmittance` is given it
+   * receives the W x W transmittances exp(-T(L)) of the same segments (0 where one meets
+   * an opaque density).
    */
   static std::vector<float> Integrate(const std::vector<float>& rgba,
     double stepOverUnit,
     int size = DefaultSize,
-    std::vector<float>* opticalDepth = nullptr);
+    std::vector<float>* transmittance = nullptr);
 
   vtkRayMarchPreIntegrationTable();
   ~vtkRayMarchPreIntegrationTable();
@@ -70,8 +70,8 @@ public:
   void Update(vtkOpenGLRenderWindow* window, const std::vector<float>& rgba, double stepOverUnit);
 
   vtkTextureObject* GetTexture() const;
-  /// The optical depths, one 32-bit float channel, the same layout.
-  vtkTextureObject* GetDepthTexture() const;
+  /// The transmittances, one 32-bit float channel, the same layout.
+  vtkTextureObject* GetTransmittanceTexture() const;
   int GetSize() const { return this->Size; }
   int GetBuildCount() const { return this->BuildCount; }
 
@@ -79,7 +79,7 @@ public:
 
 private:
   vtkSmartPointer<vtkTextureObject> Texture;
-  vtkSmartPointer<vtkTextureObject> DepthTexture;
+  vtkSmartPointer<vtkTextureObject> TransmittanceTexture;
   int Size = DefaultSize;
   std::vector<float> BuiltSource;
   double BuiltStep = -1.0;

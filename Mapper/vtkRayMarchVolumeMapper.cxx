@@ -659,9 +659,9 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     in.PreIntegration.GetTexture()->Activate();
     program->SetUniformi("in_preIntegrated", in.PreIntegration.GetTexture()->GetTextureUnit());
-    in.PreIntegration.GetDepthTexture()->Activate();
-    program->SetUniformi(
-      "in_preIntegratedDepth", in.PreIntegration.GetDepthTexture()->GetTextureUnit());
+    in.PreIntegration.GetTransmittanceTexture()->Activate();
+    program->SetUniformi("in_preIntegratedTransmittance",
+      in.PreIntegration.GetTransmittanceTexture()->GetTextureUnit());
     program->SetUniformf("in_preIntegratedSize", static_cast<float>(in.PreIntegration.GetSize()));
   }
   if (features.EmptySpaceSkipping)
@@ -748,7 +748,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (features.PreIntegrated)
   {
     in.PreIntegration.GetTexture()->Deactivate();
-    in.PreIntegration.GetDepthTexture()->Deactivate();
+    in.PreIntegration.GetTransmittanceTexture()->Deactivate();
   }
   if (features.OpaqueDepth)
   {

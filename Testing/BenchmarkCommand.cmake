@@ -1,17 +1,15 @@
 # raymarch-benchmark from the outside: --help, usage errors (status 2), a results.csv it
 # cannot read (status 1), a tiny run end to end (phantom 24^3, 48^2, one step, one frame:
-# a second, under a display) that must write its tables, among them pre-integration against
-# its exact integral, and a replot of that run's results.csv. Timings are not tested here
-# (they live in the benchmark's own output). Included from Testing/CMakeLists.txt.
+# a second, under a display) that must exit 0 and print its tables, among them
+# pre-integration against its exact integral, and a replot of the results.csv it wrote.
+# Timings are not tested here (they live in the benchmark's own output). Included from
+# Testing/CMakeLists.txt.
 if (NOT TARGET raymarch-benchmark)
   return() # RAYMARCH_BUILD_EXAMPLES=OFF
 endif ()
-add_test(NAME BenchmarkCommand.help COMMAND raymarch-benchmark --help)
-set_tests_properties(BenchmarkCommand.help PROPERTIES
-  LABELS "benchmark-command" TIMEOUT 30 PASS_REGULAR_EXPRESSION "Usage: raymarch-benchmark")
-
 set(raymarch_benchmark_out "${CMAKE_CURRENT_BINARY_DIR}/Temporary/benchmark-command")
 foreach (usage IN ITEMS
+    "help|0|--help|Usage: raymarch-benchmark"
     "unknown-option|2|--bogus|unknown option '--bogus'"
     "bad-number|2|--steps,abc|--steps: not a number: 'abc'"
     "missing-results|1|--replot,no-such-results.csv,--output,${raymarch_benchmark_out}/none|cannot read no-such-results.csv"

@@ -13,7 +13,7 @@
 // wedge, part of an end segment may lie in the removed region; it is taken whole.)
 // Table texels sit at densities i / (W - 1): coordinate = d (W - 1) / W + 0.5 / W.
 uniform sampler2D in_preIntegrated;      // premultiplied colour and opacity of a step
-uniform sampler2D in_preIntegratedDepth; // its optical depth (1e30 where it meets opacity 1)
+uniform sampler2D in_preIntegratedTransmittance; // its exp(-T) (0 where it meets opacity 1)
 uniform float in_preIntegratedSize;
 float g_frontDensity = -1.0; // below 0: no sample taken on this ray yet
 float g_backT = 0.0;         // t of the last sample composited
@@ -31,14 +31,16 @@ vec4 segmentBetween(float front, float back)
 }
 
 // The segment over a fraction f of a step: optical depth f T, T the whole step's, so the
-// opacity is 1 - exp(-f T) (f = 0 gives 0; a step that meets opacity 1 is opaque over any
-// f > 0), and the premultiplied colour is the whole step's scaled with the opacity (exact
-// where the functions are constant between the two densities; the table holds whole steps).
+// opacity is 1 - exp(-T)^f (f = 0 gives 0, never GLSL's undefined pow(0, 0); a step that
+// meets opacity 1 has exp(-T) = 0 and is opaque over any f > 0), and the premultiplied
+// colour is the whole step's scaled with the opacity (exact where the functions are
+// constant between the two densities; the table holds whole steps).
 vec4 partialSegment(float front, float back, float f)
 {
   vec2 coordinate = tableCoordinate(front, back);
   vec4 segment = textureLod(in_preIntegrated, coordinate, 0.0);
-  float opacity = 1.0 - exp(-f * textureLod(in_preIntegratedDepth, coordinate, 0.0).r);
+  float transmittance = textureLod(in_preIntegratedTransmittance, coordinate, 0.0).r;
+  float opacity = f > 0.0 ? 1.0 - pow(max(transmittance, 0.0), f) : 0.0;
   float scale = segment.a > 0.0 ? opacity / segment.a : f;
   return vec4(segment.rgb * scale, opacity);
 }

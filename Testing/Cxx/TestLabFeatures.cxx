@@ -666,12 +666,13 @@ TEST(LabFeatures, PreIntegrationMatchesItsExactIntegral)
     const char* Name;
     double Plane; // 0: none; +1 or -1: the plane below keeps the far or the near half
     bool Inside;
-    double Bound; // largest pre-integrated RMSE, as a share of post-classified's
+    double Bound;    // largest pre-integrated RMSE, as a share of post-classified's
+    double Absolute; // and in itself: 5 x what llvmpipe measured (the table's filtering)
   };
-  for (const Case& c : { Case{ "oblique", 0.0, false, 0.25 },
-         Case{ "plane keeping the far half (moves the entry)", 1.0, false, 0.25 },
-         Case{ "plane keeping the near half (ends the rays)", -1.0, false, 0.25 },
-         Case{ "camera inside", 0.0, true, 0.5 } })
+  for (const Case& c : { Case{ "oblique", 0.0, false, 0.25, 0.002 },
+         Case{ "plane keeping the far half (moves the entry)", 1.0, false, 0.25, 0.009 },
+         Case{ "plane keeping the near half (ends the rays)", -1.0, false, 0.25, 0.0065 },
+         Case{ "camera inside", 0.0, true, 0.5, 0.035 } })
   {
     vtkCamera* camera = stage.Renderer->GetActiveCamera();
     stage.Mapper->RemoveAllClippingPlanes();
@@ -713,6 +714,7 @@ TEST(LabFeatures, PreIntegrationMatchesItsExactIntegral)
               << ", post-classified " << postError << "\n";
     EXPECT_TRUE(Bounded(pre)) << c.Name;
     EXPECT_LT(preError, c.Bound * postError) << c.Name;
+    EXPECT_LT(preError, c.Absolute) << c.Name;
   }
 }
 
@@ -724,7 +726,7 @@ TEST(LabFeatures, PreIntegrationIntegratesTheWholeRay)
   // takes the segments at the two ends for their length, the first one shorter than a step
   // under jitter, and a ray shorter than its first sample's distance as one segment: exact
   // at any step. A thin medium (alpha 0.03 a voxel) and a dense one (0.97: a step's opacity
-  // rounds to 1 in the half-float table, so its end segments need the stored optical depth).
+  // rounds to 1 in the half-float table, so its end segments need the stored transmittance).
   const int n = 48;
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(n, n, n);

@@ -110,30 +110,33 @@ TEST(PreIntegrationTable, NarrowBandCountsWhenTheSegmentCrossesIt)
   EXPECT_NEAR(Entry(table, Size - 1, 0)[3], expected, 0.1 * expected);
 }
 
-TEST(PreIntegrationTable, OpticalDepthIsTheSegmentsOwn)
+TEST(PreIntegrationTable, TransmittanceIsTheSegmentsOwn)
 {
-  // Beside each entry its optical depth: L / u0 times -ln(1 - alpha) along the segment.
-  // RedThenBlue over L = 3 unit distances: constant red 3 (-ln 0.7); from 0 to 1, half red,
-  // half blue, 1.5 (-ln 0.7 - ln 0.4), where the opacity 1 - 0.7^1.5 0.4^1.5 is about 0.85; a
-  // dense one, alpha 0.999 over 3 units, is 20.7 deep, far beyond what a half float's
-  // opacity shows (it rounds to 1). An opaque density on the way gives OpaqueDepth.
-  std::vector<float> depth;
-  const auto table =
-    vtkRayMarchPreIntegrationTable::Integrate(Classification(256, RedThenBlue), 3.0, Size, &depth);
-  ASSERT_EQ(depth.size(), static_cast<size_t>(Size) * Size);
-  auto at = [&](int front, int back) { return depth[static_cast<size_t>(back) * Size + front]; };
-  EXPECT_NEAR(at(100, 100), -3.0 * std::log(0.7), 1e-5);
+  // Beside each entry its transmittance exp(-T), T = L / u0 times -ln(1 - alpha) along the
+  // segment. RedThenBlue over L = 3 unit distances: constant red, T = 3 (-ln 0.7); from 0 to
+  // 1, half red, half blue, T = 1.5 (-ln 0.7 - ln 0.4), where the opacity 1 - 0.7^1.5 0.4^1.5
+  // is about 0.85; a dense one, alpha 0.999 over 3 units, T = 20.7, far beyond what a half
+  // float's opacity shows (it rounds to 1), exp(-T) = 1e-9. An opaque density on the way
+  // gives 0, a transparent segment 1.
+  std::vector<float> transmittance;
+  const auto table = vtkRayMarchPreIntegrationTable::Integrate(
+    Classification(256, RedThenBlue), 3.0, Size, &transmittance);
+  ASSERT_EQ(transmittance.size(), static_cast<size_t>(Size) * Size);
+  auto depth = [&](int front, int back) {
+    return -std::log(static_cast<double>(transmittance[static_cast<size_t>(back) * Size + front]));
+  };
+  EXPECT_NEAR(depth(100, 100), -3.0 * std::log(0.7), 1e-5);
   const double crossing = -1.5 * (std::log(0.7) + std::log(0.4));
-  EXPECT_NEAR(at(0, Size - 1), crossing, 0.01 * crossing);
-  EXPECT_NEAR(at(Size - 1, 0), crossing, 0.01 * crossing);
-  EXPECT_NEAR(1.0 - std::exp(-at(0, Size - 1)), Entry(table, 0, Size - 1)[3], 1e-3);
+  EXPECT_NEAR(depth(0, Size - 1), crossing, 0.01 * crossing);
+  EXPECT_NEAR(depth(Size - 1, 0), crossing, 0.01 * crossing);
+  EXPECT_NEAR(1.0 - std::exp(-depth(0, Size - 1)), Entry(table, 0, Size - 1)[3], 1e-3);
 
   auto dense = [](double, int c) -> float { return c == 3 ? 0.999f : 1.0f; };
-  vtkRayMarchPreIntegrationTable::Integrate(Classification(16, dense), 3.0, Size, &depth);
-  EXPECT_NEAR(at(7, 900), -3.0 * std::log(1.0 - 0.999f), 1e-3);
+  vtkRayMarchPreIntegrationTable::Integrate(Classification(16, dense), 3.0, Size, &transmittance);
+  EXPECT_NEAR(depth(7, 900), -3.0 * std::log(1.0 - 0.999f), 1e-3);
 
   auto wall = [](double d, int c) -> float { return d >= 0.6 ? 1.0f : (c == 3 ? 0.0f : 0.5f); };
-  vtkRayMarchPreIntegrationTable::Integrate(Classification(128, wall), 0.5, Size, &depth);
-  EXPECT_EQ(at(0, Size - 1), vtkRayMarchPreIntegrationTable::OpaqueDepth);
-  EXPECT_EQ(at(0, Size / 2), 0.0f);
+  vtkRayMarchPreIntegrationTable::Integrate(Classification(128, wall), 0.5, Size, &transmittance);
+  EXPECT_EQ(transmittance[static_cast<size_t>(Size - 1) * Size], 0.0f); // (0, 1): opaque
+  EXPECT_EQ(transmittance[static_cast<size_t>(Size / 2) * Size], 1.0f); // (0, 1/2): clear
 }

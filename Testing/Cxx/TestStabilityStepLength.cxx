@@ -215,7 +215,8 @@ TEST(StepLength, FirstOrderIsBoundedAtEveryStep)
 
 TEST(StepLength, PreIntegrationIsBoundedAtEveryStep)
 {
-  // Pre-integration scales the segments at a ray's two ends to their length (1 - (1 - A)^f):
+  // Pre-integration scales the segments at a ray's two ends to their length (opacity
+  // 1 - exp(-T)^f, with exp(-T) the whole step's transmittance, stored beside the table):
   // from 1e-4 voxel (capped at 1000 samples) to ten times the volume, where every ray is one
   // such segment, jitter off and on (a first segment of any fraction of a step, 0 included),
   // on a dense classification: bounded, alpha non-decreasing along the rays, no error.
@@ -238,6 +239,12 @@ TEST(StepLength, PreIntegrationIsBoundedAtEveryStep)
       EXPECT_NE(std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_preIntegrated"),
         std::string::npos)
         << label;
+      if (step == 310.0)
+      {
+        EXPECT_NE(
+          scene.Log->Warnings.find("each ray is one pre-integrated segment"), std::string::npos)
+          << label << ": warnings '" << scene.Log->Warnings << "'";
+      }
       Report(label + ": coverage " + Fmt(Coverage(frame), 3));
     }
   }
