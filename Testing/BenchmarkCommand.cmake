@@ -8,24 +8,12 @@ if (NOT TARGET raymarch-benchmark)
   return() # RAYMARCH_BUILD_EXAMPLES=OFF
 endif ()
 set(raymarch_benchmark_out "${CMAKE_CURRENT_BINARY_DIR}/Temporary/benchmark-command")
-foreach (usage IN ITEMS
+raymarch_add_exit_tests(BenchmarkCommand raymarch-benchmark benchmark-command 60
     "help|0|--help|Usage: raymarch-benchmark"
     "unknown-option|2|--bogus|unknown option '--bogus'"
     "bad-number|2|--steps,abc|--steps: not a number: 'abc'"
     "missing-results|1|--replot,no-such-results.csv,--output,${raymarch_benchmark_out}/none|cannot read no-such-results.csv"
     "tiny-run|0|--scenes,phantom,--phantom,24,--image,48,--steps,4,--frames,1,--output,${raymarch_benchmark_out}/tiny|Pre-integration against its exact integral.*results: ")
-  string(REPLACE "|" ";" usage "${usage}")
-  list(GET usage 0 name)
-  list(GET usage 1 status)
-  list(GET usage 2 arguments)
-  list(GET usage 3 expected)
-  string(REPLACE "," "$<SEMICOLON>" arguments "${arguments}") # one -DARGS list
-  add_test(NAME BenchmarkCommand.${name}
-    COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:raymarch-benchmark>"
-      "-DARGS=${arguments}" -DEXPECTED_EXIT=${status} "-DEXPECTED_OUTPUT=${expected}"
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake")
-  set_tests_properties(BenchmarkCommand.${name} PROPERTIES LABELS "benchmark-command" TIMEOUT 60)
-endforeach ()
 set_tests_properties(BenchmarkCommand.tiny-run PROPERTIES FIXTURES_SETUP benchmark_tiny_run)
 
 # The plots need VTK's chart modules (as in Examples/Benchmark/CMakeLists.txt).

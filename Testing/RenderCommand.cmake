@@ -14,7 +14,7 @@ set_tests_properties(RenderCommand.help PROPERTIES
   LABELS "render-command" TIMEOUT 30 PASS_REGULAR_EXPRESSION "Usage: raymarch-render")
 
 set(raymarch_render_out "${CMAKE_CURRENT_BINARY_DIR}/Temporary/render-command")
-foreach (usage IN ITEMS
+raymarch_add_exit_tests(RenderCommand raymarch-render render-command 30
     "no-input|2|--output,a.png|--input is required"
     "unknown-option|2|--bogus|unknown option '--bogus'"
     "bad-size|2|--input,a.mhd,--output,a.png,--size,10x10|--size: 10 is out of range"
@@ -22,18 +22,6 @@ foreach (usage IN ITEMS
     "skip-with-vtk|2|--input,a.mhd,--output,a.png,--mapper,vtk,--skip-empty-space|--skip-empty-space needs --mapper raymarch"
     "pre-integration-with-vtk|2|--input,a.mhd,--output,a.png,--mapper,vtk,--pre-integration|--pre-integration needs --mapper raymarch"
     "missing-file|1|--input,no-such-volume.mhd,--output,a.png|cannot read volume 'no-such-volume.mhd'")
-  string(REPLACE "|" ";" usage "${usage}")
-  list(GET usage 0 name)
-  list(GET usage 1 status)
-  list(GET usage 2 arguments)
-  list(GET usage 3 expected)
-  string(REPLACE "," "$<SEMICOLON>" arguments "${arguments}") # one -DARGS list
-  add_test(NAME RenderCommand.${name}
-    COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:raymarch-render>"
-      "-DARGS=${arguments}" -DEXPECTED_EXIT=${status} "-DEXPECTED_OUTPUT=${expected}"
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake")
-  set_tests_properties(RenderCommand.${name} PROPERTIES LABELS "render-command" TIMEOUT 30)
-endforeach ()
 
 foreach (flag IN ITEMS skip-empty-space)
   add_test(NAME RenderCommand.${flag}-same-image
