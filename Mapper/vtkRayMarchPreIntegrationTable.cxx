@@ -160,6 +160,27 @@ std::vector<float> vtkRayMarchPreIntegrationTable::Integrate(const std::vector<f
   return table;
 }
 
+namespace
+{
+// A size x size float texture with `components` channels, stored as `internalFormat`,
+// bilinear and clamped to its edges: the table and its transmittances.
+void Upload(vtkTextureObject* texture,
+  vtkOpenGLRenderWindow* window,
+  unsigned int internalFormat,
+  int size,
+  int components,
+  const std::vector<float>& data)
+{
+  texture->SetContext(window);
+  texture->SetInternalFormat(internalFormat);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetMinificationFilter(vtkTextureObject::Linear);
+  texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  texture->Create2DFromRaw(size, size, components, VTK_FLOAT, const_cast<float*>(data.data()));
+}
+}
+
 //------------------------------------------------------------------------------
 vtkRayMarchPreIntegrationTable::vtkRayMarchPreIntegrationTable() = default;
 vtkRayMarchPreIntegrationTable::~vtkRayMarchPreIntegrationTable() = default;
@@ -182,22 +203,8 @@ void vtkRayMarchPreIntegrationTable::Update(vtkOpenGLRenderWindow* window,
     this->Texture = vtkSmartPointer<vtkTextureObject>::New();
     this->TransmittanceTexture = vtkSmartPointer<vtkTextureObject>::New();
   }
-  this->Texture->SetContext(window);
-  this->Texture->SetInternalFormat(GL_RGBA16F);
-  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
-  this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  this->Texture->Create2DFromRaw(
-    this->Size, this->Size, 4, VTK_FLOAT, const_cast<float*>(table.data()));
-  this->TransmittanceTexture->SetContext(window);
-  this->TransmittanceTexture->SetInternalFormat(GL_R32F);
-  this->TransmittanceTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->TransmittanceTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->TransmittanceTexture->SetMinificationFilter(vtkTextureObject::Linear);
-  this->TransmittanceTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-  this->TransmittanceTexture->Create2DFromRaw(
-    this->Size, this->Size, 1, VTK_FLOAT, transmittance.data());
+  Upload(this->Texture, window, GL_RGBA16F, this->Size, 4, table);
+  Upload(this->TransmittanceTexture, window, GL_R32F, this->Size, 1, transmittance);
   this->BuiltSource = rgba;
   this->BuiltStep = stepOverUnit;
   ++this->BuildCount;
