@@ -81,6 +81,28 @@ struct Stage
   {
     return raymarch_test::RenderVolumeToFloat(this->Window, this->Renderer, this->Volume);
   }
+
+  /// vtkRayMarchReferenceRenderer's premultiplied RGBA of this stage's scene (its camera,
+  /// volume matrix, property and the mapper's clipping planes), with LinearScalarStep
+  /// @p linearScalarStep (0: the data itself); empty, with a test failure, when it fails.
+  std::vector<float> Reference(vtkImageData* image, double linearScalarStep = 0.0)
+  {
+    vtkNew<vtkRayMarchReferenceRenderer> reference;
+    reference->SetInputData(image);
+    reference->SetProperty(this->Property);
+    reference->SetCamera(this->Renderer->GetActiveCamera());
+    reference->SetVolumeMatrix(this->Volume->GetMatrix());
+    reference->SetClippingPlanes(this->Mapper->GetClippingPlanes());
+    reference->SetImageSize(ImageSize, ImageSize);
+    reference->SetAspect(1.0);
+    reference->SetLinearScalarStep(linearScalarStep);
+    if (!reference->Render())
+    {
+      ADD_FAILURE() << "the reference renderer failed";
+      return {};
+    }
+    return reference->GetRGBA();
+  }
 };
 
 // RMSE over all channels of two float images.
@@ -697,17 +719,7 @@ TEST(LabFeatures, PreIntegrationMatchesItsExactIntegral)
     stage.Mapper->PreIntegrationOff();
     const auto post = stage.Float();
 
-    vtkNew<vtkRayMarchReferenceRenderer> exact;
-    exact->SetInputData(image);
-    exact->SetProperty(stage.Property);
-    exact->SetCamera(camera);
-    exact->SetVolumeMatrix(stage.Volume->GetMatrix());
-    exact->SetClippingPlanes(stage.Mapper->GetClippingPlanes());
-    exact->SetImageSize(ImageSize, ImageSize);
-    exact->SetAspect(1.0);
-    exact->SetLinearScalarStep(2.0);
-    ASSERT_TRUE(exact->Render());
-    const std::vector<float>& reference = exact->GetRGBA();
+    const std::vector<float> reference = stage.Reference(image, 2.0);
     ASSERT_GT(CoveredShare(reference), 0.2) << c.Name;
     const double preError = RMSE(pre, reference), postError = RMSE(post, reference);
     std::cout << c.Name << ", 2 voxels, RMSE to the exact pre-integral: pre-integrated " << preError
@@ -747,15 +759,7 @@ TEST(LabFeatures, PreIntegrationIntegratesTheWholeRay)
     stage.Property->SetScalarOpacityUnitDistance(1.0);
     stage.Window->Render();
 
-    vtkNew<vtkRayMarchReferenceRenderer> exact;
-    exact->SetInputData(image);
-    exact->SetProperty(stage.Property);
-    exact->SetCamera(stage.Renderer->GetActiveCamera());
-    exact->SetVolumeMatrix(stage.Volume->GetMatrix());
-    exact->SetImageSize(ImageSize, ImageSize);
-    exact->SetAspect(1.0);
-    ASSERT_TRUE(exact->Render());
-    const std::vector<float>& reference = exact->GetRGBA();
+    const std::vector<float> reference = stage.Reference(image);
     ASSERT_GT(CoveredShare(reference), 0.3);
     auto largestAlphaError = [&](const std::vector<float>& image)
     {
