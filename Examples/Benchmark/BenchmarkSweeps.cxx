@@ -64,6 +64,30 @@ std::string SeriesName(const std::string& mapper, const Setting& s, bool iso)
   name += s.Jitter ? " jitter" : "";
   return name;
 }
+
+// A record of the reference renderer's own: its image @p rendered, timed, and @p metrics.
+Record ReferenceRecord(const std::string& kind,
+  const std::string& series,
+  const Scene& scene,
+  const Options& o,
+  double stepVoxels,
+  const Reference& rendered,
+  const vtkRayMarchImageMetrics::Result& metrics)
+{
+  Record r;
+  r.Kind = kind;
+  r.Scene = scene.Name;
+  r.Mapper = "reference";
+  r.Series = series;
+  r.StepVoxels = stepVoxels;
+  r.VolumeSize = LargestDimension(scene.Image);
+  r.ImageSize = o.Image;
+  r.MedianMs = 1000.0 * rendered.Seconds;
+  r.Metrics = metrics;
+  r.HaveMetrics = metrics.Valid;
+  r.Samples = rendered.Samples;
+  return r;
+}
 } // namespace
 
 void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Record>& records)
@@ -89,20 +113,14 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
               << "): " << Fixed(references[h].Seconds, 1) << " s, "
               << Fixed(references[h].Samples / 1e6, 0)
               << " M samples; at twice the step: " << vtkRayMarchImageMetrics::Format(self) << "\n";
-    Record check;
-    check.Kind = "reference-check";
-    check.Scene = scene.Name;
-    check.Mapper = "reference";
-    check.Series =
-      "reference " + StepLabel(2.0 * o.ReferenceStep) + " vs " + StepLabel(o.ReferenceStep);
-    check.StepVoxels = 2.0 * o.ReferenceStep;
+    Record check = ReferenceRecord("reference-check",
+      "reference " + StepLabel(2.0 * o.ReferenceStep) + " vs " + StepLabel(o.ReferenceStep),
+      scene,
+      o,
+      2.0 * o.ReferenceStep,
+      references[h],
+      self);
     check.GradientStep = h;
-    check.VolumeSize = LargestDimension(scene.Image);
-    check.ImageSize = o.Image;
-    check.MedianMs = 1000.0 * references[h].Seconds;
-    check.Metrics = self;
-    check.HaveMetrics = self.Valid;
-    check.Samples = references[h].Samples;
     records.push_back(check);
     if (o.KeepImages)
     {
@@ -121,20 +139,15 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
     {
       const Reference line = RenderReference(
         bench, scene, o.ReferenceStep, 1.0, vtkRayMarchReferenceRenderer::TRANSFER_FUNCTION, step);
-      Record bound;
-      bound.Kind = "pre-integration-bound";
-      bound.Scene = scene.Name;
-      bound.Mapper = "reference";
-      bound.Series = "exact pre-integration";
+      Record bound = ReferenceRecord("pre-integration-bound",
+        "exact pre-integration",
+        scene,
+        o,
+        step,
+        line,
+        vtkRayMarchImageMetrics::Compare(line.RGB, references[1.0].RGB));
       bound.Compositing = "pre-integrated";
-      bound.StepVoxels = step;
       bound.SampleDistance = step * SmallestSpacing(scene.Image);
-      bound.VolumeSize = LargestDimension(scene.Image);
-      bound.ImageSize = o.Image;
-      bound.MedianMs = 1000.0 * line.Seconds;
-      bound.Metrics = vtkRayMarchImageMetrics::Compare(line.RGB, references[1.0].RGB);
-      bound.HaveMetrics = bound.Metrics.Valid;
-      bound.Samples = line.Samples;
       records.push_back(bound);
       if (o.KeepImages)
       {
