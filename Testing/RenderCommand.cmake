@@ -23,6 +23,41 @@ raymarch_add_exit_tests(RenderCommand raymarch-render render-command 30
     "pre-integration-with-vtk|2|--input,a.mhd,--output,a.png,--mapper,vtk,--pre-integration|--pre-integration needs --mapper raymarch"
     "missing-file|1|--input,no-such-volume.mhd,--output,a.png|cannot read volume 'no-such-volume.mhd'")
 
+# Bad volumes (Testing/write-bad-volumes.py writes them, as a fixture): each gets status 1
+# and a message naming the file and what is wrong, never a crash; good NIfTI files in both
+# byte orders, NIfTI-2 and gzip still render.
+if (NOT Python3_EXECUTABLE)
+  find_package(Python3 COMPONENTS Interpreter)
+endif ()
+if (Python3_EXECUTABLE)
+  set(bad "${raymarch_render_out}/bad-volumes")
+  add_test(NAME RenderCommand.write-bad-volumes
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/write-bad-volumes.py" "${bad}")
+  set_tests_properties(RenderCommand.write-bad-volumes PROPERTIES
+    LABELS "render-command" TIMEOUT 30 FIXTURES_SETUP raymarch_bad_volumes)
+  set(out "--output,${raymarch_render_out}/bad.png,--size,64")
+  set(bad_volume_tests
+    "nifti-datatype|1|--input,${bad}/nifti-datatype.nii,${out}|nifti-datatype.nii': NIfTI header: datatype = 9999 is not a data type"
+    "nifti-bitpix|1|--input,${bad}/nifti-bitpix.nii,${out}|nifti-bitpix.nii': NIfTI header: bitpix = 8 does not match datatype 4 \\(int16: bitpix 16\\)"
+    "nifti-dim|1|--input,${bad}/nifti-dim.nii,${out}|nifti-dim.nii': NIfTI header: dim\\[2\\] = 0"
+    "nifti-vox-offset|1|--input,${bad}/nifti-vox-offset.nii,${out}|nifti-vox-offset.nii': NIfTI header: vox_offset = 100 lies inside the header"
+    "nifti-vox-offset-past-end|1|--input,${bad}/nifti-vox-offset-past-end.nii,${out}|NIfTI header: vox_offset = 1e\\+12 lies past the end of the file"
+    "nifti-gzip-cut|1|--input,${bad}/nifti-gzip-cut.nii.gz,${out}|nifti-gzip-cut.nii.gz': NIfTI header: the header is cut short: .*gzip stream is damaged"
+    "nifti-huge|1|--input,${bad}/nifti-huge.nii,${out}|nifti-huge.nii': NIfTI header: dim 30000 x 30000 x 30000 of int16 asks for 54000000000000 bytes \\(49.1 TiB\\) of voxels after vox_offset 352, the file holds 0 bytes"
+    "nifti-big-endian|0|--input,${bad}/nifti-big-endian.nii,${out}|input: .*8x8x8.*range -256..255.*output: "
+    "nifti2|0|--input,${bad}/nifti2.nii,${out}|input: .*8x8x8.*range 0..63.*output: "
+    "nifti-gzip|0|--input,${bad}/nifti-gzip.nii.gz,${out}|input: .*8x8x8.*range 0..63.*output: ")
+  raymarch_add_exit_tests(RenderCommand.bad-volume raymarch-render render-command 30
+    ${bad_volume_tests})
+  foreach (spec IN LISTS bad_volume_tests)
+    string(REGEX MATCH "^[^|]+" name "${spec}")
+    set_tests_properties(RenderCommand.bad-volume.${name} PROPERTIES
+      FIXTURES_REQUIRED raymarch_bad_volumes)
+  endforeach ()
+else ()
+  message(STATUS "RenderCommand: no Python 3 interpreter, the bad-volume tests are not added")
+endif ()
+
 foreach (flag IN ITEMS skip-empty-space)
   add_test(NAME RenderCommand.${flag}-same-image
     COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:raymarch-render>"

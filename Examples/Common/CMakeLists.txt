@@ -1,6 +1,7 @@
 # raymarch_examples_common: what the example programs share.
 #   raymarchVolumeIO.h  ReadVolume(path, error): .nii/.nii.gz, .mha/.mhd, .vti, .nrrd/.nhdr,
 #                       .dcm or a DICOM folder -> a 1-component vtkImageData.
+#   raymarchNiftiHeader.h CheckNiftiHeader(path): a NIfTI header's fields, before VTK reads it.
 #   raymarchPresets.h   transfer-function presets (ct-bone-skin, grayscale-ramp) and camera
 #                       presets (front, side, top, oblique, inside).
 #   raymarchCommandLine.h what raymarch-render and raymarch-compare share: exit codes,
@@ -9,6 +10,8 @@
 add_library(raymarch_examples_common STATIC
   raymarchCommandLine.cxx
   raymarchCommandLine.h
+  raymarchNiftiHeader.cxx
+  raymarchNiftiHeader.h
   raymarchPresets.cxx
   raymarchPresets.h
   raymarchVolumeIO.cxx
@@ -26,4 +29,5 @@ target_link_libraries(raymarch_examples_common
     VTK::CommonExecutionModel
     VTK::CommonMath
     VTK::IOImage
-    VTK::IOXML)
+    VTK::IOXML
+    VTK::zlib)

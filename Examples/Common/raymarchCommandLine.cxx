@@ -14,6 +14,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <sstream>
 #include <system_error>
 
@@ -104,6 +105,25 @@ std::string Join3(const double v[3])
 {
   std::ostringstream os;
   os << v[0] << " " << v[1] << " " << v[2];
+  return os.str();
+}
+
+std::string DescribeBytes(double bytes)
+{
+  static const char* const units[] = { "KiB", "MiB", "GiB", "TiB", "PiB", "EiB" };
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(0) << bytes << " bytes";
+  if (bytes >= 1024.0)
+  {
+    int unit = 0;
+    double scaled = bytes / 1024.0;
+    while (scaled >= 1024.0 && unit < 5)
+    {
+      scaled /= 1024.0;
+      ++unit;
+    }
+    os << " (" << std::setprecision(1) << scaled << " " << units[unit] << ")";
+  }
   return os.str();
 }
 

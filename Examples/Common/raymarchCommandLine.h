@@ -122,6 +122,10 @@ bool EndsWith(const std::string& text, const std::string& suffix);
 /** "x y z", with the stream's default format. */
 std::string Join3(const double v[3]);
 
+/** A size in bytes, whole, and from 1 KiB on also in the largest binary unit that keeps it
+ * >= 1: "54000000000000 bytes (49.1 TiB)". */
+std::string DescribeBytes(double bytes);
+
 /**
  * With an X11 render window, check that DISPLAY names a display; for a local ":N" display,
  * that its server socket exists (VTK aborts the process when it cannot connect). Throws

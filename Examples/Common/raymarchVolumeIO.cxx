@@ -1,6 +1,7 @@
 #include "raymarchVolumeIO.h"
 
 #include "raymarchCommandLine.h" // EndsWith, Lower, Trim
+#include "raymarchNiftiHeader.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCommand.h>
@@ -354,7 +355,17 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
     }
   }
 
-  // 2. The reader, with its errors caught.
+  // 2. Headers that VTK's readers trust blindly, checked before they read them.
+  if (format == Format::Nifti)
+  {
+    const std::string badHeader = CheckNiftiHeader(path);
+    if (!badHeader.empty())
+    {
+      return Fail(error, where + badHeader);
+    }
+  }
+
+  // 3. The reader, with its errors caught.
   vtkSmartPointer<vtkAlgorithm> reader = MakeReader(format, path);
   vtkNew<ErrorCollector> readerErrors;
   vtkNew<ErrorCollector> pipelineErrors;
@@ -398,7 +409,7 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
     return Fail(error, where + "the " + FormatName(format) + " reader failed");
   }
 
-  // 3. The output: a non-empty image with one scalar component per point.
+  // 4. The output: a non-empty image with one scalar component per point.
   vtkImageData* output = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!output || output->GetNumberOfPoints() <= 0)
   {
