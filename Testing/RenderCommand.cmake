@@ -24,8 +24,8 @@ raymarch_add_exit_tests(RenderCommand raymarch-render render-command 30
     "missing-file|1|--input,no-such-volume.mhd,--output,a.png|cannot read volume 'no-such-volume.mhd'")
 
 # Bad volumes (Testing/write-bad-volumes.py writes them, as a fixture): each gets status 1
-# and a message naming the file and what is wrong, never a crash; good NIfTI files in both
-# byte orders, NIfTI-2 and gzip still render.
+# and a message naming the file and what is wrong, never a crash or an allocation of what a
+# header claims; good NIfTI files in both byte orders, NIfTI-2 and gzip still render.
 if (NOT Python3_EXECUTABLE)
   find_package(Python3 COMPONENTS Interpreter)
 endif ()
@@ -44,6 +44,8 @@ if (Python3_EXECUTABLE)
     "nifti-vox-offset-past-end|1|--input,${bad}/nifti-vox-offset-past-end.nii,${out}|NIfTI header: vox_offset = 1e\\+12 lies past the end of the file"
     "nifti-gzip-cut|1|--input,${bad}/nifti-gzip-cut.nii.gz,${out}|nifti-gzip-cut.nii.gz': NIfTI header: the header is cut short: .*gzip stream is damaged"
     "nifti-huge|1|--input,${bad}/nifti-huge.nii,${out}|nifti-huge.nii': NIfTI header: dim 30000 x 30000 x 30000 of int16 asks for 54000000000000 bytes \\(49.1 TiB\\) of voxels after vox_offset 352, the file holds 0 bytes"
+    "nifti-huge-gzip|1|--input,${bad}/nifti-huge.nii.gz,${out}|nifti-huge.nii.gz': the header asks for 30000 x 30000 x 30000 voxels of short \\(2 bytes, 1 component\\) = 54000000000000 bytes \\(49.1 TiB\\), more than this machine's memory"
+    "meta-huge|1|--input,${bad}/meta-huge.mhd,${out}|meta-huge.mhd': the header asks for 100000 x 100000 x 100000 voxels of short \\(2 bytes, 1 component\\) = 2000000000000000 bytes \\(1.8 PiB\\), more than this machine's memory"
     "nifti-big-endian|0|--input,${bad}/nifti-big-endian.nii,${out}|input: .*8x8x8.*range -256..255.*output: "
     "nifti2|0|--input,${bad}/nifti2.nii,${out}|input: .*8x8x8.*range 0..63.*output: "
     "nifti-gzip|0|--input,${bad}/nifti-gzip.nii.gz,${out}|input: .*8x8x8.*range 0..63.*output: ")

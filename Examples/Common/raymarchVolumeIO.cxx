@@ -1,25 +1,33 @@
 #include "raymarchVolumeIO.h"
 
-#include "raymarchCommandLine.h" // EndsWith, Lower, Trim
+#include "raymarchCommandLine.h" // DescribeBytes, EndsWith, Lower, Trim
 #include "raymarchNiftiHeader.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCommand.h>
 #include <vtkDICOMImageReader.h>
 #include <vtkDataArray.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkExecutive.h>
 #include <vtkImageReader2.h>
+#include <vtkInformation.h>
 #include <vtkMetaImageReader.h>
 #include <vtkNIFTIImageReader.h>
 #include <vtkNew.h>
 #include <vtkNrrdReader.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkXMLImageDataReader.h>
 
+#include <unistd.h> // sysconf
+
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <new>
 #include <sstream>
 #include <system_error>
 
@@ -91,6 +99,68 @@ public:
 
   std::string Message; // the first error
   std::string Warning; // the first warning
+};
+
+/**
+ * A reader whose errors and warnings are collected while it runs, instead of printed: its
+ * own, its executive's, and the warnings some readers (vtkImageReader, under vtkNrrdReader)
+ * send to VTK's output window without naming themselves.
+ */
+class WatchedReader
+{
+public:
+  /** @p dicom: its warnings are ignored (it warns about every file of a folder that is not
+   * DICOM), its errors say that no series could be read. */
+  WatchedReader(vtkAlgorithm* reader, bool dicom)
+    : Dicom(dicom)
+  {
+    reader->AddObserver(vtkCommand::ErrorEvent, this->ReaderErrors);
+    reader->AddObserver(vtkCommand::WarningEvent, this->ReaderErrors);
+    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->PipelineErrors);
+  }
+
+  /** Runs @p step (UpdateInformation, Update); returns its first problem, or "". */
+  template<typename Step>
+  std::string Run(Step step)
+  {
+    vtkOutputWindow* outputWindow = vtkOutputWindow::GetInstance();
+    const unsigned long tag =
+      outputWindow->AddObserver(vtkCommand::WarningEvent, this->GeneralWarnings);
+    try
+    {
+      step();
+    }
+    catch (...)
+    {
+      outputWindow->RemoveObserver(tag);
+      throw;
+    }
+    outputWindow->RemoveObserver(tag);
+    if (!this->ReaderErrors->Message.empty())
+    {
+      return this->Dicom ? "no readable DICOM series (" + this->ReaderErrors->Message + ")"
+                         : this->ReaderErrors->Message;
+    }
+    // The file readers warn when the data is short ("File operation failed"): an error here.
+    const std::string& warning = this->ReaderErrors->Warning.empty()
+      ? this->GeneralWarnings->Warning
+      : this->ReaderErrors->Warning;
+    if (!this->Dicom && !warning.empty())
+    {
+      return warning;
+    }
+    if (!this->PipelineErrors->Message.empty())
+    {
+      return "the reader failed (" + this->PipelineErrors->Message + ")";
+    }
+    return std::string();
+  }
+
+private:
+  bool Dicom;
+  vtkNew<ErrorCollector> ReaderErrors;
+  vtkNew<ErrorCollector> PipelineErrors;
+  vtkNew<ErrorCollector> GeneralWarnings;
 };
 
 enum class Format
@@ -292,6 +362,105 @@ vtkSmartPointer<vtkImageData> Fail(std::string& error, const std::string& messag
   return nullptr;
 }
 
+/**
+ * What a reader's header asks for, from its output information (vtkAlgorithm::
+ * UpdateInformation reads the header only): the voxels, their scalar type and components.
+ */
+struct VolumeRequest
+{
+  long long Dims[3] = { 0, 0, 0 };
+  int ScalarType = -1; // -1: the reader does not say before reading (counted as 1 byte)
+  int Components = 1;
+
+  double Voxels() const
+  {
+    return static_cast<double>(this->Dims[0]) * static_cast<double>(this->Dims[1]) *
+      static_cast<double>(this->Dims[2]);
+  }
+
+  double Bytes() const
+  {
+    const int size = this->ScalarType < 0 ? 1 : vtkAbstractArray::GetDataTypeSize(this->ScalarType);
+    return this->Voxels() * this->Components * size;
+  }
+
+  /** "30000 x 30000 x 30000 voxels of short (2 bytes, 1 component) = N bytes (49.1 TiB)". */
+  std::string Describe() const;
+};
+
+VolumeRequest RequestOf(vtkAlgorithm* reader)
+{
+  VolumeRequest request;
+  vtkInformation* info = reader->GetOutputInformation(0);
+  if (!info || !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    return request;
+  }
+  int extent[6];
+  info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  for (int i = 0; i < 3; ++i)
+  {
+    request.Dims[i] = std::max(0LL, static_cast<long long>(extent[2 * i + 1]) - extent[2 * i] + 1);
+  }
+  vtkInformation* scalars = vtkDataObject::GetActiveFieldInformation(
+    info, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  if (scalars && scalars->Has(vtkDataObject::FIELD_ARRAY_TYPE()))
+  {
+    request.ScalarType = scalars->Get(vtkDataObject::FIELD_ARRAY_TYPE());
+    if (scalars->Has(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS()))
+    {
+      request.Components = std::max(1, scalars->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS()));
+    }
+  }
+  return request;
+}
+
+std::string VolumeRequest::Describe() const
+{
+  std::ostringstream os;
+  os << this->Dims[0] << " x " << this->Dims[1] << " x " << this->Dims[2] << " voxels of ";
+  if (this->ScalarType < 0)
+  {
+    os << "at least 1 byte";
+  }
+  else
+  {
+    os << vtkImageScalarTypeNameMacro(this->ScalarType) << " ("
+       << vtkAbstractArray::GetDataTypeSize(this->ScalarType) << " bytes, " << this->Components
+       << (this->Components == 1 ? " component)" : " components)");
+  }
+  os << " = " << DescribeBytes(this->Bytes());
+  return os.str();
+}
+
+/** The machine's physical memory in bytes (0 when unknown). */
+double PhysicalMemoryBytes()
+{
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long pageSize = ::sysconf(_SC_PAGESIZE);
+  return pages > 0 && pageSize > 0 ? static_cast<double>(pages) * pageSize : 0.0;
+}
+
+/**
+ * An error message when the image the header asks for cannot be held in memory: more bytes
+ * than the machine has (its physical memory), or more voxels than a vtkIdType counts.
+ */
+std::string CheckFitsInMemory(const VolumeRequest& request)
+{
+  const double memory = PhysicalMemoryBytes();
+  const double maxIds = static_cast<double>(std::numeric_limits<vtkIdType>::max());
+  if (request.Voxels() * request.Components > maxIds)
+  {
+    return "the header asks for " + request.Describe() + ", more values than VTK can index";
+  }
+  if (memory > 0.0 && request.Bytes() > memory)
+  {
+    return "the header asks for " + request.Describe() +
+      ", more than this machine's memory: " + DescribeBytes(memory);
+  }
+  return std::string();
+}
+
 } // namespace
 
 const char* ReadVolumeSupportedFormats()
@@ -365,48 +534,44 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
     }
   }
 
-  // 3. The reader, with its errors caught.
+  // 3. The reader, with its errors caught: the header first, then (if it fits) the voxels.
   vtkSmartPointer<vtkAlgorithm> reader = MakeReader(format, path);
-  vtkNew<ErrorCollector> readerErrors;
-  vtkNew<ErrorCollector> pipelineErrors;
-  reader->AddObserver(vtkCommand::ErrorEvent, readerErrors);
-  reader->AddObserver(vtkCommand::WarningEvent, readerErrors);
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, pipelineErrors);
-
+  const bool dicom = format == Format::DicomFile || format == Format::DicomFolder;
+  WatchedReader watched(reader, dicom);
   auto* imageReader = vtkImageReader2::SafeDownCast(reader);
   if (imageReader && !isDirectory && !imageReader->CanReadFile(path.c_str()))
   {
     return Fail(error, where + "not a valid " + FormatName(format) + " file");
   }
-
-  // Some readers (vtkImageReader, under vtkNrrdReader) warn without naming themselves, on
-  // VTK's output window: listen there too while reading.
-  vtkNew<ErrorCollector> generalWarnings;
-  vtkOutputWindow* outputWindow = vtkOutputWindow::GetInstance();
-  const unsigned long tag = outputWindow->AddObserver(vtkCommand::WarningEvent, generalWarnings);
-  reader->Update();
-  outputWindow->RemoveObserver(tag);
-  if (readerErrors->Warning.empty())
+  std::string failure = watched.Run([&] { reader->UpdateInformation(); });
+  const VolumeRequest request = RequestOf(reader);
+  if (failure.empty())
   {
-    readerErrors->Warning = generalWarnings->Warning;
+    failure = CheckFitsInMemory(request);
   }
-  const bool dicom = format == Format::DicomFile || format == Format::DicomFolder;
-  if (!readerErrors->Message.empty())
+  if (failure.empty() && format == Format::Meta)
   {
-    return Fail(error,
-      where +
-        (dicom ? "no readable DICOM series (" + readerErrors->Message + ")"
-               : readerErrors->Message));
+    // MetaIO only prints (and reads zeros) when the raw data is short: check its size.
+    failure = CheckMetaImageDataSize(path, static_cast<unsigned long long>(request.Bytes()));
   }
-  // The file readers warn when the data is short ("File operation failed"): an error here.
-  // The DICOM reader warns about every file of a folder that is not DICOM: ignored.
-  if (!dicom && !readerErrors->Warning.empty())
+  if (failure.empty())
   {
-    return Fail(error, where + readerErrors->Warning);
+    try
+    {
+      failure = watched.Run([&] { reader->Update(); });
+    }
+    catch (const std::bad_alloc&)
+    {
+      failure = "out of memory while reading " + request.Describe();
+    }
   }
-  if (reader->GetErrorCode() != 0 || !pipelineErrors->Message.empty())
+  if (failure.empty() && reader->GetErrorCode() != 0)
   {
-    return Fail(error, where + "the " + FormatName(format) + " reader failed");
+    failure = std::string("the ") + FormatName(format) + " reader failed";
+  }
+  if (!failure.empty())
+  {
+    return Fail(error, where + failure);
   }
 
   // 4. The output: a non-empty image with one scalar component per point.
@@ -436,17 +601,6 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
   if (scalars->GetNumberOfTuples() != output->GetNumberOfPoints())
   {
     return Fail(error, where + "the scalars do not cover every voxel");
-  }
-  if (format == Format::Meta)
-  {
-    // MetaIO only prints (and reads zeros) when the raw data is short: check its size.
-    const std::string shortData = CheckMetaImageDataSize(path,
-      static_cast<unsigned long long>(output->GetNumberOfPoints()) *
-        static_cast<unsigned long long>(scalars->GetDataTypeSize()));
-    if (!shortData.empty())
-    {
-      return Fail(error, where + shortData);
-    }
   }
 
   auto image = vtkSmartPointer<vtkImageData>::New();
