@@ -1,5 +1,5 @@
 # raymarch-render, the README's first command, from the outside: --help, usage errors
-# (status 2), a file it cannot read (status 1), and the options beyond VTK 9.1 on the
+# (status 2), files it cannot read or render (status 1), and the options beyond VTK 9.1 on the
 # cranium CT: --skip-empty-space writes exactly the image without it, --pre-integration
 # renders. Included from Testing/CMakeLists.txt after ParityMatrix.cmake (for
 # RAYMARCH_CRANIUM_CT).
@@ -24,8 +24,9 @@ raymarch_add_exit_tests(RenderCommand raymarch-render render-command 30
     "missing-file|1|--input,no-such-volume.mhd,--output,a.png|cannot read volume 'no-such-volume.mhd'")
 
 # Bad volumes (Testing/write-bad-volumes.py writes them, as a fixture): each gets status 1
-# and a message naming the file and what is wrong, never a crash or an allocation of what a
-# header claims; good NIfTI files in both byte orders, NIfTI-2 and gzip still render.
+# and a message naming the file and what is wrong, never a crash, an allocation of what a
+# header claims, or a black image (a volume thinner than 2 points along an axis); good NIfTI
+# files in both byte orders, NIfTI-2 and gzip, and a 2 x 2 x 2 volume render.
 if (NOT Python3_EXECUTABLE)
   find_package(Python3 COMPONENTS Interpreter)
 endif ()
@@ -46,9 +47,12 @@ if (Python3_EXECUTABLE)
     "nifti-huge|1|--input,${bad}/nifti-huge.nii,${out}|nifti-huge.nii': NIfTI header: dim 30000 x 30000 x 30000 of int16 asks for 54000000000000 bytes \\(49.1 TiB\\) of voxels after vox_offset 352, the file holds 0 bytes"
     "nifti-huge-gzip|1|--input,${bad}/nifti-huge.nii.gz,${out}|nifti-huge.nii.gz': the header asks for 30000 x 30000 x 30000 voxels of short \\(2 bytes, 1 component\\) = 54000000000000 bytes \\(49.1 TiB\\), more than this machine's memory"
     "meta-huge|1|--input,${bad}/meta-huge.mhd,${out}|meta-huge.mhd': the header asks for 100000 x 100000 x 100000 voxels of short \\(2 bytes, 1 component\\) = 2000000000000000 bytes \\(1.8 PiB\\), more than this machine's memory"
+    "single-voxel|1|--input,${bad}/single-voxel.mhd,${out}|single-voxel.mhd': the volume is 1 x 1 x 1 points: rendering needs at least 2 along each axis"
+    "single-slice|1|--input,${bad}/single-slice.mhd,${out}|single-slice.mhd': the volume is 8 x 8 x 1 points"
     "nifti-big-endian|0|--input,${bad}/nifti-big-endian.nii,${out}|input: .*8x8x8.*range -256..255.*output: "
     "nifti2|0|--input,${bad}/nifti2.nii,${out}|input: .*8x8x8.*range 0..63.*output: "
-    "nifti-gzip|0|--input,${bad}/nifti-gzip.nii.gz,${out}|input: .*8x8x8.*range 0..63.*output: ")
+    "nifti-gzip|0|--input,${bad}/nifti-gzip.nii.gz,${out}|input: .*8x8x8.*range 0..63.*output: "
+    "two-cubed|0|--input,${bad}/two-cubed.mhd,${out}|output: ")
   raymarch_add_exit_tests(RenderCommand.bad-volume raymarch-render render-command 30
     ${bad_volume_tests})
   foreach (spec IN LISTS bad_volume_tests)

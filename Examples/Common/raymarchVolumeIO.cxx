@@ -468,6 +468,25 @@ const char* ReadVolumeSupportedFormats()
   return ".nii, .nii.gz, .mha, .mhd, .vti, .nrrd, .nhdr, .dcm, or a DICOM folder";
 }
 
+std::string CheckRenderableExtent(vtkImageData* image)
+{
+  int dims[3] = { 0, 0, 0 };
+  if (image)
+  {
+    image->GetDimensions(dims);
+  }
+  if (dims[0] >= MinRenderablePoints && dims[1] >= MinRenderablePoints &&
+    dims[2] >= MinRenderablePoints)
+  {
+    return std::string();
+  }
+  return "the volume is " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
+    std::to_string(dims[2]) + " points: rendering needs at least " +
+    std::to_string(MinRenderablePoints) +
+    " along each axis (a single point or slice has no extent for a ray to march through; "
+    "vtkGPUVolumeRayCastMapper draws nothing for it either)";
+}
+
 vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error)
 {
   error.clear();

@@ -33,6 +33,17 @@
  */
 vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error);
 
+/**
+ * The fewest points along each axis of a volume that can be rendered: with one point along
+ * an axis (a single point, a line, a slice) the volume's box has no extent there, and a ray
+ * has nothing to march through; vtkGPUVolumeRayCastMapper draws nothing for it either.
+ */
+constexpr int MinRenderablePoints = 2;
+
+/** An empty string when @p image has at least MinRenderablePoints along each axis, else one
+ * line saying its size and the minimum. */
+std::string CheckRenderableExtent(vtkImageData* image);
+
 /** One line listing the accepted forms, for usage texts. */
 const char* ReadVolumeSupportedFormats();
 

@@ -316,6 +316,11 @@ int Run(const Options& options)
   {
     throw RuntimeError(error);
   }
+  const std::string tooThin = CheckRenderableExtent(image);
+  if (!tooThin.empty())
+  {
+    throw RuntimeError("cannot render volume '" + options.Input + "': " + tooThin);
+  }
   int dims[3];
   double spacing[3];
   double range[2];
