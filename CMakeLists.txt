@@ -1,4 +1,5 @@
-# vtkRayMarch: a VTK module with its own GPU ray-marching volume mapper.
+# vtkRayMarch: a VTK module with its own GPU ray-marching volume mapper (RayMarch::Mapper), and
+# the module that validates it (RayMarch::Reference).
 cmake_minimum_required(VERSION 3.16)
 
 # Debian's VTK config needs C enabled (MPI::MPI_C), hence C and CXX.
@@ -25,8 +26,8 @@ option(RAYMARCH_BUILD_EXAMPLES "Build the render, compare and viewer programs" O
 
 # Step 1: find VTK with every module this project uses (the mapper, the tests, the examples).
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem CommonTransforms
-  FiltersSources IOImage IOXML ImagingCore InteractionStyle InteractionWidgets
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc CommonSystem
+  CommonTransforms FiltersSources IOImage IOXML ImagingCore InteractionStyle InteractionWidgets
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 opengl glew)
 
 # Put every program and library of the build tree in one place.
@@ -34,14 +35,18 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
-# Step 2: scan our module description (Mapper/vtk.module).
+# Step 2: scan our two module descriptions: RayMarch::Mapper (the runtime: the mapper) and
+# RayMarch::Reference (validation and demo code: the CPU reference renderer, the phantom,
+# the image metrics, the lab's tissue preset).
 vtk_module_scan(
-  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Mapper/vtk.module"
-  REQUEST_MODULES   RayMarch::Mapper
+  MODULE_FILES
+    "${CMAKE_CURRENT_SOURCE_DIR}/Mapper/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Reference/vtk.module"
+  REQUEST_MODULES   RayMarch::Mapper RayMarch::Reference
   PROVIDES_MODULES  raymarch_modules
   ENABLE_TESTS      OFF)
 
-# Step 3: build it, and export it as the CMake package "RayMarch".
+# Step 3: build them, and export both as targets of the CMake package "RayMarch".
 vtk_module_build(
   MODULES             ${raymarch_modules}
   INSTALL_EXPORT      RayMarch
@@ -53,7 +58,8 @@ vtk_module_build(
   SOVERSION           "1")
 
 # Step 3b: Python wrappers with VTK's own wrapping, as the package "raymarch" beside Debian's
-# vtkmodules (build tree: lib/python3/dist-packages; install: the same under the prefix).
+# vtkmodules (build tree: lib/python3/dist-packages; install: the same under the prefix): one
+# compiled module per VTK module, raymarch.vtkRayMarchMapper and raymarch.vtkRayMarchReference.
 option(RAYMARCH_WRAP_PYTHON "Wrap the module for VTK's Python (needs python3-vtk9, python3-dev)" ON)
 if (RAYMARCH_WRAP_PYTHON)
   if (NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -72,11 +78,12 @@ if (RAYMARCH_WRAP_PYTHON)
     INSTALL_EXPORT      RayMarchPython
     INSTALL_HEADERS     OFF
     BUILD_STATIC        OFF)
-  # Installed, the compiled module finds the library three folders up (lib/).
-  if (TARGET vtkRayMarchMapperPython AND NOT APPLE AND NOT WIN32)
-    set_target_properties(vtkRayMarchMapperPython PROPERTIES
-      INSTALL_RPATH "$ORIGIN/../../..")
-  endif ()
+  # Installed, the compiled modules find the libraries three folders up (lib/).
+  foreach (python_module IN ITEMS vtkRayMarchMapperPython vtkRayMarchReferencePython)
+    if (TARGET ${python_module} AND NOT APPLE AND NOT WIN32)
+      set_target_properties(${python_module} PROPERTIES INSTALL_RPATH "$ORIGIN/../../..")
+    endif ()
+  endforeach ()
   # The package's __init__.py, in the build tree and installed.
   configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Wrapping/Python/raymarch/__init__.py"
     "${CMAKE_BINARY_DIR}/${RAYMARCH_PYTHON_SITE}/raymarch/__init__.py" COPYONLY)

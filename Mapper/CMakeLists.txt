@@ -1,10 +1,25 @@
 # The RayMarch::Mapper module: the mapper, the small classes it is made of, and its GLSL.
+# Only vtkRayMarchVolumeMapper is public (installed, wrapped for Python): it is all a mapper
+# user needs.
 set(classes
-  vtkRayMarchPhantomSource
-  vtkRayMarchTissuePreset
   vtkRayMarchVolumeMapper)
 
-set(nowrap_headers
+# The classes the mapper is made of: private, neither installed nor wrapped. The project's
+# own unit tests and benchmark include their headers from this folder, which
+# vtk_module_add_module puts on the module's build-tree include path (BUILD_INTERFACE only;
+# the installed package's include path has only the public headers), and link their symbols
+# from the module's library (each keeps VTKRAYMARCHMAPPER_EXPORT). No second compilation
+# of them, no object library: the tests check the very code the mapper runs.
+set(private_classes
+  vtkRayMarchNoiseTexture
+  vtkRayMarchOccupancyGrid
+  vtkRayMarchPreIntegrationTable
+  vtkRayMarchRaySetup
+  vtkRayMarchShaderComposer
+  vtkRayMarchTransferFunctionTable
+  vtkRayMarchVolumeTexture)
+
+set(private_headers
   vtkRayMarchFeatureSet.h)
 
 # Every GLSL file under glsl/ becomes a C string (raymarch_<name>.h / .cxx) at build time.
@@ -23,21 +38,8 @@ foreach (glsl_file IN LISTS glsl_files)
   list(APPEND glsl_headers "${glsl_header}")
 endforeach ()
 
-# Plain C++ helpers that VTK's wrappers (Python) cannot and need not reach.
-set(nowrap_classes
-  vtkRayMarchImageMetrics
-  vtkRayMarchNoiseTexture
-  vtkRayMarchOccupancyGrid
-  vtkRayMarchPreIntegrationTable
-  vtkRayMarchRaySetup
-  vtkRayMarchReferenceRenderer
-  vtkRayMarchShaderComposer
-  vtkRayMarchTransferFunctionTable
-  vtkRayMarchVolumeTexture)
-
 vtk_module_add_module(RayMarch::Mapper
   CLASSES         ${classes}
-  NOWRAP_CLASSES  ${nowrap_classes}
-  NOWRAP_HEADERS  ${nowrap_headers}
+  PRIVATE_CLASSES ${private_classes}
   SOURCES         ${glsl_sources}
-  PRIVATE_HEADERS ${glsl_headers})
+  PRIVATE_HEADERS ${private_headers} ${glsl_headers})

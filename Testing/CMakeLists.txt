@@ -17,7 +17,8 @@ set(raymarch_test_output "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 
 # Parity with vtkGPUVolumeRayCastMapper, one ctest per scene.
 add_executable(TestParity Cxx/TestParity.cxx)
-target_link_libraries(TestParity PRIVATE RayMarch::Mapper raymarch_test_utilities
+target_link_libraries(TestParity PRIVATE RayMarch::Mapper RayMarch::Reference
+  raymarch_test_utilities
   VTK::FiltersSources VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS TestParity MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 foreach (scene IN ITEMS phantom trunk-ct inside parallel transformed opaque-actor
@@ -41,14 +42,16 @@ add_executable(RayMarchUnitTests
   Cxx/TestShaderComposer.cxx
   Cxx/TestTransferFunctionTable.cxx
   Cxx/TestVolumeTexture.cxx)
-target_link_libraries(RayMarchUnitTests PRIVATE RayMarch::Mapper GTest::gtest GTest::gtest_main
+target_link_libraries(RayMarchUnitTests PRIVATE RayMarch::Mapper RayMarch::Reference
+  GTest::gtest GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingVolume
   VTK::glew)
 gtest_discover_tests(RayMarchUnitTests PROPERTIES LABELS unit TIMEOUT 60)
 
 # The mapper's behaviour in a real window (needs a display: ctest runs under xvfb-run).
 add_executable(RayMarchRenderTests Cxx/TestMapperBehaviour.cxx)
-target_link_libraries(RayMarchRenderTests PRIVATE RayMarch::Mapper raymarch_test_utilities
+target_link_libraries(RayMarchRenderTests PRIVATE RayMarch::Mapper RayMarch::Reference
+  raymarch_test_utilities
   GTest::gtest GTest::gtest_main VTK::RenderingOpenGL2 VTK::FiltersSources VTK::glew VTK::opengl)
 vtk_module_autoinit(TARGETS RayMarchRenderTests MODULES VTK::RenderingOpenGL2)
 gtest_discover_tests(RayMarchRenderTests TEST_PREFIX "Render." PROPERTIES LABELS render TIMEOUT 120)
@@ -58,6 +61,7 @@ find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format clang-format-14)
 if (CLANG_FORMAT_EXECUTABLE)
   file(GLOB_RECURSE raymarch_cxx_files CONFIGURE_DEPENDS
     "${PROJECT_SOURCE_DIR}/Mapper/*.h" "${PROJECT_SOURCE_DIR}/Mapper/*.cxx"
+    "${PROJECT_SOURCE_DIR}/Reference/*.h" "${PROJECT_SOURCE_DIR}/Reference/*.cxx"
     "${PROJECT_SOURCE_DIR}/Testing/*.h" "${PROJECT_SOURCE_DIR}/Testing/*.cxx"
     "${PROJECT_SOURCE_DIR}/Examples/*.h" "${PROJECT_SOURCE_DIR}/Examples/*.cxx")
   add_test(NAME Style.clang-format
@@ -68,7 +72,8 @@ include(Consumer/ConsumerTest.cmake)
 
 # The lab's features: properties that must hold, and comparisons with VTK where it has them.
 add_executable(RayMarchLabTests Cxx/TestLabFeatures.cxx)
-target_link_libraries(RayMarchLabTests PRIVATE RayMarch::Mapper raymarch_test_utilities
+target_link_libraries(RayMarchLabTests PRIVATE RayMarch::Mapper RayMarch::Reference
+  raymarch_test_utilities
   GTest::gtest GTest::gtest_main VTK::RenderingVolumeOpenGL2 VTK::CommonDataModel)
 vtk_module_autoinit(TARGETS RayMarchLabTests MODULES VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2)
@@ -77,7 +82,8 @@ gtest_discover_tests(RayMarchLabTests TEST_PREFIX "Lab." PROPERTIES LABELS rende
 
 # Regression images of the lab's feature combinations on the trunk CT (baselines looked at).
 add_executable(TestLabGallery Cxx/TestLabGallery.cxx)
-target_link_libraries(TestLabGallery PRIVATE RayMarch::Mapper raymarch_test_utilities
+target_link_libraries(TestLabGallery PRIVATE RayMarch::Mapper RayMarch::Reference
+  raymarch_test_utilities
   VTK::IOImage)
 target_compile_definitions(TestLabGallery PRIVATE
   RAYMARCH_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Baselines")
@@ -92,7 +98,8 @@ endforeach ()
 # Python: the wrapped module from Debian's /usr/bin/python3 with pytest.
 if (RAYMARCH_WRAP_PYTHON)
   add_executable(RenderPythonScene Cxx/RenderPythonScene.cxx)
-  target_link_libraries(RenderPythonScene PRIVATE RayMarch::Mapper raymarch_test_utilities)
+  target_link_libraries(RenderPythonScene PRIVATE RayMarch::Mapper RayMarch::Reference
+    raymarch_test_utilities)
   vtk_module_autoinit(TARGETS RenderPythonScene MODULES VTK::RenderingOpenGL2)
   add_test(NAME Python.raymarch
     COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider

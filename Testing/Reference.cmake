@@ -4,7 +4,7 @@
 # Testing/CMakeLists.txt.
 include(GoogleTest)
 add_executable(RayMarchReferenceTests Cxx/TestReferenceRenderer.cxx)
-target_link_libraries(RayMarchReferenceTests PRIVATE RayMarch::Mapper GTest::gtest
+target_link_libraries(RayMarchReferenceTests PRIVATE RayMarch::Reference GTest::gtest
   GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::RenderingCore
   VTK::RenderingVolume)
 # (A list value would be split by gtest_discover_tests; LABELS given twice adds both, as

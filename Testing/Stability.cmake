@@ -30,7 +30,8 @@ foreach (index RANGE 0 ${raymarch_stability_last} 2)
   list(GET raymarch_stability_families ${timeout_index} timeout)
   set(target RayMarchStability${family})
   add_executable(${target} Cxx/TestStability${family}.cxx)
-  target_link_libraries(${target} PRIVATE RayMarch::Mapper raymarch_test_utilities
+  target_link_libraries(${target} PRIVATE RayMarch::Mapper RayMarch::Reference
+    raymarch_test_utilities
     GTest::gtest GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore
     VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::glew
     VTK::opengl)

@@ -27,6 +27,7 @@ target_link_libraries(raymarch-benchmark
   PRIVATE
     raymarch_examples_common
     RayMarch::Mapper
+    RayMarch::Reference
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::IOImage

@@ -7,6 +7,7 @@ target_link_libraries(raymarch-compare
   PRIVATE
     raymarch_examples_common
     RayMarch::Mapper
+    RayMarch::Reference
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::FiltersSources

@@ -66,6 +66,7 @@ target_link_libraries(raymarch-viewer
     raymarch_examples_common
     raymarch_imgui
     RayMarch::Mapper
+    RayMarch::Reference
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::CommonTransforms

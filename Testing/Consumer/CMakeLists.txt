@@ -1,5 +1,5 @@
 # A tiny outside project that uses an *installed* vtkRayMarch, the way a user would:
-#   find_package(VTK ...) then find_package(RayMarch REQUIRED), link RayMarch::Mapper,
+#   find_package(VTK ...) then find_package(RayMarch REQUIRED), link RayMarch::Mapper (only),
 #   vtk_module_autoinit. Configured, built and run by the Consumer.* ctest tests
 #   (Testing/Consumer/ConsumerTest.cmake) against a fresh `cmake --install` of the project.
 cmake_minimum_required(VERSION 3.16)
@@ -36,6 +36,23 @@ if (RAYMARCH_CONSUMER_EXPECTED_PREFIX)
     endif ()
   endforeach ()
 endif ()
+
+# The package gives both modules' targets; the mapper's include path has its public header
+# and none of the private ones (the classes the mapper is made of are not installed).
+if (NOT TARGET RayMarch::Reference)
+  message(FATAL_ERROR "find_package(RayMarch) did not give the target RayMarch::Reference")
+endif ()
+get_target_property(raymarch_include_dirs RayMarch::Mapper INTERFACE_INCLUDE_DIRECTORIES)
+foreach (header IN ITEMS vtkRayMarchVolumeMapper.h vtkRayMarchRaySetup.h)
+  unset(raymarch_header CACHE)
+  find_file(raymarch_header NAMES ${header} PATHS ${raymarch_include_dirs} NO_DEFAULT_PATH)
+  if (header STREQUAL "vtkRayMarchVolumeMapper.h" AND NOT raymarch_header)
+    message(FATAL_ERROR "${header} is not in RayMarch::Mapper's include path")
+  elseif (NOT header STREQUAL "vtkRayMarchVolumeMapper.h" AND raymarch_header)
+    message(FATAL_ERROR "the private header ${header} is installed: ${raymarch_header}")
+  endif ()
+  unset(raymarch_header CACHE)
+endforeach ()
 
 add_executable(raymarch-consumer consumer.cxx)
 # One place for the program with every generator (the genex keeps multi-config generators

@@ -5,12 +5,13 @@
 #   -DRAYMARCH_PREFIX=<install prefix; removed first, so no file of an earlier run remains>
 #   -DRAYMARCH_LIBRARY=<the built library, $<TARGET_FILE:RayMarch::Mapper>>
 #   -DRAYMARCH_LIBRARY_NAME=<its file name, $<TARGET_FILE_NAME:RayMarch::Mapper>>
+#   -DRAYMARCH_REFERENCE_LIBRARY_NAME=<$<TARGET_FILE_NAME:RayMarch::Reference>>
 #   -DRAYMARCH_LIBDIR=<CMAKE_INSTALL_LIBDIR>  -DRAYMARCH_INCLUDEDIR=<CMAKE_INSTALL_INCLUDEDIR>
 #   -DRAYMARCH_CONFIG=<$<CONFIG>, may be empty>
 cmake_minimum_required(VERSION 3.16)
 
 foreach (var IN ITEMS RAYMARCH_BUILD_DIR RAYMARCH_PREFIX RAYMARCH_LIBRARY RAYMARCH_LIBRARY_NAME
-    RAYMARCH_LIBDIR RAYMARCH_INCLUDEDIR)
+    RAYMARCH_REFERENCE_LIBRARY_NAME RAYMARCH_LIBDIR RAYMARCH_INCLUDEDIR)
   if (NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
     message(FATAL_ERROR "InstallForConsumer.cmake: ${var} is not set")
   endif ()
@@ -46,11 +47,21 @@ set(expected
   "${cmake_dir}/RayMarchConfigVersion.cmake"
   "${cmake_dir}/RayMarch-targets.cmake"
   "${cmake_dir}/RayMarch-vtk-module-properties.cmake"
-  "${include_dir}/vtkRayMarchMapperModule.h"
-  "${include_dir}/vtkRayMarchVolumeMapper.h"
-  "${include_dir}/vtkRayMarchPhantomSource.h"
-  "${include_dir}/vtkRayMarchImageMetrics.h"
-  "${RAYMARCH_PREFIX}/${RAYMARCH_LIBDIR}/${RAYMARCH_LIBRARY_NAME}")
+  "${RAYMARCH_PREFIX}/${RAYMARCH_LIBDIR}/${RAYMARCH_LIBRARY_NAME}"
+  "${RAYMARCH_PREFIX}/${RAYMARCH_LIBDIR}/${RAYMARCH_REFERENCE_LIBRARY_NAME}")
+# The headers, exactly: RayMarch::Mapper's public one and RayMarch::Reference's. The classes
+# the mapper is made of (vtkRayMarchRaySetup, vtkRayMarchVolumeTexture, ...) are private.
+set(expected_headers
+  vtkRayMarchImageMetrics.h
+  vtkRayMarchMapperModule.h
+  vtkRayMarchPhantomSource.h
+  vtkRayMarchReferenceModule.h
+  vtkRayMarchReferenceRenderer.h
+  vtkRayMarchTissuePreset.h
+  vtkRayMarchVolumeMapper.h)
+foreach (header IN LISTS expected_headers)
+  list(APPEND expected "${include_dir}/${header}")
+endforeach ()
 set(missing)
 foreach (file IN LISTS expected)
   if (EXISTS "${file}")
@@ -62,6 +73,13 @@ endforeach ()
 if (missing)
   string(REPLACE ";" "\n  " missing "${missing}")
   message(FATAL_ERROR "The install tree lacks:\n  ${missing}")
+endif ()
+file(GLOB_RECURSE installed_headers RELATIVE "${include_dir}" "${include_dir}/*")
+list(REMOVE_ITEM installed_headers ${expected_headers})
+if (installed_headers)
+  string(REPLACE ";" "\n  " installed_headers "${installed_headers}")
+  message(FATAL_ERROR "Headers a mapper user does not need are installed in ${include_dir}:\n  "
+    "${installed_headers}")
 endif ()
 
 message(STATUS "RayMarch package installed in ${RAYMARCH_PREFIX}")

@@ -1,13 +1,13 @@
 // raymarch-consumer: renders one frame with an installed vtkRayMarchVolumeMapper and checks
 // that the mapper drew something. Exit 0 only if it did; the measurements are printed.
 //
-// The scene: the analytic phantom (48^3, unsigned short) in front of a black background, in
-// an off-screen 128x128 window, camera reset on the volume. The body fills the middle of
-// the view and the corners of the frame look past the volume's box, so with a working
-// mapper: the centre pixel is lit, the four corners stay black, and well over 5% of the
-// pixels are lit. With a mapper that draws nothing the frame is all black and every check
-// fails.
-#include "vtkRayMarchPhantomSource.h"
+// It links RayMarch::Mapper only (what a mapper user links), so the volume is made here: a
+// ball (48^3, unsigned short), densest at its centre, zero outside radius 0.4 of the box, in
+// front of a black background, in an off-screen 128x128 window, camera reset on the volume.
+// The ball fills the middle of the view and the corners of the frame look past the volume's
+// box, so with a working mapper: the centre pixel is lit, the four corners stay black, and
+// well over 5% of the pixels are lit. With a mapper that draws nothing the frame is all
+// black and every check fails.
 #include "vtkRayMarchVolumeMapper.h"
 
 #include "vtkColorTransferFunction.h"
@@ -17,12 +17,16 @@
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedShortArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -36,6 +40,36 @@ bool IsLit(const unsigned char* rgb)
 {
   return rgb[0] > LitThreshold || rgb[1] > LitThreshold || rgb[2] > LitThreshold;
 }
+
+/// n^3 points, spacing 1; with r the distance to the centre in units of the box's edge,
+/// value = MaxValue (1 - r / 0.4) inside r = 0.4, 0 outside.
+constexpr double MaxValue = 4000.0;
+
+vtkSmartPointer<vtkImageData> MakeBall(int n)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  vtkNew<vtkUnsignedShortArray> values;
+  values->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
+  vtkIdType id = 0;
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const double x = static_cast<double>(i) / (n - 1) - 0.5;
+        const double y = static_cast<double>(j) / (n - 1) - 0.5;
+        const double z = static_cast<double>(k) / (n - 1) - 0.5;
+        const double r = std::sqrt(x * x + y * y + z * z);
+        values->SetValue(
+          id++, static_cast<unsigned short>(MaxValue * std::max(0.0, 1.0 - r / 0.4)));
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
 }
 
 int main()
@@ -43,15 +77,10 @@ int main()
   constexpr int size = 128;
   constexpr int n = 48;
 
-  vtkNew<vtkRayMarchPhantomSource> source;
-  source->SetDimensions(n, n, n);
-  source->SetOutputScalarType(VTK_UNSIGNED_SHORT);
-  source->Update();
-  double range[2];
-  vtkRayMarchPhantomSource::GetScalarRange(VTK_UNSIGNED_SHORT, range);
-  auto s = [&](double d) { return range[0] + d * (range[1] - range[0]); };
+  vtkSmartPointer<vtkImageData> ball = MakeBall(n);
+  auto s = [](double d) { return d * MaxValue; };
 
-  // Tissue faint red, muscle green, bone white; air fully transparent.
+  // The ball's rim faint red, its middle green, its core white; outside fully transparent.
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(s(0.0), 0.0, 0.0, 0.0);
   color->AddRGBPoint(s(0.15), 0.9, 0.4, 0.3);
@@ -71,7 +100,7 @@ int main()
   property->ShadeOff();
 
   vtkNew<vtkRayMarchVolumeMapper> mapper;
-  mapper->SetInputConnection(source->GetOutputPort());
+  mapper->SetInputData(ball);
   mapper->SetSampleDistance(0.5);
   mapper->SetMaximumNumberOfSamples(0);
 
@@ -146,7 +175,7 @@ int main()
 
   const bool ok = litFraction > 0.05 && IsLit(centre) && cornersBlack;
   std::printf("%s\n",
-    ok ? "PASS: the installed mapper drew the phantom"
+    ok ? "PASS: the installed mapper drew the ball"
        : "FAIL: the installed mapper did not draw the expected frame");
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

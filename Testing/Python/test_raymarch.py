@@ -1,5 +1,6 @@
 """vtkRayMarch from VTK's Python: import, every public setting, a rendered frame that equals
-the C++ render of the same scene, and wrong argument types raising TypeError.
+the C++ render of the same scene, wrong argument types raising TypeError, and the reference
+renderer's result against the analytic answer.
 
 Run by ctest (label "python") with Debian's /usr/bin/python3 and PYTHONPATH set to the build
 tree's lib/python3/dist-packages; RAYMARCH_CPP_SCENE names the C++ renderer of the scene.
@@ -15,6 +16,7 @@ from vtkmodules.vtkCommonCore import vtkFloatArray
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPlane
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkRenderingCore import (
+    vtkCamera,
     vtkColorTransferFunction,
     vtkRenderer,
     vtkRenderWindow,
@@ -25,14 +27,28 @@ from vtkmodules.vtkRenderingCore import (
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 
 import raymarch
-from raymarch import vtkRayMarchPhantomSource, vtkRayMarchTissuePreset, vtkRayMarchVolumeMapper
+from raymarch import (
+    vtkRayMarchPhantomSource,
+    vtkRayMarchReferenceRenderer,
+    vtkRayMarchTissuePreset,
+    vtkRayMarchVolumeMapper,
+)
 
 
 def test_import_and_class_names():
     assert vtkRayMarchVolumeMapper().GetClassName() == "vtkRayMarchVolumeMapper"
     assert vtkRayMarchVolumeMapper().IsA("vtkVolumeMapper")
     assert vtkRayMarchPhantomSource().IsA("vtkImageAlgorithm")
-    assert set(raymarch.__all__) >= {"vtkRayMarchVolumeMapper", "vtkRayMarchPhantomSource"}
+    assert vtkRayMarchReferenceRenderer().IsA("vtkObject")
+    assert set(raymarch.__all__) >= {
+        "vtkRayMarchVolumeMapper",
+        "vtkRayMarchPhantomSource",
+        "vtkRayMarchReferenceRenderer",
+        "vtkRayMarchTissuePreset",
+    }
+    # Two compiled modules: the mapper's and the validation module's.
+    assert vtkRayMarchVolumeMapper.__module__ == "raymarch.vtkRayMarchMapper"
+    assert vtkRayMarchReferenceRenderer.__module__ == "raymarch.vtkRayMarchReference"
 
 
 # Every public setting of the mapper with a value to set and the value to read back.
@@ -167,6 +183,53 @@ def test_python_render_equals_cpp_render():
     assert len(cpp) == len(ours)
     largest = max(abs(a - b) for a, b in zip(cpp, ours))
     assert largest == 0, "largest difference %d" % largest
+
+
+def test_reference_renderer_result_is_the_analytic_answer():
+    """A constant medium of opacity a per unit distance, seen through 8 units of it (a 9^3
+    block, spacing 1, parallel camera along z): every pixel's alpha is 1 - (1 - a)^8 and its
+    premultiplied white colour the same; the 8-bit image rounds that over black."""
+    a = 0.1
+    block = vtkImageData()
+    block.SetDimensions(9, 9, 9)
+    values = vtkFloatArray()
+    values.SetNumberOfTuples(9 * 9 * 9)
+    values.Fill(100.0)
+    block.GetPointData().SetScalars(values)
+    opacity = vtkPiecewiseFunction()
+    opacity.AddPoint(0.0, a)
+    opacity.AddPoint(200.0, a)
+    color = vtkColorTransferFunction()
+    color.AddRGBPoint(0.0, 1.0, 1.0, 1.0)
+    color.AddRGBPoint(200.0, 1.0, 1.0, 1.0)
+    prop = vtkVolumeProperty()
+    prop.SetColor(color)
+    prop.SetScalarOpacity(opacity)
+    camera = vtkCamera()
+    camera.ParallelProjectionOn()
+    camera.SetPosition(4.0, 4.0, 100.0)
+    camera.SetFocalPoint(4.0, 4.0, 4.0)
+    camera.SetViewUp(0.0, 1.0, 0.0)
+    camera.SetParallelScale(2.0)  # the view spans x, y in [2, 6]: every ray crosses the block
+    camera.SetClippingRange(1.0, 200.0)
+
+    reference = vtkRayMarchReferenceRenderer()
+    reference.SetInputData(block)
+    reference.SetProperty(prop)
+    reference.SetCamera(camera)
+    reference.SetImageSize(8, 8)
+    assert reference.Render()
+
+    expected = 1.0 - (1.0 - a) ** 8
+    rgba = reference.GetRGBAImage()
+    assert rgba.GetDimensions() == (8, 8, 1)
+    scalars = rgba.GetPointData().GetScalars()
+    assert scalars.GetNumberOfComponents() == 4
+    for pixel in range(64):
+        for c in range(4):
+            assert abs(scalars.GetComponent(pixel, c) - expected) < 1e-6
+    rgb = pixels(reference.GetRGBImage())
+    assert rgb == [int(expected * 255.0 + 0.5)] * (3 * 64)
 
 
 EXAMPLE = os.path.join(os.path.dirname(__file__), "..", "..", "Examples", "Python", "render_ct.py")

@@ -1,4 +1,4 @@
-"""vtkRayMarch for VTK's Python: a GPU ray-marching volume mapper.
+"""vtkRayMarch for VTK's Python: a GPU ray-marching volume mapper, and what validates it.
 
     from vtkmodules.vtkRenderingVolume import vtkVolume
     from raymarch import vtkRayMarchVolumeMapper
@@ -6,21 +6,30 @@
     mapper = vtkRayMarchVolumeMapper()       # instead of vtkGPUVolumeRayCastMapper
     mapper.SetSampleDistance(0.5)
 
-The classes come from the compiled module raymarch.vtkRayMarchMapper, made by VTK's own
-wrapping (vtk_module_wrap_python); it needs Debian's VTK bindings (python3-vtk9).
+The classes come from two compiled modules made by VTK's own wrapping
+(vtk_module_wrap_python), one per VTK module: raymarch.vtkRayMarchMapper (the mapper) and
+raymarch.vtkRayMarchReference (the CPU reference renderer, the analytic phantom, the lab's
+tissue preset). They need Debian's VTK bindings (python3-vtk9).
 """
-# The VTK modules the mapper's classes derive from must be imported first.
+# The VTK modules the classes derive from, or take as arguments, must be imported first.
 import vtkmodules.vtkCommonCore  # noqa: F401
 import vtkmodules.vtkCommonDataModel  # noqa: F401
 import vtkmodules.vtkCommonExecutionModel  # noqa: F401
+import vtkmodules.vtkCommonMath  # noqa: F401
 import vtkmodules.vtkRenderingCore  # noqa: F401
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window factory)
 import vtkmodules.vtkRenderingVolume  # noqa: F401
 
-from .vtkRayMarchMapper import (  # noqa: F401
+from .vtkRayMarchMapper import vtkRayMarchVolumeMapper  # noqa: F401
+from .vtkRayMarchReference import (  # noqa: F401
     vtkRayMarchPhantomSource,
+    vtkRayMarchReferenceRenderer,
     vtkRayMarchTissuePreset,
-    vtkRayMarchVolumeMapper,
 )
 
-__all__ = ["vtkRayMarchPhantomSource", "vtkRayMarchTissuePreset", "vtkRayMarchVolumeMapper"]
+__all__ = [
+    "vtkRayMarchPhantomSource",
+    "vtkRayMarchReferenceRenderer",
+    "vtkRayMarchTissuePreset",
+    "vtkRayMarchVolumeMapper",
+]

@@ -75,8 +75,7 @@
 #define vtkRayMarchReferenceRenderer_h
 
 #include "vtkObject.h"
-#include "vtkRayMarchMapperModule.h" // for export macro
-#include "vtkSmartPointer.h"         // for vtkSmartPointer
+#include "vtkRayMarchReferenceModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
@@ -87,7 +86,7 @@ class vtkMatrix4x4;
 class vtkPlaneCollection;
 class vtkVolumeProperty;
 
-class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchReferenceRenderer : public vtkObject
+class VTKRAYMARCHREFERENCE_EXPORT vtkRayMarchReferenceRenderer : public vtkObject
 {
 public:
   static vtkRayMarchReferenceRenderer* New();
@@ -283,11 +282,13 @@ public:
    * The last Render()'s result: premultiplied RGBA, 4 floats a pixel, rows bottom to top
    * (GetRGBA), the same as a 4-component float vtkImageData (GetRGBAImage), and as an 8-bit
    * RGB vtkImageData composited over Background (GetRGBImage), for vtkRayMarchImageMetrics.
-   * Empty before the first successful Render().
+   * Empty before the first successful Render(). The images belong to the renderer (hold
+   * them in a vtkSmartPointer to keep them); each Render() makes new ones, so an image taken
+   * earlier keeps the earlier result. Python reaches the result through the two images.
    */
   const std::vector<float>& GetRGBA() const;
-  vtkSmartPointer<vtkImageData> GetRGBAImage() const;
-  vtkSmartPointer<vtkImageData> GetRGBImage() const;
+  vtkImageData* GetRGBAImage();
+  vtkImageData* GetRGBImage();
   ///@}
 
   /**

@@ -19,14 +19,14 @@
 #ifndef vtkRayMarchImageMetrics_h
 #define vtkRayMarchImageMetrics_h
 
-#include "vtkRayMarchMapperModule.h" // for export macro
-#include "vtkSmartPointer.h"         // for vtkSmartPointer
+#include "vtkRayMarchReferenceModule.h" // for export macro
+#include "vtkSmartPointer.h"            // for vtkSmartPointer
 
 #include <string> // for std::string
 
 class vtkImageData;
 
-class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchImageMetrics
+class VTKRAYMARCHREFERENCE_EXPORT vtkRayMarchImageMetrics
 {
 public:
   struct Result

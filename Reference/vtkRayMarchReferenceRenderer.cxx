@@ -17,6 +17,7 @@
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
@@ -254,11 +255,12 @@ public:
   std::vector<std::array<double, 4>> IsoRGBA; // colour and opacity at each iso value
   Classifier Master;
 
-  // The last image.
+  // The last image, and its two vtkImageData views (made on first request after a Render()).
   int Width = 0, Height = 0;
   std::vector<float> RGBA;
   std::vector<double> Lengths;
   double SampleCount = 0.0;
+  vtkSmartPointer<vtkImageData> RGBAImage, RGBImage;
 
   void CopyVolume(vtkImageData* image, vtkDataArray* scalars);
   void BuildSkipFlags();
@@ -1395,6 +1397,8 @@ bool vtkRayMarchReferenceRenderer::Render()
   in.Width = width;
   in.Height = height;
   in.RGBA.assign(4 * static_cast<size_t>(width) * height, 0.0f);
+  in.RGBAImage = nullptr;
+  in.RGBImage = nullptr;
   in.Lengths.assign(static_cast<size_t>(width) * height, 0.0);
 
   vtkSMPThreadLocal<std::shared_ptr<Classifier>> classifiers;
@@ -1488,10 +1492,15 @@ bool vtkRayMarchReferenceRenderer::TraceRay(const double p0[3],
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkImageData> vtkRayMarchReferenceRenderer::GetRGBAImage() const
+vtkImageData* vtkRayMarchReferenceRenderer::GetRGBAImage()
 {
-  const vtkInternals& in = *this->Internals;
+  vtkInternals& in = *this->Internals;
+  if (in.RGBAImage)
+  {
+    return in.RGBAImage;
+  }
   auto image = vtkSmartPointer<vtkImageData>::New();
+  in.RGBAImage = image;
   if (in.RGBA.empty())
   {
     return image;
@@ -1507,10 +1516,15 @@ vtkSmartPointer<vtkImageData> vtkRayMarchReferenceRenderer::GetRGBAImage() const
 }
 
 //------------------------------------------------------------------------------
-vtkSmartPointer<vtkImageData> vtkRayMarchReferenceRenderer::GetRGBImage() const
+vtkImageData* vtkRayMarchReferenceRenderer::GetRGBImage()
 {
-  const vtkInternals& in = *this->Internals;
+  vtkInternals& in = *this->Internals;
+  if (in.RGBImage)
+  {
+    return in.RGBImage;
+  }
   auto image = vtkSmartPointer<vtkImageData>::New();
+  in.RGBImage = image;
   if (in.RGBA.empty())
   {
     return image;

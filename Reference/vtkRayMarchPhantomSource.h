@@ -36,11 +36,11 @@
 #define vtkRayMarchPhantomSource_h
 
 #include "vtkImageAlgorithm.h"
-#include "vtkRayMarchMapperModule.h" // for export macro
+#include "vtkRayMarchReferenceModule.h" // for export macro
 
 class vtkVolumeProperty;
 
-class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchPhantomSource : public vtkImageAlgorithm
+class VTKRAYMARCHREFERENCE_EXPORT vtkRayMarchPhantomSource : public vtkImageAlgorithm
 {
 public:
   static vtkRayMarchPhantomSource* New();

@@ -22,13 +22,13 @@
 #define vtkRayMarchTissuePreset_h
 
 #include "vtkObject.h"
-#include "vtkRayMarchMapperModule.h" // for export macro
-#include "vtkSmartPointer.h"         // for vtkSmartPointer
+#include "vtkRayMarchReferenceModule.h" // for export macro
+#include "vtkSmartPointer.h"            // for vtkSmartPointer
 
 class vtkFloatArray;
 class vtkVolumeProperty;
 
-class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchTissuePreset : public vtkObject
+class VTKRAYMARCHREFERENCE_EXPORT vtkRayMarchTissuePreset : public vtkObject
 {
 public:
   static vtkRayMarchTissuePreset* New();
