@@ -53,14 +53,30 @@ add_executable(raymarch-viewer
   raymarch-viewer.cxx
   ViewerApp.cxx
   ViewerApp.h
+  ViewerFrameCache.cxx
+  ViewerFrameCache.h
+  ViewerFrames.cxx
   ViewerImGui.cxx
   ViewerImGui.h
   ViewerLoader.cxx
   ViewerLoader.h
   ViewerPanel.cxx
+  ViewerPanel.h
+  ViewerScene.cxx
+  ViewerScene.h
   ViewerScript.cxx
   ViewerScript.h
-  ViewerSettings.h)
+  ViewerScriptChecks.cxx
+  ViewerScriptImages.cxx
+  ViewerScriptImages.h
+  ViewerScriptInput.cxx
+  ViewerScriptX11.cxx
+  ViewerSettings.h
+  ViewerState.h
+  ViewerStateTable.cxx
+  ViewerStateTable.h
+  ViewerVolumeWriter.cxx
+  ViewerVolumeWriter.h)
 target_link_libraries(raymarch-viewer
   PRIVATE
     raymarch_examples_common

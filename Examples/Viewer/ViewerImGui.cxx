@@ -335,14 +335,30 @@ void ViewerImGui::HandleEvent(unsigned long event)
   {
     return;
   }
+  const bool key = event == vtkCommand::KeyPressEvent || event == vtkCommand::KeyReleaseEvent ||
+    event == vtkCommand::CharEvent;
+  const Reaction reaction = key ? this->HandleKey(event) : this->HandleMouse(event);
+  if (reaction.Capture)
+  {
+    this->EventCommand->SetAbortFlag(1);
+    this->CapturedEvents++;
+  }
+  if (reaction.Render && this->RequestRender)
+  {
+    this->RequestRender();
+  }
+}
+
+ViewerImGui::Reaction ViewerImGui::HandleMouse(unsigned long event)
+{
   ImGuiIO& io = ImGui::GetIO();
-  bool capture = false;
-  bool render = false;
+  Reaction reaction;
+  bool& capture = reaction.Capture;
+  bool& render = reaction.Render;
   const bool vtkDragging = this->ButtonOwner[0] == OwnedByVtk ||
     this->ButtonOwner[1] == OwnedByVtk || this->ButtonOwner[2] == OwnedByVtk;
   const bool imguiDragging = this->ButtonOwner[0] == OwnedByImGui ||
     this->ButtonOwner[1] == OwnedByImGui || this->ButtonOwner[2] == OwnedByImGui;
-
   switch (event)
   {
     case vtkCommand::MouseMoveEvent:
@@ -412,6 +428,29 @@ void ViewerImGui::HandleEvent(unsigned long event)
       }
       break;
 
+    case vtkCommand::LeaveEvent:
+      if (!imguiDragging)
+      {
+        io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+        this->Frame();
+        render = this->FrameHash != this->DrawnHash;
+      }
+      break;
+
+    default:
+      break;
+  }
+  return reaction;
+}
+
+ViewerImGui::Reaction ViewerImGui::HandleKey(unsigned long event)
+{
+  ImGuiIO& io = ImGui::GetIO();
+  Reaction reaction;
+  bool& capture = reaction.Capture;
+  bool& render = reaction.Render;
+  switch (event)
+  {
     case vtkCommand::KeyPressEvent:
     case vtkCommand::KeyReleaseEvent:
     {
@@ -444,28 +483,10 @@ void ViewerImGui::HandleEvent(unsigned long event)
       }
       break;
 
-    case vtkCommand::LeaveEvent:
-      if (!imguiDragging)
-      {
-        io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
-        this->Frame();
-        render = this->FrameHash != this->DrawnHash;
-      }
-      break;
-
     default:
       break;
   }
-
-  if (capture)
-  {
-    this->EventCommand->SetAbortFlag(1);
-    this->CapturedEvents++;
-  }
-  if (render && this->RequestRender)
-  {
-    this->RequestRender();
-  }
+  return reaction;
 }
 
 void ViewerImGui::Draw()

@@ -86,8 +86,16 @@ private:
   static void OnEvent(vtkObject* caller, unsigned long event, void* clientData, void* callData);
   static void OnRelease(vtkObject* caller, unsigned long event, void* clientData, void*);
   static void OnOverlayEnd(vtkObject* caller, unsigned long event, void* clientData, void*);
+  /** What an event does: ImGui takes it (its abort flag), and the picture changes. */
+  struct Reaction
+  {
+    bool Capture = false;
+    bool Render = false;
+  };
   void FrameOnce();
   void HandleEvent(unsigned long event);
+  Reaction HandleMouse(unsigned long event);
+  Reaction HandleKey(unsigned long event);
   void UpdateMousePosition();
   void UpdateModifiers();
   void Draw();

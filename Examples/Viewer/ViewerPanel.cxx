@@ -1,16 +1,12 @@
-// The lab's control panel: ViewerApp's Dear ImGui widgets (one frame of them per call).
-//
-// The layout is fixed, so that a scripted session can click at known places and a screenshot
-// can be compared with a baseline: the window sits at (0, 0), PanelWidth wide and as high as
-// the render window, with ImGui's default font (ProggyClean, 13 px) and style; nothing is
-// loaded from or saved to imgui.ini. Each widget's rectangle is recorded under its label
-// (Track), for the scripts' "click LABEL" and for masking the texts that change every run.
+#include "ViewerPanel.h"
 
-#include "ViewerApp.h"
+#include "ViewerScene.h"
 
 #include "raymarchPresets.h"
 
 #include <vtkCamera.h>
+#include <vtkImageData.h>
+#include <vtkRenderer.h>
 
 #include <imgui.h>
 
@@ -65,7 +61,43 @@ double Length3(const double v[3])
 
 } // namespace
 
-void ViewerApp::Track(const std::string& key, bool dynamic)
+ViewerPanel::ViewerPanel(ViewerSettings& settings,
+  ViewerScene& scene,
+  const ViewerVolume& volume,
+  ViewerStatus& status,
+  const ViewerFrameStats& stats)
+  : Settings(settings)
+  , Scene(scene)
+  , Volume(volume)
+  , Status(status)
+  , Stats(stats)
+{
+}
+
+void ViewerPanel::SetPath(const std::string& path)
+{
+  std::snprintf(this->PathBuffer, sizeof(this->PathBuffer), "%s", path.c_str());
+}
+
+bool ViewerPanel::TakeOpenRequest()
+{
+  const bool requested = this->OpenRequested;
+  this->OpenRequested = false;
+  return requested;
+}
+
+bool ViewerPanel::GetItemRect(const std::string& label, std::array<float, 4>& rect) const
+{
+  auto it = this->Items.find(label);
+  if (it == this->Items.end())
+  {
+    return false;
+  }
+  rect = it->second;
+  return true;
+}
+
+void ViewerPanel::Track(const std::string& key, bool dynamic)
 {
   const ImVec2 a = ImGui::GetItemRectMin();
   const ImVec2 b = ImGui::GetItemRectMax();
@@ -76,7 +108,7 @@ void ViewerApp::Track(const std::string& key, bool dynamic)
   }
 }
 
-void ViewerApp::TrackField(const std::string& key)
+void ViewerPanel::TrackField(const std::string& key)
 {
   // A slider's or a drag's frame (ImGui writes the label to its right, where a click does
   // nothing): the item width that was in force, from the item's left edge.
@@ -85,25 +117,34 @@ void ViewerApp::TrackField(const std::string& key)
   this->Items[key] = { a.x, a.y, ImGui::CalcItemWidth(), b.y - a.y };
 }
 
-void ViewerApp::BuildPanel()
+void ViewerPanel::Build()
 {
   this->Items.clear();
-  ViewerSettings& s = this->Settings;
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
-  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(PanelWidth), io.DisplaySize.y));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(ViewerScene::PanelWidth), io.DisplaySize.y));
   ImGui::Begin("raymarch-viewer: lab panel",
     nullptr,
     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
   ImGui::PushItemWidth(150.0f);
+  this->BuildFileSection();
+  this->BuildMapperSection();
+  this->BuildEntities();
+  ImGui::PopItemWidth();
+  ImGui::End();
+  this->BuildViewLabels();
+}
 
+void ViewerPanel::BuildFileSection()
+{
   // The volume, the file field, the progress, the status.
-  ImGui::TextUnformatted(this->Image ? this->VolumeLabel.c_str() : "no volume");
+  const bool image = this->Volume.Image != nullptr;
+  ImGui::TextUnformatted(image ? this->Volume.Label.c_str() : "no volume");
   Track("volume");
-  if (this->Image)
+  if (image)
   {
-    ImGui::TextDisabled("%s", this->VolumeInfo.c_str());
+    ImGui::TextDisabled("%s", this->Volume.Info.c_str());
   }
   ImGui::SetNextItemWidth(-56.0f);
   if (ImGui::InputTextWithHint("##path",
@@ -121,30 +162,36 @@ void ViewerApp::BuildPanel()
     this->OpenRequested = true;
   }
   Track("Open");
-  if (this->Progress >= 0.0)
+  const ViewerStatus& status = this->Status;
+  if (status.Progress >= 0.0)
   {
     char overlay[32];
-    std::snprintf(overlay, sizeof(overlay), "%.0f%%", 100.0 * this->Progress);
-    ImGui::ProgressBar(static_cast<float>(this->Progress), ImVec2(-1.0f, 0.0f), overlay);
+    std::snprintf(overlay, sizeof(overlay), "%.0f%%", 100.0 * status.Progress);
+    ImGui::ProgressBar(static_cast<float>(status.Progress), ImVec2(-1.0f, 0.0f), overlay);
     Track("progress");
-    ImGui::TextWrapped("%s", this->LoadStage.c_str());
+    ImGui::TextWrapped("%s", status.LoadStage.c_str());
     Track("stage");
   }
-  if (!this->Status.empty())
+  if (!status.Text.empty())
   {
-    if (this->StatusIsError)
+    if (status.IsError)
     {
       ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.42f, 0.35f, 1.0f));
     }
-    ImGui::TextWrapped("%s", this->Status.c_str());
-    if (this->StatusIsError)
+    ImGui::TextWrapped("%s", status.Text.c_str());
+    if (status.IsError)
     {
       ImGui::PopStyleColor();
     }
-    Track("status", !this->StatusIsError); // "read in 12 ms" changes from run to run
+    Track("status", !status.IsError); // "read in 12 ms" changes from run to run
   }
+}
 
+void ViewerPanel::BuildMapperSection()
+{
   // Which mapper draws, and how long a frame takes.
+  ViewerSettings& s = this->Settings;
+  const ViewerFrameStats& stats = this->Stats;
   ImGui::Separator();
   ImGui::TextUnformatted("Mapper");
   int mode = static_cast<int>(s.Mode);
@@ -161,31 +208,34 @@ void ViewerApp::BuildPanel()
   s.Mode = static_cast<MapperMode>(mode);
   if (s.Mode == MapperMode::Difference)
   {
-    ImGui::Text("Frame %.1f ms (ours %.1f, VTK %.1f)", this->FrameMs, this->OurMs, this->VtkMs);
+    ImGui::Text("Frame %.1f ms (ours %.1f, VTK %.1f)", stats.FrameMs, stats.OurMs, stats.VtkMs);
     Track("frame-time", true);
-    if (this->Difference.Valid)
+    if (stats.Difference.Valid)
     {
       ImGui::TextWrapped("PSNR %.1f dB, max %d, %.1f%% within 2/255",
-        this->Difference.PSNR,
-        this->Difference.MaxDifference,
-        100.0 * this->Difference.Within2);
+        stats.Difference.PSNR,
+        stats.Difference.MaxDifference,
+        100.0 * stats.Difference.Within2);
       Track("metrics");
     }
   }
   else
   {
     ImGui::Text("Frame %.1f ms (%.1f fps)",
-      this->FrameMs,
-      this->FrameMs > 0.0 ? 1000.0 / this->FrameMs : 0.0);
+      stats.FrameMs,
+      stats.FrameMs > 0.0 ? 1000.0 / stats.FrameMs : 0.0);
     Track("frame-time", true);
     if (ImGui::IsItemHovered())
     {
       ImGui::SetTooltip("the last frame that drew the scene (GPU work included);\n"
                         "a frame where only the panel changed: %.1f ms",
-        this->PanelMs);
+        stats.PanelMs);
     }
   }
+}
 
+void ViewerPanel::BuildEntities()
+{
   // The scene's nodes, and the selected one's inspector.
   ImGui::Separator();
   ImGui::TextUnformatted("Entities");
@@ -196,80 +246,93 @@ void ViewerApp::BuildPanel()
     {
       ImGui::SameLine(140.0f);
     }
-    if (ImGui::Selectable(entities[i], this->Entity == i, 0, ImVec2(125.0f, 0.0f)))
+    if (ImGui::Selectable(
+          entities[i], static_cast<int>(this->Settings.Entity) == i, 0, ImVec2(125.0f, 0.0f)))
     {
-      this->Entity = i;
+      this->Settings.Entity = static_cast<ViewerEntity>(i);
     }
     Track(entities[i]);
   }
   ImGui::Separator();
-  switch (this->Entity)
+  switch (this->Settings.Entity)
   {
-    case 1:
+    case ViewerEntity::Camera:
       this->BuildCameraPanel();
       break;
-    case 2:
-    case 3:
-      this->BuildPlanePanel(this->Entity - 2);
+    case ViewerEntity::Plane1:
+      this->BuildPlanePanel(0);
+      break;
+    case ViewerEntity::Plane2:
+      this->BuildPlanePanel(1);
       break;
     default:
       this->BuildVolumePanel();
       break;
   }
-  ImGui::PopItemWidth();
-  ImGui::End();
-  this->BuildViewLabels();
 }
 
-void ViewerApp::BuildVolumePanel()
+void ViewerPanel::BuildVolumePanel()
 {
-  ViewerSettings& s = this->Settings;
-  if (!this->Image)
+  if (!this->Volume.Image)
   {
     ImGui::TextDisabled("Open a volume first.");
     return;
   }
+  double bounds[6];
+  this->Volume.Image->GetBounds(bounds);
+  const double size =
+    std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4], 1e-6 });
+  this->BuildTransform(size);
+  this->BuildMaterial();
+  this->BuildBeyondVtk();
+  this->BuildClipping();
+}
+
+void ViewerPanel::BuildTransform(double size)
+{
+  ViewerSettings& s = this->Settings;
+  const bool transformOpen = ImGui::TreeNode("Transform");
+  Track("Transform");
+  if (!transformOpen)
+  {
+    return;
+  }
+  ImGui::DragScalarN("Translate",
+    ImGuiDataType_Double,
+    s.Translate,
+    3,
+    static_cast<float>(size / 200.0),
+    nullptr,
+    nullptr,
+    "%.1f");
+  TrackField("Translate");
+  const double angle[2] = { -180.0, 180.0 };
+  ImGui::DragScalarN(
+    "Rotate", ImGuiDataType_Double, s.Rotate, 3, 0.5f, &angle[0], &angle[1], "%.0f");
+  TrackField("Rotate");
+  const double scale[2] = { 0.05, 20.0 };
+  ImGui::DragScalarN(
+    "Scale", ImGuiDataType_Double, s.Scale, 3, 0.005f, &scale[0], &scale[1], "%.2f");
+  TrackField("Scale");
+  if (ImGui::Button("Reset transform"))
+  {
+    std::fill(s.Translate, s.Translate + 3, 0.0);
+    std::fill(s.Rotate, s.Rotate + 3, 0.0);
+    std::fill(s.Scale, s.Scale + 3, 1.0);
+  }
+  Track("Reset transform");
+  ImGui::TreePop();
+}
+
+void ViewerPanel::BuildMaterial()
+{
+  ViewerSettings& s = this->Settings;
   double spacing[3];
-  this->Image->GetSpacing(spacing);
+  this->Volume.Image->GetSpacing(spacing);
   const double smallest =
     std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
   const double largest =
     std::max({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
-  double bounds[6];
-  this->Image->GetBounds(bounds);
-  const double size =
-    std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4], 1e-6 });
-
-  const bool transformOpen = ImGui::TreeNode("Transform");
-  Track("Transform");
-  if (transformOpen)
-  {
-    ImGui::DragScalarN("Translate",
-      ImGuiDataType_Double,
-      s.Translate,
-      3,
-      static_cast<float>(size / 200.0),
-      nullptr,
-      nullptr,
-      "%.1f");
-    TrackField("Translate");
-    const double angle[2] = { -180.0, 180.0 };
-    ImGui::DragScalarN(
-      "Rotate", ImGuiDataType_Double, s.Rotate, 3, 0.5f, &angle[0], &angle[1], "%.0f");
-    TrackField("Rotate");
-    const double scale[2] = { 0.05, 20.0 };
-    ImGui::DragScalarN(
-      "Scale", ImGuiDataType_Double, s.Scale, 3, 0.005f, &scale[0], &scale[1], "%.2f");
-    TrackField("Scale");
-    if (ImGui::Button("Reset transform"))
-    {
-      std::fill(s.Translate, s.Translate + 3, 0.0);
-      std::fill(s.Rotate, s.Rotate + 3, 0.0);
-      std::fill(s.Scale, s.Scale + 3, 1.0);
-    }
-    Track("Reset transform");
-    ImGui::TreePop();
-  }
 
   ImGui::TextUnformatted("Material");
   ImGui::Checkbox("Threshold", &s.Threshold);
@@ -337,6 +400,11 @@ void ViewerApp::BuildVolumePanel()
   ImGui::DragInt(
     "Max samples", &s.MaxSamples, 10.0f, 0, 1 << 20, s.MaxSamples == 0 ? "as needed" : "%d");
   TrackField("Max samples");
+}
+
+void ViewerPanel::BuildBeyondVtk()
+{
+  ViewerSettings& s = this->Settings;
   ImGui::Checkbox("Skip empty space", &s.EmptySpaceSkipping);
   Track("Skip empty space");
   OursOnly("leaps the transparent 8^3 blocks at both ends of each ray: the same image, sooner");
@@ -347,7 +415,11 @@ void ViewerApp::BuildVolumePanel()
   ImGui::SliderInt("Hit refinement", &s.RefinementSteps, 0, 8);
   TrackField("Hit refinement");
   OursOnly("bisections of each isosurface hit (threshold on): within step / 2^(n + 1)");
+}
 
+void ViewerPanel::BuildClipping()
+{
+  ViewerSettings& s = this->Settings;
   ImGui::Checkbox("Clipping", &s.Clipping);
   Track("Clipping");
   int wedge = s.Wedge ? 1 : 0;
@@ -365,10 +437,10 @@ void ViewerApp::BuildVolumePanel()
   OursOnly("place the planes as VTK 9.1 does (up to half a voxel off at the faces)");
 }
 
-void ViewerApp::BuildCameraPanel()
+void ViewerPanel::BuildCameraPanel()
 {
-  vtkCamera* camera = this->Left->GetActiveCamera();
-  const double size = this->SceneSize();
+  vtkCamera* camera = this->Scene.GetCamera();
+  const double size = this->Scene.SceneSize();
   bool moved = false;
 
   int parallel = camera->GetParallelProjection() ? 1 : 0;
@@ -382,7 +454,19 @@ void ViewerApp::BuildCameraPanel()
     camera->SetParallelProjection(parallel);
     moved = true;
   }
+  moved |= this->BuildCameraPlacement(size);
+  moved |= this->BuildClippingRange(size);
+  this->BuildCameraPresets();
+  if (moved && this->Settings.AutoClippingRange)
+  {
+    this->Scene.GetView()->ResetCameraClippingRange();
+  }
+}
 
+bool ViewerPanel::BuildCameraPlacement(double size)
+{
+  vtkCamera* camera = this->Scene.GetCamera();
+  bool moved = false;
   double position[3];
   camera->GetPosition(position);
   if (ImGui::DragScalarN("Position",
@@ -415,7 +499,7 @@ void ViewerApp::BuildCameraPanel()
     moved = true;
   }
   TrackField("Focal point");
-  if (!parallel)
+  if (!camera->GetParallelProjection())
   {
     double angle = camera->GetViewAngle();
     const double range[2] = { 1.0, 150.0 };
@@ -442,11 +526,14 @@ void ViewerApp::BuildCameraPanel()
     }
     TrackField("Parallel scale");
   }
+  return moved;
+}
 
-  if (ImGui::Checkbox("Auto near/far", &this->AutoClippingRange) && this->AutoClippingRange)
-  {
-    moved = true;
-  }
+bool ViewerPanel::BuildClippingRange(double size)
+{
+  vtkCamera* camera = this->Scene.GetCamera();
+  bool& automatic = this->Settings.AutoClippingRange;
+  const bool moved = ImGui::Checkbox("Auto near/far", &automatic) && automatic;
   Track("Auto near/far");
   double clip[2];
   camera->GetClippingRange(clip);
@@ -470,10 +557,14 @@ void ViewerApp::BuildCameraPanel()
   TrackField("Far");
   if (clipEdited)
   {
-    this->AutoClippingRange = false; // the style would reset them at the next rotation
+    automatic = false; // the style would reset them at the next rotation
     camera->SetClippingRange(clip[0], std::max(clip[1], clip[0] * 1.0001));
   }
+  return moved;
+}
 
+void ViewerPanel::BuildCameraPresets()
+{
   ImGui::TextUnformatted("Presets");
   const std::vector<std::string> presets = CameraPresetNames();
   for (size_t i = 0; i < presets.size(); ++i)
@@ -484,28 +575,28 @@ void ViewerApp::BuildCameraPanel()
     }
     if (ImGui::Button(presets[i].c_str(), ImVec2(86.0f, 0.0f)))
     {
-      this->ApplyCameraPreset(presets[i]);
+      std::string error;
+      if (!this->Scene.ApplyCameraPreset(presets[i], error))
+      {
+        this->Status.Set(error, true);
+      }
     }
     Track("camera:" + presets[i]);
   }
-  if (moved && this->AutoClippingRange)
-  {
-    this->Left->ResetCameraClippingRange();
-  }
 }
 
-void ViewerApp::BuildPlanePanel(int index)
+void ViewerPanel::BuildPlanePanel(int index)
 {
   ViewerSettings& s = this->Settings;
   ViewerPlane& plane = s.Planes[index];
   const std::string prefix = "plane" + std::to_string(index + 1) + "/";
-  if (!this->Image)
+  if (!this->Volume.Image)
   {
     ImGui::TextDisabled("Open a volume first.");
     return;
   }
   ImGui::PushID(index);
-  const double size = this->SceneSize();
+  const double size = this->Scene.SceneSize();
 
   ImGui::Checkbox("Clipping", &s.Clipping);
   Track(prefix + "Clipping");
@@ -562,7 +653,7 @@ void ViewerApp::BuildPlanePanel(int index)
   }
   if (ImGui::Button("Reset both planes"))
   {
-    this->ResetPlanes();
+    this->Scene.ResetPlanes();
   }
   Track(prefix + "Reset both planes");
   ImGui::TextDisabled(
@@ -571,9 +662,9 @@ void ViewerApp::BuildPlanePanel(int index)
   ImGui::PopID();
 }
 
-void ViewerApp::BuildViewLabels()
+void ViewerPanel::BuildViewLabels()
 {
-  const std::array<int, 4> view = this->GetViewRect();
+  const std::array<int, 4> view = this->Scene.GetViewRect();
   ImDrawList* draw = ImGui::GetForegroundDrawList();
   const ImU32 color = IM_COL32(255, 255, 255, 200);
   const float x = static_cast<float>(view[0]) + 8.0f;
@@ -593,7 +684,7 @@ void ViewerApp::BuildViewLabels()
       draw->AddText(ImVec2(x, 6.0f), color, "ours: vtkRayMarchVolumeMapper");
       break;
   }
-  if (!this->Image)
+  if (!this->Volume.Image)
   {
     draw->AddText(
       ImVec2(x, static_cast<float>(view[3]) * 0.5f), color, "no volume: open one in the panel");

@@ -2,9 +2,9 @@
  * @file ViewerSettings.h
  * @brief What the viewer's panel edits: the mapper mode and the volume's transform and material.
  *
- * Plain values, no VTK objects: the panel writes them, ViewerApp::ApplySettings() pushes them
- * to the mappers, the volume property, the vtkVolume props and the clipping planes. The camera
- * is not copied here: the panel edits the vtkCamera itself.
+ * Plain values, no VTK objects: ViewerPanel writes them, ViewerScene::Apply() pushes them to
+ * the mappers, the volume property, the vtkVolume props and the clipping planes. The camera is
+ * not copied here: the panel edits the vtkCamera itself.
  */
 #ifndef ViewerSettings_h
 #define ViewerSettings_h
@@ -35,9 +35,20 @@ struct ViewerPlane
   double Normal[3] = { 1.0, 0.0, 0.0 };
 };
 
+/** The panel's entities: the selected one's inspector is shown. */
+enum class ViewerEntity
+{
+  Volume = 0,
+  Camera = 1,
+  Plane1 = 2, ///< the selected plane also draws its (faint) polygon in the view
+  Plane2 = 3
+};
+
 struct ViewerSettings
 {
   MapperMode Mode = MapperMode::Ours;
+  ViewerEntity Entity = ViewerEntity::Volume;
+  bool AutoClippingRange = true; ///< the camera's near and far follow the volume
 
   // The volume's model transform (vtkVolume position, orientation in degrees, scale), about
   // the centre of the data's bounds.

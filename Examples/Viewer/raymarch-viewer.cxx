@@ -4,6 +4,7 @@
 // Exit codes: 0 success, 1 runtime error (display, script failure, screenshot), 2 usage error.
 
 #include "ViewerApp.h"
+#include "ViewerScript.h"
 
 #include "raymarchCommandLine.h"
 #include "raymarchPresets.h"
@@ -184,17 +185,46 @@ ViewerOptions ParseArguments(int argc, char* argv[])
   return options;
 }
 
+/**
+ * Open the window on the volume, then run the script, write the screenshot, or (with
+ * neither) hand the window to the user. Returns the exit status.
+ */
+int RunViewer(const ViewerOptions& options)
+{
+  ViewerApp app;
+  if (!app.Start(options))
+  {
+    return 1;
+  }
+  const bool loaded = app.GetVolume().Image != nullptr;
+  int status = 0;
+  if (!options.Script.empty())
+  {
+    ViewerScript script(app);
+    status = script.RunFile(options.Script);
+  }
+  if (!options.Screenshot.empty())
+  {
+    if (!app.WriteScreenshot(options.Screenshot))
+    {
+      status = 1;
+    }
+    if (!loaded && options.Script.empty())
+    {
+      status = 1; // a screenshot of nothing: the volume did not load
+    }
+  }
+  if (options.Script.empty() && options.Screenshot.empty())
+  {
+    app.GetInteractor()->Start();
+  }
+  return status;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
 {
   return RunProgram(
-    Program,
-    [&] { return ParseArguments(argc, argv); },
-    PrintUsage,
-    [](const ViewerOptions& options)
-    {
-      ViewerApp app;
-      return app.Run(options);
-    });
+    Program, [&] { return ParseArguments(argc, argv); }, PrintUsage, RunViewer);
 }

@@ -1,0 +1,205 @@
+#include "ViewerStateTable.h"
+
+#include "ViewerApp.h"
+
+#include "raymarchCommandLine.h"
+
+#include <vtkCamera.h>
+#include <vtkPlaneCollection.h>
+
+#include <sstream>
+
+namespace
+{
+
+/** A value as a default std::ostream writes it. */
+template<typename T>
+std::string Text(const T& value)
+{
+  std::ostringstream os;
+  os << value;
+  return os.str();
+}
+
+std::string Flag(bool on)
+{
+  return on ? "1" : "0";
+}
+
+const char* ModeName(MapperMode mode)
+{
+  switch (mode)
+  {
+    case MapperMode::Vtk:
+      return "vtk";
+    case MapperMode::SideBySide:
+      return "side";
+    case MapperMode::Difference:
+      return "difference";
+    default:
+      return "ours";
+  }
+}
+
+const char* PresetName(TissuePreset preset)
+{
+  switch (preset)
+  {
+    case TissuePreset::LabTissue:
+      return "lab-tissue";
+    case TissuePreset::Grayscale:
+      return "grayscale";
+    default:
+      return "ct-bone-skin";
+  }
+}
+
+const char* EntityName(ViewerEntity entity)
+{
+  const char* names[] = { "volume", "camera", "plane1", "plane2" };
+  return names[static_cast<int>(entity)];
+}
+
+/** Whether our mapper's last fragment shader holds @p declaration (a feature's code). */
+bool ShaderHas(ViewerApp& app, const char* declaration)
+{
+  const char* source = app.GetScene().GetOurMapper()->GetLastFragmentShaderSource();
+  const std::string text = source ? source : "";
+  return text.find(declaration) != std::string::npos;
+}
+
+} // namespace
+
+ViewerStateTable::ViewerStateTable(ViewerApp& app)
+{
+  this->AddSettings(app);
+  this->AddPlanes(app);
+  this->AddCamera(app);
+  this->AddVolumeAndStatus(app);
+  this->AddFrames(app);
+}
+
+bool ViewerStateTable::Get(const std::string& key, std::string& value) const
+{
+  auto it = this->Getters.find(key);
+  if (it == this->Getters.end())
+  {
+    return false;
+  }
+  value = it->second();
+  return true;
+}
+
+void ViewerStateTable::AddSettings(ViewerApp& app)
+{
+  const ViewerSettings& s = app.GetSettings();
+  std::map<std::string, Getter>& g = this->Getters;
+  g["mapper"] = [&s] { return std::string(ModeName(s.Mode)); };
+  g["jitter"] = [&s] { return Flag(s.Jitter); };
+  g["noise"] = [&s]
+  { return std::string(s.Noise == vtkRayMarchVolumeMapper::WHITE_NOISE ? "white" : "blue"); };
+  g["threshold"] = [&s] { return Flag(s.Threshold); };
+  g["threshold.value"] = [&s] { return Text(s.ThresholdValue); };
+  g["iso.model"] = [&s] { return std::string(s.LabIsoSurface ? "lab" : "vtk"); };
+  g["step"] = [&s] { return Text(s.Step); };
+  g["h"] = [&s] { return Text(s.GradientStep); };
+  g["tf"] = [&s] { return Flag(s.TransferFunction); };
+  g["preset"] = [&s] { return std::string(PresetName(s.Preset)); };
+  g["shade"] = [&s] { return Flag(s.Shade); };
+  g["skipping"] = [&s] { return Flag(s.EmptySpaceSkipping); };
+  g["preintegration"] = [&s] { return Flag(s.PreIntegration); };
+  g["refinement"] = [&s] { return Text(s.RefinementSteps); };
+  g["shader.skipping"] = [&app] { return Flag(ShaderHas(app, "uniform sampler3D in_occupancy")); };
+  g["shader.preintegration"] = [&app]
+  { return Flag(ShaderHas(app, "uniform sampler2D in_preIntegrated")); };
+  g["clipping"] = [&s] { return Flag(s.Clipping); };
+  g["clip.mode"] = [&s] { return std::string(s.Wedge ? "wedge" : "planes"); };
+  g["clip.planes"] = [&app]
+  { return Text(app.GetScene().GetOurMapper()->GetClippingPlanes()->GetNumberOfItems()); };
+  g["translate"] = [&s] { return Join3(s.Translate); };
+  g["rotate"] = [&s] { return Join3(s.Rotate); };
+  g["scale"] = [&s] { return Join3(s.Scale); };
+  g["entity"] = [&s] { return std::string(EntityName(s.Entity)); };
+}
+
+void ViewerStateTable::AddPlanes(ViewerApp& app)
+{
+  std::map<std::string, Getter>& g = this->Getters;
+  for (int i = 0; i < 2; ++i)
+  {
+    const ViewerPlane& plane = app.GetSettings().Planes[i];
+    const std::string prefix = "plane" + std::to_string(i + 1) + ".";
+    g[prefix + "origin"] = [&plane] { return Join3(plane.Origin); };
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      g[prefix + "origin." + std::string(1, static_cast<char>('x' + axis))] = [&plane, axis]
+      { return Text(plane.Origin[axis]); };
+    }
+    g[prefix + "normal"] = [&plane] { return Join3(plane.Normal); };
+    g[prefix + "offset"] = [&plane] // where the plane cuts along its normal
+    {
+      return Text(plane.Origin[0] * plane.Normal[0] + plane.Origin[1] * plane.Normal[1] +
+        plane.Origin[2] * plane.Normal[2]);
+    };
+    g[prefix + "enabled"] = [&plane] { return Flag(plane.Enabled); };
+    g[prefix + "widget"] = [&app, i] { return Flag(app.GetScene().IsWidgetShown(i)); };
+  }
+}
+
+void ViewerStateTable::AddCamera(ViewerApp& app)
+{
+  std::map<std::string, Getter>& g = this->Getters;
+  ViewerScene& scene = app.GetScene();
+  g["camera.parallel"] = [&scene] { return Flag(scene.GetCamera()->GetParallelProjection() != 0); };
+  g["camera.position"] = [&scene] { return Join3(scene.GetCamera()->GetPosition()); };
+  g["camera.focal"] = [&scene] { return Join3(scene.GetCamera()->GetFocalPoint()); };
+  g["camera.fov"] = [&scene] { return Text(scene.GetCamera()->GetViewAngle()); };
+  g["camera.near"] = [&scene] { return Text(scene.GetCamera()->GetClippingRange()[0]); };
+  g["camera.far"] = [&scene] { return Text(scene.GetCamera()->GetClippingRange()[1]); };
+  const ViewerSettings& s = app.GetSettings();
+  g["camera.auto"] = [&s] { return Flag(s.AutoClippingRange); };
+}
+
+void ViewerStateTable::AddVolumeAndStatus(ViewerApp& app)
+{
+  std::map<std::string, Getter>& g = this->Getters;
+  const ViewerVolume& volume = app.GetVolume();
+  g["volume.loaded"] = [&volume] { return Flag(volume.Image != nullptr); };
+  g["volume.label"] = [&volume] { return volume.Label; };
+  g["volume.path"] = [&volume] { return volume.Path; };
+  g["volume.dims"] = [&volume]
+  {
+    int dims[3] = { 0, 0, 0 };
+    if (volume.Image)
+    {
+      volume.Image->GetDimensions(dims);
+    }
+    return Text(dims[0]) + " " + Text(dims[1]) + " " + Text(dims[2]);
+  };
+  g["uploaded.ours"] = [&volume] { return Flag(volume.UploadedOurs); };
+  g["uploaded.vtk"] = [&volume] { return Flag(volume.UploadedVtk); };
+  const ViewerStatus& status = app.GetStatus();
+  g["status"] = [&status] { return status.Text; };
+  g["status.error"] = [&status] { return Flag(status.IsError); };
+  g["progress.events"] = [&status] { return Text(status.ProgressEvents); };
+  g["progress.reported"] = [&status] { return Flag(status.ReaderReportsProgress); };
+}
+
+void ViewerStateTable::AddFrames(ViewerApp& app)
+{
+  std::map<std::string, Getter>& g = this->Getters;
+  const ViewerFrameStats& stats = app.GetFrameStats();
+  g["frames.full"] = [&stats] { return Text(stats.FullFrames); };
+  g["frames.panel"] = [&stats] { return Text(stats.PanelFrames); };
+  g["frame.ms"] = [&stats] { return Text(stats.FrameMs); };
+  g["panel.ms"] = [&stats] { return Text(stats.PanelMs); };
+  g["difference.psnr"] = [&stats] { return Text(stats.Difference.PSNR); };
+  g["difference.max"] = [&stats] { return Text(stats.Difference.MaxDifference); };
+  g["difference.within2"] = [&stats] { return Text(stats.Difference.Within2); };
+  g["imgui.captured"] = [&app] { return Text(app.GetCapturedEventCount()); };
+  g["window.size"] = [&app]
+  {
+    const int* size = app.GetWindow()->GetSize();
+    return Text(size[0]) + " " + Text(size[1]);
+  };
+}
