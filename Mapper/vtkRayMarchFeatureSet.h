@@ -18,6 +18,15 @@
 
 struct vtkRayMarchFeatureSet
 {
+  /// How the clipping planes cut.
+  enum class ClipKind
+  {
+    None,      ///< no clipping planes
+    Planes,    ///< VTK's planes, placed exactly: each shortens the ray's interval
+    PlanesVTK, ///< VTK's planes placed as VTK 9.1 places them (VTKCompatibleClipping)
+    Wedge      ///< the lab's two-plane wedge, tested per sample
+  };
+
   enum class BlendKind
   {
     Composite,     ///< classify and composite every sample
@@ -31,12 +40,9 @@ struct vtkRayMarchFeatureSet
   bool OpacityCorrected = true;
   /// First sample offset by a noise texture instead of one whole step.
   bool Jitter = false;
-  /// Number of VTK clipping planes (0 to 8) that shorten each ray.
+  ClipKind Clip = ClipKind::None;
+  /// Number of VTK clipping planes (1 to 8) for Planes and PlanesVTK; 0 otherwise.
   int ClippingPlanes = 0;
-  /// Clip as VTK 9.1 does, step by step (vtkRayMarchVolumeMapper::VTKCompatibleClipping).
-  bool VTKClipping = false;
-  /// The lab's two-plane wedge, tested per sample.
-  bool Wedge = false;
   /// Rays stop at opaque geometry already in the depth buffer.
   bool OpaqueDepth = true;
   BlendKind Blend = BlendKind::Composite;
@@ -59,9 +65,8 @@ struct vtkRayMarchFeatureSet
     return std::tie(this->TransferFunction,
       this->OpacityCorrected,
       this->Jitter,
+      this->Clip,
       this->ClippingPlanes,
-      this->VTKClipping,
-      this->Wedge,
       this->OpaqueDepth,
       this->Blend,
       this->IsoValues,

@@ -4,6 +4,7 @@
 #include "vtkImageData.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
+#include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -258,4 +259,20 @@ void vtkRayMarchNoiseTexture::ReleaseGraphicsResources(vtkWindow* window)
   {
     this->Texture->ReleaseGraphicsResources(window);
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchNoiseTexture::Bind(vtkShaderProgram* program, double rotation) const
+{
+  this->Texture->Activate();
+  program->SetUniformi("in_noiseTexture", this->Texture->GetTextureUnit());
+  const float size[2] = { static_cast<float>(this->Width), static_cast<float>(this->Height) };
+  program->SetUniform2f("in_noiseSize", size);
+  program->SetUniformf("in_jitterRotation", static_cast<float>(rotation));
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchNoiseTexture::Unbind() const
+{
+  this->Texture->Deactivate();
 }

@@ -25,6 +25,7 @@
 
 class vtkImageData;
 class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -67,6 +68,13 @@ public:
   bool Update(vtkOpenGLRenderWindow* window, int kind, vtkImageData* userImage, std::string& error);
 
   vtkTextureObject* GetTexture() const;
+
+  /**
+   * Activate the noise and set in_noiseTexture, in_noiseSize and in_jitterRotation (the
+   * Cranley-Patterson rotation of the offsets, jitter_noise.glsl).
+   */
+  void Bind(vtkShaderProgram* program, double rotation) const;
+  void Unbind() const;
   int GetWidth() const { return this->Width; }
   int GetHeight() const { return this->Height; }
 

@@ -4,6 +4,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkSMPTools.h"
+#include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -176,4 +177,22 @@ void vtkRayMarchOccupancyGrid::ReleaseGraphicsResources(vtkWindow* window)
     this->Texture->ReleaseGraphicsResources(window);
   }
   this->BuiltVersion = -1;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchOccupancyGrid::Bind(vtkShaderProgram* program, const int dims[3]) const
+{
+  this->Texture->Activate();
+  program->SetUniformi("in_occupancy", this->Texture->GetTextureUnit());
+  const float size[3] = {
+    static_cast<float>(dims[0]), static_cast<float>(dims[1]), static_cast<float>(dims[2])
+  };
+  program->SetUniform3f("in_volumeSize", size);
+  program->SetUniformf("in_blockSize", static_cast<float>(BlockSize));
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchOccupancyGrid::Unbind() const
+{
+  this->Texture->Deactivate();
 }

@@ -25,6 +25,7 @@
 
 class vtkDataArray;
 class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -66,6 +67,13 @@ public:
     long version);
 
   vtkTextureObject* GetTexture() const;
+
+  /**
+   * Activate the occupancy and set in_occupancy, in_volumeSize (the volume's points per
+   * axis, `dims`) and in_blockSize (skip_blocks.glsl).
+   */
+  void Bind(vtkShaderProgram* program, const int dims[3]) const;
+  void Unbind() const;
   const std::array<int, 3>& GetBlocks() const { return this->Blocks; }
   /// Share of blocks marked empty by the last Update.
   double GetEmptyShare() const { return this->EmptyShare; }

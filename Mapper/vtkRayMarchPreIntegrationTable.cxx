@@ -2,6 +2,7 @@
 
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkSMPTools.h"
+#include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -230,4 +231,22 @@ void vtkRayMarchPreIntegrationTable::ReleaseGraphicsResources(vtkWindow* window)
     this->TransmittanceTexture->ReleaseGraphicsResources(window);
   }
   this->BuiltSource.clear();
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchPreIntegrationTable::Bind(vtkShaderProgram* program) const
+{
+  this->Texture->Activate();
+  program->SetUniformi("in_preIntegrated", this->Texture->GetTextureUnit());
+  this->TransmittanceTexture->Activate();
+  program->SetUniformi(
+    "in_preIntegratedTransmittance", this->TransmittanceTexture->GetTextureUnit());
+  program->SetUniformf("in_preIntegratedSize", static_cast<float>(this->Size));
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchPreIntegrationTable::Unbind() const
+{
+  this->Texture->Deactivate();
+  this->TransmittanceTexture->Deactivate();
 }

@@ -42,6 +42,7 @@
 #include <vector> // for std::vector
 
 class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -70,6 +71,13 @@ public:
   void Update(vtkOpenGLRenderWindow* window, const std::vector<float>& rgba, double stepOverUnit);
 
   vtkTextureObject* GetTexture() const;
+
+  /**
+   * Activate the table and its transmittances and set in_preIntegrated,
+   * in_preIntegratedTransmittance and in_preIntegratedSize (blend_composite_preintegrated).
+   */
+  void Bind(vtkShaderProgram* program) const;
+  void Unbind() const;
   /// The transmittances, one 32-bit float channel, the same layout.
   vtkTextureObject* GetTransmittanceTexture() const;
   int GetSize() const { return this->Size; }

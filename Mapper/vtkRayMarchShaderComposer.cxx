@@ -3,6 +3,7 @@
 #include "raymarch_glsl_blend_composite.h"
 #include "raymarch_glsl_blend_composite_preintegrated.h"
 #include "raymarch_glsl_blend_composite_shaded.h"
+#include "raymarch_glsl_blend_defaults.h"
 #include "raymarch_glsl_blend_isosurface_lab.h"
 #include "raymarch_glsl_blend_isosurface_vtk.h"
 #include "raymarch_glsl_classify_grayscale.h"
@@ -78,11 +79,14 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
     defines += "#define RAYMARCH_NUMBER_OF_ISO_VALUES " + std::to_string(features.IsoValues) + "\n";
   }
 
+  using Clip = vtkRayMarchFeatureSet::ClipKind;
   std::string clip = raymarch_glsl_clip_none;
-  if (features.ClippingPlanes > 0)
+  if ((features.Clip == Clip::Planes || features.Clip == Clip::PlanesVTK) &&
+    features.ClippingPlanes > 0)
   {
     clip = "#define RAYMARCH_NUMBER_OF_PLANES " + std::to_string(features.ClippingPlanes) + "\n" +
-      (features.VTKClipping ? raymarch_glsl_clip_planes_vtk : raymarch_glsl_clip_planes);
+      (features.Clip == Clip::PlanesVTK ? raymarch_glsl_clip_planes_vtk
+                                        : raymarch_glsl_clip_planes);
   }
 
   // Shading: gradients, the light, the lighting model, then the per-sample call.
@@ -135,15 +139,16 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   ok &= ReplaceHook(
     fs, "Jitter", features.Jitter ? raymarch_glsl_jitter_noise : raymarch_glsl_jitter_none);
   ok &= ReplaceHook(fs, "Clip", clip);
-  ok &= ReplaceHook(
-    fs, "ClipSample", features.Wedge ? raymarch_glsl_clip_wedge : raymarch_glsl_clip_sample_none);
+  ok &= ReplaceHook(fs,
+    "ClipSample",
+    features.Clip == Clip::Wedge ? raymarch_glsl_clip_wedge : raymarch_glsl_clip_sample_none);
   ok &= ReplaceHook(
     fs, "Depth", features.OpaqueDepth ? raymarch_glsl_depth_opaque : raymarch_glsl_depth_none);
   ok &= ReplaceHook(fs, "Shading", shading);
   ok &= ReplaceHook(fs, "Hit", hit);
   ok &= ReplaceHook(
     fs, "Skip", features.EmptySpaceSkipping ? raymarch_glsl_skip_blocks : raymarch_glsl_skip_none);
-  ok &= ReplaceHook(fs, "Blend", blend);
+  ok &= ReplaceHook(fs, "Blend", std::string(blend) + raymarch_glsl_blend_defaults);
   assert(ok && "raymarch_fs.glsl lost one of its hooks");
   (void)ok;
   return fs;

@@ -5,6 +5,7 @@
 #include "vtkMath.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
@@ -261,4 +262,17 @@ void vtkRayMarchTransferFunctionTable::ReleaseGraphicsResources(vtkWindow* windo
 vtkTextureObject* vtkRayMarchTransferFunctionTable::GetTexture() const
 {
   return this->Texture;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchTransferFunctionTable::Bind(vtkShaderProgram* program) const
+{
+  this->Texture->Activate();
+  program->SetUniformi("in_transferFunction", this->Texture->GetTextureUnit());
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchTransferFunctionTable::Unbind() const
+{
+  this->Texture->Deactivate();
 }

@@ -9,7 +9,7 @@
  *
  * When the compositing is opacity-corrected, the stored opacity is that of one step:
  *   a' = 1 - (1 - a)^r,  r = SampleDistance / ScalarOpacityUnitDistance,
- * evaluated in double as -expm1(r log1p(-a)) (accuracy-notes: 1 - pow(1 - a, r) in float
+ * evaluated in double as -expm1(r log1p(-a)) (1 - pow(1 - a, r) in float
  * loses tiny opacities).
  *
  * The table is rebuilt only when the property, its functions, the range or r change.
@@ -29,6 +29,7 @@ class vtkColorTransferFunction;
 class vtkDataArray;
 class vtkOpenGLRenderWindow;
 class vtkPiecewiseFunction;
+class vtkShaderProgram;
 class vtkTextureObject;
 class vtkVolumeProperty;
 class vtkWindow;
@@ -85,6 +86,10 @@ public:
     bool linear);
 
   vtkTextureObject* GetTexture() const;
+
+  /// Activate the table and set in_transferFunction to its unit.
+  void Bind(vtkShaderProgram* program) const;
+  void Unbind() const;
   int GetBuildCount() const { return this->BuildCount; }
   /// The table as last uploaded (W x RGBA), and whether it is filtered linearly.
   const std::vector<float>& GetData() const { return this->Data; }

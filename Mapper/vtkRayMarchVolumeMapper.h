@@ -39,7 +39,10 @@
 class vtkDataArray;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
+class vtkRayMarchContextResources;
 class vtkRayMarchRaySetup;
+struct vtkRayMarchFeatureSelection;
+struct vtkRayMarchFeatureSet;
 class vtkRenderer;
 class vtkShaderProgram;
 class vtkVolume;
@@ -328,11 +331,30 @@ private:
   vtkRayMarchVolumeMapper(const vtkRayMarchVolumeMapper&) = delete;
   void operator=(const vtkRayMarchVolumeMapper&) = delete;
 
-  void SetShadingUniforms(vtkShaderProgram* program,
-    vtkRenderer* ren,
+  // The steps of Render, in order (docs/architecture.md).
+  bool ValidateInput(vtkImageData*& image, vtkDataArray*& scalars);
+  void WarnAboutIsoValues(const vtkRayMarchFeatureSelection& selection, const double range[2]);
+  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window,
+    const vtkRayMarchFeatureSet& features);
+  bool UpdateClassification(vtkOpenGLRenderWindow* window,
+    vtkRayMarchContextResources& gpu,
     vtkVolumeProperty* property,
     vtkImageData* image,
-    const vtkRayMarchRaySetup& rays);
+    vtkDataArray* scalars,
+    const vtkRayMarchFeatureSet& features);
+  double SampleCap(const vtkRayMarchRaySetup& rays, bool preIntegrated);
+  void SetMapperUniforms(vtkShaderProgram* program,
+    const vtkRayMarchRaySetup& rays,
+    const vtkRayMarchFeatureSelection& selection,
+    const double range[2],
+    double cap,
+    vtkVolumeProperty* property);
+  static void SetClippingUniforms(vtkShaderProgram* program,
+    const vtkRayMarchRaySetup& rays,
+    const vtkRayMarchFeatureSet& features);
+
+  // r = SampleDistance / ScalarOpacityUnitDistance of component 0.
+  double OpacityExponent(vtkVolumeProperty* property) const;
 
   // The classification as (colour, opacity per unit distance) at 1024 densities i / 1023.
   std::vector<float> RawClassification(vtkVolumeProperty* property, const double range[2]) const;

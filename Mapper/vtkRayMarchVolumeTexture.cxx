@@ -4,6 +4,7 @@
 #include "vtkImageData.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -214,4 +215,22 @@ void vtkRayMarchVolumeTexture::ReleaseGraphicsResources(vtkWindow* window)
 vtkTextureObject* vtkRayMarchVolumeTexture::GetTexture() const
 {
   return this->Texture;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeTexture::Bind(vtkShaderProgram* program) const
+{
+  this->Texture->Activate();
+  program->SetUniformi("in_volume", this->Texture->GetTextureUnit());
+  const double scale = this->DensityScale;
+  const float offsetScale[2] = {
+    static_cast<float>(scale != 0.0 ? -this->DensityBias / scale : 0.0), static_cast<float>(scale)
+  };
+  program->SetUniform2f("in_densityOffsetScale", offsetScale);
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeTexture::Unbind() const
+{
+  this->Texture->Deactivate();
 }

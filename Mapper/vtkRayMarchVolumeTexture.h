@@ -30,6 +30,7 @@
 class vtkDataArray;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -84,6 +85,15 @@ public:
   void SetLinearInterpolation(bool linear);
 
   vtkTextureObject* GetTexture() const;
+
+  /**
+   * Activate the texture and set what the shader reads of it: in_volume and
+   * in_densityOffsetScale, density = (texel - offset) * scale. The subtraction of two nearby
+   * floats is exact (Sterbenz), so the density keeps float precision near 1 too, where
+   * texel * scale + bias would cancel (1e-6 off for 16-bit data).
+   */
+  void Bind(vtkShaderProgram* program) const;
+  void Unbind() const;
   /// The finite scalar range the density is normalized by.
   const double* GetScalarRange() const { return this->ScalarRange; }
   double GetDensityScale() const { return this->DensityScale; }

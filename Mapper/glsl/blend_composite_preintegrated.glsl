@@ -79,16 +79,6 @@ bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec
   return true;
 }
 
-// Every sample is composited as it comes: nothing is deferred.
-bool blendIsFull()
-{
-  return false;
-}
-
-void flushBlend(inout vec4 color)
-{
-}
-
 // The ray's end, tEnd = min(tExit, tStop) (the box, the geometry or a clipping plane):
 // - its last sample lies past tEnd (the loop takes one sample past tStop, as VTK's): that
 //   sample's segment is redone from where it starts to tEnd;
@@ -127,3 +117,7 @@ void endBlend(float tEnd, inout vec4 color)
     color += (1.0 - color.a) * partialSegment(g_frontDensity, endDensity, min(f, 1.0));
   }
 }
+
+// Optional hooks this blend defines (blend_defaults.glsl supplies the others).
+#define RAYMARCH_BLEND_DEFINES_BEGIN
+#define RAYMARCH_BLEND_DEFINES_END

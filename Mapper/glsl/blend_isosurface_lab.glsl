@@ -38,12 +38,6 @@ bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec
   return true;
 }
 
-// The hit ends the ray: no pause is needed.
-bool blendIsFull()
-{
-  return false;
-}
-
 // The hit, refined when asked (not when the ray started inside) and shaded.
 void flushBlend(inout vec4 color)
 {
@@ -58,11 +52,5 @@ void flushBlend(inout vec4 color)
   color.rgb += g_hitWeight * shadeSample(g_hitSurface, g_rayOriginTC + tHit * g_rayDirTC);
 }
 
-// Nothing to do before the first sample or after the last for this blend.
-void beginBlend(float tFirst)
-{
-}
-
-void endBlend(float tEnd, inout vec4 color)
-{
-}
+// Optional hooks this blend defines (blend_defaults.glsl supplies the others).
+#define RAYMARCH_BLEND_DEFINES_FLUSH

@@ -95,11 +95,5 @@ void flushBlend(inout vec4 color)
   g_hitCount = 0;
 }
 
-// Nothing to do before the first sample or after the last for this blend.
-void beginBlend(float tFirst)
-{
-}
-
-void endBlend(float tEnd, inout vec4 color)
-{
-}
+// Optional hooks this blend defines (blend_defaults.glsl supplies the others).
+#define RAYMARCH_BLEND_DEFINES_FLUSH

@@ -1,7 +1,7 @@
 // The lab's grayscale classification: colour and opacity both equal the density,
 // (r, g, b, a) = (d, d, d, d).
 #ifdef RAYMARCH_OPACITY_CORRECTED
-uniform float in_opacityExponent; // SampleDistance / ScalarOpacityUnitDistance
+uniform float in_opacityExponent; // r = SampleDistance / ScalarOpacityUnitDistance
 
 // Opacity of one step, 1 - (1 - a)^r = -expm1(r * log1p(-a)). GLSL has neither expm1 nor
 // log1p, and 1 - pow(1 - a, r) cancels for small a, so both use a series where it matters.

@@ -4,9 +4,17 @@ uniform sampler2D in_opaqueDepth;
 uniform vec4 in_viewport; // lower-left corner and size of the viewport, window pixels
 uniform mat4 in_ndcToTC; // normalized device -> texture coordinates (raymarch_vs.glsl)
 
+#define RAYMARCH_OPAQUE_DEPTH // opaqueDepthAtFragment() is defined (hit_depth.glsl uses it)
+
+// The window-space depth [0, 1] of the opaque geometry at this fragment (1: none).
+float opaqueDepthAtFragment()
+{
+  return texelFetch(in_opaqueDepth, ivec2(gl_FragCoord.xy - in_viewport.xy), 0).r;
+}
+
 float opaqueGeometryDistance(vec2 ndcXY)
 {
-  float depth = texelFetch(in_opaqueDepth, ivec2(gl_FragCoord.xy - in_viewport.xy), 0).r;
+  float depth = opaqueDepthAtFragment();
   if (depth >= 1.0)
   {
     return 3.4e38; // nothing drawn at this pixel

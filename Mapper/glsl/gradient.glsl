@@ -1,10 +1,10 @@
-// Gradients by central differences (accuracy-notes "Gradients"):
+// Gradients by central differences (second-order accurate, error O(h^2)):
 //   df/dx_a = (f(p + h e_a) - f(p - h e_a)) / (2 h),
 // with h = GradientStep voxels along each texture axis, a voxel being one cell of the point
-// lattice as in VTK (in_cellStep: 1 / (N - 1) of the texture): in_gradientStepTC = h / (N - 1)
-// per axis and in_gradientStepMC its length in model units, so the gradient is in density
-// per model unit along the texture axes; in_textureAxesToMC turns it into model coordinates
-// (the image's direction matrix).
+// lattice as in VTK (1 / (N - 1) of the texture along an axis of N points):
+// in_gradientStepTC = h / (N - 1) per axis and in_gradientStepMC its length in model units,
+// so the gradient is in density per model unit along the texture axes; in_textureAxesToMC
+// turns it into model coordinates (the image's direction matrix).
 uniform vec3 in_gradientStepTC;
 uniform vec3 in_gradientStepMC;
 uniform mat3 in_textureAxesToMC;

@@ -1,6 +1,10 @@
 // The first isosurface hit writes its depth (vtkRayMarchVolumeMapper::RenderIsoSurfaceDepth),
 // so later geometry and depth-based tools see the surface; where the ray hits nothing the
-// depth that was there is kept.
+// depth that was there is kept. Needs the Depth hook's depth_opaque.glsl (the mapper turns
+// OpaqueDepth on with RenderIsoSurfaceDepth), for opaqueDepthAtFragment().
+#ifndef RAYMARCH_OPAQUE_DEPTH
+#error hit_depth.glsl needs depth_opaque.glsl at the Depth hook
+#endif
 uniform mat4 in_tcToNDC;
 float g_firstHitT = -1.0;
 
@@ -16,7 +20,7 @@ void finishRay()
 {
   if (g_firstHitT < 0.0)
   {
-    gl_FragDepth = texelFetch(in_opaqueDepth, ivec2(gl_FragCoord.xy - in_viewport.xy), 0).r;
+    gl_FragDepth = opaqueDepthAtFragment();
     return;
   }
   vec4 hitNDC = in_tcToNDC * vec4(g_rayOriginTC + g_firstHitT * g_rayDirTC, 1.0);

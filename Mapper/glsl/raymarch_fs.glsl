@@ -6,6 +6,29 @@
 // volume's box in texture coordinates (TC). vtkRayMarchShaderComposer replaces each hook
 // line below (RAYMARCH:: and a name) with one file of Mapper/glsl/, chosen by the feature set.
 //
+// The hooks' contract, in the order they are placed. Each file may use what the skeleton
+// declares above the hooks (uniforms, g_* ray state, sampleDensity, intersectSlabs,
+// intersectBox) and what the hooks before it define; nothing else.
+//   Classify    vec4 classify(float density): colour and opacity of one step
+//               (classify_table, classify_grayscale; empty with pre-integration).
+//   Composite   void composite(inout vec4 acc, vec4 src): front-to-back "over"
+//               (composite_corrected, composite_first_order; empty with pre-integration).
+//   Jitter      float rayStartOffset(): the first sample's offset in steps, in (0, 1].
+//   Clip        void clipRayInterval(inout tEnter, inout tExit, inout tStop).
+//   ClipSample  bool sampleIsClipped(vec3 posTC): per-sample removal (the wedge).
+//   Depth       float opaqueGeometryDistance(vec2 ndcXY); depth_opaque.glsl also defines
+//               RAYMARCH_OPAQUE_DEPTH and float opaqueDepthAtFragment().
+//   Shading     void initShading() and vec3 shadeSample(vec3 rgb, vec3 posTC); with shading
+//               on, also the gradient's functions (gradient.glsl) and the lighting model's.
+//   Hit         float refineHit(...) (isosurface blends only), void recordHit(float t) and
+//               void finishRay(); hit_depth.glsl needs RAYMARCH_OPAQUE_DEPTH (Depth).
+//   Skip        void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit).
+//   Blend       bool blendSample(t, posTC, density, firstSample, inout color): false ends
+//               the ray; optional beginBlend, flushBlend, endBlend, each announced by
+//               RAYMARCH_BLEND_DEFINES_BEGIN/_FLUSH/_END (blend_defaults.glsl, placed after
+//               the blend, supplies the rest); a blend that defines RAYMARCH_LOOP_PAUSES
+//               must define bool blendIsFull(), and the loop pauses to flush when it is.
+//
 // Parametrisation: a ray is p(t) = g_rayOriginTC + t * g_rayDirTC, where g_rayOriginTC lies
 // on the near plane and t is the distance from it in model coordinates (MC, the input's
 // physical units), so that the step is exactly in_sampleDistance, as VTK's SampleDistance.

@@ -45,11 +45,11 @@ TEST(ShaderComposer, CompositingVariants)
   vtkRayMarchFeatureSet features;
   features.OpacityCorrected = false;
   const std::string firstOrder = vtkRayMarchShaderComposer::FragmentShader(features);
-  EXPECT_TRUE(Has(firstOrder, "uniform float in_stepLength;"));
+  EXPECT_TRUE(Has(firstOrder, "in_opacityExponent * src.a"));
   EXPECT_FALSE(Has(firstOrder, "RAYMARCH_OPACITY_CORRECTED"));
   features.OpacityCorrected = true;
   const std::string corrected = vtkRayMarchShaderComposer::FragmentShader(features);
-  EXPECT_FALSE(Has(corrected, "in_stepLength"));
+  EXPECT_FALSE(Has(corrected, "in_opacityExponent * src.a"));
 }
 
 TEST(ShaderComposer, NoNoiseSamplerWithoutJitter)
@@ -68,6 +68,7 @@ TEST(ShaderComposer, NoPlaneLoopWithoutPlanes)
   const std::string none = vtkRayMarchShaderComposer::FragmentShader(features);
   EXPECT_FALSE(Has(none, "in_clippingPlanesTC"));
   EXPECT_FALSE(Has(none, "RAYMARCH_NUMBER_OF_PLANES"));
+  features.Clip = vtkRayMarchFeatureSet::ClipKind::Planes;
   features.ClippingPlanes = 3;
   const std::string three = vtkRayMarchShaderComposer::FragmentShader(features);
   EXPECT_TRUE(Has(three, "#define RAYMARCH_NUMBER_OF_PLANES 3\n"));
@@ -87,6 +88,7 @@ TEST(ShaderComposer, EqualFeatureSetsGiveEqualSources)
 {
   vtkRayMarchFeatureSet a, b;
   a.Jitter = b.Jitter = true;
+  a.Clip = b.Clip = vtkRayMarchFeatureSet::ClipKind::Planes;
   a.ClippingPlanes = b.ClippingPlanes = 2;
   EXPECT_EQ(
     vtkRayMarchShaderComposer::FragmentShader(a), vtkRayMarchShaderComposer::FragmentShader(b));
@@ -123,8 +125,10 @@ std::vector<vtkRayMarchFeatureSet> AllFeatureSets()
         f.Jitter = bits & 4;
         f.OpaqueDepth = bits & 8;
         f.Shading = (bits & 16) || blend == Blend::IsoSurfaceLab;
-        f.Wedge = (bits & 32) && planes == 0;
-        f.ClippingPlanes = f.Wedge ? 0 : planes;
+        using Clip = vtkRayMarchFeatureSet::ClipKind;
+        const bool wedge = (bits & 32) && planes == 0;
+        f.Clip = wedge ? Clip::Wedge : (planes > 0 ? Clip::Planes : Clip::None);
+        f.ClippingPlanes = wedge ? 0 : planes;
         f.Blend = blend;
         f.IsoValues = blend == Blend::Composite ? 0 : (bits % 3) + 1;
         all.push_back(f);
@@ -199,7 +203,7 @@ TEST(ShaderComposer, IsoSurfaceAndWedgeOnlyWhenAsked)
   EXPECT_TRUE(Has(iso, "#define RAYMARCH_NUMBER_OF_ISO_VALUES 2\n"));
   EXPECT_TRUE(Has(iso, "in_isoValues"));
   features.Blend = vtkRayMarchFeatureSet::BlendKind::Composite;
-  features.Wedge = true;
+  features.Clip = vtkRayMarchFeatureSet::ClipKind::Wedge;
   EXPECT_TRUE(Has(vtkRayMarchShaderComposer::FragmentShader(features), "in_wedgePlanesTC"));
 }
 
@@ -236,8 +240,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.OpacityCorrected = !f.OpacityCorrected; },
     [](vtkRayMarchFeatureSet& f) { f.Jitter = !f.Jitter; },
     [](vtkRayMarchFeatureSet& f) { f.ClippingPlanes = 3; },
-    [](vtkRayMarchFeatureSet& f) { f.VTKClipping = !f.VTKClipping; },
-    [](vtkRayMarchFeatureSet& f) { f.Wedge = !f.Wedge; },
+    [](vtkRayMarchFeatureSet& f) { f.Clip = vtkRayMarchFeatureSet::ClipKind::Wedge; },
     [](vtkRayMarchFeatureSet& f) { f.OpaqueDepth = !f.OpaqueDepth; },
     [](vtkRayMarchFeatureSet& f) { f.Blend = Blend::IsoSurfaceLab; },
     [](vtkRayMarchFeatureSet& f) { f.IsoValues = 2; },

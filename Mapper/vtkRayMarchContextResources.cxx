@@ -1,0 +1,69 @@
+#include "vtkRayMarchContextResources.h"
+
+//------------------------------------------------------------------------------
+void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
+  const vtkRayMarchFeatureSet& features,
+  const int dims[3],
+  double jitterRotation) const
+{
+  this->Volume.Bind(program);
+  if (features.TransferFunction && !features.PreIntegrated)
+  {
+    this->Table.Bind(program);
+  }
+  if (features.Jitter)
+  {
+    this->Noise.Bind(program, jitterRotation);
+  }
+  if (features.PreIntegrated)
+  {
+    this->PreIntegration.Bind(program);
+  }
+  if (features.EmptySpaceSkipping)
+  {
+    this->Occupancy.Bind(program, dims);
+  }
+  if (features.OpaqueDepth)
+  {
+    this->Depth.Bind(program);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) const
+{
+  this->Volume.Unbind();
+  if (features.TransferFunction && !features.PreIntegrated)
+  {
+    this->Table.Unbind();
+  }
+  if (features.Jitter)
+  {
+    this->Noise.Unbind();
+  }
+  if (features.EmptySpaceSkipping)
+  {
+    this->Occupancy.Unbind();
+  }
+  if (features.PreIntegrated)
+  {
+    this->PreIntegration.Unbind();
+  }
+  if (features.OpaqueDepth)
+  {
+    this->Depth.Unbind();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Volume.ReleaseGraphicsResources(window);
+  this->Table.ReleaseGraphicsResources(window);
+  this->Noise.ReleaseGraphicsResources(window);
+  this->Occupancy.ReleaseGraphicsResources(window);
+  this->PreIntegration.ReleaseGraphicsResources(window);
+  this->Depth.ReleaseGraphicsResources(window);
+  this->Quad.ReleaseGraphicsResources();
+  this->OccupancyVolumeUpload = -1;
+}

@@ -1,0 +1,50 @@
+/**
+ * @class   vtkRayMarchContextResources
+ * @brief   Everything the mapper keeps in one OpenGL context: the volume texture, the
+ *          classification tables, the noise, the occupancy grid, the opaque depth and the
+ *          quad, with the shader source they were last drawn with.
+ *
+ * vtkRayMarchVolumeMapper keeps one per render window it draws in, so that one mapper in
+ * several windows neither uploads its volume again at every switch nor frees one window's
+ * objects in another's context.
+ */
+#ifndef vtkRayMarchContextResources_h
+#define vtkRayMarchContextResources_h
+
+#include "vtkRayMarchFeatureSet.h"
+#include "vtkRayMarchNoiseTexture.h"
+#include "vtkRayMarchOccupancyGrid.h"
+#include "vtkRayMarchOpaqueDepth.h"
+#include "vtkRayMarchPreIntegrationTable.h"
+#include "vtkRayMarchProxyQuad.h"
+#include "vtkRayMarchTransferFunctionTable.h"
+#include "vtkRayMarchVolumeTexture.h"
+
+class vtkShaderProgram;
+class vtkWindow;
+
+class vtkRayMarchContextResources
+{
+public:
+  vtkRayMarchVolumeTexture Volume;
+  vtkRayMarchTransferFunctionTable Table;
+  vtkRayMarchNoiseTexture Noise;
+  vtkRayMarchOccupancyGrid Occupancy;
+  vtkRayMarchPreIntegrationTable PreIntegration;
+  vtkRayMarchOpaqueDepth Depth;
+  vtkRayMarchProxyQuad Quad;
+  int OccupancyVolumeUpload = -1; // the volume upload the block ranges belong to
+
+  /// Activate the textures `features` needs and set their uniforms.
+  void Bind(vtkShaderProgram* program,
+    const vtkRayMarchFeatureSet& features,
+    const int dims[3],
+    double jitterRotation) const;
+  void Unbind(const vtkRayMarchFeatureSet& features) const;
+
+  /// Free every object, `window`'s context being current.
+  void ReleaseGraphicsResources(vtkWindow* window);
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRayMarchContextResources.h

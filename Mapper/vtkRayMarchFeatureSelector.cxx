@@ -1,0 +1,156 @@
+#include "vtkRayMarchFeatureSelector.h"
+
+#include "vtkRayMarchVolumeMapper.h"
+
+#include "vtkContourValues.h"
+#include "vtkPropCollection.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <sstream>
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
+  vtkVolumeProperty* property,
+  bool sceneHasOtherProps,
+  int clippingPlaneCount,
+  const double scalarRange[2],
+  vtkRayMarchFeatureSelection& selection)
+{
+  selection = vtkRayMarchFeatureSelection();
+  vtkRayMarchFeatureSet& features = selection.Features;
+  const int blendMode = mapper->GetBlendMode();
+  if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
+    blendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    std::ostringstream message;
+    message << "blend mode " << blendMode << " is not supported (composite and isosurface are)";
+    selection.Error = message.str();
+    return false;
+  }
+  features.TransferFunction = mapper->GetClassification() != vtkRayMarchVolumeMapper::GRAYSCALE;
+  features.OpacityCorrected =
+    mapper->GetCompositing() == vtkRayMarchVolumeMapper::OPACITY_CORRECTED;
+  features.Jitter = mapper->GetUseJittering() != 0;
+  features.OpaqueDepth = sceneHasOtherProps;
+  if (!SelectClipping(mapper, clippingPlaneCount, selection))
+  {
+    return false;
+  }
+  if (blendMode == vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    return SelectIsoSurface(mapper, property, scalarRange, selection);
+  }
+  features.Shading = property->GetShade(0) != 0;
+  features.PreIntegrated =
+    mapper->GetPreIntegration() && !features.Shading && features.OpacityCorrected;
+  features.EmptySpaceSkipping = mapper->GetEmptySpaceSkipping() && !features.PreIntegrated;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchFeatureSelector::SelectClipping(vtkRayMarchVolumeMapper* mapper,
+  int planeCount,
+  vtkRayMarchFeatureSelection& selection)
+{
+  vtkRayMarchFeatureSet& features = selection.Features;
+  std::ostringstream message;
+  if (planeCount > 8)
+  {
+    message << "at most 8 clipping planes are supported, " << planeCount << " are set";
+    selection.Error = message.str();
+    return false;
+  }
+  if (planeCount == 0)
+  {
+    return true;
+  }
+  if (mapper->GetClipMode() == vtkRayMarchVolumeMapper::CLIP_WEDGE)
+  {
+    if (planeCount < 2)
+    {
+      message << "the wedge clip needs two clipping planes, " << planeCount << " is set";
+      selection.Error = message.str();
+      return false;
+    }
+    features.Clip = vtkRayMarchFeatureSet::ClipKind::Wedge;
+    return true;
+  }
+  features.ClippingPlanes = planeCount;
+  features.Clip = mapper->GetVTKCompatibleClipping() ? vtkRayMarchFeatureSet::ClipKind::PlanesVTK
+                                                     : vtkRayMarchFeatureSet::ClipKind::Planes;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchFeatureSelector::SelectIsoSurface(vtkRayMarchVolumeMapper* mapper,
+  vtkVolumeProperty* property,
+  const double scalarRange[2],
+  vtkRayMarchFeatureSelection& selection)
+{
+  using Blend = vtkRayMarchFeatureSet::BlendKind;
+  vtkRayMarchFeatureSet& features = selection.Features;
+  vtkContourValues* values = property->GetIsoSurfaceValues();
+  const int count = values ? values->GetNumberOfContours() : 0;
+  if (count == 0)
+  {
+    selection.Error = "isosurface blend needs iso values: "
+                      "vtkVolumeProperty::GetIsoSurfaceValues()->SetValue(0, value)";
+    return false;
+  }
+  std::vector<double>& isoValues = selection.IsoValues;
+  for (int i = 0; i < count; ++i)
+  {
+    isoValues.push_back(values->GetValue(i));
+  }
+  std::sort(isoValues.begin(), isoValues.end());
+  const bool lab = mapper->GetIsoSurfaceModel() == vtkRayMarchVolumeMapper::LAB_ISOSURFACE;
+  for (double v : isoValues)
+  {
+    // VTK's model needs the density to pass the value (strictly); the lab's to reach it.
+    const bool unreachable =
+      lab ? v > scalarRange[1] : (v <= scalarRange[0] || v >= scalarRange[1]);
+    if (unreachable)
+    {
+      selection.UnreachableIsoValues.push_back(v);
+    }
+  }
+  if (lab)
+  {
+    features.Blend = Blend::IsoSurfaceLab;
+    features.Shading = true;
+    isoValues.assign(1, values->GetValue(0)); // the lab's one threshold: the first iso value
+  }
+  else
+  {
+    features.Blend = Blend::IsoSurfaceVTK;
+    features.Shading = property->GetShade(0) != 0;
+    features.OpacityCorrected = true; // crossings composite with "over", no step opacity
+  }
+  features.IsoValues = static_cast<int>(isoValues.size());
+  features.RefinementSteps = mapper->GetIsoSurfaceRefinementSteps();
+  if (mapper->GetRenderIsoSurfaceDepth())
+  {
+    features.IsoSurfaceDepth = true;
+    features.OpaqueDepth = true; // rays without a hit write back the depth that was there
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchFeatureSelector::SceneHasOtherProps(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkPropCollection* props = ren->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it))
+  {
+    if (prop != vol && prop->GetVisibility() && !vtkVolume::SafeDownCast(prop))
+    {
+      return true;
+    }
+  }
+  return false;
+}

@@ -1,0 +1,68 @@
+/**
+ * @class   vtkRayMarchFeatureSelector
+ * @brief   What one frame asks of the ray marcher: the mapper's settings, the volume's
+ *          property and the scene turned into a vtkRayMarchFeatureSet.
+ *
+ * A pure function of its inputs (no OpenGL): vtkRayMarchVolumeMapper calls Select() each
+ * frame, and the unit tests call it the same way. The feature set is the key of the shader
+ * variant (vtkRayMarchShaderComposer); the iso values are those the isosurface blends use.
+ */
+#ifndef vtkRayMarchFeatureSelector_h
+#define vtkRayMarchFeatureSelector_h
+
+#include "vtkRayMarchFeatureSet.h"
+#include "vtkRayMarchMapperModule.h" // for export macro
+
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkRayMarchVolumeMapper;
+class vtkRenderer;
+class vtkVolume;
+class vtkVolumeProperty;
+
+struct vtkRayMarchFeatureSelection
+{
+  vtkRayMarchFeatureSet Features;
+  /// Iso values in scalar units, in the order the blend uses them (sorted for VTK's model;
+  /// the first value alone for the lab's).
+  std::vector<double> IsoValues;
+  /// Iso values no density of the data can reach or pass (the mapper warns about them).
+  std::vector<double> UnreachableIsoValues;
+  /// Why the scene cannot be drawn, when Select() returns false.
+  std::string Error;
+};
+
+class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchFeatureSelector
+{
+public:
+  /**
+   * The features of a frame: `mapper`'s settings, component 0 of `property`, whether other
+   * props may have drawn opaque geometry, the number of clipping planes and the data's
+   * scalar range. Returns false (and sets selection.Error) for a scene that cannot be drawn.
+   */
+  static bool Select(vtkRayMarchVolumeMapper* mapper,
+    vtkVolumeProperty* property,
+    bool sceneHasOtherProps,
+    int clippingPlaneCount,
+    const double scalarRange[2],
+    vtkRayMarchFeatureSelection& selection);
+
+  /**
+   * Whether anything else in the renderer may have drawn opaque geometry before the volume:
+   * only then is the depth buffer copied and read.
+   */
+  static bool SceneHasOtherProps(vtkRenderer* ren, vtkVolume* vol);
+
+private:
+  static bool SelectClipping(vtkRayMarchVolumeMapper* mapper,
+    int planeCount,
+    vtkRayMarchFeatureSelection& selection);
+  static bool SelectIsoSurface(vtkRayMarchVolumeMapper* mapper,
+    vtkVolumeProperty* property,
+    const double scalarRange[2],
+    vtkRayMarchFeatureSelection& selection);
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRayMarchFeatureSelector.h

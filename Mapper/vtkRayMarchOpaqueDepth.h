@@ -1,0 +1,37 @@
+/**
+ * @class   vtkRayMarchOpaqueDepth
+ * @brief   The depth of the opaque geometry drawn before the volume, as a texture the rays
+ *          read (depth_opaque.glsl): where a surface is, the ray stops.
+ */
+#ifndef vtkRayMarchOpaqueDepth_h
+#define vtkRayMarchOpaqueDepth_h
+
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkWindow;
+
+class vtkRayMarchOpaqueDepth
+{
+public:
+  vtkRayMarchOpaqueDepth();
+  ~vtkRayMarchOpaqueDepth();
+
+  /// Copy the depth of the viewport (window pixels) from the frame being drawn.
+  void Capture(vtkOpenGLRenderWindow* window, int originX, int originY, int width, int height);
+
+  /// Activate the copy; set in_opaqueDepth and in_viewport.
+  void Bind(vtkShaderProgram* program) const;
+  void Unbind() const;
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  vtkSmartPointer<vtkTextureObject> Texture;
+  float Viewport[4] = { 0, 0, 0, 0 };
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRayMarchOpaqueDepth.h

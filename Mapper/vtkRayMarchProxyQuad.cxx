@@ -1,0 +1,88 @@
+#include "vtkRayMarchProxyQuad.h"
+
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkShaderProgram.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+
+//------------------------------------------------------------------------------
+vtkRayMarchProxyQuad::vtkRayMarchProxyQuad() = default;
+
+//------------------------------------------------------------------------------
+vtkRayMarchProxyQuad::~vtkRayMarchProxyQuad() = default;
+
+//------------------------------------------------------------------------------
+void vtkRayMarchProxyQuad::Draw(vtkOpenGLRenderWindow* window,
+  vtkShaderProgram* program,
+  const std::array<double, 4>& screenRectNDC,
+  int width,
+  int height,
+  bool writeDepth)
+{
+  if (!this->Quad)
+  {
+    this->Quad = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    this->Buffer = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->Buffer->SetType(vtkOpenGLBufferObject::ArrayBuffer);
+  }
+  const double marginX = 2.0 / width, marginY = 2.0 / height;
+  const float x0 = static_cast<float>(std::max(-1.0, screenRectNDC[0] - marginX));
+  const float y0 = static_cast<float>(std::max(-1.0, screenRectNDC[1] - marginY));
+  const float x1 = static_cast<float>(std::min(1.0, screenRectNDC[2] + marginX));
+  const float y1 = static_cast<float>(std::min(1.0, screenRectNDC[3] + marginY));
+  const std::array<float, 12> quad{ { x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1 } };
+  this->Quad->Bind();
+  this->Buffer->Upload(quad.data(), quad.size(), vtkOpenGLBufferObject::ArrayBuffer);
+  if (this->BoundProgram != program)
+  {
+    this->Quad->ReleaseGraphicsResources();
+    this->Quad->Bind();
+    this->Quad->AddAttributeArray(
+      program, this->Buffer, "vertexNDC", 0, 2 * sizeof(float), VTK_FLOAT, 2, false);
+    this->BoundProgram = program;
+  }
+
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglDisable(GL_CULL_FACE);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  if (writeDepth)
+  {
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_ALWAYS);
+    state->vtkglDepthMask(GL_TRUE);
+  }
+  else
+  {
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDepthMask(GL_FALSE);
+  }
+  glDrawArrays(GL_TRIANGLES, 0, 6);
+  this->Quad->Release();
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchProxyQuad::ReleaseGraphicsResources()
+{
+  if (this->Quad)
+  {
+    this->Quad->ReleaseGraphicsResources();
+  }
+  if (this->Buffer)
+  {
+    this->Buffer->ReleaseGraphicsResources();
+  }
+  this->Quad = nullptr;
+  this->Buffer = nullptr;
+  this->BoundProgram = nullptr;
+}

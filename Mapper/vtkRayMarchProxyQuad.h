@@ -1,0 +1,47 @@
+/**
+ * @class   vtkRayMarchProxyQuad
+ * @brief   The rectangle the ray-marching fragments are drawn on: the screen rectangle of
+ *          the volume's box, two pixels larger so that no edge pixel is missed.
+ */
+#ifndef vtkRayMarchProxyQuad_h
+#define vtkRayMarchProxyQuad_h
+
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
+#include <array> // for std::array
+
+class vtkOpenGLBufferObject;
+class vtkOpenGLRenderWindow;
+class vtkOpenGLVertexArrayObject;
+class vtkShaderProgram;
+
+class vtkRayMarchProxyQuad
+{
+public:
+  vtkRayMarchProxyQuad();
+  ~vtkRayMarchProxyQuad();
+
+  /**
+   * Draw the quad over `screenRectNDC` (x0, y0, x1, y1) with `program`, the viewport being
+   * width x height pixels: premultiplied colour blended over the frame (ONE,
+   * ONE_MINUS_SRC_ALPHA), no depth test, no depth write unless `writeDepth` (then the depth
+   * test passes ALWAYS, so the shader's gl_FragDepth is written).
+   */
+  void Draw(vtkOpenGLRenderWindow* window,
+    vtkShaderProgram* program,
+    const std::array<double, 4>& screenRectNDC,
+    int width,
+    int height,
+    bool writeDepth);
+
+  /// Free the vertex array and buffer (in the context they were made in, current now).
+  void ReleaseGraphicsResources();
+
+private:
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> Quad;
+  vtkSmartPointer<vtkOpenGLBufferObject> Buffer;
+  vtkShaderProgram* BoundProgram = nullptr; // the program the attributes are bound to
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkRayMarchProxyQuad.h

@@ -1,0 +1,186 @@
+// What the mapper's settings, the property and the scene ask of the shader: the feature
+// set each frame is drawn with, worked out without OpenGL.
+#include "vtkRayMarchFeatureSelector.h"
+#include "vtkRayMarchVolumeMapper.h"
+
+#include "vtkActor.h"
+#include "vtkContourValues.h"
+#include "vtkNew.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+using Blend = vtkRayMarchFeatureSet::BlendKind;
+using Clip = vtkRayMarchFeatureSet::ClipKind;
+const double Range[2] = { 0.0, 100.0 };
+
+struct Scene
+{
+  vtkNew<vtkRayMarchVolumeMapper> Mapper;
+  vtkNew<vtkVolumeProperty> Property;
+  bool OtherProps = false;
+  int Planes = 0;
+
+  vtkRayMarchFeatureSelection Select(bool expectOk = true)
+  {
+    vtkRayMarchFeatureSelection selection;
+    const bool ok = vtkRayMarchFeatureSelector::Select(
+      this->Mapper, this->Property, this->OtherProps, this->Planes, Range, selection);
+    EXPECT_EQ(ok, expectOk) << selection.Error;
+    EXPECT_EQ(ok, selection.Error.empty());
+    return selection;
+  }
+};
+}
+
+TEST(FeatureSelector, DefaultsAreVTKsCompositeBlend)
+{
+  Scene scene;
+  const vtkRayMarchFeatureSet f = scene.Select().Features;
+  EXPECT_EQ(f.Blend, Blend::Composite);
+  EXPECT_TRUE(f.TransferFunction);
+  EXPECT_TRUE(f.OpacityCorrected);
+  EXPECT_FALSE(f.Jitter);
+  EXPECT_FALSE(f.OpaqueDepth);
+  EXPECT_EQ(f.Clip, Clip::None);
+  EXPECT_EQ(f.ClippingPlanes, 0);
+  EXPECT_FALSE(f.Shading);
+  EXPECT_FALSE(f.PreIntegrated);
+  EXPECT_FALSE(f.EmptySpaceSkipping);
+}
+
+TEST(FeatureSelector, MapperSettingsTurnFeaturesOn)
+{
+  Scene scene;
+  scene.Mapper->SetClassificationToGrayscale();
+  scene.Mapper->SetCompositing(vtkRayMarchVolumeMapper::FIRST_ORDER);
+  scene.Mapper->UseJitteringOn();
+  scene.OtherProps = true;
+  const vtkRayMarchFeatureSet f = scene.Select().Features;
+  EXPECT_FALSE(f.TransferFunction);
+  EXPECT_FALSE(f.OpacityCorrected);
+  EXPECT_TRUE(f.Jitter);
+  EXPECT_TRUE(f.OpaqueDepth);
+  scene.Mapper->SetClassificationToLookupTable();
+  EXPECT_TRUE(scene.Select().Features.TransferFunction);
+}
+
+TEST(FeatureSelector, ClippingKinds)
+{
+  Scene scene;
+  scene.Planes = 3;
+  EXPECT_EQ(scene.Select().Features.Clip, Clip::Planes);
+  EXPECT_EQ(scene.Select().Features.ClippingPlanes, 3);
+  scene.Mapper->VTKCompatibleClippingOn();
+  EXPECT_EQ(scene.Select().Features.Clip, Clip::PlanesVTK);
+  scene.Mapper->SetClipMode(vtkRayMarchVolumeMapper::CLIP_WEDGE);
+  EXPECT_EQ(scene.Select().Features.Clip, Clip::Wedge);
+  EXPECT_EQ(scene.Select().Features.ClippingPlanes, 0);
+  scene.Planes = 1;
+  EXPECT_NE(scene.Select(false).Error.find("wedge"), std::string::npos);
+  scene.Planes = 0; // no planes: nothing to clip, whatever the mode
+  EXPECT_EQ(scene.Select().Features.Clip, Clip::None);
+  scene.Mapper->SetClipMode(vtkRayMarchVolumeMapper::CLIP_ALL_PLANES);
+  scene.Planes = 9;
+  EXPECT_NE(scene.Select(false).Error.find("at most 8"), std::string::npos);
+}
+
+TEST(FeatureSelector, UnsupportedBlendModeIsAnError)
+{
+  Scene scene;
+  scene.Mapper->SetBlendModeToMaximumIntensity();
+  EXPECT_NE(scene.Select(false).Error.find("blend mode"), std::string::npos);
+}
+
+TEST(FeatureSelector, ShadingAndPreIntegrationAndSkipping)
+{
+  Scene scene;
+  scene.Mapper->PreIntegrationOn();
+  scene.Mapper->EmptySpaceSkippingOn();
+  vtkRayMarchFeatureSet f = scene.Select().Features;
+  EXPECT_TRUE(f.PreIntegrated);
+  EXPECT_FALSE(f.EmptySpaceSkipping); // pre-integration replaces skipping
+  scene.Property->ShadeOn();
+  f = scene.Select().Features;
+  EXPECT_TRUE(f.Shading);
+  EXPECT_FALSE(f.PreIntegrated); // pre-integration is unshaded only
+  EXPECT_TRUE(f.EmptySpaceSkipping);
+  scene.Property->ShadeOff();
+  scene.Mapper->SetCompositing(vtkRayMarchVolumeMapper::FIRST_ORDER);
+  EXPECT_FALSE(scene.Select().Features.PreIntegrated); // needs opacity correction
+}
+
+TEST(FeatureSelector, IsoSurfaceNeedsValues)
+{
+  Scene scene;
+  scene.Mapper->SetBlendModeToIsoSurface();
+  scene.Property->GetIsoSurfaceValues()->SetNumberOfContours(0); // a new property has one
+  EXPECT_NE(scene.Select(false).Error.find("iso values"), std::string::npos);
+}
+
+TEST(FeatureSelector, VTKIsoSurfaceSortsItsValuesAndNamesUnreachableOnes)
+{
+  Scene scene;
+  scene.Mapper->SetBlendModeToIsoSurface();
+  scene.Property->GetIsoSurfaceValues()->SetValue(0, 70.0);
+  scene.Property->GetIsoSurfaceValues()->SetValue(1, 30.0);
+  scene.Property->GetIsoSurfaceValues()->SetValue(2, 100.0); // VTK's model: never passed
+  scene.Mapper->SetCompositing(vtkRayMarchVolumeMapper::FIRST_ORDER);
+  scene.Mapper->SetIsoSurfaceRefinementSteps(3);
+  const vtkRayMarchFeatureSelection s = scene.Select();
+  EXPECT_EQ(s.Features.Blend, Blend::IsoSurfaceVTK);
+  EXPECT_EQ(s.IsoValues, (std::vector<double>{ 30.0, 70.0, 100.0 }));
+  EXPECT_EQ(s.Features.IsoValues, 3);
+  EXPECT_EQ(s.UnreachableIsoValues, (std::vector<double>{ 100.0 }));
+  EXPECT_TRUE(s.Features.OpacityCorrected); // crossings composite with "over"
+  EXPECT_FALSE(s.Features.Shading);
+  EXPECT_EQ(s.Features.RefinementSteps, 3);
+  EXPECT_FALSE(s.Features.PreIntegrated);
+  EXPECT_FALSE(s.Features.EmptySpaceSkipping);
+}
+
+TEST(FeatureSelector, LabIsoSurfaceTakesTheFirstValueShaded)
+{
+  Scene scene;
+  scene.Mapper->SetBlendModeToIsoSurface();
+  scene.Mapper->SetIsoSurfaceModel(vtkRayMarchVolumeMapper::LAB_ISOSURFACE);
+  scene.Property->GetIsoSurfaceValues()->SetValue(0, 70.0);
+  scene.Property->GetIsoSurfaceValues()->SetValue(1, 30.0);
+  scene.Property->GetIsoSurfaceValues()->SetValue(2, 100.0); // the lab's model reaches it
+  const vtkRayMarchFeatureSelection s = scene.Select();
+  EXPECT_EQ(s.Features.Blend, Blend::IsoSurfaceLab);
+  EXPECT_EQ(s.IsoValues, (std::vector<double>{ 70.0 }));
+  EXPECT_EQ(s.Features.IsoValues, 1);
+  EXPECT_TRUE(s.Features.Shading);
+  EXPECT_TRUE(s.UnreachableIsoValues.empty());
+}
+
+TEST(FeatureSelector, IsoSurfaceDepthReadsTheOpaqueDepth)
+{
+  Scene scene;
+  scene.Mapper->SetBlendModeToIsoSurface();
+  scene.Mapper->RenderIsoSurfaceDepthOn();
+  scene.Property->GetIsoSurfaceValues()->SetValue(0, 50.0);
+  const vtkRayMarchFeatureSet f = scene.Select().Features;
+  EXPECT_TRUE(f.IsoSurfaceDepth);
+  EXPECT_TRUE(f.OpaqueDepth);
+}
+
+TEST(FeatureSelector, OtherPropsAreVisibleNonVolumes)
+{
+  vtkNew<vtkRenderer> ren;
+  vtkNew<vtkVolume> volume, otherVolume;
+  ren->AddViewProp(volume);
+  ren->AddViewProp(otherVolume);
+  EXPECT_FALSE(vtkRayMarchFeatureSelector::SceneHasOtherProps(ren, volume));
+  vtkNew<vtkActor> actor;
+  actor->VisibilityOff();
+  ren->AddViewProp(actor);
+  EXPECT_FALSE(vtkRayMarchFeatureSelector::SceneHasOtherProps(ren, volume));
+  actor->VisibilityOn();
+  EXPECT_TRUE(vtkRayMarchFeatureSelector::SceneHasOtherProps(ren, volume));
+}
