@@ -11,15 +11,21 @@ set(classes
 # from the module's library (each keeps VTKRAYMARCHMAPPER_EXPORT). No second compilation
 # of them, no object library: the tests check the very code the mapper runs.
 set(private_classes
+  vtkRayMarchContextResources
+  vtkRayMarchFeatureSelector
+  vtkRayMarchLighting
   vtkRayMarchNoiseTexture
   vtkRayMarchOccupancyGrid
+  vtkRayMarchOpaqueDepth
   vtkRayMarchPreIntegrationTable
+  vtkRayMarchProxyQuad
   vtkRayMarchRaySetup
   vtkRayMarchShaderComposer
   vtkRayMarchTransferFunctionTable
   vtkRayMarchVolumeTexture)
 
 set(private_headers
+  vtkRayMarchColumnMajor.h
   vtkRayMarchFeatureSet.h)
 
 # Every GLSL file under glsl/ becomes a C string (raymarch_<name>.h / .cxx) at build time.
