@@ -33,6 +33,7 @@ set_property(TEST Parity.trunk-ct APPEND PROPERTY LABELS realdata)
 # Unit tests of what runs on the CPU.
 include(GoogleTest)
 add_executable(RayMarchUnitTests
+  Cxx/TestFeatureSelector.cxx
   Cxx/TestImageMetrics.cxx
   Cxx/TestNoiseTexture.cxx
   Cxx/TestOccupancyGrid.cxx
