@@ -7,6 +7,8 @@
 #
 # Idempotent: installed packages are not touched, `apt-get update` only runs when something
 # is missing, and a complete earlier conversion is kept. Uses sudo only when not root.
+# When another process holds apt's lock (Debian's apt-daily does on fresh machines), it waits
+# for it, at most SETUP_APT_LOCK_TIMEOUT seconds (default 600), saying what it waits for.
 set -euo pipefail
 
 readonly PACKAGES=(
@@ -45,6 +47,50 @@ esac
 command -v dpkg-query >/dev/null 2>&1 || die "dpkg-query not found: this script is for Debian 12"
 command -v apt-get >/dev/null 2>&1 || die "apt-get not found: this script is for Debian 12"
 
+readonly apt_lock_timeout="${SETUP_APT_LOCK_TIMEOUT:-600}"
+[[ "${apt_lock_timeout}" =~ ^[0-9]+$ ]] \
+  || die "SETUP_APT_LOCK_TIMEOUT='${apt_lock_timeout}' is not a whole number of seconds"
+readonly apt_lock_poll=5 # seconds between tries while a lock is held
+apt_lock_deadline=0      # SECONDS when waiting ends; set before the first apt command
+
+# Run an apt-get command line (the arguments), waiting while another process holds one of
+# apt's locks: /var/lib/apt/lists/lock (update), /var/lib/dpkg/lock-frontend, /var/lib/dpkg/lock,
+# /var/cache/apt/archives/lock (install); apt takes them (fcntl locks) before doing anything.
+# apt-get's own DPkg::Lock::Timeout covers only dpkg's locks, not the lists lock of
+# `apt-get update`, and prints a line a second: every lock error is retried here instead,
+# with one message, until apt_lock_deadline. Returns apt-get's status.
+run_apt()
+{
+  local err status held="" waited_since=${SECONDS} last_note=${SECONDS}
+  err="$(mktemp)"
+  while true; do
+    status=0
+    "$@" 2>"${err}" || status=$?
+    if [[ ${status} -eq 0 ]] || ! grep -q "Could not get lock" "${err}"; then
+      cat "${err}" >&2
+      rm -f "${err}"
+      return "${status}"
+    fi
+    local holder
+    holder="$(grep -m1 "Could not get lock" "${err}" | sed 's/^E: //; s/\.$//')"
+    if ((SECONDS >= apt_lock_deadline)); then
+      rm -f "${err}"
+      die "apt's lock is still held after $((SECONDS - waited_since)) s (${holder}): let" \
+        "that process finish (or stop it), then run ./setup.sh again"
+    fi
+    if [[ "${holder}" != "${held}" ]]; then
+      held="${holder}"
+      echo "setup: waiting for apt's lock, which another process holds (${holder}); at most" \
+        "$((apt_lock_deadline - SECONDS)) s more (SETUP_APT_LOCK_TIMEOUT)" >&2
+    elif ((SECONDS - last_note >= 60)); then
+      last_note=${SECONDS}
+      echo "setup: still waiting for apt's lock ($((SECONDS - waited_since)) s so far)" >&2
+    fi
+    local left=$((apt_lock_deadline - SECONDS))
+    sleep $((left < apt_lock_poll ? left : apt_lock_poll))
+  done
+}
+
 # True when the package is installed (for one architecture at least).
 is_installed()
 {
@@ -71,9 +117,10 @@ else
     sudo_cmd=(sudo)
   fi
   export DEBIAN_FRONTEND=noninteractive
-  "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update \
+  apt_lock_deadline=$((SECONDS + apt_lock_timeout))
+  run_apt "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update \
     || die "apt-get update failed (network? sources.list?)"
-  "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive \
+  run_apt "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive \
     apt-get install -y --no-install-recommends "${missing[@]}" \
     || die "apt-get install failed for: ${missing[*]}"
   for pkg in "${missing[@]}"; do

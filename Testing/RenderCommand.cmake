@@ -1,8 +1,8 @@
 # raymarch-render, the README's first command, from the outside: --help, usage errors
-# (status 2), files it cannot read or render (status 1), and the options beyond VTK 9.1 on the
-# cranium CT: --skip-empty-space writes exactly the image without it, --pre-integration
-# renders. Included from Testing/CMakeLists.txt after ParityMatrix.cmake (for
-# RAYMARCH_CRANIUM_CT).
+# (status 2), files it cannot read or render (status 1), and the options beyond VTK 9.1 on
+# the cranium CT: --skip-empty-space writes exactly the image without it, --pre-integration
+# renders; and setup.sh waiting for apt's lock. Included from Testing/CMakeLists.txt after
+# ParityMatrix.cmake (for RAYMARCH_CRANIUM_CT).
 if (NOT TARGET raymarch-render)
   return() # RAYMARCH_BUILD_EXAMPLES=OFF
 endif ()
@@ -63,6 +63,14 @@ if (Python3_EXECUTABLE)
 else ()
   message(STATUS "RenderCommand: no Python 3 interpreter, the bad-volume tests are not added")
 endif ()
+
+# setup.sh, the README's commands' first step, while another process holds apt's lock
+# (stand-ins for apt-get, dpkg-query and sudo: no package is installed, no root needed).
+add_test(NAME Setup.waits-for-apt-lock
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/test-setup-apt-lock.sh" "${PROJECT_SOURCE_DIR}/setup.sh"
+    "${raymarch_render_out}/setup")
+set_tests_properties(Setup.waits-for-apt-lock PROPERTIES
+  LABELS "setup" TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIP:")
 
 foreach (flag IN ITEMS skip-empty-space)
   add_test(NAME RenderCommand.${flag}-same-image
