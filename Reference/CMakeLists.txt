@@ -14,6 +14,13 @@ set(classes
 set(nowrap_classes
   vtkRayMarchImageMetrics)
 
+# The reference renderer's own parts (vtkRayMarchReferenceInternals.h lists them).
+set(reference_sources
+  vtkRayMarchReferenceInternals.cxx
+  vtkRayMarchReferenceTrace.cxx)
+
 vtk_module_add_module(RayMarch::Reference
-  CLASSES        ${classes}
-  NOWRAP_CLASSES ${nowrap_classes})
+  CLASSES         ${classes}
+  NOWRAP_CLASSES  ${nowrap_classes}
+  SOURCES         ${reference_sources}
+  PRIVATE_HEADERS vtkRayMarchReferenceInternals.h)

@@ -28,9 +28,9 @@
  *   through a table; GRAYSCALE is the lab's (r, g, b, alpha) = (d, d, d, d).
  * - **Composite** (emission-absorption): the kept interval [0, L] (model units, the input's
  *   physical units, before the vtkVolume matrix, as the mappers' SampleDistance) is cut into
- *   n = ceil(L / ds) equal segments of length h = L / n <= ds, ds = StepSize voxels (the
- *   smallest spacing). On each segment the medium is taken as constant, sampled at the
- *   segment's midpoint (second order), and integrated exactly:
+ *   n = ceil(L / ds) equal segments of length h = L / n <= ds, the sample distance ds =
+ *   SampleDistanceInVoxels times the smallest spacing. On each segment the medium is taken
+ *   as constant, sampled at the segment's midpoint (second order), and integrated exactly:
  *
  *       tau = -ln(1 - alpha) / ScalarOpacityUnitDistance     (OPACITY_EXTINCTION, default)
  *       a   = 1 - exp(-tau h),  C += T a c,  T *= 1 - a        (T: transmittance)
@@ -190,11 +190,12 @@ public:
 
   ///@{
   /**
-   * Largest segment length, in voxels of the smallest spacing (default 1/32). Every ray's
-   * kept interval is cut into equal segments no longer than this.
+   * Largest segment length, in voxels of the smallest spacing (default 1/32): times that
+   * spacing, the sample distance in model units. Every ray's kept interval is cut into equal
+   * segments no longer than this.
    */
-  vtkSetClampMacro(StepSize, double, 1e-4, 1000.0);
-  vtkGetMacro(StepSize, double);
+  vtkSetClampMacro(SampleDistanceInVoxels, double, 1e-4, 1000.0);
+  vtkGetMacro(SampleDistanceInVoxels, double);
   ///@}
 
   ///@{
@@ -202,13 +203,13 @@ public:
    * 0 (default): the data's own scalar. L > 0, in voxels of the smallest spacing (composite
    * blend only): along each ray the scalar is replaced by the straight line between the
    * data's values at points L apart (from where the ray enters the kept box; the last at its
-   * end), and that line is integrated as finely as StepSize. This is the integral that
-   * pre-integrated classification computes with samples L apart, free of its table's
+   * end), and that line is integrated as finely as SampleDistanceInVoxels. This is the integral
+   * that pre-integrated classification computes with samples L apart, free of its table's
    * resolution: the best any table over (front, back) can do at that step. Empty-space
    * skipping is not used with it (the block flags bound the data, not the line).
    */
-  vtkSetClampMacro(LinearScalarStep, double, 0.0, 1000.0);
-  vtkGetMacro(LinearScalarStep, double);
+  vtkSetClampMacro(LinearScalarStepInVoxels, double, 0.0, 1000.0);
+  vtkGetMacro(LinearScalarStepInVoxels, double);
   ///@}
 
   ///@{
@@ -323,8 +324,8 @@ protected:
   int Classification = TRANSFER_FUNCTION;
   int IsoSurfaceModel = VTK_ISOSURFACE;
   int Extinction = OPACITY_EXTINCTION;
-  double StepSize = 1.0 / 32.0;
-  double LinearScalarStep = 0.0;
+  double SampleDistanceInVoxels = 1.0 / 32.0;
+  double LinearScalarStepInVoxels = 0.0;
   double GradientStep = 1.0;
   int BisectionSteps = 30;
   double TerminationTransmittance = 1e-6;
@@ -339,7 +340,16 @@ private:
   vtkRayMarchReferenceRenderer(const vtkRayMarchReferenceRenderer&) = delete;
   void operator=(const vtkRayMarchReferenceRenderer&) = delete;
 
+  /// Check the input and take the scene into Internals, in these phases (false: an error).
   bool Prepare(bool needCamera);
+  bool CheckInput(bool needCamera);
+  bool CollectIsoValues(std::vector<double>& isoValues);
+  bool PrepareGeometry();
+  void PrepareVolume();
+  void PrepareClassification();
+  void PrepareMarching();
+  void PrepareIsoValues(const std::vector<double>& isoValues);
+  void PrepareClippingPlanes();
 
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

@@ -231,7 +231,7 @@ Reference RenderReference(Bench& bench,
   double linearScalarStep)
 {
   vtkNew<vtkRayMarchReferenceRenderer> reference;
-  reference->SetLinearScalarStep(linearScalarStep);
+  reference->SetLinearScalarStepInVoxels(linearScalarStep);
   reference->SetInputData(scene.Image);
   reference->SetProperty(scene.Property);
   reference->SetCamera(bench.Renderer->GetActiveCamera());
@@ -242,7 +242,7 @@ Reference RenderReference(Bench& bench,
   reference->SetBlendMode(
     scene.Iso ? vtkVolumeMapper::ISOSURFACE_BLEND : vtkVolumeMapper::COMPOSITE_BLEND);
   reference->SetClassification(classification);
-  reference->SetStepSize(stepVoxels);
+  reference->SetSampleDistanceInVoxels(stepVoxels);
   reference->SetGradientStep(gradientStep);
   const auto start = Clock::now();
   Reference out;

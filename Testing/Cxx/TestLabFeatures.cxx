@@ -83,7 +83,7 @@ struct Stage
   }
 
   /// vtkRayMarchReferenceRenderer's premultiplied RGBA of this stage's scene (its camera,
-  /// volume matrix, property and the mapper's clipping planes), with LinearScalarStep
+  /// volume matrix, property and the mapper's clipping planes), with LinearScalarStepInVoxels
   /// @p linearScalarStep (0: the data itself); empty, with a test failure, when it fails.
   std::vector<float> Reference(vtkImageData* image, double linearScalarStep = 0.0)
   {
@@ -95,7 +95,7 @@ struct Stage
     reference->SetClippingPlanes(this->Mapper->GetClippingPlanes());
     reference->SetImageSize(ImageSize, ImageSize);
     reference->SetAspect(1.0);
-    reference->SetLinearScalarStep(linearScalarStep);
+    reference->SetLinearScalarStepInVoxels(linearScalarStep);
     if (!reference->Render())
     {
       ADD_FAILURE() << "the reference renderer failed";
@@ -667,7 +667,7 @@ TEST(LabFeatures, PreIntegrationKeepsTheMuscleBandAtLargeSteps)
 
 TEST(LabFeatures, PreIntegrationMatchesItsExactIntegral)
 {
-  // The reference renderer with LinearScalarStep L integrates the straight line between the
+  // The reference renderer with LinearScalarStepInVoxels L integrates the straight line between the
   // data's values at points L apart from each ray's entry: what pre-integration computes with
   // samples L apart (the mapper's lie at the entry plus whole steps, without jitter), with no
   // table. On the phantom under the lab's preset at a 2-voxel step, with the ray's end

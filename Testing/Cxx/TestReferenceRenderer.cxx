@@ -419,7 +419,7 @@ TEST(ReferenceRenderer, LinearRampConvergesToTheClosedForm)
   std::vector<double> errors;
   for (double step : { 1.0, 0.5, 0.25, 0.125 })
   {
-    renderer->SetStepSize(step);
+    renderer->SetSampleDistanceInVoxels(step);
     TraceRamp(renderer, rgba);
     errors.push_back(std::abs(1.0 - rgba[3] - exact));
   }
@@ -436,7 +436,7 @@ TEST(ReferenceRenderer, LinearRampConvergesToTheClosedForm)
   renderer->SetExtinction(vtkRayMarchReferenceRenderer::LINEAR_EXTINCTION);
   for (double step : { 4.0, 1.0, 1.0 / 32 })
   {
-    renderer->SetStepSize(step);
+    renderer->SetSampleDistanceInVoxels(step);
     TraceRamp(renderer, rgba);
     EXPECT_NEAR(1.0 - rgba[3], std::exp(-a * RampLength / (2.0 * unit)), 1e-12);
   }
@@ -799,13 +799,13 @@ TEST(ReferenceRenderer, PhantomImageConvergesAsTheStepShrinks)
   renderer->SetProperty(property);
   renderer->SetCamera(camera);
   renderer->SetImageSize(20, 20);
-  renderer->SetStepSize(1.0 / 64);
+  renderer->SetSampleDistanceInVoxels(1.0 / 64);
   ASSERT_TRUE(renderer->Render());
   const std::vector<float> fine = renderer->GetRGBA();
   double previous = std::numeric_limits<double>::infinity();
   for (double step : { 2.0, 1.0, 0.5, 0.25 })
   {
-    renderer->SetStepSize(step);
+    renderer->SetSampleDistanceInVoxels(step);
     ASSERT_TRUE(renderer->Render());
     double largest = 0.0;
     for (size_t i = 0; i < fine.size(); ++i)
@@ -851,7 +851,7 @@ TEST(ReferenceRenderer, EmptySpaceSkippingChangesNothing)
     renderer->SetProperty(property);
     renderer->SetCamera(camera);
     renderer->SetImageSize(24, 24);
-    renderer->SetStepSize(0.25);
+    renderer->SetSampleDistanceInVoxels(0.25);
     renderer->SetBlendMode(mode.Blend);
     renderer->SetIsoSurfaceModel(mode.Model);
     renderer->SetClassification(mode.Classification);
@@ -874,7 +874,7 @@ TEST(ReferenceRenderer, EmptySpaceSkippingChangesNothing)
 }
 
 //------------------------------------------------------------------------------
-// LinearScalarStep L integrates the straight line between the data's values at points L
+// LinearScalarStepInVoxels L integrates the straight line between the data's values at points L
 // apart along the ray. A tent v = max(0, 1 - |x - 4|) on x in [0, 8] (one voxel = 1) under a
 // step opacity alpha = 1/2 from v = 1/2 on, along the x axis from the entry at x = 0:
 // - the data itself is above 1/2 on [3.5, 4.5]: chord 1;
@@ -906,7 +906,7 @@ TEST(ReferenceRenderer, LinearScalarStepIntegratesTheLineBetweenSamples)
   };
   for (const auto& [step, chord] : cases)
   {
-    renderer->SetLinearScalarStep(step);
+    renderer->SetLinearScalarStepInVoxels(step);
     double rgba[4];
     ASSERT_TRUE(renderer->TraceRay(p0, p1, rgba));
     EXPECT_NEAR(1.0 - rgba[3], std::exp(-tau * chord), 1e-6) << "L = " << step;
@@ -917,7 +917,7 @@ TEST(ReferenceRenderer, LinearScalarStepIntegratesTheLineBetweenSamples)
   ramp->SetProperty(MakeProperty({ 0.9, 0.4, 0.1 }, RampOpacity(0.5), 4.0));
   double data[4], line[4];
   TraceRamp(ramp, data);
-  ramp->SetLinearScalarStep(4.0); // voxels of 0.5: samples 2 apart on the 16 long ray
+  ramp->SetLinearScalarStepInVoxels(4.0); // voxels of 0.5: samples 2 apart on the 16 long ray
   TraceRamp(ramp, line);
   for (int c = 0; c < 4; ++c)
   {
