@@ -38,6 +38,7 @@
 
 #include "vtkRayMarchMapperModule.h" // for export macro
 #include "vtkSmartPointer.h"         // for vtkSmartPointer
+#include "vtkType.h"                 // for vtkIdType
 
 #include <vector> // for std::vector
 
@@ -86,6 +87,44 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:
+  // The phases of Integrate.
+  /// The classification at the table's densities d_i = i / (W - 1), and prefix integrals.
+  struct Samples;
+  /// tau u0 = -ln(1 - alpha), the colour and whether alpha is 1, linear in `rgba`.
+  static void Resample(const std::vector<float>& rgba, Samples& samples);
+  /// T, E and the opaque count: trapezoidal prefix integrals over density.
+  static void AccumulatePrefixIntegrals(Samples& samples);
+  /// The table's rows [firstRow, lastRow) (back density) and their transmittances.
+  static void IntegrateRows(const Samples& samples,
+    double stepOverUnit,
+    vtkIdType firstRow,
+    vtkIdType lastRow,
+    float* table,
+    float* transmittance);
+  /**
+   * The segment from entry `front` to entry `back`: premultiplied RGBA (not clamped) in
+   * `result`; returns its optical depth T(L), HUGE_VAL when it meets an opaque density.
+   */
+  static double IntegrateSegment(const Samples& samples,
+    int front,
+    int back,
+    double stepOverUnit,
+    double result[4]);
+  /// The colour of a segment across entries, composited front to back part by part.
+  static void CompositeParts(const Samples& samples,
+    int front,
+    int back,
+    double scale,
+    double depth,
+    double result[4]);
+  /// Composite the part between entries `from` and `to` behind `transmittance`.
+  static void AddPart(const Samples& samples,
+    int from,
+    int to,
+    double scale,
+    double& transmittance,
+    double result[4]);
+
   vtkSmartPointer<vtkTextureObject> Texture;
   vtkSmartPointer<vtkTextureObject> TransmittanceTexture;
   int Size = DefaultSize;

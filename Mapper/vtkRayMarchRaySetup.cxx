@@ -28,6 +28,16 @@ vtkRayMarchRaySetup::Matrix4 Invert(const vtkRayMarchRaySetup::Matrix4& m)
   vtkMatrix4x4::Invert(m.data(), out.data());
   return out;
 }
+
+// Corner `corner` (bit a set: the maximum on axis a) of the box [lo, hi], homogeneous.
+std::array<double, 4> BoxCorner(const std::array<double, 3>& lo,
+  const std::array<double, 3>& hi,
+  int corner)
+{
+  return {
+    (corner & 1) ? hi[0] : lo[0], (corner & 2) ? hi[1] : lo[1], (corner & 4) ? hi[2] : lo[2], 1.0
+  };
+}
 }
 
 //------------------------------------------------------------------------------
@@ -64,8 +74,39 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
   int extent[6];
   image->GetExtent(extent);
 
-  // MC -> continuous index (origin, spacing and direction of the image).
-  Matrix4 indexToMC = FromVTK(image->GetIndexToPhysicalMatrix());
+  // Index -> MC (origin, spacing and direction of the image), then TC -> MC -> WC -> NDC.
+  const Matrix4 indexToMC = FromVTK(image->GetIndexToPhysicalMatrix());
+  const Matrix4 tcToMC = this->ComputeTextureToModel(indexToMC, dims, extent);
+  const Matrix4 mcToWorld = FromVTK(modelToWorld);
+  const Matrix4 worldToNDC = FromVTK(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
+  const Matrix4 tcToWorld = Multiply(mcToWorld, tcToMC);
+  const Matrix4 tcToNDC = Multiply(worldToNDC, tcToWorld);
+  this->NDCToTC = Invert(tcToNDC);
+
+  this->ComputeBoxDiagonal(tcToMC);
+  this->ComputeScreenRect(tcToNDC);
+  this->ComputeNearCap(camera, tcToWorld, worldToNDC);
+
+  double cameraPosition[3];
+  camera->GetPosition(cameraPosition);
+  this->CameraPositionTC =
+    TransformPoint(Invert(tcToWorld), { cameraPosition[0], cameraPosition[1], cameraPosition[2] });
+
+  this->ClippingPlanesTC.clear();
+  this->ClippingPlanesWorld.clear();
+  if (planes)
+  {
+    this->ComputeVTKClipMatrices(indexToMC, mcToWorld, tcToWorld, dims, extent);
+    this->ComputeClippingPlanes(planes, tcToWorld);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkRayMarchRaySetup::Matrix4 vtkRayMarchRaySetup::ComputeTextureToModel(const Matrix4& indexToMC,
+  const int dims[3],
+  const int extent[6])
+{
   // Index -> TC: tc = (i - extent_min + 0.5) / N.
   Matrix4 indexToTC{};
   for (int a = 0; a < 3; ++a)
@@ -78,8 +119,8 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
     this->BoxMaxTC[a] = dims[a] > 1 ? 1.0 - 0.5 / dims[a] : 1.0;
   }
   indexToTC[15] = 1.0;
-  const Matrix4 tcToIndex = Invert(indexToTC);
-  const Matrix4 tcToMC = Multiply(indexToMC, tcToIndex);
+  // TC -> MC = (index -> MC) (TC -> index).
+  const Matrix4 tcToMC = Multiply(indexToMC, Invert(indexToTC));
   this->MCToTC = Invert(tcToMC);
   for (int r = 0; r < 3; ++r)
   {
@@ -88,45 +129,32 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
       this->TCToMC[3 * r + c] = tcToMC[4 * r + c];
     }
   }
+  return tcToMC;
+}
 
-  const Matrix4 mcToWorld = FromVTK(modelToWorld);
-  const Matrix4 worldToNDC = FromVTK(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
-  const Matrix4 tcToNDC = Multiply(worldToNDC, Multiply(mcToWorld, tcToMC));
-  this->NDCToTC = Invert(tcToNDC);
+//------------------------------------------------------------------------------
+void vtkRayMarchRaySetup::ComputeBoxDiagonal(const Matrix4& tcToMC)
+{
+  // |TC -> MC (BoxMaxTC) - TC -> MC (BoxMinTC)|.
+  const auto first = BoxCorner(this->BoxMinTC, this->BoxMaxTC, 0);
+  const auto last = BoxCorner(this->BoxMinTC, this->BoxMaxTC, 7);
+  const auto cornerMin = TransformPoint(tcToMC, { first[0], first[1], first[2] });
+  const auto cornerMax = TransformPoint(tcToMC, { last[0], last[1], last[2] });
+  this->BoxDiagonalMC =
+    std::sqrt(vtkMath::Distance2BetweenPoints(cornerMin.data(), cornerMax.data()));
+}
 
-  // The box's corners: its diagonal in MC and its projection on screen.
+//------------------------------------------------------------------------------
+void vtkRayMarchRaySetup::ComputeScreenRect(const Matrix4& tcToNDC)
+{
+  // The bounding rectangle of the corners' (x / w, y / w), clamped to [-1, 1].
   double rect[4] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   bool behindCamera = false;
-  // View depth of the corners along the direction of projection, for the near cap.
-  double cameraPosition[3], projection[3], clipping[2];
-  camera->GetPosition(cameraPosition);
-  camera->GetDirectionOfProjection(projection);
-  camera->GetClippingRange(clipping);
-  double depthMin = VTK_DOUBLE_MAX, depthMax = -VTK_DOUBLE_MAX;
-  const Matrix4 tcToWorldForCorners = Multiply(mcToWorld, tcToMC);
-  std::array<double, 3> cornerMin{}, cornerMax{};
   for (int corner = 0; corner < 8; ++corner)
   {
-    double p[4] = { (corner & 1) ? this->BoxMaxTC[0] : this->BoxMinTC[0],
-      (corner & 2) ? this->BoxMaxTC[1] : this->BoxMinTC[1],
-      (corner & 4) ? this->BoxMaxTC[2] : this->BoxMinTC[2],
-      1.0 };
-    if (corner == 0)
-    {
-      cornerMin = TransformPoint(tcToMC, { p[0], p[1], p[2] });
-    }
-    if (corner == 7)
-    {
-      cornerMax = TransformPoint(tcToMC, { p[0], p[1], p[2] });
-    }
-    const auto world = TransformPoint(tcToWorldForCorners, { p[0], p[1], p[2] });
-    const double depth = (world[0] - cameraPosition[0]) * projection[0] +
-      (world[1] - cameraPosition[1]) * projection[1] +
-      (world[2] - cameraPosition[2]) * projection[2];
-    depthMin = std::min(depthMin, depth);
-    depthMax = std::max(depthMax, depth);
+    const auto p = BoxCorner(this->BoxMinTC, this->BoxMaxTC, corner);
     double ndc[4];
-    vtkMatrix4x4::MultiplyPoint(tcToNDC.data(), p, ndc);
+    vtkMatrix4x4::MultiplyPoint(tcToNDC.data(), p.data(), ndc);
     if (ndc[3] <= 1e-12 * (std::abs(ndc[0]) + std::abs(ndc[1]) + std::abs(ndc[2]) + 1e-300))
     {
       behindCamera = true;
@@ -138,23 +166,42 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
       rect[a + 2] = std::max(rect[a + 2], ndc[a] / ndc[3]);
     }
   }
-  this->BoxDiagonalMC =
-    std::sqrt(vtkMath::Distance2BetweenPoints(cornerMin.data(), cornerMax.data()));
   if (behindCamera)
   {
     // Part of the box is behind the eye (the camera may be inside it): cover the viewport.
     this->ScreenRectNDC = { -1.0, -1.0, 1.0, 1.0 };
+    return;
   }
-  else
+  for (int a = 0; a < 4; ++a)
   {
-    for (int a = 0; a < 4; ++a)
-    {
-      this->ScreenRectNDC[a] = std::max(-1.0, std::min(1.0, rect[a]));
-    }
+    this->ScreenRectNDC[a] = std::max(-1.0, std::min(1.0, rect[a]));
   }
+}
 
-  // The near cap: only when the near plane cuts the box (vtkOpenGLGPUVolumeRayCastMapper's
-  // IsCameraInside), pushed in by max(0.001 (far - near), 1000 FLT_EPSILON).
+//------------------------------------------------------------------------------
+void vtkRayMarchRaySetup::ComputeNearCap(vtkCamera* camera,
+  const Matrix4& tcToWorld,
+  const Matrix4& worldToNDC)
+{
+  // The corners' view depths (x - eye).dop, against the near distance.
+  double cameraPosition[3], projection[3], clipping[2];
+  camera->GetPosition(cameraPosition);
+  camera->GetDirectionOfProjection(projection);
+  camera->GetClippingRange(clipping);
+  double depthMin = VTK_DOUBLE_MAX, depthMax = -VTK_DOUBLE_MAX;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const auto p = BoxCorner(this->BoxMinTC, this->BoxMaxTC, corner);
+    const auto world = TransformPoint(tcToWorld, { p[0], p[1], p[2] });
+    const double depth = (world[0] - cameraPosition[0]) * projection[0] +
+      (world[1] - cameraPosition[1]) * projection[1] +
+      (world[2] - cameraPosition[2]) * projection[2];
+    depthMin = std::min(depthMin, depth);
+    depthMax = std::max(depthMax, depth);
+  }
+  // Only when the near plane cuts the box (vtkOpenGLGPUVolumeRayCastMapper's
+  // IsCameraInside): the NDC depth of eye + (near + offset) dop, with offset
+  // max(0.001 (far - near), 1000 FLT_EPSILON).
   this->NearCapNDC = -1.0;
   if (depthMin <= clipping[0] && depthMax >= clipping[0])
   {
@@ -168,54 +215,58 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
     vtkMatrix4x4::MultiplyPoint(worldToNDC.data(), cap, capNDC);
     this->NearCapNDC = std::min(1.0, std::max(-1.0, capNDC[2] / capNDC[3]));
   }
+}
 
-  const Matrix4 worldToTC = Invert(Multiply(mcToWorld, tcToMC));
-  this->CameraPositionTC =
-    TransformPoint(worldToTC, { cameraPosition[0], cameraPosition[1], cameraPosition[2] });
-
-  // Clipping planes, world -> TC: keep n.(x - o) >= 0 with x = A p + b (p in TC) becomes
-  // (A^T n).p + n.(b - o) >= 0.
-  this->ClippingPlanesTC.clear();
-  this->ClippingPlanesWorld.clear();
-  if (planes)
+//------------------------------------------------------------------------------
+void vtkRayMarchRaySetup::ComputeVTKClipMatrices(const Matrix4& indexToMC,
+  const Matrix4& mcToWorld,
+  const Matrix4& tcToWorld,
+  const int dims[3],
+  const int extent[6])
+{
+  // VTK 9.1's clipping maps texture coordinates as if 0 and 1 were the first and last
+  // points (its unadjusted TextureToDataset matrix), not texel edges:
+  // index = (N - 1) tc + extent_min.
+  Matrix4 tcToIndexUnadjusted{};
+  for (int a = 0; a < 3; ++a)
   {
-    const Matrix4 tcToWorld = Multiply(mcToWorld, tcToMC);
-    // VTK 9.1's clipping maps texture coordinates as if 0 and 1 were the first and last
-    // points (its unadjusted TextureToDataset matrix), not texel edges.
-    Matrix4 tcToIndexUnadjusted{};
-    for (int a = 0; a < 3; ++a)
+    tcToIndexUnadjusted[5 * a] = dims[a] - 1;
+    tcToIndexUnadjusted[4 * a + 3] = extent[2 * a];
+  }
+  tcToIndexUnadjusted[15] = 1.0;
+  this->VTKClipTCToWorld = Multiply(mcToWorld, Multiply(indexToMC, tcToIndexUnadjusted));
+  this->VTKClipWorldToTC = Invert(this->VTKClipTCToWorld);
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
     {
-      tcToIndexUnadjusted[5 * a] = dims[a] - 1;
-      tcToIndexUnadjusted[4 * a + 3] = extent[2 * a];
-    }
-    tcToIndexUnadjusted[15] = 1.0;
-    this->VTKClipTCToWorld = Multiply(mcToWorld, Multiply(indexToMC, tcToIndexUnadjusted));
-    this->VTKClipWorldToTC = Invert(this->VTKClipTCToWorld);
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        this->TCToWorldLinear[3 * r + c] = tcToWorld[4 * r + c];
-      }
-    }
-    for (int i = 0; i < planes->GetNumberOfItems(); ++i)
-    {
-      vtkPlane* plane = planes->GetItem(i);
-      double n[3], o[3];
-      plane->GetNormal(n);
-      plane->GetOrigin(o);
-      std::array<double, 4> planeTC{};
-      for (int c = 0; c < 3; ++c)
-      {
-        planeTC[c] = n[0] * tcToWorld[c] + n[1] * tcToWorld[4 + c] + n[2] * tcToWorld[8 + c];
-      }
-      planeTC[3] =
-        n[0] * (tcToWorld[3] - o[0]) + n[1] * (tcToWorld[7] - o[1]) + n[2] * (tcToWorld[11] - o[2]);
-      this->ClippingPlanesTC.push_back(planeTC);
-      const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      this->ClippingPlanesWorld.push_back({ { o[0], o[1], o[2], 0.0 } });
-      this->ClippingPlanesWorld.push_back({ { n[0] / length, n[1] / length, n[2] / length, 0.0 } });
+      this->TCToWorldLinear[3 * r + c] = tcToWorld[4 * r + c];
     }
   }
-  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchRaySetup::ComputeClippingPlanes(vtkPlaneCollection* planes,
+  const Matrix4& tcToWorld)
+{
+  // World -> TC: keep n.(x - o) >= 0 with x = A p + b (p in TC) becomes
+  // (A^T n).p + n.(b - o) >= 0.
+  for (int i = 0; i < planes->GetNumberOfItems(); ++i)
+  {
+    vtkPlane* plane = planes->GetItem(i);
+    double n[3], o[3];
+    plane->GetNormal(n);
+    plane->GetOrigin(o);
+    std::array<double, 4> planeTC{};
+    for (int c = 0; c < 3; ++c)
+    {
+      planeTC[c] = n[0] * tcToWorld[c] + n[1] * tcToWorld[4 + c] + n[2] * tcToWorld[8 + c];
+    }
+    planeTC[3] =
+      n[0] * (tcToWorld[3] - o[0]) + n[1] * (tcToWorld[7] - o[1]) + n[2] * (tcToWorld[11] - o[2]);
+    this->ClippingPlanesTC.push_back(planeTC);
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    this->ClippingPlanesWorld.push_back({ { o[0], o[1], o[2], 0.0 } });
+    this->ClippingPlanesWorld.push_back({ { n[0] / length, n[1] / length, n[2] / length, 0.0 } });
+  }
 }

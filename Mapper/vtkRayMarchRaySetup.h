@@ -77,6 +77,25 @@ public:
   static Matrix4 Multiply(const Matrix4& a, const Matrix4& b);
   /// Apply an affine or projective row-major matrix to a point (divides by w).
   static std::array<double, 3> TransformPoint(const Matrix4& m, const std::array<double, 3>& p);
+
+private:
+  // The phases of Compute, in its order.
+  /// BoxMinTC, BoxMaxTC, MCToTC and TCToMC from index -> MC; returns TC -> MC.
+  Matrix4 ComputeTextureToModel(const Matrix4& indexToMC, const int dims[3], const int extent[6]);
+  /// BoxDiagonalMC, the distance in MC between the box's first and last corners.
+  void ComputeBoxDiagonal(const Matrix4& tcToMC);
+  /// ScreenRectNDC, the box's corners projected by TC -> NDC.
+  void ComputeScreenRect(const Matrix4& tcToNDC);
+  /// NearCapNDC, from the corners' depths along the camera's direction of projection.
+  void ComputeNearCap(vtkCamera* camera, const Matrix4& tcToWorld, const Matrix4& worldToNDC);
+  /// VTKClipTCToWorld, VTKClipWorldToTC and TCToWorldLinear (only when there are planes).
+  void ComputeVTKClipMatrices(const Matrix4& indexToMC,
+    const Matrix4& mcToWorld,
+    const Matrix4& tcToWorld,
+    const int dims[3],
+    const int extent[6]);
+  /// ClippingPlanesTC and ClippingPlanesWorld from the world planes.
+  void ComputeClippingPlanes(vtkPlaneCollection* planes, const Matrix4& tcToWorld);
 };
 
 #endif
