@@ -1,8 +1,8 @@
 # Tests: GoogleTest unit tests (label "unit") and rendering tests under Xvfb ("render").
 find_package(GTest REQUIRED)
 
-# The trunk CT beside the project's root, when present (CI and developers have it).
-set(RAYMARCH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+# The trunk CT, committed in Data/ (CC BY 4.0, see Data/README.md).
+set(RAYMARCH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/Data" CACHE PATH
   "Folder holding ct-trunk-totalsegmentator.nii.gz (tests needing it skip without it)")
 
 add_library(raymarch_test_utilities STATIC Cxx/RayMarchTestUtilities.cxx)

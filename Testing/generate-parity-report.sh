@@ -90,7 +90,7 @@ cache_value()
   fi
   echo "${value:-${default}}"
 }
-shared_dir="$(cache_value RAYMARCH_SHARED_DATA_DIR "${repo_dir}/../shared/data")"
+shared_dir="$(cache_value RAYMARCH_SHARED_DATA_DIR "${repo_dir}/Data")"
 cranium="$(cache_value RAYMARCH_CRANIUM_CT "${repo_dir}/build/Data/cranium/cranium.mhd")"
 
 out_dir="${build_dir}/Testing/Temporary/ParityReport"

@@ -51,5 +51,5 @@ else ()
 endif ()
 # The trunk CT beside the project's root, when present (--ct overrides it).
 target_compile_definitions(raymarch-benchmark PRIVATE
-  RAYMARCH_BENCHMARK_DEFAULT_CT="${PROJECT_SOURCE_DIR}/../shared/data/ct-trunk-totalsegmentator.nii.gz")
+  RAYMARCH_BENCHMARK_DEFAULT_CT="${PROJECT_SOURCE_DIR}/Data/ct-trunk-totalsegmentator.nii.gz")
 vtk_module_autoinit(TARGETS raymarch-benchmark MODULES ${raymarch_benchmark_modules})

@@ -59,8 +59,8 @@ bool WritePNG(vtkImageData* image, const std::string& path);
 /// The folder for this test's output images (created): $RAYMARCH_TEST_OUTPUT or ".".
 std::string OutputDirectory();
 
-/// The trunk CT of ../shared/data when present ($RAYMARCH_SHARED_DATA or the configured
-/// path), else empty.
+/// The trunk CT (Data/ct-trunk-totalsegmentator.nii.gz) when present ($RAYMARCH_SHARED_DATA
+/// or the configured RAYMARCH_SHARED_DATA_DIR), else empty.
 std::string SharedTrunkCT();
 
 /// Exit code that ctest reads as "skipped" (SKIP_RETURN_CODE).

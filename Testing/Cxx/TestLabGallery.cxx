@@ -55,7 +55,7 @@ int main(int argc, char* argv[])
   const std::string path = raymarch_test::SharedTrunkCT();
   if (path.empty())
   {
-    std::cout << "skipped: the trunk CT (../shared/data) is not on this machine\n";
+    std::cout << "skipped: the trunk CT (Data/ct-trunk-totalsegmentator.nii.gz) is not there\n";
     return raymarch_test::SkipCode;
   }
   vtkNew<vtkNIFTIImageReader> reader;

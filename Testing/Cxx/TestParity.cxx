@@ -131,7 +131,7 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     const std::string path = raymarch_test::SharedTrunkCT();
     if (path.empty())
     {
-      std::cout << "skipped: the trunk CT (../shared/data) is not on this machine\n";
+      std::cout << "skipped: the trunk CT (Data/ct-trunk-totalsegmentator.nii.gz) is not there\n";
       skip = true;
       return false;
     }
