@@ -80,6 +80,23 @@ foreach (flag IN ITEMS skip-empty-space)
   set_tests_properties(RenderCommand.${flag}-same-image PROPERTIES
     LABELS "render;render-command" TIMEOUT 60 SKIP_REGULAR_EXPRESSION "SKIP:")
 endforeach ()
+# The default preset is the shaded bone one; the flat one is a flag away. On the trunk CT,
+# which is in Data/.
+set(raymarch_trunk_ct "${RAYMARCH_SHARED_DATA_DIR}/ct-trunk-totalsegmentator.nii.gz")
+add_test(NAME RenderCommand.default-preset-shaded
+  COMMAND raymarch-render --input "${raymarch_trunk_ct}"
+    --output "${raymarch_render_out}/default-preset.png" --size 64)
+set_tests_properties(RenderCommand.default-preset-shaded PROPERTIES
+  LABELS "render;render-command" TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "preset ct-bone-shaded \\(shade on\\).*output: "
+  SKIP_REGULAR_EXPRESSION "cannot read volume")
+add_test(NAME RenderCommand.preset-flat
+  COMMAND raymarch-render --input "${raymarch_trunk_ct}"
+    --output "${raymarch_render_out}/flat-preset.png" --size 64 --preset ct-bone-skin)
+set_tests_properties(RenderCommand.preset-flat PROPERTIES
+  LABELS "render;render-command" TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "preset ct-bone-skin \\(shade off\\).*output: "
+  SKIP_REGULAR_EXPRESSION "cannot read volume")
 add_test(NAME RenderCommand.pre-integration
   COMMAND raymarch-render --input "${RAYMARCH_CRANIUM_CT}"
     --output "${raymarch_render_out}/pre-integration.png" --size 128 --pre-integration)

@@ -52,6 +52,33 @@ const ControlPoint CtBoneSkinNormalized[] = {
   { 1.00, 1.00, 1.00, 1.00, 0.95 },
 };
 
+// ct-bone-shaded in Hounsfield units: everything below 150 HU (air, fat, soft tissue, most
+// of the skin's blur) transparent; bone rises to opaque from 150 to 350 HU, ivory to white.
+// Lit (see BoneLighting), it shows the bone's form as medical viewers' bone presets do.
+const ControlPoint CtBoneShadedHU[] = {
+  { -1000.0, 0.00, 0.00, 0.00, 0.00 },
+  { 150.0, 0.85, 0.75, 0.60, 0.00 },
+  { 350.0, 1.00, 0.95, 0.85, 0.80 },
+  { 1500.0, 1.00, 1.00, 1.00, 0.95 },
+};
+
+// The same look on the normalized range t in [0, 1] of data that is not HU.
+const ControlPoint CtBoneShadedNormalized[] = {
+  { 0.00, 0.00, 0.00, 0.00, 0.00 },
+  { 0.45, 0.85, 0.75, 0.60, 0.00 },
+  { 0.60, 1.00, 0.95, 0.85, 0.80 },
+  { 1.00, 1.00, 1.00, 1.00, 0.95 },
+};
+
+/** ct-bone-shaded's lighting: VTK's headlight on the gradient (vtkVolumeProperty). */
+struct BoneLighting
+{
+  static constexpr double Ambient = 0.2;
+  static constexpr double Diffuse = 0.8;
+  static constexpr double Specular = 0.3;
+  static constexpr double SpecularPower = 20.0;
+};
+
 template<size_t N>
 void Fill(const ControlPoint (&points)[N],
   double scale,
@@ -100,7 +127,7 @@ std::string JoinPresetNames(const std::vector<std::string>& names, const char* s
 
 std::vector<std::string> TransferFunctionPresetNames()
 {
-  return { "ct-bone-skin", "grayscale-ramp" };
+  return { "ct-bone-shaded", "ct-bone-skin", "grayscale-ramp" };
 }
 
 bool IsTransferFunctionPreset(const std::string& name)
@@ -150,16 +177,25 @@ bool ApplyTransferFunctionPreset(const std::string& name,
 
   vtkNew<vtkColorTransferFunction> color;
   vtkNew<vtkPiecewiseFunction> opacity;
-  if (name == "ct-bone-skin")
+  // A CT preset's table in HU, or its twin on the normalized range of other data.
+  auto fillCt = [&](const auto& hounsfieldPoints, const auto& normalizedPoints)
   {
     if (ScalarRangeLooksLikeHounsfield(r))
     {
-      Fill(CtBoneSkinHU, 1.0, 0.0, r, color, opacity);
+      Fill(hounsfieldPoints, 1.0, 0.0, r, color, opacity);
     }
     else
     {
-      Fill(CtBoneSkinNormalized, hi - lo, lo, r, color, opacity);
+      Fill(normalizedPoints, hi - lo, lo, r, color, opacity);
     }
+  };
+  if (name == "ct-bone-shaded")
+  {
+    fillCt(CtBoneShadedHU, CtBoneShadedNormalized);
+  }
+  else if (name == "ct-bone-skin")
+  {
+    fillCt(CtBoneSkinHU, CtBoneSkinNormalized);
   }
   else // grayscale-ramp
   {
@@ -172,7 +208,18 @@ bool ApplyTransferFunctionPreset(const std::string& name,
   property->SetColor(0, color);
   property->SetScalarOpacity(0, opacity);
   property->SetInterpolationTypeToLinear();
-  property->ShadeOff();
+  if (name == "ct-bone-shaded")
+  {
+    property->ShadeOn();
+    property->SetAmbient(BoneLighting::Ambient);
+    property->SetDiffuse(BoneLighting::Diffuse);
+    property->SetSpecular(BoneLighting::Specular);
+    property->SetSpecularPower(BoneLighting::SpecularPower);
+  }
+  else
+  {
+    property->ShadeOff();
+  }
   return true;
 }
 

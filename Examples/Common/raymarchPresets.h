@@ -18,6 +18,10 @@ class vtkVolumeProperty;
 /**
  * Transfer-function presets, filled from the data's scalar range:
  *
+ * - "ct-bone-shaded": bone only, shaded: below 150 HU transparent, bone opaque from 350 HU,
+ *   ivory to white, lit by VTK's headlight (Shade on; ambient 0.2, diffuse 0.8, specular 0.3,
+ *   specular power 20): the skull's form, as the bone presets of medical viewers show it.
+ *   HU or normalized range as "ct-bone-skin". raymarch-render's default.
  * - "ct-bone-skin": air transparent, skin and soft tissue faint (skin-coloured, reddish),
  *   bone opaque white. Defined in Hounsfield units when the range looks like HU (see
  *   ScalarRangeLooksLikeHounsfield), else on the normalized range [0, 1] of the data.
@@ -25,7 +29,8 @@ class vtkVolumeProperty;
  *   1 at its maximum: the transfer-function twin of the mapper's GRAYSCALE classification.
  *
  * ApplyTransferFunctionPreset replaces the property's colour and scalar-opacity functions
- * (component 0), sets linear interpolation and turns shading off. On an unknown name, an
+ * (component 0), sets linear interpolation, and turns shading on with the lighting above
+ * (ct-bone-shaded) or off (the others). On an unknown name, an
  * empty range or a null property it returns false and sets @p error (one line).
  */
 std::vector<std::string> TransferFunctionPresetNames();

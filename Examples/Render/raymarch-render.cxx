@@ -52,7 +52,7 @@ struct Options
   double Step = 0.0; // 0: half the smallest spacing
   std::string Camera = "front";
   std::string Mapper = "raymarch";
-  std::string Preset = "ct-bone-skin";
+  std::string Preset = "ct-bone-shaded";
   std::string Classification = "tf";
   int MaxSamples = 0;
   bool MaxSamplesGiven = false;
@@ -86,7 +86,8 @@ void PrintUsage(std::ostream& os)
         "  --preset NAME           transfer function: "
      << JoinPresetNames(TransferFunctionPresetNames())
      << "\n"
-        "                          (default ct-bone-skin)\n"
+        "                          (default ct-bone-shaded: bone, lit; ct-bone-skin: bone\n"
+        "                          and faint skin, unlit)\n"
         "  --classification NAME   tf (the preset's transfer function, default) or grayscale\n"
         "                          (colour = opacity = normalized density; raymarch only)\n"
         "  --max-samples N         most samples per ray, >= 0; 0 = as many as the ray needs\n"
@@ -420,7 +421,8 @@ int Run(const Options& options)
             << dims[0] << "x" << dims[1] << "x" << dims[2] << ", spacing " << Join3(spacing)
             << ", range " << range[0] << ".." << range[1] << ")\n"
             << "settings: mapper " << options.Mapper << ", step " << step << ", camera "
-            << options.Camera << ", preset " << options.Preset << ", classification "
+            << options.Camera << ", preset " << options.Preset << " (shade "
+            << (property->GetShade() ? "on" : "off") << "), classification "
             << options.Classification << ", max-samples " << options.MaxSamples << ", jitter "
             << (options.Jitter ? "on" : "off") << ", skip-empty-space "
             << (options.SkipEmptySpace ? "on" : "off") << ", pre-integration "
