@@ -1,8 +1,8 @@
 # Tests: GoogleTest unit tests (label "unit") and rendering tests under Xvfb ("render").
 find_package(GTest REQUIRED)
 
-# The trunk CT, committed in Data/ (CC BY 4.0, see Data/README.md).
-set(RAYMARCH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/Data" CACHE PATH
+# The trunk CT beside the project's root, when present (CI and developers have it).
+set(RAYMARCH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder holding ct-trunk-totalsegmentator.nii.gz (tests needing it skip without it)")
 
 add_library(raymarch_test_utilities STATIC Cxx/RayMarchTestUtilities.cxx)
@@ -30,8 +30,10 @@ foreach (scene IN ITEMS phantom trunk-ct inside parallel transformed opaque-acto
 endforeach ()
 set_property(TEST Parity.trunk-ct APPEND PROPERTY LABELS realdata)
 
-# Unit tests of what runs on the CPU.
+# Unit tests of what runs on the CPU. GoogleTests get their labels from
+# raymarch_discover_tests (DiscoverTests.cmake).
 include(GoogleTest)
+include(DiscoverTests.cmake)
 add_executable(RayMarchUnitTests
   Cxx/TestFeatureSelector.cxx
   Cxx/TestImageMetrics.cxx
@@ -47,7 +49,7 @@ target_link_libraries(RayMarchUnitTests PRIVATE RayMarch::Mapper RayMarch::Refer
   GTest::gtest GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingVolume
   VTK::glew)
-gtest_discover_tests(RayMarchUnitTests PROPERTIES LABELS unit TIMEOUT 60)
+raymarch_discover_tests(RayMarchUnitTests unit PROPERTIES TIMEOUT 60)
 
 # The mapper's behaviour in a real window (needs a display: ctest runs under xvfb-run).
 add_executable(RayMarchRenderTests Cxx/TestMapperBehaviour.cxx)
@@ -55,7 +57,7 @@ target_link_libraries(RayMarchRenderTests PRIVATE RayMarch::Mapper RayMarch::Ref
   raymarch_test_utilities
   GTest::gtest GTest::gtest_main VTK::RenderingOpenGL2 VTK::FiltersSources VTK::glew VTK::opengl)
 vtk_module_autoinit(TARGETS RayMarchRenderTests MODULES VTK::RenderingOpenGL2)
-gtest_discover_tests(RayMarchRenderTests TEST_PREFIX "Render." PROPERTIES LABELS render TIMEOUT 120)
+raymarch_discover_tests(RayMarchRenderTests render TEST_PREFIX "Render." PROPERTIES TIMEOUT 120)
 
 # Style: every C++ file as clang-format (with .clang-format) would write it.
 find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format clang-format-14)
@@ -78,7 +80,7 @@ target_link_libraries(RayMarchLabTests PRIVATE RayMarch::Mapper RayMarch::Refere
   GTest::gtest GTest::gtest_main VTK::RenderingVolumeOpenGL2 VTK::CommonDataModel)
 vtk_module_autoinit(TARGETS RayMarchLabTests MODULES VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2)
-gtest_discover_tests(RayMarchLabTests TEST_PREFIX "Lab." PROPERTIES LABELS render LABELS lab
+raymarch_discover_tests(RayMarchLabTests "render;lab" TEST_PREFIX "Lab." PROPERTIES
   TIMEOUT 180 ENVIRONMENT "RAYMARCH_TEST_OUTPUT=${raymarch_test_output}")
 
 # Regression images of the lab's feature combinations on the trunk CT (baselines looked at).

@@ -1,13 +1,9 @@
 # Unit tests of vtkRayMarchReferenceRenderer, the CPU reference the benchmark measures the GPU
 # mappers against (analytic answers on the phantom, a ramp and a uniform block). CPU only, no
 # window; each case its own ctest, labels "unit;reference". Included from
-# Testing/CMakeLists.txt.
-include(GoogleTest)
+# Testing/CMakeLists.txt (after DiscoverTests.cmake).
 add_executable(RayMarchReferenceTests Cxx/TestReferenceRenderer.cxx)
 target_link_libraries(RayMarchReferenceTests PRIVATE RayMarch::Reference GTest::gtest
   GTest::gtest_main VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::RenderingCore
   VTK::RenderingVolume)
-# (A list value would be split by gtest_discover_tests; LABELS given twice adds both, as
-# ctest appends labels: CMake issue 17812.)
-gtest_discover_tests(RayMarchReferenceTests
-  PROPERTIES LABELS unit LABELS reference TIMEOUT 60)
+raymarch_discover_tests(RayMarchReferenceTests "unit;reference" PROPERTIES TIMEOUT 60)

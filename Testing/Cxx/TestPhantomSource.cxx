@@ -2,6 +2,7 @@
 // the documented one for every type (so normalizing by the data's range gives back the
 // density), known analytic points land in the lab's bands, the volume is deterministic, and
 // bad settings are refused with an error rather than a crash.
+#include "RayMarchTestNames.h"
 #include "vtkRayMarchPhantomSource.h"
 
 #include "vtkCommand.h"
@@ -67,15 +68,7 @@ const std::vector<TypeCase>& SupportedTypes()
 
 std::string TypeName(const testing::TestParamInfo<TypeCase>& info)
 {
-  std::string name = vtkImageScalarTypeNameMacro(info.param.Type);
-  for (char& ch : name)
-  {
-    if (ch == ' ')
-    {
-      ch = '_';
-    }
-  }
-  return name;
+  return raymarch_test::ScalarTypeTestName(info.param.Type);
 }
 
 // The lab's bands on the normalized density.

@@ -1,7 +1,7 @@
 // Stability family "camera": field of view 1 and 170 degrees, the near plane inside the
 // volume, parallel projection with rays exactly along each axis (and pixel rays exactly on
 // the box's faces).
-#include "TestStabilityCommon.cxx"
+#include "TestStabilityCommon.h"
 
 #include "vtkRayMarchImageMetrics.h"
 

@@ -1,7 +1,7 @@
 // Stability family "clipping": coincident planes, planes parallel to the view rays, planes
 // removing everything, a plane with a zero (or NaN) normal, the camera on a plane; the camera
 // inside the volume and exactly on a face.
-#include "TestStabilityCommon.cxx"
+#include "TestStabilityCommon.h"
 
 #include "vtkRayMarchImageMetrics.h"
 

@@ -1,7 +1,7 @@
 // Stability family "data": a constant volume (zero scalar range), NaN and Inf voxels, every
 // VTK scalar type (also near the type's limits), 2- and 4-component input, no input, an empty
 // image.
-#include "TestStabilityCommon.cxx"
+#include "TestStabilityCommon.h"
 
 #include "vtkDoubleArray.h"
 

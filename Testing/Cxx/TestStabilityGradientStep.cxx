@@ -1,7 +1,7 @@
 // Stability family "gradient step": GradientStep h from 2 voxels down to 1e-4 and 0 (clamped
 // to 1e-6), on 8-bit and float volumes, constant and linear ramps. The isosurface of a linear
 // ramp is a plane of known normal N: its shading must be uniform, diffuse * N.L.
-#include "TestStabilityCommon.cxx"
+#include "TestStabilityCommon.h"
 
 using namespace stability;
 

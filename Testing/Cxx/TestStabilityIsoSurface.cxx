@@ -1,7 +1,7 @@
 // Stability family "isosurface value": at the data's minimum and maximum, exactly on a voxel
 // value (a plateau), in a flat region (zero gradient at the hit), and on features thinner
 // than the step (the miss rate of the phantom's plate and rod).
-#include "TestStabilityCommon.cxx"
+#include "TestStabilityCommon.h"
 
 using namespace stability;
 

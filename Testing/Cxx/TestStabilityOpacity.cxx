@@ -1,6 +1,6 @@
 // Stability family "opacity": alpha exactly 0 and exactly 1 everywhere, tiny alphas over
 // long rays against the analytic transmittance, and the error of early ray termination.
-#include "TestStabilityCommon.cxx"
+#include "TestStabilityCommon.h"
 
 using namespace stability;
 

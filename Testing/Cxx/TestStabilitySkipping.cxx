@@ -3,7 +3,7 @@
 // same sample lattice): steps from 1e-4 voxel (the cap cuts the rays) to ten times the
 // volume, spacings from 1e-6 to 1e6, the origin at 1e6, the near plane inside the volume, a
 // one-voxel slab, parallel projection, and a volume where every block is empty.
-#include "TestStabilityCommon.cxx"
+#include "TestStabilityCommon.h"
 
 using namespace stability;
 

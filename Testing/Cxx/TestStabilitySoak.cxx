@@ -4,7 +4,7 @@
 // Between frame 100 (every shader variant compiled, every object made) and frame 1000 neither
 // the process's resident memory nor the number of OpenGL objects may grow, no frame may raise
 // an OpenGL error, and the mapper uploads only what changed.
-#include "TestStabilityCommon.cxx"
+#include "TestStabilityCommon.h"
 
 #include "vtkTextureUnitManager.h"
 

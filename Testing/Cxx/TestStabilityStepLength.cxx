@@ -1,6 +1,6 @@
 // Stability family "step length": SampleDistance from 1e-4 voxel (the sample cap truncates
 // the rays: one warning, no hang) to ten times the volume, in both compositing models.
-#include "TestStabilityCommon.cxx"
+#include "TestStabilityCommon.h"
 
 #include <chrono>
 

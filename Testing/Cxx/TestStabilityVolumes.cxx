@@ -1,7 +1,7 @@
 // Stability family "volumes": 1x1x1, a single slice, 2x2x2, non-power-of-two, the largest 3D
 // texture along one axis and one voxel beyond, spacing from 1e-6 to 1e6, anisotropy 1:20, an
 // origin at 1e6, and a mirror through the prop matrix or the image's direction.
-#include "TestStabilityCommon.cxx"
+#include "TestStabilityCommon.h"
 
 #include "vtkMatrix3x3.h"
 #include "vtkRayMarchImageMetrics.h"

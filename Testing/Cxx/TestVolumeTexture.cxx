@@ -1,4 +1,5 @@
 // Storage of every scalar type and the texel -> density map the shader applies.
+#include "RayMarchTestNames.h"
 #include "vtkRayMarchVolumeTexture.h"
 
 #include "vtkDataArray.h"
@@ -128,7 +129,9 @@ INSTANTIATE_TEST_SUITE_P(AllTypes,
     VTK_UNSIGNED_SHORT,
     VTK_INT,
     VTK_FLOAT,
-    VTK_DOUBLE));
+    VTK_DOUBLE),
+  [](const ::testing::TestParamInfo<int>& info)
+  { return raymarch_test::ScalarTypeTestName(info.param); });
 
 TEST(VolumeTexture, NonFiniteValuesNeverReachTheShader)
 {
