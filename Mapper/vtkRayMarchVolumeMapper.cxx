@@ -16,6 +16,7 @@
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkVolume.h"
@@ -67,28 +68,23 @@ public:
     return *resources;
   }
 
-  // Free `window`'s objects (its context current), or every window's when it is null.
+  // Free `window`'s objects, its context being current (VTK's contract). VTK also calls
+  // this with no window while a window starts; then nothing is freed: each window's
+  // objects are freed with it, in its own context.
   void Release(vtkWindow* window)
   {
-    for (auto it = this->Contexts.begin(); it != this->Contexts.end();)
+    auto it = this->Contexts.find(static_cast<vtkOpenGLRenderWindow*>(window));
+    if (!window || it == this->Contexts.end())
     {
-      if (window && it->first != window)
-      {
-        ++it;
-        continue;
-      }
-      if (!window)
-      {
-        it->first->MakeCurrent();
-      }
-      it->second->ReleaseGraphicsResources(it->first);
-      if (this->Last == it->second.get())
-      {
-        this->Last = nullptr;
-        this->LastProgram = nullptr;
-      }
-      it = this->Contexts.erase(it);
+      return;
     }
+    it->second->ReleaseGraphicsResources(window);
+    if (this->Last == it->second.get())
+    {
+      this->Last = nullptr;
+      this->LastProgram = nullptr;
+    }
+    this->Contexts.erase(it);
   }
 };
 
@@ -208,6 +204,23 @@ double* vtkRayMarchVolumeMapper::GetBounds()
 }
 
 //------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::SetSampleDistance(double distance)
+{
+  if (!std::isfinite(distance) || !(distance > 0.0))
+  {
+    vtkErrorMacro("SampleDistance must be > 0 and finite, not " << distance << "; it stays "
+                                                                << this->SampleDistance);
+    return;
+  }
+  distance = std::max(distance, 1e-12);
+  if (this->SampleDistance != distance)
+  {
+    this->SampleDistance = distance;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkRayMarchVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internals->Release(window);
@@ -237,6 +250,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // The 3D texture, uploaded only when the input changed.
   std::string error;
   const int uploads = gpu.Volume.GetUploadCount();
+  gpu.Volume.SetMemoryLimit(static_cast<long long>(this->VolumeMemoryLimit));
   if (!gpu.Volume.Update(window, image, scalars, error))
   {
     vtkErrorMacro("cannot render this volume: " << error);
@@ -346,6 +360,26 @@ bool vtkRayMarchVolumeMapper::ValidateInput(vtkImageData*& image, vtkDataArray*&
                                       << " components; this mapper renders 1-component data");
     return false;
   }
+  // Before anything reads the array: it must hold a value for every point.
+  if (scalars->GetNumberOfTuples() < image->GetNumberOfPoints())
+  {
+    vtkErrorMacro("the scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' hold "
+                                  << scalars->GetNumberOfTuples() << " values but the image has "
+                                  << image->GetNumberOfPoints() << " points");
+    return false;
+  }
+  const double* spacing = image->GetSpacing();
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(spacing[a] != 0.0) || !std::isfinite(spacing[a]))
+    {
+      vtkErrorMacro("the input's spacing (" << spacing[0] << ", " << spacing[1] << ", "
+                                            << spacing[2]
+                                            << ") has a zero or non-finite component: the "
+                                               "volume has no extent to march along it");
+      return false;
+    }
+  }
   return true;
 }
 
@@ -424,6 +458,12 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
   }
   else if (features.TransferFunction)
   {
+    if (property->GetScalarOpacity(0)->GetSize() == 0)
+    {
+      vtkErrorMacro("the volume property's scalar-opacity function has no points: every "
+                    "sample would be transparent. Add points (AddPoint) to it");
+      return false;
+    }
     gpu.Table.Update(window, property, range, tableExponent);
   }
   in.TableBuilds += gpu.Table.GetBuildCount() - builds;
@@ -655,4 +695,5 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PreIntegration: " << this->PreIntegration << "\n";
   os << indent << "ClipMode: " << this->ClipMode << "\n";
   os << indent << "VTKCompatibleClipping: " << this->VTKCompatibleClipping << "\n";
+  os << indent << "VolumeMemoryLimit: " << this->VolumeMemoryLimit << "\n";
 }

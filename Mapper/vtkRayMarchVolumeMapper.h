@@ -109,9 +109,11 @@ public:
   ///@{
   /**
    * Distance between two samples along a ray, in the input's physical units (VTK's
-   * SampleDistance). Default 1.0, as vtkGPUVolumeRayCastMapper. Must be > 0.
+   * SampleDistance). Default 1.0, as vtkGPUVolumeRayCastMapper. Must be > 0 and finite:
+   * other values are refused with an error (the distance stays as it was); values below
+   * 1e-12 are raised to it.
    */
-  vtkSetClampMacro(SampleDistance, double, 1e-12, VTK_DOUBLE_MAX);
+  virtual void SetSampleDistance(double distance);
   vtkGetMacro(SampleDistance, double);
   ///@}
 
@@ -277,6 +279,16 @@ public:
   vtkBooleanMacro(VTKCompatibleClipping, vtkTypeBool);
   ///@}
 
+  ///@{
+  /**
+   * The most bytes the volume's 3D texture may take in one context; 0 (default): as much as
+   * the context allows (a proxy texture asks it before anything is converted). A volume that
+   * needs more is refused with an error naming both sizes.
+   */
+  vtkSetClampMacro(VolumeMemoryLimit, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(VolumeMemoryLimit, vtkIdType);
+  ///@}
+
   /**
    * Draw the volume into the current frame. Called by vtkVolume; not meant to be called
    * directly.
@@ -326,6 +338,7 @@ protected:
   vtkTypeBool PreIntegration = 0;
   int ClipMode = CLIP_ALL_PLANES;
   vtkTypeBool VTKCompatibleClipping = 0;
+  vtkIdType VolumeMemoryLimit = 0;
 
 private:
   vtkRayMarchVolumeMapper(const vtkRayMarchVolumeMapper&) = delete;

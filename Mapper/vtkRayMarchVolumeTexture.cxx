@@ -10,21 +10,64 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 
 namespace
 {
-// Component 0 of every tuple, transformed, into `buffer` as T.
+// Component 0 of every tuple, transformed, into `out`: straight from the array's memory
+// when it is a plain 1-component array of a built-in type (no virtual call per voxel),
+// through GetComponent otherwise; the same double goes into `transform` either way.
 template<typename T, typename F>
-void ConvertInto(vtkDataArray* scalars, std::vector<unsigned char>& buffer, F transform)
+void ConvertInto(vtkDataArray* scalars, T* out, F transform)
 {
   const vtkIdType n = scalars->GetNumberOfTuples();
-  buffer.resize(static_cast<size_t>(n) * sizeof(T));
-  T* out = reinterpret_cast<T*>(buffer.data());
+  if (scalars->HasStandardMemoryLayout() && scalars->GetNumberOfComponents() == 1)
+  {
+    switch (scalars->GetDataType())
+    {
+      vtkTemplateMacro({
+        const VTK_TT* in = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          out[i] = transform(static_cast<double>(in[i]));
+        }
+        return;
+      });
+    }
+  }
   for (vtkIdType i = 0; i < n; ++i)
   {
     out[i] = transform(scalars->GetComponent(i, 0));
   }
+}
+
+template<typename T, typename F>
+void ConvertInto(vtkDataArray* scalars, std::vector<unsigned char>& buffer, F transform)
+{
+  buffer.resize(static_cast<size_t>(scalars->GetNumberOfTuples()) * sizeof(T));
+  ConvertInto(scalars, reinterpret_cast<T*>(buffer.data()), transform);
+}
+
+// Bytes of one voxel as stored.
+size_t StoredBytes(int vtkType)
+{
+  return vtkType == VTK_UNSIGNED_CHAR ? 1 : (vtkType == VTK_UNSIGNED_SHORT ? 2 : 4);
+}
+
+std::string MiB(double bytes)
+{
+  // KiB below one MiB, otherwise MiB with one decimal: "64 KiB", "2048.0 MiB".
+  char text[64];
+  if (bytes < 1024.0 * 1024.0)
+  {
+    std::snprintf(text, sizeof(text), "%.0f KiB", std::ceil(bytes / 1024.0));
+  }
+  else
+  {
+    std::snprintf(text, sizeof(text), "%.1f MiB", bytes / (1024.0 * 1024.0));
+  }
+  return text;
 }
 }
 
@@ -149,17 +192,44 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
     return false;
   }
 
+  const Storage storage = ChooseStorage(scalars->GetDataType());
+  const double bytes = static_cast<double>(dims[0]) * dims[1] * dims[2] *
+    static_cast<double>(StoredBytes(storage.VTKType));
+  if (this->MemoryLimit > 0 && bytes > static_cast<double>(this->MemoryLimit))
+  {
+    error = "the volume needs " + MiB(bytes) + " of texture memory, more than the limit of " +
+      MiB(static_cast<double>(this->MemoryLimit));
+    return false;
+  }
+  if (!CanAllocate(storage, dims))
+  {
+    error = "this OpenGL context cannot hold a 3D texture of " + std::to_string(dims[0]) + " x " +
+      std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " voxels (" + MiB(bytes) + ")";
+    return false;
+  }
+
   scalars->GetFiniteRange(this->ScalarRange, 0);
   if (!(this->ScalarRange[0] <= this->ScalarRange[1]))
   {
     // No finite value at all.
     this->ScalarRange[0] = this->ScalarRange[1] = 0.0;
   }
-  const Storage storage = ChooseStorage(scalars->GetDataType());
   DensityScaleBias(storage, this->ScalarRange, this->DensityScale, this->DensityBias);
 
+  // 8- and 16-bit unsigned data go up as they are; everything else is converted.
   std::vector<unsigned char> buffer;
-  Convert(scalars, storage, this->ScalarRange, buffer);
+  const void* texels = nullptr;
+  // (Float storage holds the normalized density, never the raw values.)
+  if (storage.VTKType != VTK_FLOAT && scalars->GetDataType() == storage.VTKType &&
+    scalars->HasStandardMemoryLayout())
+  {
+    texels = scalars->GetVoidPointer(0);
+  }
+  else
+  {
+    Convert(scalars, storage, this->ScalarRange, buffer);
+    texels = buffer.data();
+  }
 
   this->Texture->SetContext(window);
   // vtkTextureObject keeps the GL type of its first upload: forget it, the type may change.
@@ -172,22 +242,56 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
   // Rows of 8- and 16-bit data are not 4-byte aligned.
   vtkOpenGLState* state = window->GetState();
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  while (glGetError() != GL_NO_ERROR)
+  {
+    // Errors of others' calls are not this upload's.
+  }
   const bool ok = this->Texture->Create3DFromRaw(static_cast<unsigned int>(dims[0]),
     static_cast<unsigned int>(dims[1]),
     static_cast<unsigned int>(dims[2]),
     1,
     storage.VTKType,
-    buffer.data());
+    const_cast<void*>(texels));
+  const GLenum glError = glGetError();
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  if (!ok)
+  if (!ok || glError != GL_NO_ERROR)
   {
-    error = "could not create the 3D texture (out of GPU memory?)";
+    error = "could not create the 3D texture of " + MiB(bytes) +
+      (glError == GL_OUT_OF_MEMORY ? " (GL_OUT_OF_MEMORY: the GPU has not that much free)"
+                                   : " (OpenGL error " + std::to_string(glError) + ")");
+    this->Texture->ReleaseGraphicsResources(window);
     return false;
   }
   this->UploadedArray = scalars;
   this->UploadTime.Modified();
   ++this->UploadCount;
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeTexture::CanAllocate(const Storage& storage, const int dims[3])
+{
+  // A proxy texture asks the driver whether it could hold the texture, without memory.
+  const GLenum type = storage.VTKType == VTK_UNSIGNED_CHAR
+    ? GL_UNSIGNED_BYTE
+    : (storage.VTKType == VTK_UNSIGNED_SHORT ? GL_UNSIGNED_SHORT : GL_FLOAT);
+  glTexImage3D(GL_PROXY_TEXTURE_3D,
+    0,
+    static_cast<GLint>(storage.InternalFormat),
+    dims[0],
+    dims[1],
+    dims[2],
+    0,
+    GL_RED,
+    type,
+    nullptr);
+  GLint width = 0;
+  glGetTexLevelParameteriv(GL_PROXY_TEXTURE_3D, 0, GL_TEXTURE_WIDTH, &width);
+  while (glGetError() != GL_NO_ERROR)
+  {
+    // A proxy that fails may also set an error: the answer is the width.
+  }
+  return width == dims[0];
 }
 
 //------------------------------------------------------------------------------

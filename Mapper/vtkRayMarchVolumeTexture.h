@@ -84,6 +84,12 @@ public:
   /// Nearest or trilinear filtering (vtkVolumeProperty's interpolation type).
   void SetLinearInterpolation(bool linear);
 
+  /**
+   * The most bytes the texture may take (0, the default: as much as the context allows). A
+   * volume that needs more is refused by Update() before anything is converted.
+   */
+  void SetMemoryLimit(long long bytes) { this->MemoryLimit = bytes; }
+
   vtkTextureObject* GetTexture() const;
 
   /**
@@ -110,6 +116,10 @@ private:
   double DensityScale = 1.0;
   double DensityBias = 0.0;
   int UploadCount = 0;
+  long long MemoryLimit = 0;
+
+  // Whether the context can hold a texture of `dims` in `storage` (a proxy texture).
+  static bool CanAllocate(const Storage& storage, const int dims[3]);
 };
 
 #endif

@@ -1,8 +1,8 @@
 # Tests: GoogleTest unit tests (label "unit") and rendering tests under Xvfb ("render").
 find_package(GTest REQUIRED)
 
-# The trunk CT beside the project's root, when present (CI and developers have it).
-set(RAYMARCH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+# The trunk CT, committed in Data/ (CC BY 4.0, see Data/README.md).
+set(RAYMARCH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/Data" CACHE PATH
   "Folder holding ct-trunk-totalsegmentator.nii.gz (tests needing it skip without it)")
 
 add_library(raymarch_test_utilities STATIC Cxx/RayMarchTestUtilities.cxx)
@@ -52,7 +52,7 @@ target_link_libraries(RayMarchUnitTests PRIVATE RayMarch::Mapper RayMarch::Refer
 raymarch_discover_tests(RayMarchUnitTests unit PROPERTIES TIMEOUT 60)
 
 # The mapper's behaviour in a real window (needs a display: ctest runs under xvfb-run).
-add_executable(RayMarchRenderTests Cxx/TestMapperBehaviour.cxx)
+add_executable(RayMarchRenderTests Cxx/TestMapperBehaviour.cxx Cxx/TestMapperFaults.cxx)
 target_link_libraries(RayMarchRenderTests PRIVATE RayMarch::Mapper RayMarch::Reference
   raymarch_test_utilities
   GTest::gtest GTest::gtest_main VTK::RenderingOpenGL2 VTK::FiltersSources VTK::glew VTK::opengl)
