@@ -109,7 +109,8 @@ std::string CpuModel();
 /// results.csv: one line a record.
 void WriteCSV(const fs::path& path, const std::vector<Record>& records);
 
-/// results.json: the machine, the options, the notes and the records.
+/// results.json: the machine, the options, the notes and the records (NaN as null, an
+/// infinity as 1e999: raymarchJson.h).
 void WriteJSON(const fs::path& path,
   const Machine& machine,
   const Options& o,

@@ -3,9 +3,10 @@
 
 #include "BenchmarkCommon.h"
 
+#include "raymarchJson.h"
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -15,47 +16,11 @@ namespace raymarchBenchmark
 {
 namespace
 {
-std::string JsonString(const std::string& s)
+/// The numbers of results.csv and results.json: 8 significant digits (raymarchJson.h: NaN is
+/// null and an infinity 1e999 in the JSON; the CSV leaves both empty, but for PSNR's "inf").
+std::string Number(double v)
 {
-  std::string out = "\"";
-  for (char c : s)
-  {
-    switch (c)
-    {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20)
-        {
-          char buffer[8];
-          std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
-          out += buffer;
-        }
-        else
-        {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
-std::string JsonNumber(double v)
-{
-  if (!std::isfinite(v))
-  {
-    return "null";
-  }
-  std::ostringstream os;
-  os << std::setprecision(8) << v;
-  return os.str();
+  return JsonNumber(v, 8);
 }
 
 const char* const CsvHeader =
@@ -164,7 +129,7 @@ void WriteCSV(const fs::path& path, const std::vector<Record>& records)
 {
   std::ofstream out(path);
   out << CsvHeader << "\n";
-  auto num = [](double v) { return std::isfinite(v) ? JsonNumber(v) : std::string(); };
+  auto num = [](double v) { return std::isfinite(v) ? Number(v) : std::string(); };
   for (const Record& r : records)
   {
     const auto& m = r.Metrics;
@@ -198,14 +163,14 @@ void WriteJSON(const fs::path& path,
       << ",\n    \"gl_renderer\": " << JsonString(machine.GLRenderer)
       << ", \"gl_version\": " << JsonString(machine.GLVersion)
       << ", \"gl_vendor\": " << JsonString(machine.GLVendor)
-      << ", \"gl_timer_queries\": " << (machine.TimerQueries ? "true" : "false") << "},\n";
+      << ", \"gl_timer_queries\": " << JsonBool(machine.TimerQueries) << "},\n";
   out << "  \"date\": " << JsonString(machine.Date) << ",\n";
-  out << "  \"options\": {\"quick\": " << (o.Quick ? "true" : "false") << ", \"image\": " << o.Image
+  out << "  \"options\": {\"quick\": " << JsonBool(o.Quick) << ", \"image\": " << o.Image
       << ", \"phantom\": " << o.SweepPhantomSize << ", \"frames\": " << o.Frames
-      << ", \"reference_step_voxels\": " << JsonNumber(o.ReferenceStep)
-      << ", \"scaling_reference_step_voxels\": " << JsonNumber(o.ScalingReferenceStep)
-      << ", \"with_vtk\": " << (o.WithVTK ? "true" : "false") << "},\n";
-  out << "  \"total_seconds\": " << JsonNumber(totalSeconds) << ",\n";
+      << ", \"reference_step_voxels\": " << Number(o.ReferenceStep)
+      << ", \"scaling_reference_step_voxels\": " << Number(o.ScalingReferenceStep)
+      << ", \"with_vtk\": " << JsonBool(o.WithVTK) << "},\n";
+  out << "  \"total_seconds\": " << Number(totalSeconds) << ",\n";
   out << "  \"notes\": [";
   for (size_t i = 0; i < notes.size(); ++i)
   {
@@ -218,30 +183,28 @@ void WriteJSON(const fs::path& path,
     const auto& m = r.Metrics;
     out << "    {\"kind\": " << JsonString(r.Kind) << ", \"scene\": " << JsonString(r.Scene)
         << ", \"mapper\": " << JsonString(r.Mapper) << ", \"series\": " << JsonString(r.Series)
-        << ", \"jitter\": " << (r.Jitter ? "true" : "false")
+        << ", \"jitter\": " << JsonBool(r.Jitter)
         << ", \"compositing\": " << JsonString(r.Compositing)
-        << ", \"step_voxels\": " << JsonNumber(r.StepVoxels)
-        << ", \"sample_distance\": " << JsonNumber(r.SampleDistance)
-        << ", \"gradient_step\": " << JsonNumber(r.GradientStep)
+        << ", \"step_voxels\": " << Number(r.StepVoxels)
+        << ", \"sample_distance\": " << Number(r.SampleDistance)
+        << ", \"gradient_step\": " << Number(r.GradientStep)
         << ", \"volume_size\": " << r.VolumeSize << ", \"image_size\": " << r.ImageSize
-        << ", \"frames\": " << r.Frames << ", \"median_ms\": " << JsonNumber(r.MedianMs)
-        << ", \"min_ms\": " << JsonNumber(r.MinMs) << ", \"max_ms\": " << JsonNumber(r.MaxMs)
-        << ", \"gl_median_ms\": " << JsonNumber(r.GpuMedianMs);
+        << ", \"frames\": " << r.Frames << ", \"median_ms\": " << Number(r.MedianMs)
+        << ", \"min_ms\": " << Number(r.MinMs) << ", \"max_ms\": " << Number(r.MaxMs)
+        << ", \"gl_median_ms\": " << Number(r.GpuMedianMs);
     if (r.HaveMetrics)
     {
-      out << ", \"rmse\": " << JsonNumber(m.RMSE)
-          << ", \"psnr_db\": " << (std::isinf(m.PSNR) ? std::string("\"inf\"") : JsonNumber(m.PSNR))
-          << ", \"ssim\": " << JsonNumber(m.SSIM) << ", \"max_difference\": " << m.MaxDifference
-          << ", \"within1\": " << JsonNumber(m.Within1)
-          << ", \"within2\": " << JsonNumber(m.Within2)
-          << ", \"coverage\": " << JsonNumber(m.Coverage)
-          << ", \"outlier_share\": " << JsonNumber(m.OutlierShare)
-          << ", \"outlier_error_share\": " << JsonNumber(m.OutlierErrorShare)
-          << ", \"rmse_without_outliers\": " << JsonNumber(m.RMSEWithoutOutliers);
+      out << ", \"rmse\": " << Number(m.RMSE) << ", \"psnr_db\": " << Number(m.PSNR)
+          << ", \"ssim\": " << Number(m.SSIM) << ", \"max_difference\": " << m.MaxDifference
+          << ", \"within1\": " << Number(m.Within1) << ", \"within2\": " << Number(m.Within2)
+          << ", \"coverage\": " << Number(m.Coverage)
+          << ", \"outlier_share\": " << Number(m.OutlierShare)
+          << ", \"outlier_error_share\": " << Number(m.OutlierErrorShare)
+          << ", \"rmse_without_outliers\": " << Number(m.RMSEWithoutOutliers);
     }
-    out << ", \"ours_over_vtk\": " << JsonNumber(r.RatioToVTK)
-        << ", \"samples_per_frame\": " << JsonNumber(r.Samples)
-        << ", \"msamples_per_s\": " << JsonNumber(r.MSamplesPerSecond) << "}"
+    out << ", \"ours_over_vtk\": " << Number(r.RatioToVTK)
+        << ", \"samples_per_frame\": " << Number(r.Samples)
+        << ", \"msamples_per_s\": " << Number(r.MSamplesPerSecond) << "}"
         << (i + 1 < records.size() ? "," : "") << "\n";
   }
   out << "  ]\n}\n";

@@ -7,9 +7,13 @@
 #   raymarchCommandLine.h what raymarch-render and raymarch-compare share: exit codes,
 #                       UsageError/RuntimeError, value parsing, the X display check, the
 #                       VTK error collector, image read-back and PNG writing.
+#   raymarchJson.h      JSON strings and numbers (NaN: null, infinity: 1e999), for
+#                       raymarch-compare and raymarch-benchmark.
 add_library(raymarch_examples_common STATIC
   raymarchCommandLine.cxx
   raymarchCommandLine.h
+  raymarchJson.cxx
+  raymarchJson.h
   raymarchNiftiHeader.cxx
   raymarchNiftiHeader.h
   raymarchPresets.cxx

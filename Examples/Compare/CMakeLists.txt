@@ -2,7 +2,15 @@
 # vtkGPUVolumeRayCastMapper in the same window, compared pixel by pixel (PNGs, a heat map,
 # the figures as text and JSON). The parity matrix (Testing/ParityMatrix.cmake) and the
 # report (Testing/generate-parity-report.sh) run it.
-add_executable(raymarch-compare raymarch-compare.cxx)
+# raymarch-compare.cxx holds main() and lists which file holds what.
+add_executable(raymarch-compare
+  raymarch-compare.cxx
+  CompareCommon.h
+  CompareOptions.cxx
+  CompareOutput.cxx
+  CompareRun.cxx
+  CompareScene.cxx
+  CompareSettings.cxx)
 target_link_libraries(raymarch-compare
   PRIVATE
     raymarch_examples_common

@@ -1,0 +1,242 @@
+/**
+ * @file CompareCommon.h
+ * @brief What every part of raymarch-compare shares: the options (one per scene-file key), the
+ * scene built from them, the comparison's result, and the functions of each part.
+ *
+ * Everything of the program lives in the namespace raymarchCompare; raymarch-compare.cxx
+ * lists which file holds what.
+ */
+#ifndef CompareCommon_h
+#define CompareCommon_h
+
+#include "vtkRayMarchImageMetrics.h"
+
+#include <vtkImageData.h>
+#include <vtkPlane.h>
+#include <vtkSmartPointer.h>
+#include <vtkVolumeProperty.h>
+
+#include <limits>
+#include <map>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+class vtkRenderer;
+class vtkRenderWindow;
+
+namespace raymarchCompare
+{
+const char* const Program = "raymarch-compare";
+constexpr int ExitThresholdMissed = 3;
+constexpr int ExitSkipped = 77;
+
+/// vtkRegressionTestImage (VTK 9.1) passes when vtkImageDifference's thresholded error is at
+/// most this.
+constexpr double VTKRegressionThreshold = 0.15;
+
+/** The volume file is absent and the scene says skip-if-missing: exit code 77. */
+struct Skipped : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+//------------------------------------------------------------------------------
+// Options (CompareOptions.cxx: the command line and the scene file; CompareSettings.cxx:
+// the table of keys that fills them).
+
+struct Plane
+{
+  double Origin[3];
+  double Normal[3];
+  bool Relative; // origin in fractions of the volume's bounds
+};
+
+struct IsoValue
+{
+  double Value;
+  bool Normalized; // a fraction of the data's scalar range
+};
+
+struct Options
+{
+  // Where the scene came from.
+  std::string SceneFile;
+  std::string Name;
+  std::string Description;
+  std::string Note;
+  std::map<std::string, std::string> Defines;
+
+  // The volume.
+  std::string Volume = "phantom";
+  bool SkipIfMissing = false;
+  int PhantomSize[3] = { 64, 64, 64 };
+  std::string PhantomType = "short";
+  double Spacing[3] = { 1, 1, 1 };
+  bool SpacingGiven = false;
+
+  // Classification and lighting.
+  std::string TransferFunction = "phantom";
+  std::string Interpolation = "linear";
+  double ScalarOpacityUnitDistance = 1.0;
+  bool Shade = false;
+  double Ambient = 0.1;
+  double Diffuse = 0.7;
+  double Specular = 0.2;
+  double SpecularPower = 10.0;
+  std::string Blend = "composite";
+  std::vector<IsoValue> IsoValues;
+
+  // Clipping.
+  std::vector<Plane> Planes;
+
+  // What only our mapper has (VTK's mapper renders VTK's equivalent).
+  std::string Classification = "transfer-function";
+  std::string Compositing = "corrected";
+  std::string ClipMode = "all";
+  bool VTKCompatibleClipping = true;
+  std::string IsoModel = "vtk";
+  double GradientStep = 1.0;
+
+  // Camera.
+  std::string Camera = "reset";
+  double Azimuth = 0.0;
+  double Elevation = 0.0;
+  double Roll = 0.0;
+  double ViewAngle = 30.0;
+  bool ViewAngleGiven = false;
+  bool Parallel = false;
+  double Zoom = 1.0;
+  bool HavePosition = false, PositionRelative = false;
+  double Position[3] = { 0, 0, 0 };
+  bool HaveFocalPoint = false, FocalPointRelative = false;
+  double FocalPoint[3] = { 0, 0, 0 };
+  bool HaveViewUp = false;
+  double ViewUp[3] = { 0, 1, 0 };
+  bool HaveClippingRange = false;
+  double ClippingRange[2] = { 0.1, 1000 };
+
+  // Sampling and image.
+  double SampleDistance = 0.0;       // physical units; 0: use SampleDistanceVoxels
+  double SampleDistanceVoxels = 0.5; // in units of the smallest spacing
+  bool Jitter = false;
+  int Width = 128;
+  int Height = 128;
+  int HeatScale = 8;
+
+  // Outputs and checks.
+  std::string OutputPrefix;
+  std::string Json;
+  std::string WriteImages = "always";
+  double MinPSNR = std::numeric_limits<double>::quiet_NaN();
+  double MinWithin2 = std::numeric_limits<double>::quiet_NaN();
+  double MinCoverage = 0.05;
+  bool PrintGLInfo = false;
+  bool Help = false;
+};
+
+/// The --help text.
+void PrintUsage(std::ostream& os);
+
+/// The options of the command line and of its scene file; throws UsageError.
+Options ParseArguments(int argc, char* argv[]);
+
+/// How a key takes its value: a value, on|off (the value may be left out on the command
+/// line), or a value that adds to a list (repeatable).
+enum class KeyKind
+{
+  Value,
+  Boolean,
+  Repeatable
+};
+
+/// Whether @p key is a setting (a scene-file key, a command-line option without its "--"),
+/// and of which kind.
+bool FindKey(const std::string& key, KeyKind& kind);
+
+/// Apply one `key = value` (already expanded) to @p o; throws UsageError naming the key.
+void ApplySetting(Options& o, const std::string& key, const std::string& value);
+
+//------------------------------------------------------------------------------
+// The scene (CompareScene.cxx).
+
+struct Scene
+{
+  vtkSmartPointer<vtkImageData> Image;
+  std::string VolumeText; // for the report
+  double Range[2] = { 0, 1 };
+  double SampleDistance = 0.5;
+  vtkSmartPointer<vtkVolumeProperty> Property;
+  std::vector<vtkSmartPointer<vtkPlane>> Planes;
+};
+
+/// The volume, the sample distance, the property and the planes; throws RuntimeError (or
+/// Skipped).
+Scene MakeScene(const Options& o);
+
+/// The camera of @p renderer on the volume's @p bounds, as the options place it.
+void ArrangeCamera(const Options& o, vtkRenderer* renderer, const double bounds[6]);
+
+//------------------------------------------------------------------------------
+// The comparison (CompareRun.cxx).
+
+struct GLInfo
+{
+  std::string Vendor, Renderer, Version;
+};
+
+/// vtkImageDifference's figures, as vtkTesting::RegressionTest (VTK 9.1) computes them.
+struct VTKDifference
+{
+  int Threshold = 0;
+  double ThresholdedError = 0.0;
+  double Error = 0.0;
+};
+
+/// Both renders, their figures, and the thresholds' verdicts.
+struct Comparison
+{
+  vtkSmartPointer<vtkImageData> Ours;
+  vtkSmartPointer<vtkImageData> Theirs;
+  GLInfo GL;
+  vtkRayMarchImageMetrics::Result Metrics;
+  VTKDifference Difference;
+  std::string CameraText; // the camera both rendered with, for the report
+  bool HavePSNR = false, HaveWithin2 = false;
+  bool Checked = false; // a threshold was given
+  bool PSNROK = true, Within2OK = true, CoverageOK = true;
+  bool Pass = true;
+};
+
+/// Render @p scene with both mappers in one window and compare the images.
+Comparison Compare(const Options& o, const Scene& scene);
+
+/// GL_VENDOR, GL_RENDERER and GL_VERSION of @p window's context.
+GLInfo QueryGLInfo(vtkRenderWindow* window);
+
+/// --print-gl-info: the context's strings and VTK's version to stdout.
+int PrintGLInfo();
+
+//------------------------------------------------------------------------------
+// The output (CompareOutput.cxx).
+
+/// The images (as --write-images says), the figures to stdout and the JSON; returns the paths
+/// of the images written.
+std::vector<std::string> WriteImages(const Options& o, const Comparison& c);
+
+/// The figures as text, to stdout.
+void PrintReport(const Options& o,
+  const Scene& scene,
+  const Comparison& c,
+  const std::vector<std::string>& written);
+
+/// The figures as JSON, to o.Json.
+void WriteJsonReport(const Options& o,
+  const Scene& scene,
+  const Comparison& c,
+  const std::vector<std::string>& written);
+
+} // namespace raymarchCompare
+
+#endif

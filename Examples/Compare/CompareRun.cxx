@@ -1,0 +1,207 @@
+// raymarch-compare's run: both mappers set up as the parity tests set them up, one window, one
+// camera, both renders read back, and their figures (vtkRayMarchImageMetrics, VTK's own
+// vtkImageDifference) against the thresholds.
+
+#include "CompareCommon.h"
+
+#include "raymarchCommandLine.h"
+
+#include "vtkRayMarchTissuePreset.h"
+#include "vtkRayMarchVolumeMapper.h"
+
+#include <vtkCamera.h>
+#include <vtkFloatArray.h>
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkImageDifference.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkVersion.h>
+#include <vtkVolume.h>
+#include <vtk_glew.h>
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace raymarchCompare
+{
+namespace
+{
+
+/** Render, then read the frame back. */
+vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
+{
+  window->Render();
+  return CaptureImage(window);
+}
+
+/** vtkImageDifference as vtkTesting::RegressionTest (VTK 9.1) runs it: its defaults. */
+VTKDifference ImageDifference(vtkImageData* test, vtkImageData* baseline)
+{
+  vtkNew<vtkImageDifference> difference;
+  difference->SetInputData(test);
+  difference->SetImageData(baseline);
+  difference->Update();
+  VTKDifference d;
+  d.Threshold = difference->GetThreshold();
+  d.ThresholdedError = difference->GetThresholdedError();
+  d.Error = difference->GetError();
+  return d;
+}
+
+/** Ours, with VTK's behaviour unless the scene asks for the lab's. */
+void SetUpOurs(const Options& o, const Scene& scene, vtkRayMarchVolumeMapper* ours)
+{
+  ours->SetInputData(scene.Image);
+  ours->SetSampleDistance(scene.SampleDistance);
+  ours->SetMaximumNumberOfSamples(0);
+  ours->SetUseJittering(o.Jitter ? 1 : 0);
+  ours->SetVTKCompatibleClipping(o.VTKCompatibleClipping ? 1 : 0);
+  ours->SetCompositing(o.Compositing == "first-order" ? vtkRayMarchVolumeMapper::FIRST_ORDER
+                                                      : vtkRayMarchVolumeMapper::OPACITY_CORRECTED);
+  ours->SetClipMode(o.ClipMode == "wedge" ? vtkRayMarchVolumeMapper::CLIP_WEDGE
+                                          : vtkRayMarchVolumeMapper::CLIP_ALL_PLANES);
+  ours->SetIsoSurfaceModel(o.IsoModel == "lab" ? vtkRayMarchVolumeMapper::LAB_ISOSURFACE
+                                               : vtkRayMarchVolumeMapper::VTK_ISOSURFACE);
+  ours->SetGradientStep(o.GradientStep);
+  if (o.Classification == "lookup-table")
+  {
+    ours->SetClassificationToLookupTable();
+    ours->SetLookupTable(vtkRayMarchTissuePreset::CreateLookupTable());
+    ours->SetLookupTableInterpolation(
+      o.Interpolation == "linear" ? VTK_LINEAR_INTERPOLATION : VTK_NEAREST_INTERPOLATION);
+  }
+  else if (o.Classification == "grayscale")
+  {
+    ours->SetClassificationToGrayscale();
+  }
+}
+
+/** VTK's, as its GPU tests set it up. */
+void SetUpTheirs(const Options& o, const Scene& scene, vtkGPUVolumeRayCastMapper* theirs)
+{
+  theirs->SetInputData(scene.Image);
+  theirs->SetAutoAdjustSampleDistances(0);
+  theirs->SetLockSampleDistanceToInputSpacing(0);
+  theirs->SetSampleDistance(static_cast<float>(scene.SampleDistance));
+  theirs->SetUseJittering(o.Jitter ? 1 : 0);
+}
+
+std::string CameraText(vtkCamera* camera)
+{
+  std::ostringstream os;
+  os << (camera->GetParallelProjection() ? "parallel" : "perspective") << ", position "
+     << Join3(camera->GetPosition()) << ", focal point " << Join3(camera->GetFocalPoint())
+     << ", view up " << Join3(camera->GetViewUp()) << ", view angle " << camera->GetViewAngle()
+     << ", clipping range " << camera->GetClippingRange()[0] << " "
+     << camera->GetClippingRange()[1];
+  return os.str();
+}
+
+/** The thresholds' verdicts on c.Metrics. */
+void CheckThresholds(const Options& o, Comparison& c)
+{
+  const vtkRayMarchImageMetrics::Result& m = c.Metrics;
+  c.HavePSNR = !std::isnan(o.MinPSNR);
+  c.HaveWithin2 = !std::isnan(o.MinWithin2);
+  c.Checked = c.HavePSNR || c.HaveWithin2;
+  c.PSNROK = !c.HavePSNR || m.PSNR >= o.MinPSNR;
+  c.Within2OK = !c.HaveWithin2 || m.Within2 >= o.MinWithin2;
+  c.CoverageOK = !c.Checked || m.Coverage >= o.MinCoverage;
+  c.Pass = c.PSNROK && c.Within2OK && c.CoverageOK;
+}
+
+} // namespace
+
+GLInfo QueryGLInfo(vtkRenderWindow* window)
+{
+  GLInfo info;
+  window->MakeCurrent();
+  auto text = [](GLenum name)
+  {
+    const GLubyte* s = glGetString(name);
+    return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("unknown");
+  };
+  info.Vendor = text(GL_VENDOR);
+  info.Renderer = text(GL_RENDERER);
+  info.Version = text(GL_VERSION);
+  return info;
+}
+
+Comparison Compare(const Options& o, const Scene& scene)
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(o.Width, o.Height);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.0, 0.0, 0.0);
+  window->AddRenderer(renderer);
+  CheckDisplay(window);
+
+  vtkNew<vtkRayMarchVolumeMapper> ours;
+  SetUpOurs(o, scene, ours);
+  vtkNew<vtkGPUVolumeRayCastMapper> theirs;
+  SetUpTheirs(o, scene, theirs);
+  for (vtkVolumeMapper* mapper :
+    { static_cast<vtkVolumeMapper*>(ours), static_cast<vtkVolumeMapper*>(theirs) })
+  {
+    mapper->SetBlendMode(o.Blend == "isosurface" ? vtkVolumeMapper::ISOSURFACE_BLEND
+                                                 : vtkVolumeMapper::COMPOSITE_BLEND);
+    for (const auto& plane : scene.Planes)
+    {
+      mapper->AddClippingPlane(plane);
+    }
+  }
+
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(ours);
+  volume->SetProperty(scene.Property);
+  renderer->AddVolume(volume);
+  double bounds[6];
+  volume->GetBounds(bounds);
+  ArrangeCamera(o, renderer, bounds);
+
+  Comparison c;
+  vtkNew<RenderErrors> errors;
+  errors->Start();
+  c.Ours = Capture(window);
+  c.GL = QueryGLInfo(window);
+  volume->SetMapper(theirs);
+  c.Theirs = Capture(window);
+  errors->Stop();
+  if (!errors->First.empty())
+  {
+    throw RuntimeError("rendering failed: " + errors->First);
+  }
+
+  c.Metrics = vtkRayMarchImageMetrics::Compare(c.Ours, c.Theirs);
+  if (!c.Metrics.Valid)
+  {
+    throw RuntimeError("cannot compare the images: " + c.Metrics.Error);
+  }
+  c.Difference = ImageDifference(c.Ours, c.Theirs);
+  c.CameraText = CameraText(renderer->GetActiveCamera());
+  CheckThresholds(o, c);
+  return c;
+}
+
+int PrintGLInfo()
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(16, 16);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  CheckDisplay(window);
+  window->Render();
+  const GLInfo gl = QueryGLInfo(window);
+  std::cout << "GL_VENDOR: " << gl.Vendor << "\n"
+            << "GL_RENDERER: " << gl.Renderer << "\n"
+            << "GL_VERSION: " << gl.Version << "\n"
+            << "VTK: " << vtkVersion::GetVTKVersion() << "\n";
+  return 0;
+}
+
+} // namespace raymarchCompare
