@@ -6,10 +6,15 @@
 #include "raymarchCommandLine.h"
 
 #include <vtkCamera.h>
+#include <vtkLogger.h>
+#include <vtkOutputWindow.h>
 #include <vtkVolumeMapper.h>
 #include <vtk_glew.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
 #include <stdexcept>
 
 namespace raymarchBenchmark
@@ -26,7 +31,115 @@ void KeepMapperError(vtkObject* caller, unsigned long, void* clientData, void* c
       (callData ? static_cast<const char*>(callData) : "an error");
   }
 }
+
+// VTK 9.1's warning when a transfer-function table of vtkGPUVolumeRayCastMapper
+// (vtkOpenGLVolumeLookupTable::GetMaximumSupportedTextureWidth) wants more entries than the
+// context's largest texture: its width is the next power of two of the range over the
+// smallest gap between the function's nodes (EstimateMinNumberOfSamples).
+const char* const TableSizeWarning = "does not support the required texture size of ";
+
+/**
+ * Says once, in our words, what VTK's table-size warning means for the figures. The lab's
+ * tissue preset (vtkRayMarchTissuePreset::ApplyToProperty) puts each band edge's two nodes
+ * 1e-6 of the range apart: VTK asks for 2^20 entries, gets the context's maximum, and samples
+ * the functions that many times over the range (linear interpolation between entries).
+ */
+void ExplainTableSizeWarning(const std::string& text, const double range[2])
+{
+  static bool explained = false;
+  long ideal = 0;
+  long allowed = 0;
+  const char* at = std::strstr(text.c_str(), TableSizeWarning);
+  if (explained || !at ||
+    std::sscanf(at + std::strlen(TableSizeWarning),
+      "%ld, falling back to maximum allowed, %ld",
+      &ideal,
+      &allowed) != 2 ||
+    allowed < 2)
+  {
+    return;
+  }
+  explained = true;
+  const double entry = (range[1] - range[0]) / static_cast<double>(allowed - 1);
+  std::cout << "   note: vtkGPUVolumeRayCastMapper asks for a " << ideal
+            << "-entry transfer-function table (the lab's tissue preset has its band edges "
+               "1e-6 of the scalar range wide) and this OpenGL allows "
+            << allowed << ": VTK samples its functions " << allowed
+            << " times over the range instead, so each band edge of VTK's images is a ramp one "
+               "entry wide ("
+            << entry << " on this scene's range " << range[0] << ".." << range[1]
+            << ") rather than a step. The VTK rows' images and errors are those of that table; "
+               "its timings are not affected (the table is built once per mapper). VTK's "
+               "warning about it is not repeated.\n";
 }
+
+/**
+ * While it lives (a frame of VTK's mapper @p theirs; nothing when it is null or has no
+ * input), VTK's warnings reach stderr through it: the logger's stderr sink takes errors only
+ * and the output window's warnings are kept, then passed on as they were, but VTK's
+ * table-size warning, which ExplainTableSizeWarning replaces.
+ */
+class VtkWarningFilter
+{
+public:
+  explicit VtkWarningFilter(vtkGPUVolumeRayCastMapper* theirs)
+    : Active(theirs && theirs->GetInput())
+    , Cutoff(vtkLogger::GetCurrentVerbosityCutoff())
+  {
+    if (!this->Active)
+    {
+      return;
+    }
+    theirs->GetInput()->GetScalarRange(this->Range);
+    this->Observer->SetCallback(&VtkWarningFilter::Keep);
+    this->Observer->SetClientData(this);
+    this->Tag =
+      vtkOutputWindow::GetInstance()->AddObserver(vtkCommand::WarningEvent, this->Observer);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_ERROR);
+  }
+
+  ~VtkWarningFilter()
+  {
+    if (!this->Active)
+    {
+      return;
+    }
+    vtkLogger::SetStderrVerbosity(this->Cutoff);
+    vtkOutputWindow::GetInstance()->RemoveObserver(this->Tag);
+    for (const std::string& warning : this->Warnings)
+    {
+      if (warning.find(TableSizeWarning) != std::string::npos)
+      {
+        ExplainTableSizeWarning(warning, this->Range);
+      }
+      else
+      {
+        vtkLogF(WARNING, "%s", warning.c_str());
+      }
+    }
+  }
+
+  VtkWarningFilter(const VtkWarningFilter&) = delete;
+  VtkWarningFilter& operator=(const VtkWarningFilter&) = delete;
+
+private:
+  static void Keep(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    if (callData)
+    {
+      static_cast<VtkWarningFilter*>(clientData)
+        ->Warnings.emplace_back(static_cast<const char*>(callData));
+    }
+  }
+
+  bool Active;
+  double Range[2] = { 0.0, 1.0 };
+  vtkLogger::Verbosity Cutoff;
+  vtkNew<vtkCallbackCommand> Observer;
+  unsigned long Tag = 0;
+  std::vector<std::string> Warnings;
+};
+} // namespace
 
 void Bench::Initialize(int size)
 {
@@ -141,6 +254,7 @@ void Bench::Show(bool ours)
 
 double Bench::Frame(bool ours, double& gpuMs)
 {
+  const VtkWarningFilter filter(ours ? nullptr : this->Theirs.Get());
   this->Show(ours);
   this->Window->MakeCurrent();
   glFinish();
@@ -170,6 +284,7 @@ double Bench::Frame(bool ours, double& gpuMs)
 
 vtkSmartPointer<vtkImageData> Bench::Capture(bool ours)
 {
+  const VtkWarningFilter filter(ours ? nullptr : this->Theirs.Get());
   this->Show(ours);
   this->Window->Render();
   this->ThrowOnMapperError();
