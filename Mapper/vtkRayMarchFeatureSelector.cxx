@@ -17,9 +17,11 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   bool sceneHasOtherProps,
   int clippingPlaneCount,
   const double scalarRange[2],
-  vtkRayMarchFeatureSelection& selection)
+  vtkRayMarchFeatureSelection& selection,
+  int frameSamples)
 {
   selection = vtkRayMarchFeatureSelection();
+  selection.Features.CoverageSamples = frameSamples > 1 ? std::min(frameSamples, 32) : 0;
   vtkRayMarchFeatureSet& features = selection.Features;
   const int blendMode = mapper->GetBlendMode();
   if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND &&

@@ -38,15 +38,17 @@ class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchFeatureSelector
 public:
   /**
    * The features of a frame: `mapper`'s settings, component 0 of `property`, whether other
-   * props may have drawn opaque geometry, the number of clipping planes and the data's
-   * scalar range. Returns false (and sets selection.Error) for a scene that cannot be drawn.
+   * props may have drawn opaque geometry, the number of clipping planes, the data's scalar
+   * range and the samples per pixel of the frame drawn into (0 or 1: not multisampled). Returns
+   * false (and sets selection.Error) for a scene that cannot be drawn.
    */
   static bool Select(vtkRayMarchVolumeMapper* mapper,
     vtkVolumeProperty* property,
     bool sceneHasOtherProps,
     int clippingPlaneCount,
     const double scalarRange[2],
-    vtkRayMarchFeatureSelection& selection);
+    vtkRayMarchFeatureSelection& selection,
+    int frameSamples = 0);
 
   /**
    * Whether anything else in the renderer may have drawn opaque geometry before the volume:

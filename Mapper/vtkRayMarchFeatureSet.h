@@ -58,6 +58,9 @@ struct vtkRayMarchFeatureSet
   bool EmptySpaceSkipping = false;
   /// Each step classified as a whole from a 2D pre-integrated table (composite, unshaded).
   bool PreIntegrated = false;
+  /// Samples per pixel of a multisampled frame (0: single-sampled): the fragment's coverage
+  /// is the samples whose rays hit the box, as VTK's rasterized box covers them.
+  int CoverageSamples = 0;
 
   /// Every member, once: what equality (and so the shader cache) keys on.
   auto Tie() const
@@ -74,7 +77,8 @@ struct vtkRayMarchFeatureSet
       this->RefinementSteps,
       this->IsoSurfaceDepth,
       this->EmptySpaceSkipping,
-      this->PreIntegrated);
+      this->PreIntegrated,
+      this->CoverageSamples);
   }
   bool operator==(const vtkRayMarchFeatureSet& o) const { return this->Tie() == o.Tie(); }
   bool operator!=(const vtkRayMarchFeatureSet& o) const { return !(*this == o); }

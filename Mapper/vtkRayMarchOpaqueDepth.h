@@ -8,6 +8,7 @@
 
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 class vtkTextureObject;
@@ -19,7 +20,7 @@ public:
   vtkRayMarchOpaqueDepth();
   ~vtkRayMarchOpaqueDepth();
 
-  /// Copy the depth of the viewport (window pixels) from the frame being drawn.
+  /// Copy the depth of the viewport (window pixels) from the framebuffer being drawn into.
   void Capture(vtkOpenGLRenderWindow* window, int originX, int originY, int width, int height);
 
   /// Activate the copy; set in_opaqueDepth and in_viewport.
@@ -29,7 +30,9 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:
-  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkSmartPointer<vtkTextureObject> Texture; // the depth
+  vtkSmartPointer<vtkTextureObject> Colour;  // completes the framebuffer
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   float Viewport[4] = { 0, 0, 0, 0 };
 };
 

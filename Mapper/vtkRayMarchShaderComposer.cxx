@@ -15,6 +15,8 @@
 #include "raymarch_glsl_clip_wedge.h"
 #include "raymarch_glsl_composite_corrected.h"
 #include "raymarch_glsl_composite_first_order.h"
+#include "raymarch_glsl_coverage_pixel.h"
+#include "raymarch_glsl_coverage_samples.h"
 #include "raymarch_glsl_depth_none.h"
 #include "raymarch_glsl_depth_opaque.h"
 #include "raymarch_glsl_gradient.h"
@@ -128,6 +130,9 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
 
   std::string fs = raymarch_glsl_raymarch_fs;
   bool ok = true;
+  ok &= ReplaceHook(fs,
+    "Extensions",
+    features.CoverageSamples > 0 ? "#extension GL_ARB_sample_shading : require\n" : "");
   ok &= ReplaceHook(fs, "Defines", defines);
   // Pre-integration classifies whole steps itself: no 1D classification, no compositing.
   const char* classify =
@@ -146,6 +151,11 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
     fs, "Depth", features.OpaqueDepth ? raymarch_glsl_depth_opaque : raymarch_glsl_depth_none);
   ok &= ReplaceHook(fs, "Shading", shading);
   ok &= ReplaceHook(fs, "Hit", hit);
+  ok &= ReplaceHook(fs,
+    "Coverage",
+    features.CoverageSamples > 0 ? "#define RAYMARCH_COVERAGE_SAMPLES " +
+        std::to_string(features.CoverageSamples) + "\n" + raymarch_glsl_coverage_samples
+                                 : std::string(raymarch_glsl_coverage_pixel));
   ok &= ReplaceHook(
     fs, "Skip", features.EmptySpaceSkipping ? raymarch_glsl_skip_blocks : raymarch_glsl_skip_none);
   ok &= ReplaceHook(fs, "Blend", std::string(blend) + raymarch_glsl_blend_defaults);

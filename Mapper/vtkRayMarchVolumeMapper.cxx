@@ -21,6 +21,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
 
 #include <algorithm>
 #include <array>
@@ -278,7 +279,8 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         vtkRayMarchFeatureSelector::SceneHasOtherProps(ren, vol),
         static_cast<int>(rays.ClippingPlanesTC.size()),
         gpu.Volume.GetScalarRange(),
-        selection))
+        selection,
+        FrameSamples()))
   {
     vtkErrorMacro(<< selection.Error);
     return;
@@ -314,6 +316,10 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Uniforms, grouped by owner: the mapper's (rays, samples, planes, iso values), the
   // lighting's, then each resource binds its own texture.
   this->SetMapperUniforms(program, rays, selection, gpu.Volume.GetScalarRange(), cap, property);
+  if (features.CoverageSamples > 0)
+  {
+    SetCoverageUniforms(program, features.CoverageSamples, originX, originY, width, height);
+  }
   if (features.Shading)
   {
     vtkRayMarchLighting::SetUniforms(program, ren, property, image, rays, this->GradientStep);
@@ -324,6 +330,44 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   gpu.Quad.Draw(window, program, rays.ScreenRectNDC, width, height, features.IsoSurfaceDepth);
   gpu.Unbind(features);
   vtkOpenGLCheckErrorMacro("failed after rendering the volume");
+}
+
+//------------------------------------------------------------------------------
+int vtkRayMarchVolumeMapper::FrameSamples()
+{
+  // The samples per pixel of the framebuffer drawn into (VTK's render framebuffer is
+  // multisampled by default); per-sample coverage needs ARB_sample_shading (GL 4.0).
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLES, &samples);
+  if (samples > 1 && !GLEW_ARB_sample_shading && !GLEW_VERSION_4_0)
+  {
+    vtkWarningMacro("the frame is multisampled but this context lacks ARB_sample_shading: the "
+                    "volume's edges are not antialiased as vtkGPUVolumeRayCastMapper's are");
+    return 0;
+  }
+  return samples;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::SetCoverageUniforms(vtkShaderProgram* program,
+  int samples,
+  int originX,
+  int originY,
+  int width,
+  int height)
+{
+  std::vector<float> positions(2 * static_cast<size_t>(samples));
+  for (int i = 0; i < samples; ++i)
+  {
+    glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<GLuint>(i), &positions[2 * i]);
+  }
+  program->SetUniform2fv(
+    "in_samplePositions", samples, reinterpret_cast<const float(*)[2]>(positions.data()));
+  const float viewport[4] = { static_cast<float>(originX),
+    static_cast<float>(originY),
+    static_cast<float>(width),
+    static_cast<float>(height) };
+  program->SetUniform4f("in_coverageViewport", viewport);
 }
 
 //------------------------------------------------------------------------------

@@ -346,6 +346,13 @@ private:
 
   // The steps of Render, in order (docs/architecture.md).
   bool ValidateInput(vtkImageData*& image, vtkDataArray*& scalars);
+  int FrameSamples();
+  static void SetCoverageUniforms(vtkShaderProgram* program,
+    int samples,
+    int originX,
+    int originY,
+    int width,
+    int height);
   void WarnAboutIsoValues(const vtkRayMarchFeatureSelection& selection, const double range[2]);
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window,
     const vtkRayMarchFeatureSet& features);

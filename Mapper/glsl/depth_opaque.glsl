@@ -2,7 +2,6 @@
 // the NDC depth of the nearest surface; unprojected, it is a point on this pixel's ray.
 uniform sampler2D in_opaqueDepth;
 uniform vec4 in_viewport; // lower-left corner and size of the viewport, window pixels
-uniform mat4 in_ndcToTC; // normalized device -> texture coordinates (raymarch_vs.glsl)
 
 #define RAYMARCH_OPAQUE_DEPTH // opaqueDepthAtFragment() is defined (hit_depth.glsl uses it)
 

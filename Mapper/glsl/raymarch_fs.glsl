@@ -1,4 +1,5 @@
 //VTK::System::Dec
+//RAYMARCH::Extensions
 //VTK::Output::Dec
 //RAYMARCH::Defines
 
@@ -22,6 +23,7 @@
 //               on, also the gradient's functions (gradient.glsl) and the lighting model's.
 //   Hit         float refineHit(...) (isosurface blends only), void recordHit(float t) and
 //               void finishRay(); hit_depth.glsl needs RAYMARCH_OPAQUE_DEPTH (Depth).
+//   Coverage    void writeSampleCoverage(): the fragment's samples (multisampled frames).
 //   Skip        void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit).
 //   Blend       bool blendSample(t, posTC, density, firstSample, inout color): false ends
 //               the ray; optional beginBlend, flushBlend, endBlend, each announced by
@@ -42,6 +44,7 @@ uniform int in_maximumNumberOfSamples;
 uniform float in_opacityThreshold;   // early ray termination, 1 - 1/255 as VTK
 
 uniform sampler3D in_volume;
+uniform mat4 in_ndcToTC; // normalized device -> texture coordinates (raymarch_vs.glsl)
 
 noperspective in vec2 v_ndcXY;  // this fragment's NDC x, y (raymarch_vs.glsl)
 noperspective in vec4 v_nearTC; // in_ndcToTC * (x, y, -1, 1)
@@ -94,11 +97,13 @@ bool intersectBox(out float tEnter, out float tExit)
 //RAYMARCH::Depth
 //RAYMARCH::Shading
 //RAYMARCH::Hit
+//RAYMARCH::Coverage
 //RAYMARCH::Skip
 //RAYMARCH::Blend
 
 void main()
 {
+  writeSampleCoverage(); // before any discard: every path that goes on has its mask
   // The pixel's ray: from the near plane (NDC z = -1) to the far plane (z = +1).
   vec2 ndcXY = v_ndcXY;
   g_rayOriginTC = v_nearTC.xyz / v_nearTC.w;

@@ -25,8 +25,10 @@
 #include "vtkImageData.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
+#include "vtkOutlineSource.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
+#include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -56,6 +58,8 @@ struct Scene
   // Clip as VTK 9.1 places its planes (vtkRayMarchVolumeMapper::SetVTKCompatibleClipping);
   // the exact placement is measured and printed too.
   bool VTKCompatibleClipping = false;
+  // The render window's default multisampling (VTK's default window) instead of none.
+  bool MultiSampled = false;
   // Called after ResetCamera, to place the camera and the volume, and add other props.
   std::function<void(vtkRenderer*, vtkVolume*)> Arrange;
 };
@@ -222,6 +226,41 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     };
     return true;
   }
+  if (name == "msaa-outline" || name == "msaa-plane")
+  {
+    // VTK's default window (multisampled) with another actor beside the volume: its outline,
+    // or a plane through it. Our opaque depth was once copied with glCopyTexSubImage2D,
+    // which reads nothing from a multisampled framebuffer: the volume vanished.
+    scene = PhantomScene();
+    scene.MultiSampled = true;
+    const bool outline = name == "msaa-outline";
+    scene.Arrange = [outline](vtkRenderer* ren, vtkVolume*)
+    {
+      vtkNew<vtkPolyDataMapper> mapper;
+      if (outline)
+      {
+        vtkNew<vtkOutlineSource> box;
+        box->SetBounds(0, 63, 0, 63, 0, 63);
+        mapper->SetInputConnection(box->GetOutputPort());
+      }
+      else
+      {
+        vtkNew<vtkPlaneSource> plane;
+        plane->SetOrigin(-8, -8, 30);
+        plane->SetPoint1(72, -8, 30);
+        plane->SetPoint2(-8, 72, 30);
+        mapper->SetInputConnection(plane->GetOutputPort());
+      }
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(0.9, 0.8, 0.1);
+      ren->AddActor(actor);
+      ren->GetActiveCamera()->Azimuth(30);
+      ren->GetActiveCamera()->Elevation(20);
+      ren->ResetCameraClippingRange();
+    };
+    return true;
+  }
   if (name == "transfer-function-nearest")
   {
     // Nearest interpolation of volume and tables (VTK's default).
@@ -290,6 +329,8 @@ const char* const SceneNames[] = { "phantom",
   "parallel",
   "transformed",
   "opaque-actor",
+  "msaa-outline",
+  "msaa-plane",
   "transfer-function-nearest",
   "shaded-composite",
   "isosurface",
@@ -324,7 +365,10 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkRenderWindow> window;
   window->SetSize(scene.Size, scene.Size);
-  window->SetMultiSamples(0);
+  if (!scene.MultiSampled)
+  {
+    window->SetMultiSamples(0);
+  }
   window->SetOffScreenRendering(1);
   vtkNew<vtkRenderer> ren;
   ren->SetBackground(0, 0, 0);
@@ -359,6 +403,15 @@ int main(int argc, char* argv[])
 
   ours->SetVTKCompatibleClipping(scene.VTKCompatibleClipping);
   auto imageOurs = raymarch_test::Capture(window);
+  const bool coverage =
+    std::string(ours->GetLastFragmentShaderSource()).find("gl_SampleMask") != std::string::npos;
+  if (scene.MultiSampled != coverage)
+  {
+    std::cerr << "FAILED: the frame is " << (scene.MultiSampled ? "" : "not ")
+              << "multisampled but the shader " << (coverage ? "writes" : "does not write")
+              << " per-sample coverage\n";
+    return 1;
+  }
   volume->SetMapper(theirs);
   auto imageVTK = raymarch_test::Capture(window);
   if (scene.VTKCompatibleClipping)

@@ -1,0 +1,4 @@
+// Single-sampled frames: the fragment covers its pixel.
+void writeSampleCoverage()
+{
+}

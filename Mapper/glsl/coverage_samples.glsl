@@ -1,0 +1,37 @@
+// Multisampled frames (VTK's default render window): the samples of this pixel whose rays
+// miss the volume's box are left out of the fragment's coverage (gl_SampleMask), so that the
+// box's edges are antialiased as vtkGPUVolumeRayCastMapper's rasterized box is. A sample's
+// ray is built as the pixel's (raymarch_vs.glsl), at the sample's own window position.
+uniform vec2 in_samplePositions[RAYMARCH_COVERAGE_SAMPLES]; // within the pixel, [0, 1)^2
+uniform vec4 in_coverageViewport; // lower-left corner and size of the viewport, window pixels
+
+bool sampleRayHitsBox(vec2 windowXY)
+{
+  vec2 ndcXY = (windowXY - in_coverageViewport.xy) / in_coverageViewport.zw * 2.0 - 1.0;
+  vec4 nearTC = in_ndcToTC * vec4(ndcXY, -1.0, 1.0);
+  vec4 farTC = in_ndcToTC * vec4(ndcXY, 1.0, 1.0);
+  vec3 origin = nearTC.xyz / nearTC.w;
+  vec3 dir = farTC.xyz / farTC.w - origin; // t in [0, 1] from the near to the far plane
+  vec3 safeDir = mix(dir, sign(dir + 1e-30) * 1e-30, lessThan(abs(dir), vec3(1e-30)));
+  vec3 t0 = (in_boxMinTC - origin) / safeDir;
+  vec3 t1 = (in_boxMaxTC - origin) / safeDir;
+  vec3 tNear = min(t0, t1);
+  vec3 tFar = max(t0, t1);
+  float tEnter = max(max(tNear.x, tNear.y), max(tNear.z, 0.0));
+  float tExit = min(min(tFar.x, tFar.y), min(tFar.z, 1.0));
+  return tEnter <= tExit;
+}
+
+void writeSampleCoverage()
+{
+  vec2 pixel = floor(gl_FragCoord.xy);
+  int mask = 0;
+  for (int i = 0; i < RAYMARCH_COVERAGE_SAMPLES; ++i)
+  {
+    if (sampleRayHitsBox(pixel + in_samplePositions[i]))
+    {
+      mask |= 1 << i;
+    }
+  }
+  gl_SampleMask[0] = mask;
+}
