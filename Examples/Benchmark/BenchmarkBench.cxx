@@ -340,13 +340,13 @@ void TimeFrames(Bench& bench, bool withVTK, int frames, Timing& ours, Timing& th
 
 Reference RenderReference(Bench& bench,
   const Scene& scene,
-  double stepVoxels,
-  double gradientStep,
+  double sampleDistanceInVoxels,
+  double gradientStepInVoxels,
   int classification,
-  double linearScalarStep)
+  double linearScalarStepInVoxels)
 {
   vtkNew<vtkRayMarchReferenceRenderer> reference;
-  reference->SetLinearScalarStepInVoxels(linearScalarStep);
+  reference->SetLinearScalarStepInVoxels(linearScalarStepInVoxels);
   reference->SetInputData(scene.Image);
   reference->SetProperty(scene.Property);
   reference->SetCamera(bench.Renderer->GetActiveCamera());
@@ -357,8 +357,8 @@ Reference RenderReference(Bench& bench,
   reference->SetBlendMode(
     scene.Iso ? vtkVolumeMapper::ISOSURFACE_BLEND : vtkVolumeMapper::COMPOSITE_BLEND);
   reference->SetClassification(classification);
-  reference->SetSampleDistanceInVoxels(stepVoxels);
-  reference->SetGradientStep(gradientStep);
+  reference->SetSampleDistanceInVoxels(sampleDistanceInVoxels);
+  reference->SetGradientStep(gradientStepInVoxels);
   const auto start = Clock::now();
   Reference out;
   if (!reference->Render())

@@ -105,13 +105,13 @@ struct Reference
 };
 
 /// vtkRayMarchReferenceRenderer's image of the scene as the bench's camera sees it, at
-/// @p stepVoxels; throws std::runtime_error when it fails.
+/// @p sampleDistanceInVoxels; throws std::runtime_error when it fails.
 Reference RenderReference(Bench& bench,
   const Scene& scene,
-  double stepVoxels,
-  double gradientStep,
+  double sampleDistanceInVoxels,
+  double gradientStepInVoxels,
   int classification = vtkRayMarchReferenceRenderer::TRANSFER_FUNCTION,
-  double linearScalarStep = 0.0);
+  double linearScalarStepInVoxels = 0.0);
 
 //------------------------------------------------------------------------------
 // The runs: each appends its records and prints its lines.

@@ -56,7 +56,7 @@ uniform mat3 in_tcToMC;
 uniform vec4 in_viewport;
 uniform vec3 in_boxMinTC;
 uniform vec3 in_boxMaxTC;
-uniform float in_step;
+uniform float in_sampleDistance;
 uniform float in_weight;
 uniform int in_maxSamples;
 uniform vec3 in_gradientStepTC;
@@ -83,7 +83,7 @@ void main()
     discard;
   }
   vec4 acc = vec4(0.0);
-  float t = tEnter + in_step;
+  float t = tEnter + in_sampleDistance;
   for (int i = 0; i < in_maxSamples && t <= tExit; ++i)
   {
     vec3 p = origin + t * dir;
@@ -104,7 +104,7 @@ void main()
     float w = min(in_weight * d, 1.0);
     acc += (1.0 - acc.a) * w * vec4(vec3(d), 1.0);
 #endif
-    t += in_step;
+    t += in_sampleDistance;
   }
   gl_FragData[0] = acc;
 }
@@ -147,7 +147,7 @@ struct MinimalMarcher
     vtkRenderer* ren,
     vtkVolume* volume,
     vtkImageData* image,
-    double step,
+    double sampleDistance,
     double weight,
     bool shaded)
   {
@@ -191,13 +191,13 @@ struct MinimalMarcher
     program->SetUniform4f("in_viewport", viewport);
     program->SetUniform3f("in_boxMinTC", rays.BoxMinTC.data());
     program->SetUniform3f("in_boxMaxTC", rays.BoxMaxTC.data());
-    program->SetUniformf("in_step", static_cast<float>(step));
+    program->SetUniformf("in_sampleDistance", static_cast<float>(sampleDistance));
     program->SetUniformf("in_weight", static_cast<float>(weight));
     program->SetUniformi("in_maxSamples", vtkRayMarchVolumeMapper::HardSampleLimit);
     int dims[3];
     image->GetDimensions(dims);
-    const float gradientStep[3] = { 1.0f / dims[0], 1.0f / dims[1], 1.0f / dims[2] };
-    program->SetUniform3f("in_gradientStepTC", gradientStep);
+    const float gradientStepTC[3] = { 1.0f / dims[0], 1.0f / dims[1], 1.0f / dims[2] };
+    program->SetUniform3f("in_gradientStepTC", gradientStepTC);
     const double* eye = rays.CameraPositionTC.data();
     double toEye[3] = { eye[0] - 0.5, eye[1] - 0.5, eye[2] - 0.5 };
     vtkMath::Normalize(toEye);
@@ -265,12 +265,12 @@ void RunCeiling(Bench& bench, const Options& o, std::vector<Record>& records)
   scene.Image = Phantom(n, VTK_FLOAT);
   // A weak medium (unit distance 1000 voxels): no ray reaches the early termination.
   scene.Property->SetScalarOpacityUnitDistance(1000.0);
-  const double step = 0.5;
+  const double sampleDistance = 0.5; // physical units: 1/2 voxel (the phantom's spacing is 1)
   bench.Window->SetSize(o.Image, o.Image);
   bench.SetScene(scene);
   bench.Ours->SetClassification(vtkRayMarchVolumeMapper::GRAYSCALE);
   bench.Ours->SetCompositing(vtkRayMarchVolumeMapper::FIRST_ORDER);
-  bench.Ours->SetSampleDistance(step);
+  bench.Ours->SetSampleDistance(sampleDistance);
   bench.Ours->SetUseJittering(0);
   bench.Show(true);
   bench.Window->Render();
@@ -281,7 +281,7 @@ void RunCeiling(Bench& bench, const Options& o, std::vector<Record>& records)
   double samples = 0.0;
   for (double length : lengths.Lengths)
   {
-    samples += length > 0.0 ? std::floor(length / step) : 0.0;
+    samples += length > 0.0 ? std::floor(length / sampleDistance) : 0.0;
   }
   std::cout << "\n== ceiling: phantom " << n << "^3 (float), " << o.Image << "x" << o.Image
             << ", step 1/2 voxel, " << Fixed(samples / 1e6, 2) << " M samples a frame\n";
@@ -300,7 +300,7 @@ void RunCeiling(Bench& bench, const Options& o, std::vector<Record>& records)
   target->ActivateDrawBuffer(0);
   state->vtkglViewport(0, 0, size[0], size[1]);
 
-  const double weight = step / 1000.0;
+  const double weight = sampleDistance / 1000.0;
   auto drawOnce = [&](int which, bool shaded) -> double
   {
     state->vtkglClearColor(0, 0, 0, 0);
@@ -316,7 +316,8 @@ void RunCeiling(Bench& bench, const Options& o, std::vector<Record>& records)
     }
     else
     {
-      minimal.Draw(gl, bench.Renderer, bench.VolumeOurs, scene.Image, step, weight, shaded);
+      minimal.Draw(
+        gl, bench.Renderer, bench.VolumeOurs, scene.Image, sampleDistance, weight, shaded);
     }
     glFinish();
     return 1000.0 * Seconds(t0);
@@ -341,8 +342,8 @@ void RunCeiling(Bench& bench, const Options& o, std::vector<Record>& records)
         ? (shaded ? "ours grayscale first-order, shaded (VTK Phong)" : "ours grayscale first-order")
         : (shaded ? "minimal + 6-tap gradient, diffuse" : "minimal");
       r.Compositing = "first-order";
-      r.StepVoxels = step;
-      r.SampleDistance = step;
+      r.SampleDistanceInVoxels = sampleDistance; // spacing 1
+      r.SampleDistance = sampleDistance;
       r.VolumeSize = n;
       r.ImageSize = o.Image;
       r.Frames = static_cast<int>(a.size());

@@ -5,8 +5,11 @@
  * JSON, the summary and the plots.
  *
  * Everything of the program lives in the namespace raymarchBenchmark; raymarch-benchmark.cxx
- * lists which file holds what. The scenes are in BenchmarkScenes.h, the render window, its
- * timing and the runs in BenchmarkBench.h.
+ * lists which file holds what. Names: a SampleDistance is in physical units (the input's
+ * spacing units, as vtkVolumeMapper::SetSampleDistance); a quantity in voxels says so
+ * (SampleDistanceInVoxels); the command line's --steps and the CSV's step_voxels keep their names.
+ * The scenes are in BenchmarkScenes.h, the render window, its timing and the runs in
+ * BenchmarkBench.h.
  */
 #ifndef BenchmarkCommon_h
 #define BenchmarkCommon_h
@@ -38,16 +41,16 @@ struct Options
 {
   bool Quick = false;
   std::vector<std::string> Scenes;
-  std::vector<double> Steps{ 4, 2, 1, 0.5, 0.25, 0.125 }; // voxels
-  std::vector<double> IsoSteps{ 2, 1, 0.5, 0.25, 0.125 };
-  std::vector<double> GradientSteps{ 0.5, 1, 2 };
+  std::vector<double> SampleDistancesInVoxels{ 4, 2, 1, 0.5, 0.25, 0.125 }; // --steps
+  std::vector<double> IsoSampleDistancesInVoxels{ 2, 1, 0.5, 0.25, 0.125 }; // --iso-steps
+  std::vector<double> GradientStepsInVoxels{ 0.5, 1, 2 };                   // --gradient-steps (h)
   std::vector<int> PhantomSizes{ 64, 128, 256 };
   std::vector<int> ImageSizes{ 128, 256, 512 };
   int SweepPhantomSize = 128;
   int Image = 256;
   int Frames = 5;
-  double ReferenceStep = 1.0 / 32;
-  double ScalingReferenceStep = 1.0 / 8;
+  double ReferenceSampleDistanceInVoxels = 1.0 / 32; // --reference-step
+  double ScalingReferenceSampleDistanceInVoxels = 1.0 / 8;
   std::string CT = RAYMARCH_BENCHMARK_DEFAULT_CT;
   std::string Output = "benchmark-results";
   bool WithVTK = true;
@@ -72,9 +75,9 @@ struct Record
   std::string Series; // the curve: mapper and setting without the step
   bool Jitter = false;
   std::string Compositing = "corrected";
-  double StepVoxels = 0.0;
-  double SampleDistance = 0.0;
-  double GradientStep = 1.0;
+  double SampleDistanceInVoxels = 0.0; // results.csv: step_voxels
+  double SampleDistance = 0.0;         // physical units (the input's spacing)
+  double GradientStepInVoxels = 1.0;   // h; results.csv: gradient_step
   int VolumeSize = 0;
   int ImageSize = 0;
   int Frames = 0;
@@ -92,8 +95,9 @@ double Median(std::vector<double> v);
 /// @p v with @p digits decimals; "-" for NaN, "inf" for an infinity.
 std::string Fixed(double v, int digits);
 
-/// A step in voxels as the tables write it: "2", "1.50", "1/8", or 3 decimals.
-std::string StepLabel(double voxels);
+/// A quantity in voxels (a sample distance, a reference's segment) as the tables write it:
+/// "2", "1.50", "1/8", or 3 decimals.
+std::string VoxelsLabel(double voxels);
 
 /// The machine a run measured, for results.json and summary.md.
 struct Machine

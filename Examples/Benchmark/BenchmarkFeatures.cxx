@@ -215,13 +215,13 @@ void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records)
   {
     collections.push_back(planes(f));
   }
-  const double step = 0.5;
+  const double sampleDistanceInVoxels = 0.5;
   const double spacing = SmallestSpacing(scene.Image);
   auto apply = [&](size_t i)
   {
     const Feature& f = features[i];
     vtkRayMarchVolumeMapper* m = bench.Ours;
-    m->SetSampleDistance(step * spacing);
+    m->SetSampleDistance(sampleDistanceInVoxels * spacing);
     m->SetClassification(f.Classification);
     m->SetCompositing(f.FirstOrder ? vtkRayMarchVolumeMapper::FIRST_ORDER
                                    : vtkRayMarchVolumeMapper::OPACITY_CORRECTED);
@@ -277,9 +277,9 @@ void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records)
     r.Compositing = features[i].FirstOrder
       ? "first-order"
       : (features[i].PreIntegrated ? "pre-integrated" : "corrected");
-    r.StepVoxels = step;
-    r.SampleDistance = step * spacing;
-    r.GradientStep = 1.0;
+    r.SampleDistanceInVoxels = sampleDistanceInVoxels;
+    r.SampleDistance = sampleDistanceInVoxels * spacing;
+    r.GradientStepInVoxels = 1.0;
     r.VolumeSize = n;
     r.ImageSize = o.Image;
     r.Frames = o.Frames;

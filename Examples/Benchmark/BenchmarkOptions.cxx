@@ -191,16 +191,16 @@ Options ParseOptions(int argc, char* argv[], bool& help)
     // Small enough for < 2 minutes on 2 cores: smaller phantom, image and frame count,
     // fewer steps, a coarser (1/16 voxel) reference.
     o.Quick = true;
-    o.Steps = { 4, 1, 0.25 };
-    o.IsoSteps = { 1, 0.25 };
-    o.GradientSteps = { 0.5, 1 };
+    o.SampleDistancesInVoxels = { 4, 1, 0.25 };
+    o.IsoSampleDistancesInVoxels = { 1, 0.25 };
+    o.GradientStepsInVoxels = { 0.5, 1 };
     o.PhantomSizes = { 64, 128 };
     o.ImageSizes = { 128, 256 };
     o.SweepPhantomSize = 64;
     o.Image = 128;
     o.Frames = 3;
-    o.ReferenceStep = 1.0 / 16;
-    o.ScalingReferenceStep = 1.0 / 4;
+    o.ReferenceSampleDistanceInVoxels = 1.0 / 16;
+    o.ScalingReferenceSampleDistanceInVoxels = 1.0 / 4;
   }
   o.WithVTK = given.count("--no-vtk") == 0;
   o.KeepImages = given.count("--keep-images") != 0;
@@ -230,15 +230,15 @@ Options ParseOptions(int argc, char* argv[], bool& help)
   }
   if (given.count("--steps"))
   {
-    o.Steps = ParsePositiveList(given["--steps"], "--steps");
+    o.SampleDistancesInVoxels = ParsePositiveList(given["--steps"], "--steps");
   }
   if (given.count("--iso-steps"))
   {
-    o.IsoSteps = ParsePositiveList(given["--iso-steps"], "--iso-steps");
+    o.IsoSampleDistancesInVoxels = ParsePositiveList(given["--iso-steps"], "--iso-steps");
   }
   if (given.count("--gradient-steps"))
   {
-    o.GradientSteps = ParsePositiveList(given["--gradient-steps"], "--gradient-steps");
+    o.GradientStepsInVoxels = ParsePositiveList(given["--gradient-steps"], "--gradient-steps");
   }
   if (given.count("--phantom"))
   {
@@ -262,8 +262,10 @@ Options ParseOptions(int argc, char* argv[], bool& help)
   }
   if (given.count("--reference-step"))
   {
-    o.ReferenceStep = ParsePositiveList(given["--reference-step"], "--reference-step")[0];
-    o.ScalingReferenceStep = std::max(o.ScalingReferenceStep, o.ReferenceStep);
+    o.ReferenceSampleDistanceInVoxels =
+      ParsePositiveList(given["--reference-step"], "--reference-step")[0];
+    o.ScalingReferenceSampleDistanceInVoxels =
+      std::max(o.ScalingReferenceSampleDistanceInVoxels, o.ReferenceSampleDistanceInVoxels);
   }
   if (given.count("--ct"))
   {

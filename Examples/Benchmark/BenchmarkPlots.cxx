@@ -201,14 +201,14 @@ void PlotAll(const fs::path& dir,
     {
       if (r.Kind == "sweep" && r.Scene == scene)
       {
-        largest = std::max(largest, r.StepVoxels);
-        smallest = std::min(smallest, r.StepVoxels);
+        largest = std::max(largest, r.SampleDistanceInVoxels);
+        smallest = std::min(smallest, r.SampleDistanceInVoxels);
       }
     }
     const fs::path path = dir / ("performance-" + scene + ".png");
     if (Plot(path,
-          "Error versus frame time: " + scene + " (step " + StepLabel(largest) + " .. " +
-            StepLabel(smallest) + " voxel along each curve)",
+          "Error versus frame time: " + scene + " (step " + VoxelsLabel(largest) + " .. " +
+            VoxelsLabel(smallest) + " voxel along each curve)",
           "median frame time (ms)",
           "RMSE against the reference (8-bit levels)",
           series))
@@ -220,7 +220,7 @@ void PlotAll(const fs::path& dir,
   // pre-integration's exact integral.
   for (const std::string& scene : scenes)
   {
-    Series steps;
+    Series bySampleDistance;
     for (const Record& r : records)
     {
       if (r.Scene != scene || !r.HaveMetrics)
@@ -234,10 +234,11 @@ void PlotAll(const fs::path& dir,
                                                            : nullptr;
       if (name)
       {
-        curve(steps, name).push_back({ r.StepVoxels, std::max(r.Metrics.RMSE, 0.01) });
+        curve(bySampleDistance, name)
+          .push_back({ r.SampleDistanceInVoxels, std::max(r.Metrics.RMSE, 0.01) });
       }
     }
-    if (steps.size() < 3)
+    if (bySampleDistance.size() < 3)
     {
       continue; // the isosurface scene, or a run without the bound
     }
@@ -247,7 +248,7 @@ void PlotAll(const fs::path& dir,
             ", post-classified, pre-integrated and pre-integration's exact integral",
           "step (voxels)",
           "RMSE against the reference (8-bit levels)",
-          steps,
+          bySampleDistance,
           true))
     {
       notes.push_back("plot " + path.string());

@@ -1,4 +1,4 @@
-// raymarch-benchmark's records: number formatting (Median, Fixed, StepLabel), results.csv
+// raymarch-benchmark's records: number formatting (Median, Fixed, VoxelsLabel), results.csv
 // and results.json written, and results.csv read back for --replot.
 
 #include "BenchmarkCommon.h"
@@ -96,7 +96,7 @@ std::string Fixed(double v, int digits)
   return os.str();
 }
 
-std::string StepLabel(double voxels)
+std::string VoxelsLabel(double voxels)
 {
   if (voxels >= 1.0)
   {
@@ -134,8 +134,8 @@ void WriteCSV(const fs::path& path, const std::vector<Record>& records)
   {
     const auto& m = r.Metrics;
     out << r.Kind << "," << r.Scene << "," << r.Mapper << ",\"" << r.Series << "\","
-        << (r.Jitter ? 1 : 0) << "," << r.Compositing << "," << num(r.StepVoxels) << ","
-        << num(r.SampleDistance) << "," << num(r.GradientStep) << "," << r.VolumeSize << ","
+        << (r.Jitter ? 1 : 0) << "," << r.Compositing << "," << num(r.SampleDistanceInVoxels) << ","
+        << num(r.SampleDistance) << "," << num(r.GradientStepInVoxels) << "," << r.VolumeSize << ","
         << r.ImageSize << "," << r.Frames << "," << num(r.MedianMs) << "," << num(r.MinMs) << ","
         << num(r.MaxMs) << "," << num(r.GpuMedianMs) << "," << (r.HaveMetrics ? num(m.RMSE) : "")
         << "," << (r.HaveMetrics ? (std::isinf(m.PSNR) ? std::string("inf") : num(m.PSNR)) : "")
@@ -167,8 +167,8 @@ void WriteJSON(const fs::path& path,
   out << "  \"date\": " << JsonString(machine.Date) << ",\n";
   out << "  \"options\": {\"quick\": " << JsonBool(o.Quick) << ", \"image\": " << o.Image
       << ", \"phantom\": " << o.SweepPhantomSize << ", \"frames\": " << o.Frames
-      << ", \"reference_step_voxels\": " << Number(o.ReferenceStep)
-      << ", \"scaling_reference_step_voxels\": " << Number(o.ScalingReferenceStep)
+      << ", \"reference_step_voxels\": " << Number(o.ReferenceSampleDistanceInVoxels)
+      << ", \"scaling_reference_step_voxels\": " << Number(o.ScalingReferenceSampleDistanceInVoxels)
       << ", \"with_vtk\": " << JsonBool(o.WithVTK) << "},\n";
   out << "  \"total_seconds\": " << Number(totalSeconds) << ",\n";
   out << "  \"notes\": [";
@@ -185,9 +185,9 @@ void WriteJSON(const fs::path& path,
         << ", \"mapper\": " << JsonString(r.Mapper) << ", \"series\": " << JsonString(r.Series)
         << ", \"jitter\": " << JsonBool(r.Jitter)
         << ", \"compositing\": " << JsonString(r.Compositing)
-        << ", \"step_voxels\": " << Number(r.StepVoxels)
+        << ", \"step_voxels\": " << Number(r.SampleDistanceInVoxels)
         << ", \"sample_distance\": " << Number(r.SampleDistance)
-        << ", \"gradient_step\": " << Number(r.GradientStep)
+        << ", \"gradient_step\": " << Number(r.GradientStepInVoxels)
         << ", \"volume_size\": " << r.VolumeSize << ", \"image_size\": " << r.ImageSize
         << ", \"frames\": " << r.Frames << ", \"median_ms\": " << Number(r.MedianMs)
         << ", \"min_ms\": " << Number(r.MinMs) << ", \"max_ms\": " << Number(r.MaxMs)
@@ -231,7 +231,7 @@ std::vector<Record> ReadCSV(const std::string& path)
     return static_cast<size_t>(it - header.begin());
   };
   const size_t kind = column("kind"), scene = column("scene"), mapper = column("mapper"),
-               series = column("series"), step = column("step_voxels"),
+               series = column("series"), inVoxels = column("step_voxels"),
                volume = column("volume_size"), median = column("median_ms"), rmse = column("rmse");
   auto number = [](const std::string& s) { return s.empty() ? NaN : std::stod(s); };
   std::vector<Record> records;
@@ -247,7 +247,7 @@ std::vector<Record> ReadCSV(const std::string& path)
     r.Scene = f[scene];
     r.Mapper = f[mapper];
     r.Series = f[series];
-    r.StepVoxels = number(f[step]);
+    r.SampleDistanceInVoxels = number(f[inVoxels]);
     r.VolumeSize = static_cast<int>(number(f[volume]));
     r.MedianMs = number(f[median]);
     r.Metrics.RMSE = number(f[rmse]);

@@ -84,11 +84,12 @@ void WriteTargets(std::ostream& os, const std::vector<Record>& records)
       }
       if (!(speedUp >= target))
       {
-        missed.push_back(StepLabel(vtk.StepVoxels));
+        missed.push_back(VoxelsLabel(vtk.SampleDistanceInVoxels));
       }
-      rows << "| " << StepLabel(vtk.StepVoxels) << " | " << Fixed(vtk.MedianMs, 1) << " | "
-           << Fixed(vtk.Metrics.RMSE, 2) << " | "
-           << (best ? SettingName(*best) + ", " + StepLabel(best->StepVoxels) : std::string("none"))
+      rows << "| " << VoxelsLabel(vtk.SampleDistanceInVoxels) << " | " << Fixed(vtk.MedianMs, 1)
+           << " | " << Fixed(vtk.Metrics.RMSE, 2) << " | "
+           << (best ? SettingName(*best) + ", " + VoxelsLabel(best->SampleDistanceInVoxels)
+                    : std::string("none"))
            << " | " << (best ? Fixed(best->MedianMs, 1) : "-") << " | "
            << (best ? Fixed(best->Metrics.RMSE, 2) : "-") << " | " << Fixed(speedUp, 2) << " x |\n";
     }
@@ -112,13 +113,13 @@ void WriteTargets(std::ostream& os, const std::vector<Record>& records)
   const Record* exact = nullptr;
   for (const Record& r : records)
   {
-    if (sweep(r, "trunk-lab") && r.Mapper == "raymarch" && r.StepVoxels == 2.0)
+    if (sweep(r, "trunk-lab") && r.Mapper == "raymarch" && r.SampleDistanceInVoxels == 2.0)
     {
       post = r.Series == "ours corrected" ? &r : post;
       pre = r.Series == "ours pre-integrated" ? &r : pre;
     }
-    if (r.Kind == "pre-integration-bound" && r.Scene == "trunk-lab" && r.StepVoxels == 2.0 &&
-      r.HaveMetrics)
+    if (r.Kind == "pre-integration-bound" && r.Scene == "trunk-lab" &&
+      r.SampleDistanceInVoxels == 2.0 && r.HaveMetrics)
     {
       exact = &r;
     }
@@ -168,8 +169,9 @@ std::string Summary(const std::vector<Record>& records)
   auto sweepRow = [&os](const Record& r)
   {
     os << "| " << r.Scene << " | " << (r.Mapper == "raymarch" ? "ours" : "VTK") << " | "
-       << SettingName(r) << " | " << StepLabel(r.StepVoxels) << " | " << Fixed(r.MedianMs, 1)
-       << " | " << (r.Mapper == "raymarch" ? Fixed(r.RatioToVTK, 2) : std::string("")) << " | "
+       << SettingName(r) << " | " << VoxelsLabel(r.SampleDistanceInVoxels) << " | "
+       << Fixed(r.MedianMs, 1) << " | "
+       << (r.Mapper == "raymarch" ? Fixed(r.RatioToVTK, 2) : std::string("")) << " | "
        << Fixed(r.Metrics.PSNR, 1) << " | " << Fixed(r.Metrics.RMSE, 2) << " | "
        << Fixed(r.Metrics.SSIM, 4) << " | " << r.Metrics.MaxDifference << " |\n";
   };
@@ -195,8 +197,8 @@ std::string Summary(const std::vector<Record>& records)
     [](const Record& r) { return r.Kind == "reference-check"; },
     [&os](const Record& r)
     {
-      os << "| " << r.Scene << " | " << Fixed(r.GradientStep, 1) << " | " << r.Series << " | "
-         << Fixed(r.MedianMs / 1000.0, 1) << " | " << Fixed(r.Metrics.PSNR, 1) << " | "
+      os << "| " << r.Scene << " | " << Fixed(r.GradientStepInVoxels, 1) << " | " << r.Series
+         << " | " << Fixed(r.MedianMs / 1000.0, 1) << " | " << Fixed(r.Metrics.PSNR, 1) << " | "
          << Fixed(r.Metrics.RMSE, 3) << " | " << r.Metrics.MaxDifference << " |\n";
     });
   WriteSection(
@@ -213,14 +215,14 @@ std::string Summary(const std::vector<Record>& records)
       for (const Record& q : records)
       {
         if (q.Kind == "sweep" && q.Scene == r.Scene && q.Mapper == "raymarch" &&
-          q.StepVoxels == r.StepVoxels && q.HaveMetrics)
+          q.SampleDistanceInVoxels == r.SampleDistanceInVoxels && q.HaveMetrics)
         {
           pre = q.Series == "ours pre-integrated" ? q.Metrics.RMSE : pre;
           post = q.Series == "ours corrected" ? q.Metrics.RMSE : post;
         }
       }
-      os << "| " << r.Scene << " | " << StepLabel(r.StepVoxels) << " | " << Fixed(r.Metrics.RMSE, 2)
-         << " | " << Fixed(pre, 2) << " | " << Fixed(post, 2) << " | "
+      os << "| " << r.Scene << " | " << VoxelsLabel(r.SampleDistanceInVoxels) << " | "
+         << Fixed(r.Metrics.RMSE, 2) << " | " << Fixed(pre, 2) << " | " << Fixed(post, 2) << " | "
          << Fixed(r.Metrics.RMSE / post, 2) << " |\n";
     });
   WriteSection(
@@ -259,7 +261,7 @@ std::string Summary(const std::vector<Record>& records)
     {
       bareMs = r.MedianMs; // the first row is the bare shader
       os << "\nPer-feature cost (ours, phantom " << r.VolumeSize << "^3, " << r.ImageSize << "^2, "
-         << StepLabel(r.StepVoxels) << " voxel, median of " << r.Frames
+         << VoxelsLabel(r.SampleDistanceInVoxels) << " voxel, median of " << r.Frames
          << " frames, round robin):\n\n| feature | ms | ratio to bare |\n|---|---|---|\n";
     }
     os << "| " << r.Series << " | " << Fixed(r.MedianMs, 1) << " | "

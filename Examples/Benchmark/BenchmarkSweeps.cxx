@@ -35,10 +35,10 @@ bool WritePNG(vtkImageData* image, const fs::path& path)
 // gradient step (isosurface scene).
 struct Setting
 {
-  double StepVoxels = 1.0;
+  double SampleDistanceInVoxels = 1.0;
   bool Jitter = false;
   bool FirstOrder = false;
-  double GradientStep = 1.0;
+  double GradientStepInVoxels = 1.0;
   bool VTKToo = true;
   // Our mapper's own options (VTK has none of them): empty-space skipping, pre-integration,
   // isosurface refinement.
@@ -52,7 +52,9 @@ std::string SeriesName(const std::string& mapper, const Setting& s, bool iso)
   std::string name = mapper == "raymarch" ? "ours" : "VTK";
   if (iso)
   {
-    name += " h=" + Fixed(s.GradientStep, s.GradientStep == std::floor(s.GradientStep) ? 0 : 1);
+    name += " h=" +
+      Fixed(s.GradientStepInVoxels,
+        s.GradientStepInVoxels == std::floor(s.GradientStepInVoxels) ? 0 : 1);
     return name + (s.Refinement > 0 ? " refined " + std::to_string(s.Refinement) : "");
   }
   if (s.PreIntegrated)
@@ -70,7 +72,7 @@ Record ReferenceRecord(const std::string& kind,
   const std::string& series,
   const Scene& scene,
   const Options& o,
-  double stepVoxels,
+  double sampleDistanceInVoxels,
   const Reference& rendered,
   const vtkRayMarchImageMetrics::Result& metrics)
 {
@@ -79,7 +81,7 @@ Record ReferenceRecord(const std::string& kind,
   r.Scene = scene.Name;
   r.Mapper = "reference";
   r.Series = series;
-  r.StepVoxels = stepVoxels;
+  r.SampleDistanceInVoxels = sampleDistanceInVoxels;
   r.VolumeSize = LargestDimension(scene.Image);
   r.ImageSize = o.Image;
   r.MedianMs = 1000.0 * rendered.Seconds;
@@ -101,26 +103,28 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
 
   // The references: one per gradient step on the isosurface scene, else one.
   std::map<double, Reference> references;
-  const std::vector<double> hs = scene.Iso ? o.GradientSteps : std::vector<double>{ 1.0 };
+  const std::vector<double> hs = scene.Iso ? o.GradientStepsInVoxels : std::vector<double>{ 1.0 };
   for (double h : hs)
   {
-    references[h] = RenderReference(bench, scene, o.ReferenceStep, h);
+    references[h] = RenderReference(bench, scene, o.ReferenceSampleDistanceInVoxels, h);
     // How far the reference itself is from converged: against one at twice its step.
-    const Reference coarser = RenderReference(bench, scene, 2.0 * o.ReferenceStep, h);
+    const Reference coarser =
+      RenderReference(bench, scene, 2.0 * o.ReferenceSampleDistanceInVoxels, h);
     const auto self = vtkRayMarchImageMetrics::Compare(coarser.RGB, references[h].RGB);
-    std::cout << "   reference (" << StepLabel(o.ReferenceStep) << " voxel"
+    std::cout << "   reference (" << VoxelsLabel(o.ReferenceSampleDistanceInVoxels) << " voxel"
               << (scene.Iso ? ", h " + Fixed(h, 1) : std::string())
               << "): " << Fixed(references[h].Seconds, 1) << " s, "
               << Fixed(references[h].Samples / 1e6, 0)
               << " M samples; at twice the step: " << vtkRayMarchImageMetrics::Format(self) << "\n";
     Record check = ReferenceRecord("reference-check",
-      "reference " + StepLabel(2.0 * o.ReferenceStep) + " vs " + StepLabel(o.ReferenceStep),
+      "reference " + VoxelsLabel(2.0 * o.ReferenceSampleDistanceInVoxels) + " vs " +
+        VoxelsLabel(o.ReferenceSampleDistanceInVoxels),
       scene,
       o,
-      2.0 * o.ReferenceStep,
+      2.0 * o.ReferenceSampleDistanceInVoxels,
       references[h],
       self);
-    check.GradientStep = h;
+    check.GradientStepInVoxels = h;
     records.push_back(check);
     if (o.KeepImages)
     {
@@ -130,30 +134,35 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
   }
 
   // What pre-integration can reach at each step: the reference with the scalar taken as
-  // linear between samples one step apart (LinearScalarStep), which is the integral an exact
-  // table over (front, back) computes. Its distance from the reference is the part of the
+  // linear between samples one step apart (LinearScalarStepInVoxels), which is the integral an
+  // exact table over (front, back) computes. Its distance from the reference is the part of the
   // error that no such table removes.
   if (!scene.Iso)
   {
-    for (double step : o.Steps)
+    for (double sampleDistanceInVoxels : o.SampleDistancesInVoxels)
     {
-      const Reference line = RenderReference(
-        bench, scene, o.ReferenceStep, 1.0, vtkRayMarchReferenceRenderer::TRANSFER_FUNCTION, step);
+      const Reference line = RenderReference(bench,
+        scene,
+        o.ReferenceSampleDistanceInVoxels,
+        1.0,
+        vtkRayMarchReferenceRenderer::TRANSFER_FUNCTION,
+        sampleDistanceInVoxels);
       Record bound = ReferenceRecord("pre-integration-bound",
         "exact pre-integration",
         scene,
         o,
-        step,
+        sampleDistanceInVoxels,
         line,
         vtkRayMarchImageMetrics::Compare(line.RGB, references[1.0].RGB));
       bound.Compositing = "pre-integrated";
-      bound.SampleDistance = step * SmallestSpacing(scene.Image);
+      bound.SampleDistance = sampleDistanceInVoxels * SmallestSpacing(scene.Image);
       records.push_back(bound);
       if (o.KeepImages)
       {
         WritePNG(line.RGB,
           fs::path(o.Output) /
-            ("reference-" + scene.Name + "-linear-step" + Fixed(step, 3) + ".png"));
+            ("reference-" + scene.Name + "-linear-step" + Fixed(sampleDistanceInVoxels, 3) +
+              ".png"));
       }
     }
   }
@@ -161,13 +170,13 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
   std::vector<Setting> settings;
   if (scene.Iso)
   {
-    for (double step : o.IsoSteps)
+    for (double sampleDistanceInVoxels : o.IsoSampleDistancesInVoxels)
     {
-      for (double h : o.GradientSteps)
+      for (double h : o.GradientStepsInVoxels)
       {
         Setting s;
-        s.StepVoxels = step;
-        s.GradientStep = h;
+        s.SampleDistanceInVoxels = sampleDistanceInVoxels;
+        s.GradientStepInVoxels = h;
         s.VTKToo = h == 1.0; // VTK's gradient step is one voxel, fixed
         settings.push_back(s);
         if (h == 1.0)
@@ -181,14 +190,14 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
   }
   else
   {
-    for (double step : o.Steps)
+    for (double sampleDistanceInVoxels : o.SampleDistancesInVoxels)
     {
       for (bool jitter : { false, true })
       {
         for (bool firstOrder : { false, true })
         {
           Setting s;
-          s.StepVoxels = step;
+          s.SampleDistanceInVoxels = sampleDistanceInVoxels;
           s.Jitter = jitter;
           s.FirstOrder = firstOrder;
           s.VTKToo = !firstOrder; // VTK has only opacity correction
@@ -197,7 +206,7 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
       }
       // Ours only, without jitter: empty-space skipping, and pre-integration.
       Setting skip;
-      skip.StepVoxels = step;
+      skip.SampleDistanceInVoxels = sampleDistanceInVoxels;
       skip.Skipping = true;
       skip.VTKToo = false;
       settings.push_back(skip);
@@ -211,13 +220,13 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
   const double spacing = SmallestSpacing(scene.Image);
   auto apply = [&](const Setting& s)
   {
-    const double distance = s.StepVoxels * spacing;
+    const double distance = s.SampleDistanceInVoxels * spacing;
     bench.Ours->SetSampleDistance(distance);
     bench.Ours->SetUseJittering(s.Jitter);
     bench.Ours->SetJitterRotation(0.0);
     bench.Ours->SetCompositing(s.FirstOrder ? vtkRayMarchVolumeMapper::FIRST_ORDER
                                             : vtkRayMarchVolumeMapper::OPACITY_CORRECTED);
-    bench.Ours->SetGradientStep(s.GradientStep);
+    bench.Ours->SetGradientStep(s.GradientStepInVoxels);
     bench.Ours->SetIsoSurfaceModel(vtkRayMarchVolumeMapper::VTK_ISOSURFACE);
     bench.Ours->SetEmptySpaceSkipping(s.Skipping);
     bench.Ours->SetPreIntegration(s.PreIntegrated);
@@ -252,13 +261,13 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
   for (size_t i = 0; i < settings.size(); ++i)
   {
     const Setting& s = settings[i];
-    const double distance = s.StepVoxels * spacing;
+    const double distance = s.SampleDistanceInVoxels * spacing;
     apply(s);
     const bool withVTK = o.WithVTK && s.VTKToo;
     Timing ours, theirs;
     FillTiming(ours, timesOurs[i], glOurs[i]);
     FillTiming(theirs, timesTheirs[i], glTheirs[i]);
-    const Reference& reference = references[scene.Iso ? s.GradientStep : 1.0];
+    const Reference& reference = references[scene.Iso ? s.GradientStepInVoxels : 1.0];
 
     for (int m = 0; m < (withVTK ? 2 : 1); ++m)
     {
@@ -272,9 +281,9 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
       r.Jitter = s.Jitter;
       r.Compositing =
         s.FirstOrder ? "first-order" : (s.PreIntegrated ? "pre-integrated" : "corrected");
-      r.StepVoxels = s.StepVoxels;
+      r.SampleDistanceInVoxels = s.SampleDistanceInVoxels;
       r.SampleDistance = distance;
-      r.GradientStep = s.GradientStep;
+      r.GradientStepInVoxels = s.GradientStepInVoxels;
       r.VolumeSize = LargestDimension(scene.Image);
       r.ImageSize = o.Image;
       r.Frames = o.Frames;
@@ -290,13 +299,13 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
       {
         WritePNG(image,
           fs::path(o.Output) /
-            (scene.Name + "-" + r.Mapper + "-step" + Fixed(s.StepVoxels, 3) +
+            (scene.Name + "-" + r.Mapper + "-step" + Fixed(s.SampleDistanceInVoxels, 3) +
               (s.Jitter ? "-j" : "") + (s.FirstOrder ? "-fo" : "") + (s.Skipping ? "-skip" : "") +
-              (s.PreIntegrated ? "-pre" : "") + "-h" + Fixed(s.GradientStep, 1) +
+              (s.PreIntegrated ? "-pre" : "") + "-h" + Fixed(s.GradientStepInVoxels, 1) +
               (s.Refinement ? "-r" + std::to_string(s.Refinement) : "") + ".png"));
       }
       std::cout << "   " << std::left << std::setw(26) << r.Series << std::right << " step "
-                << std::setw(5) << StepLabel(s.StepVoxels) << "  " << std::setw(8)
+                << std::setw(5) << VoxelsLabel(s.SampleDistanceInVoxels) << "  " << std::setw(8)
                 << Fixed(r.MedianMs, 1) << " ms";
       if (!std::isnan(r.GpuMedianMs))
       {
@@ -331,7 +340,7 @@ void RunScaling(Bench& bench, const Options& o, std::vector<Record>& records)
     std::cout << " " << s;
   }
   std::cout << "; sample distance 1 voxel, corrected, no jitter; reference at "
-            << StepLabel(o.ScalingReferenceStep) << " voxel\n";
+            << VoxelsLabel(o.ScalingReferenceSampleDistanceInVoxels) << " voxel\n";
   for (int n : o.PhantomSizes)
   {
     Scene scene = PhantomScene(n);
@@ -347,7 +356,8 @@ void RunScaling(Bench& bench, const Options& o, std::vector<Record>& records)
       bench.Theirs->SetUseJittering(0);
       Timing ours, theirs;
       TimeFrames(bench, o.WithVTK, o.Frames, ours, theirs);
-      const Reference reference = RenderReference(bench, scene, o.ScalingReferenceStep, 1.0);
+      const Reference reference =
+        RenderReference(bench, scene, o.ScalingReferenceSampleDistanceInVoxels, 1.0);
       for (int m = 0; m < (o.WithVTK ? 2 : 1); ++m)
       {
         const bool isOurs = m == 0;
@@ -358,7 +368,7 @@ void RunScaling(Bench& bench, const Options& o, std::vector<Record>& records)
         r.Mapper = isOurs ? "raymarch" : "vtk";
         r.Series = (isOurs ? std::string("ours ") : std::string("VTK ")) + std::to_string(size) +
           "x" + std::to_string(size);
-        r.StepVoxels = 1.0;
+        r.SampleDistanceInVoxels = 1.0;
         r.SampleDistance = 1.0;
         r.VolumeSize = n;
         r.ImageSize = size;

@@ -101,7 +101,7 @@ int Run(const Options& o)
             << "  GL_VERSION: " << machine.GLVersion << "\n"
             << "  GL timer queries: " << (machine.TimerQueries ? "yes" : "no") << "\n"
             << "  frames per setting: " << o.Frames << " (median), reference step "
-            << StepLabel(o.ReferenceStep) << " voxel\n";
+            << VoxelsLabel(o.ReferenceSampleDistanceInVoxels) << " voxel\n";
 
   std::vector<Record> records;
   std::vector<std::string> notes;

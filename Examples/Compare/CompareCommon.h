@@ -4,7 +4,9 @@
  * scene built from them, the comparison's result, and the functions of each part.
  *
  * Everything of the program lives in the namespace raymarchCompare; raymarch-compare.cxx
- * lists which file holds what.
+ * lists which file holds what. Names: a SampleDistance is in physical units (the input's
+ * spacing units, as vtkVolumeMapper::SetSampleDistance); a quantity in voxels says so
+ * (SampleDistanceInVoxels, GradientStepInVoxels). The keys keep their names.
  */
 #ifndef CompareCommon_h
 #define CompareCommon_h
@@ -97,7 +99,7 @@ struct Options
   std::string ClipMode = "all";
   bool VTKCompatibleClipping = true;
   std::string IsoModel = "vtk";
-  double GradientStep = 1.0;
+  double GradientStepInVoxels = 1.0;
 
   // Camera.
   std::string Camera = "reset";
@@ -118,8 +120,8 @@ struct Options
   double ClippingRange[2] = { 0.1, 1000 };
 
   // Sampling and image.
-  double SampleDistance = 0.0;       // physical units; 0: use SampleDistanceVoxels
-  double SampleDistanceVoxels = 0.5; // in units of the smallest spacing
+  double SampleDistance = 0.0;         // physical units; 0: SampleDistanceInVoxels
+  double SampleDistanceInVoxels = 0.5; // in smallest spacings (key sample-distance-voxels)
   bool Jitter = false;
   int Width = 128;
   int Height = 128;

@@ -90,7 +90,7 @@ std::string OursOnlyText(const Options& o)
   std::ostringstream oursOnly;
   oursOnly << "classification " << o.Classification << ", compositing " << o.Compositing
            << ", clip mode " << o.ClipMode << ", iso model " << o.IsoModel << ", gradient step "
-           << o.GradientStep;
+           << o.GradientStepInVoxels;
   return oursOnly.str();
 }
 

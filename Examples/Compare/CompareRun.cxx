@@ -64,7 +64,7 @@ void SetUpOurs(const Options& o, const Scene& scene, vtkRayMarchVolumeMapper* ou
                                           : vtkRayMarchVolumeMapper::CLIP_ALL_PLANES);
   ours->SetIsoSurfaceModel(o.IsoModel == "lab" ? vtkRayMarchVolumeMapper::LAB_ISOSURFACE
                                                : vtkRayMarchVolumeMapper::VTK_ISOSURFACE);
-  ours->SetGradientStep(o.GradientStep);
+  ours->SetGradientStep(o.GradientStepInVoxels);
   if (o.Classification == "lookup-table")
   {
     ours->SetClassificationToLookupTable();

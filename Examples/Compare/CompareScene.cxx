@@ -124,7 +124,7 @@ void ChooseSampleDistance(const Options& o, Scene& scene, const double bounds[6]
   const double smallest =
     std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
   scene.SampleDistance =
-    o.SampleDistance > 0.0 ? o.SampleDistance : o.SampleDistanceVoxels * smallest;
+    o.SampleDistance > 0.0 ? o.SampleDistance : o.SampleDistanceInVoxels * smallest;
   if (!(scene.SampleDistance > 0.0) || !std::isfinite(scene.SampleDistance))
   {
     throw RuntimeError("the volume's spacing gives no sample distance: give sample-distance");

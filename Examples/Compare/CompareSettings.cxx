@@ -282,7 +282,7 @@ void AddOursOnlyKeys(KeyTable& t)
                     } };
   t["gradient-step"] = { KeyKind::Value,
     [](Options& o, const std::string& k, const std::string& v)
-    { o.GradientStep = NumberIn(k, v, 1e-6, 1000.0); } };
+    { o.GradientStepInVoxels = NumberIn(k, v, 1e-6, 1000.0); } };
 }
 
 /** Three numbers into @p point. */
@@ -366,7 +366,7 @@ void AddImageKeys(KeyTable& t)
   t["sample-distance-voxels"] = { KeyKind::Value,
     [](Options& o, const std::string& k, const std::string& v)
     {
-      o.SampleDistanceVoxels = NumberAtLeast(k, v, 0.0, true);
+      o.SampleDistanceInVoxels = NumberAtLeast(k, v, 0.0, true);
       o.SampleDistance = 0.0;
     } };
   t["jitter"] = { KeyKind::Boolean,

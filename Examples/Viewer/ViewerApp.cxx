@@ -334,7 +334,7 @@ void ViewerApp::SetVolume(vtkImageData* image, const std::string& label, const s
   ViewerSettings& s = this->Settings;
   const double smallest =
     std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
-  s.Step = smallest > 0.0 && std::isfinite(smallest) ? 0.5 * smallest : 1.0;
+  s.SampleDistance = smallest > 0.0 && std::isfinite(smallest) ? 0.5 * smallest : 1.0;
   s.ThresholdValue =
     ScalarRangeLooksLikeHounsfield(volume.Range) && volume.Range[1] > volume.Range[0]
     ? (300.0 - volume.Range[0]) / (volume.Range[1] - volume.Range[0]) // bone

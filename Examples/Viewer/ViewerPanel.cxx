@@ -353,19 +353,19 @@ void ViewerPanel::BuildMaterial()
   Track("VTK model");
   ImGui::Unindent();
   s.LabIsoSurface = model == 1;
-  const double stepRange[2] = { 0.1 * smallest, 4.0 * largest };
+  const double sampleDistanceRange[2] = { 0.1 * smallest, 4.0 * largest };
   ImGui::SliderScalar("Step length",
     ImGuiDataType_Double,
-    &s.Step,
-    &stepRange[0],
-    &stepRange[1],
+    &s.SampleDistance,
+    &sampleDistanceRange[0],
+    &sampleDistanceRange[1],
     "%.3f",
     ImGuiSliderFlags_Logarithmic);
   TrackField("Step length");
   const double hRange[2] = { 0.1, 4.0 };
   ImGui::SliderScalar("h (gradient step)",
     ImGuiDataType_Double,
-    &s.GradientStep,
+    &s.GradientStepInVoxels,
     &hRange[0],
     &hRange[1],
     "%.2f",

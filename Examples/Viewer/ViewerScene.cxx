@@ -412,13 +412,13 @@ void ViewerScene::ApplySampling()
 {
   // Sampling, jitter, shading, compositing (setters only mark a change when there is one).
   const ViewerSettings& s = this->Settings;
-  this->OurMapper->SetSampleDistance(s.Step);
-  this->VtkMapper->SetSampleDistance(static_cast<float>(s.Step));
+  this->OurMapper->SetSampleDistance(s.SampleDistance);
+  this->VtkMapper->SetSampleDistance(static_cast<float>(s.SampleDistance));
   this->OurMapper->SetMaximumNumberOfSamples(s.MaxSamples);
   this->OurMapper->SetUseJittering(s.Jitter);
   this->VtkMapper->SetUseJittering(s.Jitter);
   this->OurMapper->SetJitterNoise(s.Noise);
-  this->OurMapper->SetGradientStep(s.GradientStep);
+  this->OurMapper->SetGradientStep(s.GradientStepInVoxels);
   this->OurMapper->SetCompositing(s.FirstOrder ? vtkRayMarchVolumeMapper::FIRST_ORDER
                                                : vtkRayMarchVolumeMapper::OPACITY_CORRECTED);
   this->OurMapper->SetEmptySpaceSkipping(s.EmptySpaceSkipping);

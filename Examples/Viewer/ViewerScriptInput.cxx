@@ -153,8 +153,8 @@ bool ViewerScript::Drag(const Words& words)
     return this->Fail(command + ": DX DY expected");
   }
   i += 2;
-  double steps = 8;
-  if (i < words.size() && ParseNumber(words[i], steps))
+  double moves = 8;
+  if (i < words.size() && ParseNumber(words[i], moves))
   {
     ++i;
   }
@@ -164,7 +164,7 @@ bool ViewerScript::Drag(const Words& words)
   {
     return this->Fail("unknown button '" + words[i] + "'");
   }
-  const int n = std::max(1, static_cast<int>(steps));
+  const int n = std::max(1, static_cast<int>(moves));
   this->MouseEvent(vtkCommand::MouseMoveEvent, xy[0], xy[1]);
   this->MouseEvent(press, xy[0], xy[1]);
   for (int k = 1; k <= n; ++k)

@@ -57,14 +57,14 @@ struct ViewerSettings
   double Scale[3] = { 1.0, 1.0, 1.0 };
 
   // Material.
-  bool Threshold = false;       ///< ISOSURFACE_BLEND at ThresholdValue
-  double ThresholdValue = 0.5;  ///< normalized density in [0, 1]
-  bool LabIsoSurface = true;    ///< LAB_ISOSURFACE (else VTK_ISOSURFACE); ours only
-  double Step = 1.0;            ///< SampleDistance, physical units
-  double GradientStep = 1.0;    ///< h, voxels; ours only
-  bool Jitter = false;          ///< UseJittering (both mappers)
-  int Noise = 0;                ///< vtkRayMarchVolumeMapper::JitterNoise (blue or white)
-  bool TransferFunction = true; ///< off: ours GRAYSCALE, VTK's the grayscale ramp
+  bool Threshold = false;            ///< ISOSURFACE_BLEND at ThresholdValue
+  double ThresholdValue = 0.5;       ///< normalized density in [0, 1]
+  bool LabIsoSurface = true;         ///< LAB_ISOSURFACE (else VTK_ISOSURFACE); ours only
+  double SampleDistance = 1.0;       ///< physical units (the input's spacing units)
+  double GradientStepInVoxels = 1.0; ///< h (GradientStep); ours only
+  bool Jitter = false;               ///< UseJittering (both mappers)
+  int Noise = 0;                     ///< vtkRayMarchVolumeMapper::JitterNoise (blue or white)
+  bool TransferFunction = true;      ///< off: ours GRAYSCALE, VTK's the grayscale ramp
   TissuePreset Preset = TissuePreset::CtBoneSkin;
   bool Shade = false;      ///< vtkVolumeProperty::Shade
   bool FirstOrder = false; ///< FIRST_ORDER compositing (else OPACITY_CORRECTED); ours only

@@ -101,8 +101,8 @@ void ViewerStateTable::AddSettings(ViewerApp& app)
   g["threshold"] = [&s] { return Flag(s.Threshold); };
   g["threshold.value"] = [&s] { return Text(s.ThresholdValue); };
   g["iso.model"] = [&s] { return std::string(s.LabIsoSurface ? "lab" : "vtk"); };
-  g["step"] = [&s] { return Text(s.Step); };
-  g["h"] = [&s] { return Text(s.GradientStep); };
+  g["step"] = [&s] { return Text(s.SampleDistance); };
+  g["h"] = [&s] { return Text(s.GradientStepInVoxels); };
   g["tf"] = [&s] { return Flag(s.TransferFunction); };
   g["preset"] = [&s] { return std::string(PresetName(s.Preset)); };
   g["shade"] = [&s] { return Flag(s.Shade); };
