@@ -64,6 +64,13 @@ else ()
   message(STATUS "RenderCommand: no Python 3 interpreter, the bad-volume tests are not added")
 endif ()
 
+# The README's commands: the first builds only the render, images go under build/, .ci/run
+# runs exactly the test command.
+add_test(NAME Readme.commands
+  COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/README.md"
+    "-DCI_RUN=${PROJECT_SOURCE_DIR}/.ci/run" -P "${CMAKE_CURRENT_SOURCE_DIR}/ReadmeCommands.cmake")
+set_tests_properties(Readme.commands PROPERTIES LABELS "style" TIMEOUT 30)
+
 # setup.sh, the README's commands' first step, while another process holds apt's lock
 # (stand-ins for apt-get, dpkg-query and sudo: no package is installed, no root needed).
 add_test(NAME Setup.waits-for-apt-lock
