@@ -114,7 +114,10 @@ def test_defaults_are_in_the_repositorys_build_folder_whatever_the_current_folde
 
 
 def test_help_is_whole_and_names_the_defaults():
-    done = run_example(["--help"], cwd=tempfile.gettempdir())
+    # A wide terminal: argparse would otherwise break a long path at its hyphens.
+    done = subprocess.run([sys.executable, EXAMPLE, "--help"], cwd=tempfile.gettempdir(),
+                          capture_output=True, text=True, timeout=60,
+                          env=dict(os.environ, COLUMNS="1000"))
     assert done.returncode == 0, done.stderr
     text = " ".join(done.stdout.split())
     assert ("Render a CT volume to a PNG from VTK's Python with vtkRayMarchVolumeMapper, or side "
