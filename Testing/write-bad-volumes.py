@@ -56,14 +56,14 @@ def nifti2(dims, datatype, bitpix, data):
     return bytes(header) + b"\0\0\0\0" + data
 
 
-def metaimage(dims, element_type, data):
-    """A MetaImage with its data after the header (ElementDataFile = LOCAL)."""
+def metaimage(dims, element_type, data, data_file="LOCAL"):
+    """A MetaImage header; with ElementDataFile = LOCAL, its data after it."""
     header = (
         "ObjectType = Image\nNDims = 3\nDimSize = %d %d %d\nElementType = %s\n"
         "ElementSpacing = 1 1 1\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
-        "ElementDataFile = LOCAL\n" % (dims[0], dims[1], dims[2], element_type)
+        "ElementDataFile = %s\n" % (dims[0], dims[1], dims[2], element_type, data_file)
     )
-    return header.encode("ascii") + data
+    return header.encode("ascii") + (data if data_file == "LOCAL" else b"")
 
 
 def files():
@@ -86,6 +86,11 @@ def files():
         "nifti-huge.nii": nifti1((30000, 30000, 30000), 4, 16),
         # The same in a gzip file.
         "nifti-huge.nii.gz": gzip.compress(nifti1((30000, 30000, 30000), 4, 16)),
+        # MetaImage files that cannot be read: no header, a data file that is not there, data
+        # short of what the header asks (100 of 512 bytes).
+        "meta-garbage.mhd": b"this is not a MetaImage header\n",
+        "meta-missing-raw.mhd": metaimage((8, 8, 8), "MET_UCHAR", b"", data_file="missing.raw"),
+        "meta-short.mhd": metaimage((8, 8, 8), "MET_UCHAR", bytes(100)),
         # A MetaImage header claiming 1e5^3 int16 voxels (about 1.8 PiB), with 2 bytes of data.
         "meta-huge.mhd": metaimage((100000, 100000, 100000), "MET_SHORT", b"\0\0"),
         # One voxel: nothing to march through.

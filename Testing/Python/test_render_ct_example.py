@@ -1,6 +1,7 @@
 """The Python example Examples/Python/render_ct.py from the outside, as a user runs it: bad
 files get status 1 and a message (never a PNG), its defaults lie in the repository's build/
 whatever the current folder, and its --help is whole. Run by ctest (label python) under Xvfb."""
+import importlib.util
 import os
 import shutil
 import struct
@@ -21,62 +22,43 @@ def run_example(args, cwd=None, script=EXAMPLE):
                           text=True, timeout=120)
 
 
-def metaimage(path, dims, data, element_type="MET_UCHAR", data_file="LOCAL"):
-    """A MetaImage header (and, for LOCAL, its voxels after it)."""
-    header = ("ObjectType = Image\nNDims = 3\nDimSize = %d %d %d\nElementType = %s\n"
-              "ElementSpacing = 1 1 1\nBinaryDataByteOrderMSB = False\nElementDataFile = %s\n"
-              % (dims + (element_type, data_file)))
-    with open(path, "wb") as out:
-        out.write(header.encode("ascii") + (data if data_file == "LOCAL" else b""))
+def load_bad_volumes():
+    """Testing/write-bad-volumes.py, which writes the render command's bad volumes too."""
+    spec = importlib.util.spec_from_file_location(
+        "write_bad_volumes", os.path.join(REPOSITORY, "Testing", "write-bad-volumes.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
-def nifti1_with_datatype(path, datatype):
-    """An 8^3 single-file NIfTI-1 image whose header says this datatype (bitpix 8)."""
-    header = bytearray(348)
-    struct.pack_into("<i", header, 0, 348)  # sizeof_hdr
-    struct.pack_into("<8h", header, 40, 3, 8, 8, 8, 1, 1, 1, 1)  # dim
-    struct.pack_into("<hh", header, 70, datatype, 8)  # datatype, bitpix
-    struct.pack_into("<8f", header, 76, *([1.0] * 8))  # pixdim
-    struct.pack_into("<f", header, 108, 352.0)  # vox_offset
-    header[344:348] = b"n+1\0"
-    with open(path, "wb") as out:
-        out.write(bytes(header) + bytes(4) + bytes(512))
+BAD_VOLUMES = load_bad_volumes()
 
 
 def small_ct(path):
     """A 16^3 int16 volume in Hounsfield units: air around a cube of bone."""
     values = [1000 if all(4 <= c < 12 for c in (x, y, z)) else -1000
               for z in range(16) for y in range(16) for x in range(16)]
-    metaimage(path, (16, 16, 16), struct.pack("<%dh" % len(values), *values), "MET_SHORT")
+    with open(path, "wb") as out:
+        out.write(BAD_VOLUMES.metaimage((16, 16, 16), "MET_SHORT",
+                                        struct.pack("<%dh" % len(values), *values)))
 
 
-def bad_volumes(folder):
-    """name -> (path, words the message must hold), each a file the render command refuses."""
-    garbage = os.path.join(folder, "garbage.mhd")
-    with open(garbage, "w") as out:
-        out.write("this is not a MetaImage header\n")
-    missing_raw = os.path.join(folder, "missing-raw.mhd")
-    metaimage(missing_raw, (8, 8, 8), b"", data_file="missing.raw")
-    short = os.path.join(folder, "short.mhd")
-    metaimage(short, (8, 8, 8), bytes(100))
-    voxel = os.path.join(folder, "one-voxel.mhd")
-    metaimage(voxel, (1, 1, 1), b"\x80")
-    nifti = os.path.join(folder, "datatype.nii")
-    nifti1_with_datatype(nifti, 9999)
-    return {
-        "garbage": (garbage, "not a valid"),
-        "missing-raw": (missing_raw, "cannot read"),
-        "short": (short, "is short: 100 bytes, 512 expected"),
-        "one-voxel": (voxel, "1 x 1 x 1 points"),
-        "nifti-datatype": (nifti, "datatype = 9999"),
-    }
+# Files the render command refuses, and words the example's message must hold too.
+REFUSED = {
+    "meta-garbage.mhd": "not a valid",
+    "meta-missing-raw.mhd": "cannot read",
+    "meta-short.mhd": "is short: 100 bytes, 512 expected",
+    "single-voxel.mhd": "1 x 1 x 1 points",
+    "nifti-datatype.nii": "datatype = 9999",
+}
 
 
-@pytest.mark.parametrize("name", ["garbage", "missing-raw", "short", "one-voxel",
-                                  "nifti-datatype"])
+@pytest.mark.parametrize("name", sorted(REFUSED))
 def test_a_bad_volume_gets_status_1_a_message_and_no_image(name):
     with tempfile.TemporaryDirectory() as folder:
-        path, words = bad_volumes(folder)[name]
+        path, words = os.path.join(folder, name), REFUSED[name]
+        with open(path, "wb") as out:
+            out.write(BAD_VOLUMES.files()[name])
         out = os.path.join(folder, "out.png")
         done = run_example([path, out, "--size", "64"])
         assert done.returncode == 1, (done.returncode, done.stdout, done.stderr)
