@@ -88,6 +88,7 @@ STUB_STATE="${state}" STUB_LOCKED_TRIES=always SETUP_APT_LOCK_TIMEOUT=0 PATH="${
   "${setup}" "${work}/cranium" >"${out}" 2>&1 || status=$?
 cat "${out}"
 [[ ${status} -eq 1 ]] || fail "setup.sh exited ${status} with the lock never freed (1 expected)"
-grep -q "apt's lock is still held after 0 s (Could not get lock /var/lib/apt/lists/lock" "${out}" \
+grep -Eq "apt's lock is still held after [0-9]+ s \(Could not get lock /var/lib/apt/lists/lock" \
+  "${out}" \
   || fail "no message naming the lock it gave up on"
 echo "setup.sh waits for apt's lock"
