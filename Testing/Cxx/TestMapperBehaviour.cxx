@@ -1,6 +1,7 @@
 // The mapper in a real render window: bad input gets a clear error (never a crash or a
 // silent black image), uploads happen only on change, a second window works.
 #include "RayMarchTestUtilities.h"
+#include "TestMapperStage.h"
 
 #include "vtkRayMarchPhantomSource.h"
 #include "vtkRayMarchVolumeMapper.h"
@@ -38,62 +39,9 @@ namespace
 {
 using raymarch_test::Messages;
 
-// Share of pixels that are not black.
-double LitShare(vtkImageData* image)
-{
-  const auto* p = static_cast<const unsigned char*>(image->GetScalarPointer());
-  const vtkIdType n = image->GetNumberOfPoints();
-  vtkIdType lit = 0;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    lit += (p[3 * i] | p[3 * i + 1] | p[3 * i + 2]) != 0;
-  }
-  return static_cast<double>(lit) / n;
-}
-
-struct Stage
-{
-  vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRayMarchVolumeMapper> Mapper;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkColorTransferFunction> Color;
-  vtkNew<vtkPiecewiseFunction> Opacity;
-
-  explicit Stage(vtkImageData* image, int size = 96)
-  {
-    this->Window->SetSize(size, size);
-    this->Window->SetMultiSamples(0);
-    this->Window->SetOffScreenRendering(1);
-    this->Window->AddRenderer(this->Renderer);
-    if (image)
-    {
-      this->Mapper->SetInputData(image);
-    }
-    this->Mapper->SetSampleDistance(1.0);
-    this->Color->AddRGBPoint(-1024, 0, 0, 0);
-    this->Color->AddRGBPoint(3071, 1, 1, 1);
-    this->Opacity->AddPoint(-1024, 0);
-    this->Opacity->AddPoint(3071, 0.5);
-    this->Property->SetColor(this->Color);
-    this->Property->SetScalarOpacity(this->Opacity);
-    this->Property->SetInterpolationTypeToLinear();
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(this->Property);
-    this->Renderer->AddVolume(this->Volume);
-    this->Renderer->ResetCamera();
-  }
-};
-
-vtkSmartPointer<vtkImageData> Phantom(int n)
-{
-  vtkNew<vtkRayMarchPhantomSource> source;
-  source->SetDimensions(n, n, n);
-  source->Update();
-  vtkSmartPointer<vtkImageData> image = source->GetOutput();
-  return image;
-}
+using mapper_stage::LitShare;
+using mapper_stage::Phantom;
+using mapper_stage::Stage;
 }
 
 TEST(MapperBehaviour, DrawsThePhantom)

@@ -1,11 +1,10 @@
 // Faults a soak and a fuzz once found (issue #21): each now gets a clear error or works,
 // never a silent black frame, a leak or a read past the end of an array.
 #include "RayMarchTestUtilities.h"
+#include "TestMapperStage.h"
 
-#include "vtkRayMarchPhantomSource.h"
 #include "vtkRayMarchVolumeMapper.h"
 
-#include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -30,58 +29,9 @@ namespace
 {
 using raymarch_test::Messages;
 
-double LitShare(vtkImageData* image)
-{
-  const auto* p = static_cast<const unsigned char*>(image->GetScalarPointer());
-  const vtkIdType n = image->GetNumberOfPoints();
-  vtkIdType lit = 0;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    lit += (p[3 * i] | p[3 * i + 1] | p[3 * i + 2]) != 0;
-  }
-  return static_cast<double>(lit) / n;
-}
-
-vtkSmartPointer<vtkImageData> Phantom(int n)
-{
-  vtkNew<vtkRayMarchPhantomSource> source;
-  source->SetDimensions(n, n, n);
-  source->Update();
-  vtkSmartPointer<vtkImageData> image = source->GetOutput();
-  return image;
-}
-
-// A window with the phantom's CT-like transfer function and our mapper.
-struct Stage
-{
-  vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRayMarchVolumeMapper> Mapper;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkColorTransferFunction> Color;
-  vtkNew<vtkPiecewiseFunction> Opacity;
-
-  explicit Stage(vtkImageData* image)
-  {
-    this->Window->SetSize(64, 64);
-    this->Window->SetMultiSamples(0);
-    this->Window->SetOffScreenRendering(1);
-    this->Window->AddRenderer(this->Renderer);
-    this->Mapper->SetInputData(image);
-    this->Mapper->SetSampleDistance(1.0);
-    this->Color->AddRGBPoint(-1024, 0, 0, 0);
-    this->Color->AddRGBPoint(3071, 1, 1, 1);
-    this->Opacity->AddPoint(-1024, 0);
-    this->Opacity->AddPoint(3071, 0.5);
-    this->Property->SetColor(this->Color);
-    this->Property->SetScalarOpacity(this->Opacity);
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(this->Property);
-    this->Renderer->AddVolume(this->Volume);
-    this->Renderer->ResetCamera();
-  }
-};
+using mapper_stage::LitShare;
+using mapper_stage::Phantom;
+using mapper_stage::Stage;
 
 // Live OpenGL objects of the current context: names 1..N that are textures, buffers and
 // vertex arrays.
@@ -105,8 +55,8 @@ TEST(MapperFaults, OneMapperInTwoWindowsKeepsEachWindowsObjects)
   // old window's objects in the new window's context (a vertex array and a buffer leaked
   // per switch) and upload the volume again.
   auto image = Phantom(24);
-  Stage first(image);
-  Stage second(image);
+  Stage first(image, 64);
+  Stage second(image, 64);
   second.Volume->SetMapper(first.Mapper);
   Messages messages(first.Mapper);
   for (int i = 0; i < 2; ++i)
@@ -134,7 +84,7 @@ TEST(MapperFaults, OneMapperInTwoWindowsKeepsEachWindowsObjects)
 TEST(MapperFaults, AVolumeOverTheMemoryLimitIsRefusedBeforeConversion)
 {
   auto image = Phantom(32); // 32^3 shorts: 64 KiB as 16-bit texels
-  Stage stage(image);
+  Stage stage(image, 64);
   stage.Mapper->SetVolumeMemoryLimit(16 * 1024);
   Messages messages(stage.Mapper);
   raymarch_test::Capture(stage.Window);
@@ -159,7 +109,7 @@ TEST(MapperFaults, ScalarsShorterThanTheImageAreAnError)
   scalars->SetNumberOfTuples(1000);
   scalars->Fill(1.0f);
   image->GetPointData()->SetScalars(scalars);
-  Stage stage(image);
+  Stage stage(image, 64);
   Messages messages(stage.Mapper);
   raymarch_test::Capture(stage.Window);
   EXPECT_NE(
@@ -171,7 +121,7 @@ TEST(MapperFaults, ScalarsShorterThanTheImageAreAnError)
 TEST(MapperFaults, NonFiniteSampleDistanceIsRefused)
 {
   auto image = Phantom(16);
-  Stage stage(image);
+  Stage stage(image, 64);
   Messages messages(stage.Mapper);
   for (double bad : { std::numeric_limits<double>::quiet_NaN(),
          std::numeric_limits<double>::infinity(),
@@ -190,7 +140,7 @@ TEST(MapperFaults, NonFiniteSampleDistanceIsRefused)
 TEST(MapperFaults, AnOpacityFunctionWithoutPointsIsAnError)
 {
   auto image = Phantom(16);
-  Stage stage(image);
+  Stage stage(image, 64);
   stage.Opacity->RemoveAllPoints();
   Messages messages(stage.Mapper);
   raymarch_test::Capture(stage.Window);
@@ -202,7 +152,7 @@ TEST(MapperFaults, ZeroSpacingIsAnError)
 {
   auto image = Phantom(16);
   image->SetSpacing(1.0, 0.0, 1.0);
-  Stage stage(image);
+  Stage stage(image, 64);
   Messages messages(stage.Mapper);
   raymarch_test::Capture(stage.Window);
   EXPECT_NE(messages.Errors.find("has a zero or non-finite component"), std::string::npos)
