@@ -12,13 +12,11 @@ bool sampleRayHitsBox(vec2 windowXY)
   vec4 farTC = in_ndcToTC * vec4(ndcXY, 1.0, 1.0);
   vec3 origin = nearTC.xyz / nearTC.w;
   vec3 dir = farTC.xyz / farTC.w - origin; // t in [0, 1] from the near to the far plane
-  vec3 safeDir = mix(dir, sign(dir + 1e-30) * 1e-30, lessThan(abs(dir), vec3(1e-30)));
-  vec3 t0 = (in_boxMinTC - origin) / safeDir;
-  vec3 t1 = (in_boxMaxTC - origin) / safeDir;
-  vec3 tNear = min(t0, t1);
-  vec3 tFar = max(t0, t1);
-  float tEnter = max(max(tNear.x, tNear.y), max(tNear.z, 0.0));
-  float tExit = min(min(tFar.x, tFar.y), min(tFar.z, 1.0));
+  float tEnter;
+  float tExit;
+  intersectSlabsAlong(origin, dir, in_boxMinTC, in_boxMaxTC, tEnter, tExit);
+  tEnter = max(tEnter, 0.0);
+  tExit = min(tExit, 1.0);
   return tEnter <= tExit;
 }
 
