@@ -58,6 +58,7 @@ public:
   // The step the "longer than every ray" warning was last given for.
   double WarnedLongStep = -1.0;
   double WarnedIsoValue = std::numeric_limits<double>::quiet_NaN();
+  bool WarnedNoSampleShading = false; // multisampled, without per-sample coverage
 
   vtkRayMarchContextResources& ContextOf(vtkOpenGLRenderWindow* window)
   {
@@ -341,8 +342,12 @@ int vtkRayMarchVolumeMapper::FrameSamples()
   glGetIntegerv(GL_SAMPLES, &samples);
   if (samples > 1 && !GLEW_ARB_sample_shading && !GLEW_VERSION_4_0)
   {
-    vtkWarningMacro("the frame is multisampled but this context lacks ARB_sample_shading: the "
-                    "volume's edges are not antialiased as vtkGPUVolumeRayCastMapper's are");
+    if (!this->Internals->WarnedNoSampleShading)
+    {
+      vtkWarningMacro("the frame is multisampled but this context lacks ARB_sample_shading: the "
+                      "volume's edges are not antialiased as vtkGPUVolumeRayCastMapper's are");
+      this->Internals->WarnedNoSampleShading = true;
+    }
     return 0;
   }
   return samples;
