@@ -6,7 +6,7 @@ set(RAYMARCH_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/Data" CACHE PATH
   "Folder holding ct-trunk-totalsegmentator.nii.gz (tests needing it skip without it)")
 
 add_library(raymarch_test_utilities STATIC Cxx/RayMarchTestUtilities.cxx)
-target_link_libraries(raymarch_test_utilities PUBLIC
+target_link_libraries(raymarch_test_utilities PUBLIC RayMarch::Reference
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::vtksys VTK::glew VTK::opengl)
 target_compile_definitions(raymarch_test_utilities PRIVATE

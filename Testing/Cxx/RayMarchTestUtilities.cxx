@@ -1,5 +1,7 @@
 #include "RayMarchTestUtilities.h"
 
+#include "vtkRayMarchPhantomSource.h"
+
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
@@ -18,6 +20,21 @@
 
 namespace raymarch_test
 {
+vtkSmartPointer<vtkImageData> Phantom(int nx, int ny, int nz, int type)
+{
+  vtkNew<vtkRayMarchPhantomSource> source;
+  source->SetDimensions(nx, ny, nz);
+  source->SetOutputScalarType(type);
+  source->Update();
+  vtkSmartPointer<vtkImageData> image = source->GetOutput();
+  return image;
+}
+
+vtkSmartPointer<vtkImageData> Phantom(int n, int type)
+{
+  return Phantom(n, n, n, type);
+}
+
 Messages::Messages(vtkObject* object)
 {
   this->Callback->SetClientData(this);

@@ -6,6 +6,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct Messages
   static size_t Count(const std::string& text, const std::string& what);
   void Clear();
 };
+
+/// The analytic phantom (vtkRayMarchPhantomSource), nx x ny x nz (or n^3) points of `type`.
+vtkSmartPointer<vtkImageData> Phantom(int nx, int ny, int nz, int type = VTK_SHORT);
+vtkSmartPointer<vtkImageData> Phantom(int n, int type = VTK_SHORT);
 
 /// An n^3 float volume: a block of value `inside` in a one-voxel shell of 0 (air); inside,
 /// the gradient is zero.

@@ -37,15 +37,7 @@ namespace
 {
 constexpr int ImageSize = 128;
 
-vtkSmartPointer<vtkImageData> Phantom(int n, int type = VTK_SHORT)
-{
-  vtkNew<vtkRayMarchPhantomSource> source;
-  source->SetDimensions(n, n, n);
-  source->SetOutputScalarType(type);
-  source->Update();
-  vtkSmartPointer<vtkImageData> image = source->GetOutput();
-  return image;
-}
+using raymarch_test::Phantom;
 
 // A window, a renderer looking obliquely at the volume, one volume.
 struct Stage

@@ -3,7 +3,7 @@
 #ifndef TestMapperStage_h
 #define TestMapperStage_h
 
-#include "vtkRayMarchPhantomSource.h"
+#include "RayMarchTestUtilities.h"
 #include "vtkRayMarchVolumeMapper.h"
 
 #include "vtkColorTransferFunction.h"
@@ -66,14 +66,7 @@ struct Stage
   }
 };
 
-inline vtkSmartPointer<vtkImageData> Phantom(int n)
-{
-  vtkNew<vtkRayMarchPhantomSource> source;
-  source->SetDimensions(n, n, n);
-  source->Update();
-  vtkSmartPointer<vtkImageData> image = source->GetOutput();
-  return image;
-}
+using raymarch_test::Phantom;
 }
 
 #endif

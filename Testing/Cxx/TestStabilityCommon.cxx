@@ -107,20 +107,6 @@ Frame MirrorX(const Frame& in)
   return out;
 }
 
-vtkSmartPointer<vtkImageData> Phantom(int nx, int ny, int nz, int type)
-{
-  vtkNew<vtkRayMarchPhantomSource> source;
-  source->SetDimensions(nx, ny, nz);
-  source->SetOutputScalarType(type);
-  source->Update();
-  vtkSmartPointer<vtkImageData> image = source->GetOutput();
-  return image;
-}
-vtkSmartPointer<vtkImageData> Phantom(int n, int type)
-{
-  return Phantom(n, n, n, type);
-}
-
 vtkSmartPointer<vtkImageData> Constant(int nx,
   int ny,
   int nz,

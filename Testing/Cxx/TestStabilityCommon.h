@@ -104,9 +104,7 @@ double ShareAbove(const Frame& a, const Frame& b, double tolerance);
 /// The frame mirrored left to right.
 Frame MirrorX(const Frame& in);
 
-/// The phantom (vtkRayMarchPhantomSource), nx x ny x nz (or n^3) points of `type`.
-vtkSmartPointer<vtkImageData> Phantom(int nx, int ny, int nz, int type = VTK_SHORT);
-vtkSmartPointer<vtkImageData> Phantom(int n, int type = VTK_SHORT);
+using raymarch_test::Phantom; // nx x ny x nz (or n^3) points of a type
 
 /// An n^3 float volume whose value depends on the slice only: value(k), k = 0 ... n - 1.
 template<typename Value>
