@@ -64,14 +64,7 @@ struct Scene
   std::function<void(vtkRenderer*, vtkVolume*)> Arrange;
 };
 
-vtkSmartPointer<vtkImageData> Phantom(int n, int type)
-{
-  vtkNew<vtkRayMarchPhantomSource> source;
-  source->SetDimensions(n, n, n);
-  source->SetOutputScalarType(type);
-  source->Update();
-  return source->GetOutput();
-}
+using raymarch_test::Phantom;
 
 // The phantom's smooth CT-like transfer function (vtkRayMarchPhantomSource), linear.
 vtkSmartPointer<vtkVolumeProperty> PhantomProperty(const double range[2])
