@@ -67,3 +67,15 @@ foreach (usage IN ITEMS
       -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake")
   set_tests_properties(Viewer.usage-${name} PROPERTIES LABELS "viewer" TIMEOUT 30)
 endforeach ()
+
+# A NIfTI header VTK's reader would trust (datatype 9999): the viewer's own progress reader
+# checks it first, as raymarch-render does (status 1 and the header's fault, no crash).
+if (TEST RenderCommand.write-bad-volumes)
+  add_test(NAME Viewer.bad-nifti-header
+    COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:raymarch-viewer>"
+      "-DARGS=${raymarch_render_out}/bad-volumes/nifti-datatype.nii$<SEMICOLON>--screenshot$<SEMICOLON>${raymarch_viewer_output}/bad-nifti.png"
+      -DEXPECTED_EXIT=1 "-DEXPECTED_OUTPUT=NIfTI header: datatype = 9999 is not a data type"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake")
+  set_tests_properties(Viewer.bad-nifti-header PROPERTIES
+    LABELS "render;viewer" TIMEOUT 60 FIXTURES_REQUIRED raymarch_bad_volumes)
+endif ()

@@ -1,6 +1,7 @@
 #include "ViewerLoader.h"
 
 #include "raymarchCommandLine.h"
+#include "raymarchNiftiHeader.h"
 #include "raymarchVolumeIO.h"
 
 #include <vtkAlgorithm.h>
@@ -56,6 +57,10 @@ vtkSmartPointer<vtkAlgorithm> MakeProgressReader(const std::string& path,
   vtkSmartPointer<vtkAlgorithm> reader;
   if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz"))
   {
+    if (!CheckNiftiHeader(path).empty())
+    {
+      return nullptr; // VTK's reader trusts the header blindly: ReadVolume says what is wrong
+    }
     auto nifti = vtkSmartPointer<vtkNIFTIImageReader>::New();
     nifti->SetFileName(path.c_str());
     formatName = "NIfTI";
