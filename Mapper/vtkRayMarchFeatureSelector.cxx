@@ -37,6 +37,7 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
     mapper->GetCompositing() == vtkRayMarchVolumeMapper::OPACITY_CORRECTED;
   features.Jitter = mapper->GetUseJittering() != 0;
   features.OpaqueDepth = sceneHasOtherProps;
+  features.FirstSampleAlways = mapper->GetVTKCompatible() != 0; // VTK's first-sample rule
   if (!SelectClipping(mapper, clippingPlaneCount, selection))
   {
     return false;
@@ -49,6 +50,8 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   features.PreIntegrated =
     mapper->GetPreIntegration() && !features.Shading && features.OpacityCorrected;
   features.EmptySpaceSkipping = mapper->GetEmptySpaceSkipping() && !features.PreIntegrated;
+  // Pre-integration, which VTK lacks, integrates the ray's ends instead.
+  features.FirstSampleAlways = features.FirstSampleAlways && !features.PreIntegrated;
   return true;
 }
 
@@ -81,8 +84,8 @@ bool vtkRayMarchFeatureSelector::SelectClipping(vtkRayMarchVolumeMapper* mapper,
     return true;
   }
   features.ClippingPlanes = planeCount;
-  features.Clip = mapper->GetVTKCompatibleClipping() ? vtkRayMarchFeatureSet::ClipKind::PlanesVTK
-                                                     : vtkRayMarchFeatureSet::ClipKind::Planes;
+  features.Clip = mapper->GetVTKCompatible() ? vtkRayMarchFeatureSet::ClipKind::PlanesVTK
+                                             : vtkRayMarchFeatureSet::ClipKind::Planes;
   return true;
 }
 

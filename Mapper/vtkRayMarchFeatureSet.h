@@ -23,7 +23,7 @@ struct vtkRayMarchFeatureSet
   {
     None,      ///< no clipping planes
     Planes,    ///< VTK's planes, placed exactly: each shortens the ray's interval
-    PlanesVTK, ///< VTK's planes placed as VTK 9.1 places them (VTKCompatibleClipping)
+    PlanesVTK, ///< VTK's planes placed as VTK 9.1 places them (VTKCompatible)
     Wedge      ///< the lab's two-plane wedge, tested per sample
   };
 
@@ -58,6 +58,9 @@ struct vtkRayMarchFeatureSet
   bool EmptySpaceSkipping = false;
   /// Each step classified as a whole from a 2D pre-integrated table (composite, unshaded).
   bool PreIntegrated = false;
+  /// Every ray takes its first sample, even one that lies past the box's exit (VTK 9.1's
+  /// loop tests the exit after the first sample); false: only samples inside the box.
+  bool FirstSampleAlways = false;
   /// Samples per pixel of a multisampled frame (0: single-sampled): the fragment's coverage
   /// is the samples whose rays hit the box, as VTK's rasterized box covers them.
   int CoverageSamples = 0;
@@ -78,6 +81,7 @@ struct vtkRayMarchFeatureSet
       this->IsoSurfaceDepth,
       this->EmptySpaceSkipping,
       this->PreIntegrated,
+      this->FirstSampleAlways,
       this->CoverageSamples);
   }
   bool operator==(const vtkRayMarchFeatureSet& o) const { return this->Tie() == o.Tie(); }

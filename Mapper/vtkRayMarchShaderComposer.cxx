@@ -76,6 +76,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   {
     defines += "#define RAYMARCH_GRAYSCALE\n";
   }
+  if (features.FirstSampleAlways)
+  {
+    defines += "#define RAYMARCH_FIRST_SAMPLE_ALWAYS\n";
+  }
   if (isoSurface)
   {
     defines += "#define RAYMARCH_NUMBER_OF_ISO_VALUES " + std::to_string(features.IsoValues) + "\n";

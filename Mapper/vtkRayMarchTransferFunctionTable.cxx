@@ -57,7 +57,8 @@ void vtkRayMarchTransferFunctionTable::Bake(vtkVolumeProperty* property,
   const double range[2],
   int width,
   double opacityExponent,
-  std::vector<float>& rgba)
+  std::vector<float>& rgba,
+  double uncorrectedUpTo)
 {
   width = std::max(width, 2);
   std::vector<double> color(3 * static_cast<size_t>(width));
@@ -124,8 +125,9 @@ void vtkRayMarchTransferFunctionTable::Bake(vtkVolumeProperty* property,
       rgba[4 * i + c] = static_cast<float>(std::min(std::max(color[3 * i + c], 0.0), 1.0));
     }
     const double a = opacity[i];
+    const bool correct = opacityExponent > 0.0 && a > uncorrectedUpTo;
     rgba[4 * i + 3] = static_cast<float>(
-      opacityExponent > 0.0 ? CorrectOpacity(a, opacityExponent) : std::min(std::max(a, 0.0), 1.0));
+      correct ? CorrectOpacity(a, opacityExponent) : std::min(std::max(a, 0.0), 1.0));
   }
 }
 
@@ -195,7 +197,8 @@ void vtkRayMarchTransferFunctionTable::SetFiltering(bool linear, bool force)
 void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
   vtkVolumeProperty* property,
   const double range[2],
-  double opacityExponent)
+  double opacityExponent,
+  double uncorrectedUpTo)
 {
   vtkObject* color = property->GetColorChannels(0) == 1
     ? static_cast<vtkObject*>(property->GetGrayTransferFunction(0))
@@ -206,12 +209,13 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
     this->Texture->GetHandle() == 0 || property != this->BuiltSource ||
     color != this->BuiltFunctions[0] || opacity != this->BuiltFunctions[1] ||
     functionsTime > this->BuildTime || range[0] != this->BuiltRange[0] ||
-    range[1] != this->BuiltRange[1] || opacityExponent != this->BuiltExponent;
+    range[1] != this->BuiltRange[1] || opacityExponent != this->BuiltExponent ||
+    uncorrectedUpTo != this->BuiltUncorrectedUpTo;
   if (changed)
   {
     std::vector<float> rgba;
     const int width = TableWidth(property, range, vtkTextureObject::GetMaximumTextureSize(window));
-    Bake(property, range, width, opacityExponent, rgba);
+    Bake(property, range, width, opacityExponent, rgba, uncorrectedUpTo);
     this->Upload(window, rgba, width);
     this->BuiltSource = property;
     this->BuiltFunctions[0] = color;
@@ -219,6 +223,7 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
     this->BuiltRange[0] = range[0];
     this->BuiltRange[1] = range[1];
     this->BuiltExponent = opacityExponent;
+    this->BuiltUncorrectedUpTo = uncorrectedUpTo;
   }
   this->SetFiltering(property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION, changed);
 }

@@ -51,14 +51,23 @@ public:
   static double CorrectOpacity(double a, double r);
 
   /**
+   * The opacities VTK 9.1 leaves uncorrected: vtkOpenGLVolumeOpacityTable corrects only the
+   * entries above 1e-4 (its faint ones keep their per-unit-distance value at any step).
+   */
+  static constexpr double VTKUncorrectedOpacity = 1e-4;
+
+  /**
    * Bake `width` RGBA entries (row-major floats) of the property's component 0 over `range`.
-   * `opacityExponent` r <= 0 stores the opacities as they are (no correction).
+   * `opacityExponent` r <= 0 stores the opacities as they are (no correction); entries with
+   * an opacity at or below `uncorrectedUpTo` are stored as they are too (0: every entry is
+   * corrected; VTKUncorrectedOpacity: as VTK 9.1).
    */
   static void Bake(vtkVolumeProperty* property,
     const double range[2],
     int width,
     double opacityExponent,
-    std::vector<float>& rgba);
+    std::vector<float>& rgba,
+    double uncorrectedUpTo = 0.0);
 
   /**
    * Bake a raw lookup table: `rgba` holds N tuples of 4 components in [0, 1]; entry i covers
@@ -74,7 +83,8 @@ public:
   void Update(vtkOpenGLRenderWindow* window,
     vtkVolumeProperty* property,
     const double range[2],
-    double opacityExponent);
+    double opacityExponent,
+    double uncorrectedUpTo = 0.0);
 
   /**
    * Upload a raw lookup table (see BakeRaw) when it or the exponent changed; `linear`
@@ -104,6 +114,7 @@ private:
   vtkObject* BuiltFunctions[2] = { nullptr, nullptr }; // colour and opacity, identity only
   double BuiltRange[2] = { 0.0, 0.0 };
   double BuiltExponent = -1.0;
+  double BuiltUncorrectedUpTo = 0.0;
   bool BuiltLinear = true;
   int BuiltWidth = 0;
   std::vector<float> Data;

@@ -8,6 +8,7 @@
 #include "vtkRayMarchShaderComposer.h"
 
 #include "vtkAutoInit.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
@@ -59,6 +60,8 @@ public:
   double WarnedLongStep = -1.0;
   double WarnedIsoValue = std::numeric_limits<double>::quiet_NaN();
   bool WarnedNoSampleShading = false; // multisampled, without per-sample coverage
+  bool WarnedNoIsoValues = false;
+  double Step = 0.0; // the step of the frame being drawn (GetActualSampleDistance)
 
   vtkRayMarchContextResources& ContextOf(vtkOpenGLRenderWindow* window)
   {
@@ -223,6 +226,34 @@ void vtkRayMarchVolumeMapper::SetSampleDistance(double distance)
 }
 
 //------------------------------------------------------------------------------
+double vtkRayMarchVolumeMapper::GetActualSampleDistance() const
+{
+  return this->Internals->Step;
+}
+
+//------------------------------------------------------------------------------
+double vtkRayMarchVolumeMapper::StepFor(vtkImageData* image, vtkVolume* vol) const
+{
+  if (!this->AutoAdjustSampleDistances)
+  {
+    return this->SampleDistance;
+  }
+  // vtkOpenGLGPUVolumeRayCastMapper 9.1 (UpdateSamplingDistance, still frames): the smallest
+  // spacing, each axis scaled by the length of its column of the volume's matrix.
+  const double* spacing = image->GetSpacing();
+  vtkMatrix4x4* matrix = vol->GetMatrix();
+  double step = VTK_DOUBLE_MAX;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double column[3] = {
+      matrix->GetElement(0, a), matrix->GetElement(1, a), matrix->GetElement(2, a)
+    };
+    step = std::min(step, std::abs(spacing[a] * vtkMath::Norm(column)));
+  }
+  return std::isfinite(step) && step > 0.0 ? std::max(step, 1e-12) : this->SampleDistance;
+}
+
+//------------------------------------------------------------------------------
 void vtkRayMarchVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internals->Release(window);
@@ -239,6 +270,19 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   vtkVolumeProperty* property = vol->GetProperty();
+  if (this->BlendMode == ISOSURFACE_BLEND &&
+    property->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
+  {
+    // As vtkGPUVolumeRayCastMapper 9.1: nothing to draw (and no error), but say so once.
+    if (!in.WarnedNoIsoValues)
+    {
+      vtkWarningMacro("isosurface blend without iso values draws nothing: set one with "
+                      "vtkVolumeProperty::GetIsoSurfaceValues()->SetValue(0, value)");
+      in.WarnedNoIsoValues = true;
+    }
+    return;
+  }
+  in.Step = this->StepFor(image, vol);
   vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!window)
   {
@@ -253,6 +297,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   std::string error;
   const int uploads = gpu.Volume.GetUploadCount();
   gpu.Volume.SetMemoryLimit(static_cast<long long>(this->VolumeMemoryLimit));
+  gpu.Volume.SetVTKValueScale(this->VTKCompatible != 0);
   if (!gpu.Volume.Update(window, image, scalars, error))
   {
     vtkErrorMacro("cannot render this volume: " << error);
@@ -300,7 +345,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
-  const double cap = this->SampleCap(rays, features.PreIntegrated);
+  const double cap = this->SampleCap(rays, features);
 
   // The viewport, and the depth of the opaque geometry drawn so far.
   int width, height, originX, originY;
@@ -471,9 +516,9 @@ vtkShaderProgram* vtkRayMarchVolumeMapper::ReadyProgram(vtkOpenGLRenderWindow* w
 //------------------------------------------------------------------------------
 double vtkRayMarchVolumeMapper::OpacityExponent(vtkVolumeProperty* property) const
 {
-  // Opacity of one step: r = SampleDistance / ScalarOpacityUnitDistance.
+  // Opacity of one step: r = step / ScalarOpacityUnitDistance.
   const double unitDistance = property->GetScalarOpacityUnitDistance(0);
-  return this->SampleDistance / (unitDistance > 0.0 ? unitDistance : 1.0);
+  return this->Internals->Step / (unitDistance > 0.0 ? unitDistance : 1.0);
 }
 
 //------------------------------------------------------------------------------
@@ -513,7 +558,11 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
                     "sample would be transparent. Add points (AddPoint) to it");
       return false;
     }
-    gpu.Table.Update(window, property, range, tableExponent);
+    gpu.Table.Update(window,
+      property,
+      range,
+      tableExponent,
+      this->VTKCompatible ? vtkRayMarchTransferFunctionTable::VTKUncorrectedOpacity : 0.0);
   }
   in.TableBuilds += gpu.Table.GetBuildCount() - builds;
   if (features.PreIntegrated)
@@ -546,29 +595,33 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
 }
 
 //------------------------------------------------------------------------------
-double vtkRayMarchVolumeMapper::SampleCap(const vtkRayMarchRaySetup& rays, bool preIntegrated)
+double vtkRayMarchVolumeMapper::SampleCap(const vtkRayMarchRaySetup& rays,
+  const vtkRayMarchFeatureSet& features)
 {
   vtkInternals& in = *this->Internals;
-  // A step longer than every ray through the box: no ray takes a sample (the first lies one
-  // whole step in); pre-integration takes each ray as one segment between its two ends. Say
-  // so rather than draw nothing (or next to nothing) without a word.
-  if (this->SampleDistance >= rays.BoxDiagonalMC && in.WarnedLongStep != this->SampleDistance)
+  const double step = in.Step;
+  // A step longer than every ray through the box: no ray takes a sample inside (the first
+  // lies one whole step in); VTK's rule takes that one outside, pre-integration each ray as
+  // one segment between its two ends. Say so rather than draw next to nothing in silence.
+  if (step >= rays.BoxDiagonalMC && in.WarnedLongStep != step)
   {
-    vtkWarningMacro("SampleDistance "
-      << this->SampleDistance << " is not shorter than the longest ray through the volume ("
-      << rays.BoxDiagonalMC << "): "
-      << (preIntegrated ? "each ray is one pre-integrated segment, from where it enters "
-                          "to where it leaves"
-                        : "no ray takes a sample"));
-    in.WarnedLongStep = this->SampleDistance;
+    vtkWarningMacro("the step "
+      << step
+      << (this->AutoAdjustSampleDistances ? " (AutoAdjustSampleDistances)" : " (SampleDistance)")
+      << " is not shorter than the longest ray through the volume (" << rays.BoxDiagonalMC << "): "
+      << (features.PreIntegrated          ? "each ray is one pre-integrated segment, from where it "
+                                            "enters to where it leaves"
+             : features.FirstSampleAlways ? "each ray takes one sample, one step past where it "
+                                            "enters (VTK's rule: the first sample is always taken)"
+                                          : "no ray takes a sample"));
+    in.WarnedLongStep = step;
   }
 
   // The sample cap: as many samples as the longest ray needs, or the user's cap.
-  const double needed = std::ceil(rays.BoxDiagonalMC / this->SampleDistance) + 1.0;
+  const double needed = std::ceil(rays.BoxDiagonalMC / step) + 1.0;
   double cap = this->MaximumNumberOfSamples > 0 ? this->MaximumNumberOfSamples : needed;
   cap = std::min(cap, static_cast<double>(HardSampleLimit));
-  if (cap < needed &&
-    (in.WarnedTruncation[0] != cap || in.WarnedTruncation[1] != this->SampleDistance))
+  if (cap < needed && (in.WarnedTruncation[0] != cap || in.WarnedTruncation[1] != step))
   {
     const bool capped = this->MaximumNumberOfSamples == 0 || cap < this->MaximumNumberOfSamples;
     vtkWarningMacro("rays are cut at " << static_cast<long long>(cap)
@@ -578,7 +631,7 @@ double vtkRayMarchVolumeMapper::SampleCap(const vtkRayMarchRaySetup& rays, bool 
                                                     "(HardSampleLimit): use a larger SampleDistance"
                                                   : "set MaximumNumberOfSamples to 0 (or more) to "
                                                     "march every ray to its end"));
-    in.WarnedTruncation = { { cap, this->SampleDistance } };
+    in.WarnedTruncation = { { cap, step } };
   }
   return cap;
 }
@@ -598,7 +651,7 @@ void vtkRayMarchVolumeMapper::SetMapperUniforms(vtkShaderProgram* program,
   program->SetUniformMatrix3x3("in_tcToMC", const_cast<float*>(tcToMC.data()));
   program->SetUniform3f("in_boxMinTC", rays.BoxMinTC.data());
   program->SetUniform3f("in_boxMaxTC", rays.BoxMaxTC.data());
-  program->SetUniformf("in_sampleDistance", static_cast<float>(this->SampleDistance));
+  program->SetUniformf("in_sampleDistance", static_cast<float>(this->Internals->Step));
   program->SetUniformi("in_maximumNumberOfSamples", static_cast<int>(cap));
   program->SetUniformf("in_opacityThreshold", 1.0f - 1.0f / 255.0f);
   program->SetUniformf("in_nearCapNDC", static_cast<float>(rays.NearCapNDC));
@@ -743,6 +796,7 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "PreIntegration: " << this->PreIntegration << "\n";
   os << indent << "ClipMode: " << this->ClipMode << "\n";
-  os << indent << "VTKCompatibleClipping: " << this->VTKCompatibleClipping << "\n";
+  os << indent << "VTKCompatible: " << this->VTKCompatible << "\n";
+  os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
   os << indent << "VolumeMemoryLimit: " << this->VolumeMemoryLimit << "\n";
 }

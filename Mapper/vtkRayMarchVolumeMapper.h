@@ -9,8 +9,8 @@
  *
  * - the vtkVolumeProperty's colour and scalar-opacity functions, its interpolation type and
  *   its ScalarOpacityUnitDistance (opacity correction as VTK does it);
- * - SampleDistance, in the input's physical (model) units; there is no automatic adjustment,
- *   the step is always the one set;
+ * - SampleDistance, in the input's physical (model) units, and AutoAdjustSampleDistances (on
+ *   by default: the step follows the spacing, as VTK's still frames);
  * - the blend mode (composite), the clipping planes of vtkAbstractMapper, UseJittering;
  * - opaque geometry already drawn in the frame stops the rays.
  *
@@ -18,7 +18,8 @@
  * opacity = density, the density being the scalar normalized to [0, 1] by the scalar range)
  * and a raw lookup table, the first-order compositing model, blue/white/user jitter noise,
  * the lab's isosurface model with a gradient step h, the two-plane wedge clip, and a cap on
- * the number of samples per ray (MaximumNumberOfSamples).
+ * the number of samples per ray (MaximumNumberOfSamples). Where VTK 9.1 and the exact model
+ * differ, VTKCompatible (on by default) chooses VTK's image.
  *
  * The mapper is made of small parts, one job each: vtkRayMarchVolumeTexture (the 3D texture),
  * vtkRayMarchTransferFunctionTable (the lookup table), vtkRayMarchRaySetup (matrices and box),
@@ -119,10 +120,31 @@ public:
 
   ///@{
   /**
-   * Largest number of samples a ray takes (the lab's cap, default 1000). Rays longer than
-   * MaximumNumberOfSamples * SampleDistance stop early; the mapper warns once per setting
-   * when that happens. 0 means as many as the longest ray through the box needs, itself
-   * bounded by HardSampleLimit so that no setting can hang the GPU.
+   * Choose the step from the data as vtkGPUVolumeRayCastMapper 9.1 does (on by default, as
+   * VTK): the smallest of the input's spacings, each scaled by the volume's matrix
+   * (UpdateSamplingDistance), and SampleDistance is not used. Turn it off to march at
+   * SampleDistance. VTK also lengthens the step (and coarsens the image) while an
+   * interactor asks for frames faster than they render; this mapper does not yet (every
+   * frame is the still frame).
+   */
+  vtkSetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkBooleanMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  ///@}
+
+  /**
+   * The step the last frame marched at: SampleDistance, or the automatic one (0 before the
+   * first frame).
+   */
+  double GetActualSampleDistance() const;
+
+  ///@{
+  /**
+   * Largest number of samples a ray takes; 0 (default, as VTK, which has no cap) means as
+   * many as the longest ray through the box needs, itself bounded by HardSampleLimit so that
+   * no setting can hang the GPU. Rays longer than MaximumNumberOfSamples * the step stop
+   * early; the mapper warns once per setting when that happens. The lab's renderer caps its
+   * rays at 1000 (vtkRayMarchTissuePreset::LabMaximumNumberOfSamples).
    */
   vtkSetClampMacro(MaximumNumberOfSamples, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaximumNumberOfSamples, int);
@@ -264,19 +286,29 @@ public:
   vtkSetClampMacro(ClipMode, int, CLIP_ALL_PLANES, CLIP_WEDGE);
   vtkGetMacro(ClipMode, int);
 
+  ///@}
+
+  ///@{
   /**
-   * Clip as vtkGPUVolumeRayCastMapper 9.1 does, step by step. VTK takes a ray's entry and
-   * stop point to world coordinates with its unadjusted texture-to-dataset matrix (texture
-   * coordinates 0 and 1 read as the first and last points rather than texel edges), moves
-   * them along the ray onto the planes that cut them, and brings them back: its planes are
-   * displaced towards the box's faces by up to half a voxel, and, where the volume's sides
-   * have different numbers of points, a moved entry leaves the ray slightly. Off by
-   * default: planes cut exactly where they are. On, the two mappers clip alike (the parity
-   * tests use it).
+   * Render exactly as vtkGPUVolumeRayCastMapper 9.1 does where the two deliberately differ
+   * (on by default, so that swapping the mapper class keeps VTK's image). On:
+   * - 8- and 16-bit integers are read as VTK reads them, k v with k = 256 / 255 for unsigned
+   *   char (32768 / 32767 for short, ...; vtkVolumeTexture::GetScaleAndBias); off: exactly v;
+   * - opacities of at most 1e-4 per unit distance are not opacity-corrected
+   *   (vtkOpenGLVolumeOpacityTable); off: every table entry is corrected;
+   * - every ray takes its first sample, even where it lies past the box's exit (a ray that
+   *   crosses less than one step still composites one sample); off: only samples inside;
+   * - clipping planes are placed as VTK places them: it takes a ray's entry and stop point
+   *   to world coordinates with its unadjusted texture-to-dataset matrix, which displaces
+   *   its planes towards the box's faces by up to half a voxel (and, where the volume's
+   *   sides have different numbers of points, moves a clipped entry slightly off the ray);
+   *   off: planes cut exactly where they are.
+   * Off gives the exact model that the reference renderer (RayMarch::Reference) computes;
+   * docs/parity.md has the figure of each difference.
    */
-  vtkSetMacro(VTKCompatibleClipping, vtkTypeBool);
-  vtkGetMacro(VTKCompatibleClipping, vtkTypeBool);
-  vtkBooleanMacro(VTKCompatibleClipping, vtkTypeBool);
+  vtkSetMacro(VTKCompatible, vtkTypeBool);
+  vtkGetMacro(VTKCompatible, vtkTypeBool);
+  vtkBooleanMacro(VTKCompatible, vtkTypeBool);
   ///@}
 
   ///@{
@@ -323,7 +355,7 @@ protected:
   ~vtkRayMarchVolumeMapper() override;
 
   double SampleDistance = 1.0;
-  int MaximumNumberOfSamples = 1000;
+  int MaximumNumberOfSamples = 0;
   int Classification = TRANSFER_FUNCTION;
   int LookupTableInterpolation = VTK_NEAREST_INTERPOLATION;
   int Compositing = OPACITY_CORRECTED;
@@ -337,7 +369,8 @@ protected:
   vtkTypeBool EmptySpaceSkipping = 0;
   vtkTypeBool PreIntegration = 0;
   int ClipMode = CLIP_ALL_PLANES;
-  vtkTypeBool VTKCompatibleClipping = 0;
+  vtkTypeBool VTKCompatible = 1;
+  vtkTypeBool AutoAdjustSampleDistances = 1;
   vtkIdType VolumeMemoryLimit = 0;
 
 private:
@@ -362,7 +395,7 @@ private:
     vtkImageData* image,
     vtkDataArray* scalars,
     const vtkRayMarchFeatureSet& features);
-  double SampleCap(const vtkRayMarchRaySetup& rays, bool preIntegrated);
+  double SampleCap(const vtkRayMarchRaySetup& rays, const vtkRayMarchFeatureSet& features);
   void SetMapperUniforms(vtkShaderProgram* program,
     const vtkRayMarchRaySetup& rays,
     const vtkRayMarchFeatureSelection& selection,
@@ -373,7 +406,10 @@ private:
     const vtkRayMarchRaySetup& rays,
     const vtkRayMarchFeatureSet& features);
 
-  // r = SampleDistance / ScalarOpacityUnitDistance of component 0.
+  // The step of this frame: SampleDistance, or VTK's automatic one.
+  double StepFor(vtkImageData* image, vtkVolume* vol) const;
+
+  // r = step / ScalarOpacityUnitDistance of component 0.
   double OpacityExponent(vtkVolumeProperty* property) const;
 
   // The classification as (colour, opacity per unit distance) at 1024 densities i / 1023.

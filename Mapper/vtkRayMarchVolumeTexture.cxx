@@ -95,6 +95,32 @@ vtkRayMarchVolumeTexture::Storage vtkRayMarchVolumeTexture::ChooseStorage(int vt
 }
 
 //------------------------------------------------------------------------------
+double vtkRayMarchVolumeTexture::VTKValueFactor(int vtkScalarType)
+{
+  switch (vtkScalarType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      return 256.0 / 255.0;
+    case VTK_SIGNED_CHAR:
+      return 128.0 / 127.0;
+    case VTK_SHORT:
+      return 32768.0 / 32767.0;
+    case VTK_UNSIGNED_SHORT:
+      return 65536.0 / 65535.0;
+    default:
+      return 1.0;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeTexture::GetNormalizationRange(double range[2]) const
+{
+  const double k = this->VTKValueScale ? VTKValueFactor(this->UploadedType) : 1.0;
+  range[0] = this->ScalarRange[0] / k;
+  range[1] = this->ScalarRange[1] / k;
+}
+
+//------------------------------------------------------------------------------
 double vtkRayMarchVolumeTexture::NormalizedDensity(double value, const double range[2])
 {
   if (std::isnan(value))
@@ -214,7 +240,6 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
     // No finite value at all.
     this->ScalarRange[0] = this->ScalarRange[1] = 0.0;
   }
-  DensityScaleBias(storage, this->ScalarRange, this->DensityScale, this->DensityBias);
 
   // 8- and 16-bit unsigned data go up as they are; everything else is converted.
   std::vector<unsigned char> buffer;
@@ -263,6 +288,8 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
     return false;
   }
   this->UploadedArray = scalars;
+  this->UploadedStorage = storage;
+  this->UploadedType = scalars->GetDataType();
   this->UploadTime.Modified();
   ++this->UploadCount;
   return true;
@@ -326,10 +353,12 @@ void vtkRayMarchVolumeTexture::Bind(vtkShaderProgram* program) const
 {
   this->Texture->Activate();
   program->SetUniformi("in_volume", this->Texture->GetTextureUnit());
-  const double scale = this->DensityScale;
-  const float offsetScale[2] = {
-    static_cast<float>(scale != 0.0 ? -this->DensityBias / scale : 0.0), static_cast<float>(scale)
-  };
+  double range[2];
+  this->GetNormalizationRange(range);
+  double scale, bias;
+  DensityScaleBias(this->UploadedStorage, range, scale, bias);
+  const float offsetScale[2] = { static_cast<float>(scale != 0.0 ? -bias / scale : 0.0),
+    static_cast<float>(scale) };
   program->SetUniform2f("in_densityOffsetScale", offsetScale);
 }
 

@@ -81,6 +81,27 @@ public:
     vtkDataArray* scalars,
     std::string& error);
 
+  /**
+   * The factor k by which VTK 9.1 reads a scalar of this type: vtkVolumeTexture stores 8- and
+   * 16-bit integers normalized (v / 255 for unsigned char) but maps them to its table with
+   * 1 / 2^n (GetScaleAndBias: 1 / 256), so its density is (k v - min) / (max - min) with
+   * k = 256 / 255 (unsigned char), 128 / 127 (signed char), 32768 / 32767 (short) or
+   * 65536 / 65535 (unsigned short); 1 for every other type (stored as float).
+   */
+  static double VTKValueFactor(int vtkScalarType);
+
+  /**
+   * Read the scalars as VTK 9.1 does (k v, see VTKValueFactor) rather than exactly (v).
+   * Off by default; changes only what Bind() sets, never the texture.
+   */
+  void SetVTKValueScale(bool on) { this->VTKValueScale = on; }
+
+  /**
+   * The range the density is normalized by: the scalar range, divided by k when
+   * VTKValueScale is on ((k v - min) / (max - min) = (v - min / k) / ((max - min) / k)).
+   */
+  void GetNormalizationRange(double range[2]) const;
+
   /// Nearest or trilinear filtering (vtkVolumeProperty's interpolation type).
   void SetLinearInterpolation(bool linear);
 
@@ -102,8 +123,6 @@ public:
   void Unbind() const;
   /// The finite scalar range the density is normalized by.
   const double* GetScalarRange() const { return this->ScalarRange; }
-  double GetDensityScale() const { return this->DensityScale; }
-  double GetDensityBias() const { return this->DensityBias; }
   int GetUploadCount() const { return this->UploadCount; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
@@ -113,8 +132,9 @@ private:
   vtkTimeStamp UploadTime;
   vtkDataArray* UploadedArray = nullptr; // identity only, never dereferenced
   double ScalarRange[2] = { 0.0, 1.0 };
-  double DensityScale = 1.0;
-  double DensityBias = 0.0;
+  Storage UploadedStorage = { 0, 0, 1.0, 0.0 };
+  int UploadedType = 0; // the VTK type of the uploaded scalars
+  bool VTKValueScale = false;
   int UploadCount = 0;
   long long MemoryLimit = 0;
 

@@ -39,6 +39,10 @@ public:
   static constexpr double BoneEdge = 0.28;
   static double GetMuscleEdge() { return MuscleEdge; }
   static double GetBoneEdge() { return BoneEdge; }
+  /// The lab's renderer stops every ray after 1000 samples (its settings, not VTK's: the
+  /// mapper's MaximumNumberOfSamples defaults to 0, no cap).
+  static constexpr int LabMaximumNumberOfSamples = 1000;
+  static int GetLabMaximumNumberOfSamples() { return LabMaximumNumberOfSamples; }
 
   /// The RGBA of the band a normalized density falls in.
   static void Classify(double density, double rgba[4]);

@@ -204,7 +204,7 @@ void Bench::NewMappers()
   this->ReleaseMappers();
   this->Ours = vtkSmartPointer<vtkRayMarchVolumeMapper>::New();
   this->Theirs = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
-  this->Ours->SetMaximumNumberOfSamples(0); // march every ray to its end, as VTK
+  this->Ours->SetAutoAdjustSampleDistances(0); // the step each sweep sets
   this->Theirs->SetAutoAdjustSampleDistances(0);
   this->Theirs->SetLockSampleDistanceToInputSpacing(0);
   this->VolumeOurs->SetMapper(this->Ours);

@@ -97,7 +97,7 @@ struct Options
   std::string Classification = "transfer-function";
   std::string Compositing = "corrected";
   std::string ClipMode = "all";
-  bool VTKCompatibleClipping = true;
+  bool VTKCompatible = true;
   std::string IsoModel = "vtk";
   double GradientStepInVoxels = 1.0;
 

@@ -74,9 +74,9 @@ std::string SettingsText(const Options& o, const Scene& scene)
            << o.TransferFunction << ", shade " << OnOff(o.Shade) << ", blend " << o.Blend;
   if (!scene.Planes.empty())
   {
-    settings << ", " << scene.Planes.size() << " clipping plane(s) ("
-             << (o.VTKCompatibleClipping ? "VTK-compatible" : "exact") << " placement)";
+    settings << ", " << scene.Planes.size() << " clipping plane(s)";
   }
+  settings << ", ours " << (o.VTKCompatible ? "VTK-compatible" : "exact");
   if (o.Jitter)
   {
     settings << ", jitter on (the noises differ: not a parity scene)";

@@ -54,10 +54,11 @@ VTKDifference ImageDifference(vtkImageData* test, vtkImageData* baseline)
 void SetUpOurs(const Options& o, const Scene& scene, vtkRayMarchVolumeMapper* ours)
 {
   ours->SetInputData(scene.Image);
+  ours->SetAutoAdjustSampleDistances(0);
   ours->SetSampleDistance(scene.SampleDistance);
   ours->SetMaximumNumberOfSamples(0);
   ours->SetUseJittering(o.Jitter ? 1 : 0);
-  ours->SetVTKCompatibleClipping(o.VTKCompatibleClipping ? 1 : 0);
+  ours->SetVTKCompatible(o.VTKCompatible ? 1 : 0);
   ours->SetCompositing(o.Compositing == "first-order" ? vtkRayMarchVolumeMapper::FIRST_ORDER
                                                       : vtkRayMarchVolumeMapper::OPACITY_CORRECTED);
   ours->SetClipMode(o.ClipMode == "wedge" ? vtkRayMarchVolumeMapper::CLIP_WEDGE

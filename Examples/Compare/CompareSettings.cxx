@@ -260,9 +260,9 @@ void AddClippingKeys(KeyTable& t)
   };
   t["clip"] = { KeyKind::Repeatable, clip };
   t["clip-relative"] = { KeyKind::Repeatable, clip };
-  t["vtk-compatible-clipping"] = { KeyKind::Boolean,
+  t["vtk-compatible"] = { KeyKind::Boolean,
     [](Options& o, const std::string& k, const std::string& v)
-    { o.VTKCompatibleClipping = Boolean(k, v); } };
+    { o.VTKCompatible = Boolean(k, v); } };
 }
 
 void AddOursOnlyKeys(KeyTable& t)

@@ -5,8 +5,8 @@
 //
 // Both mappers are set up as the parity tests set them up (Testing/Cxx/TestParity.cxx):
 // automatic sample distance off, the same SampleDistance, jitter off unless asked for, no
-// sample cap for ours (SetMaximumNumberOfSamples(0)), and VTK-compatible plane placement for
-// ours when clipping (SetVTKCompatibleClipping(1)) unless asked otherwise.
+// sample cap for ours (SetMaximumNumberOfSamples(0)), and ours VTK-compatible
+// (SetVTKCompatible(1), its default) unless asked otherwise.
 //
 // Exit codes: 0 success (thresholds, if any, met), 1 runtime error, 2 usage error,
 // 3 a threshold was missed, 77 skipped (skip-if-missing and the volume file is absent).

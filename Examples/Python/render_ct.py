@@ -202,6 +202,7 @@ def main(argv):
     prop = ct_property()
     ours = vtkRayMarchVolumeMapper()
     ours.SetInputData(image)
+    ours.SetAutoAdjustSampleDistances(0)
     ours.SetSampleDistance(step)
     ours.SetMaximumNumberOfSamples(0)
     mappers = [ours]

@@ -370,6 +370,7 @@ int Run(const Options& options)
   if (options.Mapper == "raymarch")
   {
     vtkNew<vtkRayMarchVolumeMapper> rayMarch;
+    rayMarch->SetAutoAdjustSampleDistances(0);
     rayMarch->SetSampleDistance(step);
     rayMarch->SetMaximumNumberOfSamples(options.MaxSamples);
     rayMarch->SetUseJittering(options.Jitter ? 1 : 0);

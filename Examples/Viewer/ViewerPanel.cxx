@@ -432,9 +432,10 @@ void ViewerPanel::BuildClipping()
   OursOnly("the lab's wedge: removes what lies behind both planes (VTK's mapper keeps what "
            "lies in front of both)");
   s.Wedge = wedge == 1;
-  ImGui::Checkbox("VTK-compatible planes", &s.VtkCompatibleClipping);
-  Track("VTK-compatible planes");
-  OursOnly("place the planes as VTK 9.1 does (up to half a voxel off at the faces)");
+  ImGui::Checkbox("VTK-compatible", &s.VtkCompatible);
+  Track("VTK-compatible");
+  OursOnly("render as VTK 9.1 where the exact model differs: 8-bit scale, faint opacities, "
+           "first sample, plane placement");
 }
 
 void ViewerPanel::BuildCameraPanel()

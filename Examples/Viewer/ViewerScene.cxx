@@ -412,6 +412,7 @@ void ViewerScene::ApplySampling()
 {
   // Sampling, jitter, shading, compositing (setters only mark a change when there is one).
   const ViewerSettings& s = this->Settings;
+  this->OurMapper->SetAutoAdjustSampleDistances(0);
   this->OurMapper->SetSampleDistance(s.SampleDistance);
   this->VtkMapper->SetSampleDistance(static_cast<float>(s.SampleDistance));
   this->OurMapper->SetMaximumNumberOfSamples(s.MaxSamples);
@@ -526,7 +527,7 @@ void ViewerScene::ApplyClipping(bool all)
   }
   this->OurMapper->SetClipMode(
     s.Wedge ? vtkRayMarchVolumeMapper::CLIP_WEDGE : vtkRayMarchVolumeMapper::CLIP_ALL_PLANES);
-  this->OurMapper->SetVTKCompatibleClipping(s.VtkCompatibleClipping);
+  this->OurMapper->SetVTKCompatible(s.VtkCompatible);
   for (int i = 0; i < 2; ++i)
   {
     const bool show = wanted[i] && s.Planes[i].ShowWidget && s.Mode != MapperMode::Difference;

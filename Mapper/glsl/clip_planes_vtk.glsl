@@ -1,5 +1,5 @@
 // VTK 9.1's clipping, reproduced step by step (vtkVolumeShaderComposer,
-// AdjustSampleRangeForClipping) for vtkRayMarchVolumeMapper::SetVTKCompatibleClipping:
+// AdjustSampleRangeForClipping) for vtkRayMarchVolumeMapper::SetVTKCompatible:
 // the entry and the stop point are taken to world coordinates with VTK's unadjusted
 // texture-to-dataset matrix (texture coordinates 0 and 1 read as the first and last
 // points, not texel edges), moved along the true ray direction onto each plane that cuts

@@ -141,7 +141,10 @@ void main()
   // Samples at tEnter + (offset + i) * step, i = 0, 1, ...; without jitter offset = 1:
   // the first sample lies one whole step inside, as in vtkGPUVolumeRayCastMapper. A sample
   // is taken while it is inside the box, and (as VTK counts its steps to the depth or clip
-  // point) while the sample before it lies in front of tStop.
+  // point) while the sample before it lies in front of tStop. With
+  // RAYMARCH_FIRST_SAMPLE_ALWAYS (VTKCompatible) sample 0 is taken even past the box's exit,
+  // as VTK 9.1 takes it before its loop first tests the exit: a ray that crosses less than
+  // one step of the box still composites one sample (clamped to the box's edge texels).
   g_entryTC = g_rayOriginTC + tEnter * g_rayDirTC;
   g_tEnter = tEnter;
   float tEnd = min(tExit, tStop); // the ray's end, before skipping moves tExit
@@ -167,7 +170,12 @@ void main()
     for (; i < in_maximumNumberOfSamples; ++i)
     {
       float t = tFirst + float(i) * in_sampleDistance;
-      if (t > tExit || t - in_sampleDistance >= tStop)
+#ifdef RAYMARCH_FIRST_SAMPLE_ALWAYS
+      bool pastExit = t > tExit && i > 0;
+#else
+      bool pastExit = t > tExit;
+#endif
+      if (pastExit || t - in_sampleDistance >= tStop)
       {
         break;
       }

@@ -41,8 +41,8 @@ int main(int argc, char* argv[])
   property->SetInterpolationTypeToLinear();
   vtkNew<vtkRayMarchVolumeMapper> mapper;
   mapper->SetInputConnection(phantom->GetOutputPort());
+  mapper->SetAutoAdjustSampleDistances(0);
   mapper->SetSampleDistance(0.5);
-  mapper->SetMaximumNumberOfSamples(0);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(property);

@@ -73,10 +73,10 @@ TEST(FeatureSelector, ClippingKinds)
 {
   Scene scene;
   scene.Planes = 3;
-  EXPECT_EQ(scene.Select().Features.Clip, Clip::Planes);
+  EXPECT_EQ(scene.Select().Features.Clip, Clip::PlanesVTK); // VTKCompatible by default
   EXPECT_EQ(scene.Select().Features.ClippingPlanes, 3);
-  scene.Mapper->VTKCompatibleClippingOn();
-  EXPECT_EQ(scene.Select().Features.Clip, Clip::PlanesVTK);
+  scene.Mapper->VTKCompatibleOff();
+  EXPECT_EQ(scene.Select().Features.Clip, Clip::Planes);
   scene.Mapper->SetClipMode(vtkRayMarchVolumeMapper::CLIP_WEDGE);
   EXPECT_EQ(scene.Select().Features.Clip, Clip::Wedge);
   EXPECT_EQ(scene.Select().Features.ClippingPlanes, 0);

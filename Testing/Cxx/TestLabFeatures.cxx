@@ -56,6 +56,7 @@ struct Stage
     this->Window->AddRenderer(this->Renderer);
     this->Mapper->SetInputData(image);
     this->Mapper->SetMaximumNumberOfSamples(0);
+    this->Mapper->SetAutoAdjustSampleDistances(0);
     this->Mapper->SetSampleDistance(0.5);
     this->Property->SetInterpolationTypeToLinear();
     vtkRayMarchTissuePreset::ApplyToProperty(this->Property, image->GetScalarRange());
@@ -675,6 +676,7 @@ TEST(LabFeatures, PreIntegrationMatchesItsExactIntegral)
   Stage stage(image);
   stage.Property->SetScalarOpacityUnitDistance(8.0);
   stage.Mapper->SetSampleDistance(2.0);
+  stage.Mapper->VTKCompatibleOff(); // the reference's planes are exact (VTK moves them)
   struct Case
   {
     const char* Name;

@@ -69,6 +69,7 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkRayMarchVolumeMapper> mapper;
   mapper->SetInputData(image);
+  mapper->SetAutoAdjustSampleDistances(0);
   mapper->SetSampleDistance(1.5); // half the 3 mm spacing
   mapper->SetMaximumNumberOfSamples(0);
   if (Has(name, "tf"))

@@ -51,6 +51,7 @@ struct Stage
     {
       this->Mapper->SetInputData(image);
     }
+    this->Mapper->SetAutoAdjustSampleDistances(0);
     this->Mapper->SetSampleDistance(1.0);
     this->Color->AddRGBPoint(-1024, 0, 0, 0);
     this->Color->AddRGBPoint(3071, 1, 1, 1);

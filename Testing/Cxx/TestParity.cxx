@@ -55,9 +55,6 @@ struct Scene
   int Size = 192;
   int BlendMode = vtkVolumeMapper::COMPOSITE_BLEND;
   std::vector<vtkSmartPointer<vtkPlane>> Planes;
-  // Clip as VTK 9.1 places its planes (vtkRayMarchVolumeMapper::SetVTKCompatibleClipping);
-  // the exact placement is measured and printed too.
-  bool VTKCompatibleClipping = false;
   // The render window's default multisampling (VTK's default window) instead of none.
   bool MultiSampled = false;
   // Called after ResetCamera, to place the camera and the volume, and add other props.
@@ -310,7 +307,6 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
       plane->SetNormal(planes[i][3], planes[i][4], planes[i][5]);
       scene.Planes.push_back(plane);
     }
-    scene.VTKCompatibleClipping = true;
     return true;
   }
   return false;
@@ -369,8 +365,8 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkRayMarchVolumeMapper> ours;
   ours->SetInputData(scene.Image);
+  ours->SetAutoAdjustSampleDistances(0);
   ours->SetSampleDistance(scene.SampleDistance);
-  ours->SetMaximumNumberOfSamples(0);
   vtkNew<vtkGPUVolumeRayCastMapper> theirs;
   theirs->SetInputData(scene.Image);
   theirs->SetAutoAdjustSampleDistances(0);
@@ -394,7 +390,6 @@ int main(int argc, char* argv[])
   ren->ResetCamera();
   scene.Arrange(ren, volume);
 
-  ours->SetVTKCompatibleClipping(scene.VTKCompatibleClipping);
   auto imageOurs = raymarch_test::Capture(window);
   const bool coverage =
     std::string(ours->GetLastFragmentShaderSource()).find("gl_SampleMask") != std::string::npos;
@@ -407,19 +402,16 @@ int main(int argc, char* argv[])
   }
   volume->SetMapper(theirs);
   auto imageVTK = raymarch_test::Capture(window);
-  if (scene.VTKCompatibleClipping)
-  {
-    volume->SetMapper(ours);
-    ours->SetVTKCompatibleClipping(0);
-    auto exact = raymarch_test::Capture(window);
-    std::cout << "parity " << name << " (exact plane placement, not asserted): "
-              << vtkRayMarchImageMetrics::Format(vtkRayMarchImageMetrics::Compare(exact, imageVTK))
-              << "\n";
-  }
+  // Ours at its defaults is VTK-compatible; the exact model's figure is printed too.
+  volume->SetMapper(ours);
+  ours->VTKCompatibleOff();
+  auto exact = raymarch_test::Capture(window);
+  std::cout << "parity " << name << " (VTKCompatible off, not asserted): "
+            << vtkRayMarchImageMetrics::Format(vtkRayMarchImageMetrics::Compare(exact, imageVTK))
+            << "\n";
+  ours->VTKCompatibleOn();
 
   // Empty-space skipping must not change our image (within 1/255 everywhere).
-  volume->SetMapper(ours);
-  ours->SetVTKCompatibleClipping(scene.VTKCompatibleClipping);
   ours->EmptySpaceSkippingOn();
   auto imageSkipping = raymarch_test::Capture(window);
   const bool skipped =

@@ -134,14 +134,18 @@ TEST(Camera, NearPlaneInsideTheVolume)
   vtkNew<vtkPlane> plane;
   plane->SetOrigin(eye[0] + cap * dop[0], eye[1] + cap * dop[1], eye[2] + cap * dop[2]);
   plane->SetNormal(dop);
+  // The exact plane (VTKCompatible moves planes towards the faces by up to half a voxel; the
+  // near cap it does not move, so the two frames match only where both are exact).
+  scene.Mapper->VTKCompatibleOff();
+  const Frame cutExact = CheckedAlongRays(scene, "near plane inside, exact model", 256);
   scene.Mapper->AddClippingPlane(plane);
   camera->SetClippingRange(1.0, range[1]);
   const Frame clipped = Checked(scene, "near plane in front, clipping plane inside");
-  EXPECT_LE(MaxDifference(cut, clipped), Level);
+  EXPECT_LE(MaxDifference(cutExact, clipped), Level);
   EXPECT_GT(Coverage(cut), 0.2);
   EXPECT_GE(m.PSNR, 40.0);
-  Report("near plane inside the volume: vs the clipping plane at the same depth " +
-    Fmt(MaxDifference(cut, clipped) * 255, 3) + "/255; vs vtkGPUVolumeRayCastMapper " +
+  Report("near plane inside the volume (exact model): vs the clipping plane at the same depth " +
+    Fmt(MaxDifference(cutExact, clipped) * 255, 3) + "/255; vs vtkGPUVolumeRayCastMapper " +
     vtkRayMarchImageMetrics::Format(m));
 }
 

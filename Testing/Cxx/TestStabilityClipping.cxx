@@ -38,6 +38,7 @@ TEST(Clipping, CoincidentPlanes)
   // The same plane twice cuts as it does once.
   auto a = Plane(15.3, 15.5, 15.5, 1.0, 0.2, 0.0);
   auto b = Plane(15.3, 15.5, 15.5, 1.0, 0.2, 0.0);
+  scene.Mapper->VTKCompatibleOff(); // planes exactly where they are (VTK moves them)
   scene.Mapper->AddClippingPlane(a);
   const Frame once = Checked(scene, "one plane");
   scene.Mapper->AddClippingPlane(b);

@@ -146,6 +146,7 @@ Scene::Scene(vtkImageData* image, int size)
     this->Mapper->SetInputData(image);
   }
   this->Mapper->SetMaximumNumberOfSamples(0);
+  this->Mapper->SetAutoAdjustSampleDistances(0);
   this->Mapper->SetSampleDistance(0.5);
   this->Property->SetColor(this->Color);
   this->Property->SetScalarOpacity(this->Opacity);

@@ -34,6 +34,9 @@ vtkSmartPointer<vtkImageData> Scaled(int type, double scale, double offset, int 
 Frame RenderRamp(vtkImageData* image, const std::string& label, bool alongRays = false)
 {
   Scene scene(image, 48);
+  // The exact model: every type holds the same densities (VTKCompatible reads 8-bit v as
+  // 256 v / 255, as VTK 9.1 does, so 8-bit data would differ from float by design).
+  scene.Mapper->VTKCompatibleOff();
   double range[2];
   image->GetPointData()->GetScalars()->GetRange(range);
   scene.Ramp(range, 0.2);

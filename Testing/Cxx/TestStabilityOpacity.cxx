@@ -150,6 +150,7 @@ TEST(Opacity, TinyAlphaOverLongRaysMatchesTheAnalyticTransmittance)
   const double step = HalfStepShort(chord, n);
   const double rgb[3] = { 1.0, 1.0, 1.0 };
   Scene scene(image, 16);
+  scene.Mapper->VTKCompatibleOff(); // VTK leaves opacities <= 1e-4 uncorrected (column T VTK)
   scene.Mapper->SetSampleDistance(step);
   scene.LookAlong(2, -1, 1.5);
   auto vtk = VTKMapper(image, step);

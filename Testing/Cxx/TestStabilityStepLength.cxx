@@ -277,9 +277,10 @@ TEST(StepLength, ConvergesAsTheStepShrinks)
 
 TEST(StepLength, TenTimesTheVolumeIsNotSilentlyBlack)
 {
-  // A step longer than every ray: the first sample lies one whole step inside the box, so no
-  // ray takes a sample and the frame is empty. A silently black image is a failure of the
-  // stability matrix: the mapper must say why (a warning naming SampleDistance).
+  // A step longer than every ray: the first sample lies one whole step past the entry, far
+  // outside the box (VTK's rule takes it there: it reads the box's edge, here empty), so the
+  // frame is empty. A silently black image is a failure of the stability matrix: the mapper
+  // must say why (a warning naming SampleDistance).
   auto image = Phantom(32);
   Scene scene(image, 48);
   scene.Ramp(image->GetScalarRange(), 0.3);

@@ -54,7 +54,8 @@ def test_import_and_class_names():
 # Every public setting of the mapper with a value to set and the value to read back.
 SETTINGS = [
     ("SampleDistance", 0.25, 0.25),
-    ("MaximumNumberOfSamples", 0, 0),
+    ("MaximumNumberOfSamples", 1000, 1000),
+    ("AutoAdjustSampleDistances", 0, 0),
     ("Classification", vtkRayMarchVolumeMapper.LOOKUP_TABLE, 2),
     ("LookupTableInterpolation", 1, 1),
     ("Compositing", vtkRayMarchVolumeMapper.FIRST_ORDER, 1),
@@ -64,7 +65,7 @@ SETTINGS = [
     ("IsoSurfaceModel", vtkRayMarchVolumeMapper.LAB_ISOSURFACE, 1),
     ("GradientStep", 0.5, 0.5),
     ("ClipMode", vtkRayMarchVolumeMapper.CLIP_WEDGE, 1),
-    ("VTKCompatibleClipping", 1, 1),
+    ("VTKCompatible", 0, 0),
     ("BlendMode", vtkRayMarchVolumeMapper.ISOSURFACE_BLEND, 5),
 ]
 
@@ -136,8 +137,8 @@ def render_scene():
     prop.SetInterpolationTypeToLinear()
     mapper = vtkRayMarchVolumeMapper()
     mapper.SetInputConnection(phantom.GetOutputPort())
+    mapper.SetAutoAdjustSampleDistances(0)
     mapper.SetSampleDistance(0.5)
-    mapper.SetMaximumNumberOfSamples(0)
     volume = vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)

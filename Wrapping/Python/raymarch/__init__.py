@@ -4,6 +4,7 @@
     from raymarch import vtkRayMarchVolumeMapper
 
     mapper = vtkRayMarchVolumeMapper()       # instead of vtkGPUVolumeRayCastMapper
+    mapper.SetAutoAdjustSampleDistances(0)   # as VTK: on means a step of one voxel
     mapper.SetSampleDistance(0.5)
 
 The classes come from two compiled modules made by VTK's own wrapping
