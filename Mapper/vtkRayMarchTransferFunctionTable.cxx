@@ -25,31 +25,75 @@ double vtkRayMarchTransferFunctionTable::CorrectOpacity(double a, double r)
 }
 
 //------------------------------------------------------------------------------
+void vtkRayMarchTransferFunctionTable::FunctionWidths(vtkVolumeProperty* property,
+  const double range[2],
+  int maximumWidth,
+  int& colorWidth,
+  int& opacityWidth)
+{
+  colorWidth = opacityWidth = DefaultWidth;
+  if (!(range[1] > range[0]) || !std::isfinite(range[1] - range[0]))
+  {
+    return;
+  }
+  // vtkOpenGLVolumeLookupTable::GetMaximumSupportedTextureWidth (VTK 9.1).
+  auto width = [maximumWidth](int samples)
+  {
+    int w = std::max(DefaultWidth, vtkMath::NearestPowerOfTwo(std::max(samples, 1)));
+    if (maximumWidth > 0)
+    {
+      w = std::min(w, maximumWidth);
+    }
+    return std::max(w, 2);
+  };
+  opacityWidth =
+    width(property->GetScalarOpacity(0)->EstimateMinNumberOfSamples(range[0], range[1]));
+  colorWidth = width(property->GetColorChannels(0) == 1
+      ? property->GetGrayTransferFunction(0)->EstimateMinNumberOfSamples(range[0], range[1])
+      : property->GetRGBTransferFunction(0)->EstimateMinNumberOfSamples(range[0], range[1]));
+}
+
+//------------------------------------------------------------------------------
 int vtkRayMarchTransferFunctionTable::TableWidth(vtkVolumeProperty* property,
   const double range[2],
   int maximumWidth)
 {
-  if (!(range[1] > range[0]) || !std::isfinite(range[1] - range[0]))
+  int colorWidth, opacityWidth;
+  FunctionWidths(property, range, maximumWidth, colorWidth, opacityWidth);
+  return std::max(colorWidth, opacityWidth);
+}
+
+namespace
+{
+/**
+ * `channels` values a texel of a table `from` entries wide, resampled to `to` entries as a
+ * linear, clamp-to-edge lookup of it returns at each new texel centre (GL's rule:
+ * texel position u from - 0.5, u = (i + 0.5) / to). The identity when to == from.
+ */
+std::vector<double> ResampleAsLinearLookup(const std::vector<double>& table,
+  int channels,
+  int from,
+  int to)
+{
+  if (from == to)
   {
-    return DefaultWidth;
+    return table;
   }
-  int samples = property->GetScalarOpacity(0)->EstimateMinNumberOfSamples(range[0], range[1]);
-  if (property->GetColorChannels(0) == 1)
+  std::vector<double> out(static_cast<size_t>(channels) * to);
+  for (int i = 0; i < to; ++i)
   {
-    samples = std::max(samples,
-      property->GetGrayTransferFunction(0)->EstimateMinNumberOfSamples(range[0], range[1]));
+    const double p = std::min(std::max((i + 0.5) * from / to - 0.5, 0.0), from - 1.0);
+    const int j = std::min(static_cast<int>(p), from - 2 < 0 ? 0 : from - 2);
+    const double f = from > 1 ? p - j : 0.0;
+    for (int c = 0; c < channels; ++c)
+    {
+      const double a = table[static_cast<size_t>(channels) * j + c];
+      const double b = from > 1 ? table[static_cast<size_t>(channels) * (j + 1) + c] : a;
+      out[static_cast<size_t>(channels) * i + c] = a + f * (b - a);
+    }
   }
-  else
-  {
-    samples = std::max(
-      samples, property->GetRGBTransferFunction(0)->EstimateMinNumberOfSamples(range[0], range[1]));
-  }
-  int width = std::max(DefaultWidth, vtkMath::NearestPowerOfTwo(std::max(samples, 1)));
-  if (maximumWidth > 0)
-  {
-    width = std::min(width, maximumWidth);
-  }
-  return std::max(width, 2);
+  return out;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -60,9 +104,23 @@ void vtkRayMarchTransferFunctionTable::Bake(vtkVolumeProperty* property,
   std::vector<float>& rgba,
   double uncorrectedUpTo)
 {
-  width = std::max(width, 2);
-  std::vector<double> color(3 * static_cast<size_t>(width));
-  std::vector<double> opacity(static_cast<size_t>(width));
+  Bake(property, range, width, width, opacityExponent, rgba, uncorrectedUpTo);
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchTransferFunctionTable::Bake(vtkVolumeProperty* property,
+  const double range[2],
+  int colorWidth,
+  int opacityWidth,
+  double opacityExponent,
+  std::vector<float>& rgba,
+  double uncorrectedUpTo)
+{
+  colorWidth = std::max(colorWidth, 2);
+  opacityWidth = std::max(opacityWidth, 2);
+  const int width = std::max(colorWidth, opacityWidth);
+  std::vector<double> color(3 * static_cast<size_t>(colorWidth));
+  std::vector<double> opacity(static_cast<size_t>(opacityWidth));
   const double lo = range[0];
   // A zero range still gets a table (all entries at the one scalar value).
   const double hi = range[1] > range[0] ? range[1] : range[0];
@@ -73,61 +131,69 @@ void vtkRayMarchTransferFunctionTable::Bake(vtkVolumeProperty* property,
   vtkPiecewiseFunction* scalarOpacity = property->GetScalarOpacity(0);
   if (std::isfinite(hi - lo))
   {
-    // VTK's own sampling (x_i = lo + i (hi - lo) / (W - 1)), as its mapper's tables.
+    // VTK's own sampling (x_i = lo + i (hi - lo) / (W - 1)), each table at its own width.
     if (gray)
     {
-      std::vector<double> values(static_cast<size_t>(width));
-      gray->GetTable(lo, hi, width, values.data());
-      for (int i = 0; i < width; ++i)
+      std::vector<double> values(static_cast<size_t>(colorWidth));
+      gray->GetTable(lo, hi, colorWidth, values.data());
+      for (int i = 0; i < colorWidth; ++i)
       {
         color[3 * i] = color[3 * i + 1] = color[3 * i + 2] = values[i];
       }
     }
     else
     {
-      rgb->GetTable(lo, hi, width, color.data());
+      rgb->GetTable(lo, hi, colorWidth, color.data());
     }
-    scalarOpacity->GetTable(lo, hi, width, opacity.data());
+    scalarOpacity->GetTable(lo, hi, opacityWidth, opacity.data());
   }
   else
   {
     // A range wider than the largest double (data at its type's limits): the same positions,
     // x_i = lo (1 - f) + hi f with f = i / (W - 1), without the overflow.
-    for (int i = 0; i < width; ++i)
+    auto at = [lo, hi](int i, int w)
     {
-      const double f = static_cast<double>(i) / (width - 1);
-      const double x = lo * (1.0 - f) + hi * f;
+      const double f = static_cast<double>(i) / (w - 1);
+      return lo * (1.0 - f) + hi * f;
+    };
+    for (int i = 0; i < colorWidth; ++i)
+    {
       if (gray)
       {
-        color[3 * i] = color[3 * i + 1] = color[3 * i + 2] = gray->GetValue(x);
+        color[3 * i] = color[3 * i + 1] = color[3 * i + 2] = gray->GetValue(at(i, colorWidth));
       }
       else
       {
-        rgb->GetColor(x, &color[3 * i]);
+        rgb->GetColor(at(i, colorWidth), &color[3 * i]);
       }
-      opacity[i] = scalarOpacity->GetValue(x);
+    }
+    for (int i = 0; i < opacityWidth; ++i)
+    {
+      opacity[i] = scalarOpacity->GetValue(at(i, opacityWidth));
     }
   }
   for (double& v : color)
   {
-    v = std::isfinite(v) ? v : 0.0;
+    v = std::min(std::max(std::isfinite(v) ? v : 0.0, 0.0), 1.0);
   }
   for (double& v : opacity)
   {
-    v = std::isfinite(v) ? v : 0.0;
+    const double a = std::isfinite(v) ? v : 0.0;
+    const bool correct = opacityExponent > 0.0 && a > uncorrectedUpTo;
+    v = correct ? CorrectOpacity(a, opacityExponent) : std::min(std::max(a, 0.0), 1.0);
   }
+  // The corrected opacities are interpolated, as VTK's GPU interpolates its corrected table.
+  color = ResampleAsLinearLookup(color, 3, colorWidth, width);
+  opacity = ResampleAsLinearLookup(opacity, 1, opacityWidth, width);
 
   rgba.resize(4 * static_cast<size_t>(width));
   for (int i = 0; i < width; ++i)
   {
     for (int c = 0; c < 3; ++c)
     {
-      rgba[4 * i + c] = static_cast<float>(std::min(std::max(color[3 * i + c], 0.0), 1.0));
+      rgba[4 * i + c] = static_cast<float>(color[3 * i + c]);
     }
-    const double a = opacity[i];
-    const bool correct = opacityExponent > 0.0 && a > uncorrectedUpTo;
-    rgba[4 * i + 3] = static_cast<float>(
-      correct ? CorrectOpacity(a, opacityExponent) : std::min(std::max(a, 0.0), 1.0));
+    rgba[4 * i + 3] = static_cast<float>(opacity[i]);
   }
 }
 
@@ -198,7 +264,7 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
   vtkVolumeProperty* property,
   const double range[2],
   double opacityExponent,
-  double uncorrectedUpTo)
+  bool vtkRules)
 {
   vtkObject* color = property->GetColorChannels(0) == 1
     ? static_cast<vtkObject*>(property->GetGrayTransferFunction(0))
@@ -210,12 +276,26 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
     color != this->BuiltFunctions[0] || opacity != this->BuiltFunctions[1] ||
     functionsTime > this->BuildTime || range[0] != this->BuiltRange[0] ||
     range[1] != this->BuiltRange[1] || opacityExponent != this->BuiltExponent ||
-    uncorrectedUpTo != this->BuiltUncorrectedUpTo;
+    vtkRules != this->BuiltVTKRules;
   if (changed)
   {
     std::vector<float> rgba;
-    const int width = TableWidth(property, range, vtkTextureObject::GetMaximumTextureSize(window));
-    Bake(property, range, width, opacityExponent, rgba, uncorrectedUpTo);
+    int colorWidth, opacityWidth;
+    FunctionWidths(
+      property, range, vtkTextureObject::GetMaximumTextureSize(window), colorWidth, opacityWidth);
+    if (!vtkRules)
+    {
+      // Both functions at the wider width (VTK samples the colour at its own, often narrower).
+      colorWidth = opacityWidth = std::max(colorWidth, opacityWidth);
+    }
+    const int width = std::max(colorWidth, opacityWidth);
+    Bake(property,
+      range,
+      colorWidth,
+      opacityWidth,
+      opacityExponent,
+      rgba,
+      vtkRules ? VTKUncorrectedOpacity : 0.0);
     this->Upload(window, rgba, width);
     this->BuiltSource = property;
     this->BuiltFunctions[0] = color;
@@ -223,7 +303,7 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
     this->BuiltRange[0] = range[0];
     this->BuiltRange[1] = range[1];
     this->BuiltExponent = opacityExponent;
-    this->BuiltUncorrectedUpTo = uncorrectedUpTo;
+    this->BuiltVTKRules = vtkRules;
   }
   this->SetFiltering(property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION, changed);
 }

@@ -47,6 +47,32 @@ public:
    */
   static int TableWidth(vtkVolumeProperty* property, const double range[2], int maximumWidth);
 
+  /**
+   * VTK 9.1 sizes its colour and its opacity tables apart (vtkOpenGLVolumeRGBTable and
+   * vtkOpenGLVolumeOpacityTable, each from its own function's EstimateMinNumberOfSamples): the
+   * colour table's width (`colorWidth`) and the opacity table's (`opacityWidth`), each
+   * max(1024, nearest power of two), at most `maximumWidth`. TableWidth() is their maximum.
+   */
+  static void FunctionWidths(vtkVolumeProperty* property,
+    const double range[2],
+    int maximumWidth,
+    int& colorWidth,
+    int& opacityWidth);
+
+  /**
+   * Bake the colour as VTK's `colorWidth`-wide table and the opacity as its
+   * `opacityWidth`-wide table give them, into one table of max(colorWidth, opacityWidth)
+   * entries: the narrower function is stored as what a linear lookup of its own table returns
+   * at each entry's texel centre u = (i + 0.5) / W (texel position u W' - 0.5, clamped).
+   */
+  static void Bake(vtkVolumeProperty* property,
+    const double range[2],
+    int colorWidth,
+    int opacityWidth,
+    double opacityExponent,
+    std::vector<float>& rgba,
+    double uncorrectedUpTo = 0.0);
+
   /// Opacity of one step: 1 - (1 - a)^r, exact in double, a clamped to [0, 1].
   static double CorrectOpacity(double a, double r);
 
@@ -79,12 +105,17 @@ public:
   vtkRayMarchTransferFunctionTable();
   ~vtkRayMarchTransferFunctionTable();
 
-  /// Rebuild and upload the table when anything it depends on changed.
+  /**
+   * Rebuild and upload the table when anything it depends on changed. `vtkRules`: as VTK 9.1
+   * builds its tables, the colour and the opacity each at its own width (FunctionWidths) and
+   * opacities <= VTKUncorrectedOpacity uncorrected; otherwise both at the wider width and
+   * every opacity corrected.
+   */
   void Update(vtkOpenGLRenderWindow* window,
     vtkVolumeProperty* property,
     const double range[2],
     double opacityExponent,
-    double uncorrectedUpTo = 0.0);
+    bool vtkRules = false);
 
   /**
    * Upload a raw lookup table (see BakeRaw) when it or the exponent changed; `linear`
@@ -114,7 +145,7 @@ private:
   vtkObject* BuiltFunctions[2] = { nullptr, nullptr }; // colour and opacity, identity only
   double BuiltRange[2] = { 0.0, 0.0 };
   double BuiltExponent = -1.0;
-  double BuiltUncorrectedUpTo = 0.0;
+  bool BuiltVTKRules = false;
   bool BuiltLinear = true;
   int BuiltWidth = 0;
   std::vector<float> Data;

@@ -558,11 +558,7 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
                     "sample would be transparent. Add points (AddPoint) to it");
       return false;
     }
-    gpu.Table.Update(window,
-      property,
-      range,
-      tableExponent,
-      this->VTKCompatible ? vtkRayMarchTransferFunctionTable::VTKUncorrectedOpacity : 0.0);
+    gpu.Table.Update(window, property, range, tableExponent, this->VTKCompatible != 0);
   }
   in.TableBuilds += gpu.Table.GetBuildCount() - builds;
   if (features.PreIntegrated)

@@ -132,3 +132,53 @@ TEST(TransferFunctionTable, ZeroRangeStillGivesAFiniteTable)
   }
   EXPECT_NEAR(rgba[0], 0.4, 1e-6);
 }
+
+TEST(TransferFunctionTable, FaintOpacitiesStayUncorrectedUnderVTKsRule)
+{
+  // vtkOpenGLVolumeOpacityTable (VTK 9.1) corrects only entries above 1e-4.
+  vtkNew<vtkVolumeProperty> property;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0, 5e-5);
+  opacity->AddPoint(49, 5e-5);
+  opacity->AddPoint(51, 0.5);
+  opacity->AddPoint(100, 0.5);
+  property->SetScalarOpacity(opacity);
+  const double range[2] = { 0, 100 };
+  const double r = 0.1;
+  std::vector<float> vtk, exact;
+  vtkRayMarchTransferFunctionTable::Bake(
+    property, range, 3, r, vtk, vtkRayMarchTransferFunctionTable::VTKUncorrectedOpacity);
+  vtkRayMarchTransferFunctionTable::Bake(property, range, 3, r, exact);
+  EXPECT_NEAR(vtk[3], 5e-5, 1e-12);                        // x = 0: left as it is
+  EXPECT_NEAR(exact[3], 1 - std::pow(1 - 5e-5, r), 1e-10); // corrected: 5e-6
+  EXPECT_NEAR(vtk[4 * 2 + 3], 1 - std::pow(0.5, r), 1e-7); // x = 100: corrected in both
+  EXPECT_NEAR(exact[4 * 2 + 3], 1 - std::pow(0.5, r), 1e-7);
+}
+
+TEST(TransferFunctionTable, ColourAtItsOwnWidthIsReadAsVTKsLinearLookup)
+{
+  // VTK 9.1 samples the colour into its own table (here 3 entries, x = 0, 50, 100) and the
+  // opacity into another (5 entries); the one table of ours holds, at each of its 5 texel
+  // centres u = (i + 0.5) / 5, what GL's linear filtering of the 3-entry colour table returns:
+  // texel position p = 3 u - 0.5, clamped to [0, 2]. Red is 0 up to 50, then rises to 1.
+  vtkNew<vtkVolumeProperty> property;
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0, 0, 0, 0);
+  color->AddRGBPoint(50, 0, 0, 0);
+  color->AddRGBPoint(100, 1, 0, 0);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0, 0.25);
+  opacity->AddPoint(100, 0.25);
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  const double range[2] = { 0, 100 };
+  std::vector<float> rgba;
+  vtkRayMarchTransferFunctionTable::Bake(property, range, 3, 5, 0.0, rgba);
+  ASSERT_EQ(rgba.size(), 4u * 5);
+  const double expectedRed[5] = { 0.0, 0.0, 0.0, 0.6, 1.0 }; // p = -0.2, 0.4, 1.0, 1.6, 2.2
+  for (int i = 0; i < 5; ++i)
+  {
+    EXPECT_NEAR(rgba[4 * i], expectedRed[i], 1e-6) << i;
+    EXPECT_NEAR(rgba[4 * i + 3], 0.25, 1e-7) << i;
+  }
+}
