@@ -298,7 +298,13 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int uploads = gpu.Volume.GetUploadCount();
   gpu.Volume.SetMemoryLimit(static_cast<long long>(this->VolumeMemoryLimit));
   gpu.Volume.SetVTKValueScale(this->VTKCompatible != 0);
-  if (!gpu.Volume.Update(window, image, scalars, error))
+  // A large conversion is reported as VTK's filters report theirs: ProgressEvent, GetProgress.
+  auto progress = [this](double fraction, const std::string& what)
+  {
+    this->SetProgressText(what.c_str());
+    this->UpdateProgress(fraction);
+  };
+  if (!gpu.Volume.Update(window, image, scalars, error, progress))
   {
     vtkErrorMacro("cannot render this volume: " << error);
     return;

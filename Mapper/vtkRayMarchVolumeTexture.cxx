@@ -15,11 +15,37 @@
 
 namespace
 {
+// Calls body(begin, end) over [0, n): at once without `progress`; otherwise in
+// ProgressSteps chunks, reporting 0 first and k / ProgressSteps after chunk k.
+template<typename Body>
+void InChunks(vtkIdType n,
+  const vtkRayMarchVolumeTexture::ProgressCallback& progress,
+  const std::string& what,
+  Body body)
+{
+  if (!progress)
+  {
+    body(0, n);
+    return;
+  }
+  const int steps = vtkRayMarchVolumeTexture::ProgressSteps;
+  progress(0.0, what);
+  for (int k = 1; k <= steps; ++k)
+  {
+    body(n * (k - 1) / steps, n * k / steps);
+    progress(static_cast<double>(k) / steps, what);
+  }
+}
+
 // Component 0 of every tuple, transformed, into `out`: straight from the array's memory
 // when it is a plain 1-component array of a built-in type (no virtual call per voxel),
 // through GetComponent otherwise; the same double goes into `transform` either way.
 template<typename T, typename F>
-void ConvertInto(vtkDataArray* scalars, T* out, F transform)
+void ConvertInto(vtkDataArray* scalars,
+  T* out,
+  F transform,
+  const vtkRayMarchVolumeTexture::ProgressCallback& progress,
+  const std::string& what)
 {
   const vtkIdType n = scalars->GetNumberOfTuples();
   if (scalars->HasStandardMemoryLayout() && scalars->GetNumberOfComponents() == 1)
@@ -28,25 +54,45 @@ void ConvertInto(vtkDataArray* scalars, T* out, F transform)
     {
       vtkTemplateMacro({
         const VTK_TT* in = static_cast<const VTK_TT*>(scalars->GetVoidPointer(0));
-        for (vtkIdType i = 0; i < n; ++i)
-        {
-          out[i] = transform(static_cast<double>(in[i]));
-        }
+        InChunks(n,
+          progress,
+          what,
+          [&](vtkIdType begin, vtkIdType end)
+          {
+            for (vtkIdType i = begin; i < end; ++i)
+            {
+              out[i] = transform(static_cast<double>(in[i]));
+            }
+          });
         return;
       });
     }
   }
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    out[i] = transform(scalars->GetComponent(i, 0));
-  }
+  InChunks(n,
+    progress,
+    what,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        out[i] = transform(scalars->GetComponent(i, 0));
+      }
+    });
 }
 
 template<typename T, typename F>
-void ConvertInto(vtkDataArray* scalars, std::vector<unsigned char>& buffer, F transform)
+void ConvertInto(vtkDataArray* scalars,
+  std::vector<unsigned char>& buffer,
+  F transform,
+  const vtkRayMarchVolumeTexture::ProgressCallback& progress)
 {
-  buffer.resize(static_cast<size_t>(scalars->GetNumberOfTuples()) * sizeof(T));
-  ConvertInto(scalars, reinterpret_cast<T*>(buffer.data()), transform);
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  buffer.resize(static_cast<size_t>(n) * sizeof(T));
+  // "converting 16777216 voxels of double to 32-bit texels for the 3D texture"
+  const std::string what = "converting " + std::to_string(n) + " voxels of " +
+    scalars->GetDataTypeAsString() + " to " + std::to_string(8 * sizeof(T)) +
+    "-bit texels for the 3D texture";
+  ConvertInto(scalars, reinterpret_cast<T*>(buffer.data()), transform, progress, what);
 }
 
 // Bytes of one voxel as stored.
@@ -166,25 +212,33 @@ void vtkRayMarchVolumeTexture::DensityScaleBias(const Storage& storage,
 void vtkRayMarchVolumeTexture::Convert(vtkDataArray* scalars,
   const Storage& storage,
   const double range[2],
-  std::vector<unsigned char>& buffer)
+  std::vector<unsigned char>& buffer,
+  const ProgressCallback& progress)
 {
   switch (storage.VTKType)
   {
     case VTK_UNSIGNED_CHAR:
-      ConvertInto<std::uint8_t>(scalars,
+      ConvertInto<std::uint8_t>(
+        scalars,
         buffer,
-        [&](double v) { return static_cast<std::uint8_t>(v - storage.ValueOffset); });
+        [&](double v) { return static_cast<std::uint8_t>(v - storage.ValueOffset); },
+        progress);
       break;
     case VTK_UNSIGNED_SHORT:
-      ConvertInto<std::uint16_t>(scalars,
+      ConvertInto<std::uint16_t>(
+        scalars,
         buffer,
-        [&](double v) { return static_cast<std::uint16_t>(v - storage.ValueOffset); });
+        [&](double v) { return static_cast<std::uint16_t>(v - storage.ValueOffset); },
+        progress);
       break;
     default:
       // Stored already normalized, computed in double: a narrow range far from zero
       // (2e9 + 0..4095) or one near the limits of double keeps its precision.
       ConvertInto<float>(
-        scalars, buffer, [&](double v) { return static_cast<float>(NormalizedDensity(v, range)); });
+        scalars,
+        buffer,
+        [&](double v) { return static_cast<float>(NormalizedDensity(v, range)); },
+        progress);
       break;
   }
 }
@@ -193,7 +247,8 @@ void vtkRayMarchVolumeTexture::Convert(vtkDataArray* scalars,
 bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
   vtkImageData* image,
   vtkDataArray* scalars,
-  std::string& error)
+  std::string& error,
+  const ProgressCallback& progress)
 {
   if (!this->Texture)
   {
@@ -252,7 +307,9 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
   }
   else
   {
-    Convert(scalars, storage, this->ScalarRange, buffer);
+    const bool large =
+      static_cast<long long>(scalars->GetNumberOfTuples()) >= ProgressMinimumVoxels;
+    Convert(scalars, storage, this->ScalarRange, buffer, large ? progress : ProgressCallback());
     texels = buffer.data();
   }
 

@@ -5,6 +5,7 @@
 
 #include "vtkRayMarchPhantomSource.h"
 #include "vtkRayMarchVolumeMapper.h"
+#include "vtkRayMarchVolumeTexture.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
@@ -271,4 +272,74 @@ TEST(MapperBehaviour, SecondWindowAndRelease)
   second.Window->Finalize();
   auto d = raymarch_test::Capture(first.Window);
   EXPECT_GT(LitShare(d), 0.1);
+}
+
+namespace
+{
+// The mapper's vtkAlgorithm progress (GetProgress at each ProgressEvent) during the first
+// frame of a volume of `dims` points of `type`, and its last progress text.
+std::vector<double> FirstFrameProgress(int type, const int dims[3], std::string& text)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(dims[0], dims[1], dims[2]);
+  image->AllocateScalars(type, 1);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    scalars->SetComponent(i, 0, static_cast<double>(i % 251)); // 0..250 fits every type
+  }
+  Stage stage(image, 32);
+  struct Log
+  {
+    std::vector<double> Values;
+    std::string Text;
+  } log;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&log);
+  observer->SetCallback(
+    [](vtkObject* caller, unsigned long, void* clientData, void*)
+    {
+      auto* mapper = static_cast<vtkRayMarchVolumeMapper*>(caller);
+      auto* self = static_cast<Log*>(clientData);
+      self->Values.push_back(mapper->GetProgress());
+      self->Text = mapper->GetProgressText() ? mapper->GetProgressText() : "";
+    });
+  stage.Mapper->AddObserver(vtkCommand::ProgressEvent, observer);
+  Messages messages(stage.Mapper);
+  raymarch_test::Capture(stage.Window);
+  EXPECT_EQ(messages.Errors, "");
+  text = log.Text;
+  return log.Values;
+}
+}
+
+TEST(MapperBehaviour, LargeConversionReportsProgress)
+{
+  // Float data is converted before upload: above vtkRayMarchVolumeTexture's threshold the
+  // mapper reports it as VTK's algorithms do, increasing from 0 to 1, with a text.
+  static_assert(vtkRayMarchVolumeTexture::ProgressMinimumVoxels == 256LL * 256 * 256,
+    "the volume below is sized for this threshold");
+  const int dims[3] = { 256, 256, 257 };
+  std::string text;
+  const std::vector<double> progress = FirstFrameProgress(VTK_FLOAT, dims, text);
+  ASSERT_GE(progress.size(), 10u) << "a conversion of seconds needs more than a few steps";
+  EXPECT_EQ(progress.front(), 0.0);
+  EXPECT_EQ(progress.back(), 1.0);
+  for (size_t i = 1; i < progress.size(); ++i)
+  {
+    EXPECT_GT(progress[i], progress[i - 1]) << "step " << i;
+  }
+  EXPECT_NE(text.find("converting 16842752 voxels of float"), std::string::npos) << text;
+}
+
+TEST(MapperBehaviour, UnconvertedOrSmallVolumesReportNoProgress)
+{
+  // 8-bit data of the same size goes up as it is, and a small float volume converts too
+  // soon for a report: neither sends more than one progress event.
+  const int large[3] = { 256, 256, 257 };
+  const int small[3] = { 32, 32, 32 };
+  std::string text;
+  EXPECT_LE(FirstFrameProgress(VTK_UNSIGNED_CHAR, large, text).size(), 1u) << text;
+  EXPECT_LE(FirstFrameProgress(VTK_FLOAT, small, text).size(), 1u) << text;
 }

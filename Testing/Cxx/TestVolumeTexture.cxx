@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace
@@ -180,4 +181,41 @@ TEST(VolumeTexture, ExtremeAndNarrowRangesKeepTheirPrecision)
   EXPECT_NEAR(vtkRayMarchVolumeTexture::NormalizedDensity(2e9 + 1, narrow), 1.0 / 4095, 1e-15);
   const double constant[2] = { 5, 5 };
   EXPECT_EQ(vtkRayMarchVolumeTexture::NormalizedDensity(5, constant), 0.0);
+}
+
+TEST(VolumeTexture, ConversionReportsItsProgressInChunks)
+{
+  // With a callback: 0 first, then one report per 1/ProgressSteps of the voxels, up to 1, and
+  // the very same texels as without one.
+  vtkNew<vtkDoubleArray> values;
+  for (int i = 0; i < 1001; ++i)
+  {
+    values->InsertNextValue(0.5 * i - 100.0);
+  }
+  double range[2];
+  values->GetFiniteRange(range, 0);
+  const auto storage = vtkRayMarchVolumeTexture::ChooseStorage(VTK_DOUBLE);
+  std::vector<unsigned char> plain;
+  vtkRayMarchVolumeTexture::Convert(values, storage, range, plain);
+  std::vector<unsigned char> reported;
+  std::vector<double> fractions;
+  std::string what;
+  vtkRayMarchVolumeTexture::Convert(values,
+    storage,
+    range,
+    reported,
+    [&](double fraction, const std::string& text)
+    {
+      fractions.push_back(fraction);
+      what = text;
+    });
+  EXPECT_EQ(reported, plain);
+  ASSERT_EQ(fractions.size(), static_cast<size_t>(vtkRayMarchVolumeTexture::ProgressSteps) + 1);
+  EXPECT_EQ(fractions.front(), 0.0);
+  EXPECT_EQ(fractions.back(), 1.0);
+  for (size_t i = 1; i < fractions.size(); ++i)
+  {
+    EXPECT_GT(fractions[i], fractions[i - 1]);
+  }
+  EXPECT_NE(what.find("converting 1001 voxels of double"), std::string::npos) << what;
 }
