@@ -78,4 +78,13 @@ if (TEST RenderCommand.write-bad-volumes)
       -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake")
   set_tests_properties(Viewer.bad-nifti-header PROPERTIES
     LABELS "render;viewer" TIMEOUT 60 FIXTURES_REQUIRED raymarch_bad_volumes)
+  # A gzipped NIfTI header claiming 30000^3 int16 voxels (no file size to check it against):
+  # refused with the size asked for before VTK's reader allocates it (it was std::bad_alloc).
+  add_test(NAME Viewer.huge-header
+    COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:raymarch-viewer>"
+      "-DARGS=${raymarch_render_out}/bad-volumes/nifti-huge.nii.gz$<SEMICOLON>--screenshot$<SEMICOLON>${raymarch_viewer_output}/huge-header.png"
+      -DEXPECTED_EXIT=1 "-DEXPECTED_OUTPUT=the header asks for 30000 x 30000 x 30000 voxels of short \\(2 bytes, 1 component\\) = 54000000000000 bytes \\(49.1 TiB\\), more than this machine's memory"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake")
+  set_tests_properties(Viewer.huge-header PROPERTIES
+    LABELS "render;viewer" TIMEOUT 60 FIXTURES_REQUIRED raymarch_bad_volumes)
 endif ()

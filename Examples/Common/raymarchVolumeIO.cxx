@@ -27,6 +27,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <new>
 #include <sstream>
 #include <system_error>
@@ -487,13 +488,29 @@ std::string CheckRenderableExtent(vtkImageData* image)
     "vtkGPUVolumeRayCastMapper draws nothing for it either)";
 }
 
-vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error)
+namespace
 {
-  error.clear();
+
+/** A reader for a path that passed every pre-read check, its header read. */
+struct CheckedReader
+{
+  Format Kind = Format::Unknown;
+  vtkSmartPointer<vtkAlgorithm> Reader;
+  std::unique_ptr<WatchedReader> Watched;
+  VolumeRequest Request;
+};
+
+/**
+ * Every check before the voxels are read (the path, a NIfTI header's fields, the reader's
+ * CanReadFile and header, the size asked for against memory, a MetaImage's raw data size):
+ * "" and @p checked ready to read, or the one-line message naming the path.
+ */
+std::string CheckBeforeReading(const std::string& path, CheckedReader& checked)
+{
   const std::string where = "cannot read volume '" + path + "': ";
   if (path.empty())
   {
-    return Fail(error, "cannot read volume: empty path");
+    return "cannot read volume: empty path";
   }
 
   // 1. The path: exists, readable, a known form.
@@ -501,18 +518,17 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
   const fs::file_status status = fs::status(path, ec);
   if (ec || !fs::exists(status))
   {
-    return Fail(error, where + "no such file or folder");
+    return where + "no such file or folder";
   }
   const bool isDirectory = fs::is_directory(status);
   if (!isDirectory && !fs::is_regular_file(status))
   {
-    return Fail(error, where + "not a regular file or a folder");
+    return where + "not a regular file or a folder";
   }
   const Format format = FormatOf(path, isDirectory);
   if (format == Format::Unknown)
   {
-    return Fail(
-      error, where + "unknown file extension (accepted: " + ReadVolumeSupportedFormats() + ")");
+    return where + "unknown file extension (accepted: " + ReadVolumeSupportedFormats() + ")";
   }
   if (isDirectory)
   {
@@ -527,11 +543,11 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
     }
     if (ec)
     {
-      return Fail(error, where + "cannot list the folder (" + ec.message() + ")");
+      return where + "cannot list the folder (" + ec.message() + ")";
     }
     if (!anyFile)
     {
-      return Fail(error, where + "the folder holds no file (a DICOM series was expected)");
+      return where + "the folder holds no file (a DICOM series was expected)";
     }
   }
   else
@@ -539,7 +555,7 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
     std::ifstream probe(path, std::ios::binary);
     if (!probe || probe.peek() == std::ifstream::traits_type::eof())
     {
-      return Fail(error, where + (probe ? "the file is empty" : "the file is not readable"));
+      return where + (probe ? "the file is empty" : "the file is not readable");
     }
   }
 
@@ -549,40 +565,67 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
     const std::string badHeader = CheckNiftiHeader(path);
     if (!badHeader.empty())
     {
-      return Fail(error, where + badHeader);
+      return where + badHeader;
     }
   }
 
-  // 3. The reader, with its errors caught: the header first, then (if it fits) the voxels.
-  vtkSmartPointer<vtkAlgorithm> reader = MakeReader(format, path);
+  // 3. The reader, with its errors caught: its header, and whether what it asks for fits.
+  checked.Kind = format;
+  checked.Reader = MakeReader(format, path);
   const bool dicom = format == Format::DicomFile || format == Format::DicomFolder;
-  WatchedReader watched(reader, dicom);
-  auto* imageReader = vtkImageReader2::SafeDownCast(reader);
+  checked.Watched = std::make_unique<WatchedReader>(checked.Reader, dicom);
+  auto* imageReader = vtkImageReader2::SafeDownCast(checked.Reader);
   if (imageReader && !isDirectory && !imageReader->CanReadFile(path.c_str()))
   {
-    return Fail(error, where + "not a valid " + FormatName(format) + " file");
+    return where + "not a valid " + FormatName(format) + " file";
   }
-  std::string failure = watched.Run([&] { reader->UpdateInformation(); });
-  const VolumeRequest request = RequestOf(reader);
+  std::string failure = checked.Watched->Run([&] { checked.Reader->UpdateInformation(); });
+  checked.Request = RequestOf(checked.Reader);
   if (failure.empty())
   {
-    failure = CheckFitsInMemory(request);
+    failure = CheckFitsInMemory(checked.Request);
   }
   if (failure.empty() && format == Format::Meta)
   {
     // MetaIO only prints (and reads zeros) when the raw data is short: check its size.
-    failure = CheckMetaImageDataSize(path, static_cast<unsigned long long>(request.Bytes()));
+    failure =
+      CheckMetaImageDataSize(path, static_cast<unsigned long long>(checked.Request.Bytes()));
   }
-  if (failure.empty())
+  return failure.empty() ? failure : where + failure;
+}
+
+} // namespace
+
+std::string CheckVolumeBeforeReading(const std::string& path)
+{
+  CheckedReader checked;
+  return CheckBeforeReading(path, checked);
+}
+
+vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error)
+{
+  error.clear();
+  CheckedReader checked;
+  const std::string badFile = CheckBeforeReading(path, checked);
+  if (!badFile.empty())
   {
-    try
-    {
-      failure = watched.Run([&] { reader->Update(); });
-    }
-    catch (const std::bad_alloc&)
-    {
-      failure = "out of memory while reading " + request.Describe();
-    }
+    return Fail(error, badFile);
+  }
+
+  // 4. The voxels.
+  const std::string where = "cannot read volume '" + path + "': ";
+  const Format format = checked.Kind;
+  vtkAlgorithm* reader = checked.Reader;
+  WatchedReader& watched = *checked.Watched;
+  const VolumeRequest& request = checked.Request;
+  std::string failure;
+  try
+  {
+    failure = watched.Run([&] { reader->Update(); });
+  }
+  catch (const std::bad_alloc&)
+  {
+    failure = "out of memory while reading " + request.Describe();
   }
   if (failure.empty() && reader->GetErrorCode() != 0)
   {
@@ -593,7 +636,7 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& e
     return Fail(error, where + failure);
   }
 
-  // 4. The output: a non-empty image with one scalar component per point.
+  // 5. The output: a non-empty image with one scalar component per point.
   vtkImageData* output = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!output || output->GetNumberOfPoints() <= 0)
   {

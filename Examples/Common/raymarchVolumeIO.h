@@ -34,6 +34,17 @@
 vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string& error);
 
 /**
+ * Every check ReadVolume makes of @p path before it reads a voxel: the path (exists, readable,
+ * not empty, a known form, a folder with files), the header (a NIfTI header's fields, which
+ * VTK's reader trusts blindly; the reader's CanReadFile; the reader's own header read), the
+ * size the header asks for against this machine's memory and what a vtkIdType counts, and a
+ * MetaImage's raw data size. An empty string when the voxels may be read, else ReadVolume's
+ * one-line message naming the path. For a program that runs its own reader (to hear its
+ * progress): call this first, and let ReadVolume say what is wrong when the read fails.
+ */
+std::string CheckVolumeBeforeReading(const std::string& path);
+
+/**
  * The fewest points along each axis of a volume that can be rendered: with one point along
  * an axis (a single point, a line, a slice) the volume's box has no extent there, and a ray
  * has nothing to march through; vtkGPUVolumeRayCastMapper draws nothing for it either.

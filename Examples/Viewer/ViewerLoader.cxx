@@ -1,7 +1,6 @@
 #include "ViewerLoader.h"
 
 #include "raymarchCommandLine.h"
-#include "raymarchNiftiHeader.h"
 #include "raymarchVolumeIO.h"
 
 #include <vtkAlgorithm.h>
@@ -10,7 +9,6 @@
 #include <vtkDICOMImageReader.h>
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
-#include <vtkImageReader2.h>
 #include <vtkNIFTIImageReader.h>
 #include <vtkNew.h>
 #include <vtkNrrdReader.h>
@@ -29,19 +27,22 @@ namespace fs = std::filesystem;
 namespace
 {
 
-/** The reader ReadVolume would make for @p path, or null (MetaImage, unknown, missing). */
+/**
+ * The reader ReadVolume would make for @p path once the path has passed ReadVolume's checks
+ * before reading (CheckVolumeBeforeReading: the header, its size against memory), or null
+ * (a path that fails them, MetaImage, unknown).
+ */
 vtkSmartPointer<vtkAlgorithm> MakeProgressReader(const std::string& path,
   std::string& formatName,
   bool& dicom)
 {
   dicom = false;
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status))
+  if (!CheckVolumeBeforeReading(path).empty())
   {
-    return nullptr;
+    return nullptr; // ReadVolume says what is wrong
   }
-  if (fs::is_directory(status))
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
   {
     auto reader = vtkSmartPointer<vtkDICOMImageReader>::New();
     reader->SetDirectoryName(path.c_str());
@@ -49,18 +50,10 @@ vtkSmartPointer<vtkAlgorithm> MakeProgressReader(const std::string& path,
     dicom = true;
     return reader;
   }
-  if (!fs::is_regular_file(status) || fs::file_size(path, ec) == 0 || ec)
-  {
-    return nullptr;
-  }
   const std::string name = Lower(fs::path(path).filename().string());
   vtkSmartPointer<vtkAlgorithm> reader;
   if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz"))
   {
-    if (!CheckNiftiHeader(path).empty())
-    {
-      return nullptr; // VTK's reader trusts the header blindly: ReadVolume says what is wrong
-    }
     auto nifti = vtkSmartPointer<vtkNIFTIImageReader>::New();
     nifti->SetFileName(path.c_str());
     formatName = "NIfTI";
@@ -87,11 +80,6 @@ vtkSmartPointer<vtkAlgorithm> MakeProgressReader(const std::string& path,
     formatName = "DICOM";
     dicom = true;
     reader = file;
-  }
-  auto* imageReader = vtkImageReader2::SafeDownCast(reader);
-  if (imageReader && !imageReader->CanReadFile(path.c_str()))
-  {
-    return nullptr; // ReadVolume says why
   }
   return reader;
 }

@@ -4,8 +4,10 @@
  *
  * ReadVolume (raymarchVolumeIO.h) is the authority on what a readable volume is and on the
  * messages for one that is not. It makes its reader inside, though, so nothing can listen to
- * that reader's vtkCommand::ProgressEvent. LoadVolume makes the same reader for the same forms
- * (NIfTI, VTK XML image, NRRD, DICOM file or folder), listens to its progress, and checks the
+ * that reader's vtkCommand::ProgressEvent. LoadVolume first runs ReadVolume's checks before
+ * reading (CheckVolumeBeforeReading: the header, the size it asks for against memory), then
+ * makes the same reader for the same forms (NIfTI, VTK XML image, NRRD, DICOM file or
+ * folder), listens to its progress, and checks the
  * output as ReadVolume does (point scalars, exactly one component, at least one voxel). When
  * anything goes wrong on that path (a reader error or warning, a bad output) it asks ReadVolume
  * itself, so that the message (or, rarely, the image) is ReadVolume's. MetaImage (.mha/.mhd)
