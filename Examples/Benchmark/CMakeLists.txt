@@ -53,3 +53,21 @@ endif ()
 target_compile_definitions(raymarch-benchmark PRIVATE
   RAYMARCH_BENCHMARK_DEFAULT_CT="${PROJECT_SOURCE_DIR}/Data/ct-trunk-totalsegmentator.nii.gz")
 vtk_module_autoinit(TARGETS raymarch-benchmark MODULES ${raymarch_benchmark_modules})
+
+# raymarch-first-frame: time to the first frame of a large volume (512^3, 1 GiB) and the next
+# frames' median, both mappers in one window, taking turns. A program, not a test.
+add_executable(raymarch-first-frame raymarch-first-frame.cxx)
+target_link_libraries(raymarch-first-frame
+  PRIVATE
+    raymarch_examples_common
+    RayMarch::Mapper
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::RenderingCore
+    VTK::RenderingOpenGL2
+    VTK::RenderingVolume
+    VTK::RenderingVolumeOpenGL2
+    VTK::glew
+    VTK::opengl)
+vtk_module_autoinit(TARGETS raymarch-first-frame MODULES VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2)
