@@ -50,6 +50,7 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   features.PreIntegrated =
     mapper->GetPreIntegration() && !features.Shading && features.OpacityCorrected;
   features.EmptySpaceSkipping = mapper->GetEmptySpaceSkipping() && !features.PreIntegrated;
+  features.ClippedVoxelIntensity = ClippedVoxelIntensity(property, features);
   // Pre-integration, which VTK lacks, integrates the ray's ends instead.
   features.FirstSampleAlways = features.FirstSampleAlways && !features.PreIntegrated;
   return true;
@@ -134,6 +135,7 @@ bool vtkRayMarchFeatureSelector::SelectIsoSurface(vtkRayMarchVolumeMapper* mappe
     features.Shading = property->GetShade(0) != 0;
     features.OpacityCorrected = true; // crossings composite with "over", no step opacity
   }
+  features.ClippedVoxelIntensity = ClippedVoxelIntensity(property, features);
   features.IsoValues = static_cast<int>(isoValues.size());
   features.RefinementSteps = mapper->GetIsoSurfaceRefinementSteps();
   if (mapper->GetRenderIsoSurfaceDepth())
@@ -142,6 +144,16 @@ bool vtkRayMarchFeatureSelector::SelectIsoSurface(vtkRayMarchVolumeMapper* mappe
     features.OpaqueDepth = true; // rays without a hit write back the depth that was there
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchFeatureSelector::ClippedVoxelIntensity(vtkVolumeProperty* property,
+  const vtkRayMarchFeatureSet& features)
+{
+  // VTK 9.1 uses it in the gradient only, with its clipping planes (not the lab's wedge).
+  using Clip = vtkRayMarchFeatureSet::ClipKind;
+  return property->GetUseClippedVoxelIntensity() != 0 && features.Shading &&
+    (features.Clip == Clip::Planes || features.Clip == Clip::PlanesVTK);
 }
 
 //------------------------------------------------------------------------------

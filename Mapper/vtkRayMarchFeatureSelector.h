@@ -64,6 +64,9 @@ private:
     vtkVolumeProperty* property,
     const double scalarRange[2],
     vtkRayMarchFeatureSelection& selection);
+  // Whether the gradient reads the property's ClippedVoxelIntensity on the planes' far side.
+  static bool ClippedVoxelIntensity(vtkVolumeProperty* property,
+    const vtkRayMarchFeatureSet& features);
 };
 
 #endif

@@ -58,6 +58,9 @@ struct vtkRayMarchFeatureSet
   bool EmptySpaceSkipping = false;
   /// Each step classified as a whole from a 2D pre-integrated table (composite, unshaded).
   bool PreIntegrated = false;
+  /// Gradient taps on the removed side of a clipping plane read the property's
+  /// ClippedVoxelIntensity (vtkVolumeProperty::UseClippedVoxelIntensity, shading only).
+  bool ClippedVoxelIntensity = false;
   /// Every ray takes its first sample, even one that lies past the box's exit (VTK 9.1's
   /// loop tests the exit after the first sample); false: only samples inside the box.
   bool FirstSampleAlways = false;
@@ -82,6 +85,7 @@ struct vtkRayMarchFeatureSet
       this->EmptySpaceSkipping,
       this->PreIntegrated,
       this->FirstSampleAlways,
+      this->ClippedVoxelIntensity,
       this->CoverageSamples);
   }
   bool operator==(const vtkRayMarchFeatureSet& o) const { return this->Tie() == o.Tie(); }

@@ -76,6 +76,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   {
     defines += "#define RAYMARCH_GRAYSCALE\n";
   }
+  if (features.ClippedVoxelIntensity)
+  {
+    defines += "#define RAYMARCH_CLIPPED_VOXEL_INTENSITY\n";
+  }
   if (features.FirstSampleAlways)
   {
     defines += "#define RAYMARCH_FIRST_SAMPLE_ALWAYS\n";

@@ -10,7 +10,10 @@
 #include "vtkAutoInit.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
+#include "vtkDualDepthPeelingPass.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -282,6 +285,14 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     return;
   }
+  if (InsideDepthPeeling(vol))
+  {
+    vtkErrorMacro("the renderer peels volumes with its translucent geometry "
+                  "(UseDepthPeeling and UseDepthPeelingForVolumes), which this mapper cannot "
+                  "take part in: turn UseDepthPeelingForVolumes off (the volume is then drawn "
+                  "after the translucent geometry) or use vtkGPUVolumeRayCastMapper");
+    return;
+  }
   in.Step = this->StepFor(image, vol);
   vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!window)
@@ -382,6 +393,27 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   gpu.Quad.Draw(window, program, rays.ScreenRectNDC, width, height, features.IsoSurfaceDepth);
   gpu.Unbind(features);
   vtkOpenGLCheckErrorMacro("failed after rendering the volume");
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeMapper::InsideDepthPeeling(vtkVolume* vol)
+{
+  // vtkOpenGLRenderPass::PreRender lists each pass in the props it draws; VTK's dual depth
+  // peeling draws the volumes in its own peels, with shader code of its own.
+  vtkInformation* keys = vol->GetPropertyKeys();
+  if (!keys || !keys->Has(vtkOpenGLRenderPass::RenderPasses()))
+  {
+    return false;
+  }
+  const int count = keys->Length(vtkOpenGLRenderPass::RenderPasses());
+  for (int i = 0; i < count; ++i)
+  {
+    if (vtkDualDepthPeelingPass::SafeDownCast(keys->Get(vtkOpenGLRenderPass::RenderPasses(), i)))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -664,6 +696,16 @@ void vtkRayMarchVolumeMapper::SetMapperUniforms(vtkShaderProgram* program,
     program->SetUniformf("in_opacityExponent", static_cast<float>(this->OpacityExponent(property)));
   }
   SetClippingUniforms(program, rays, features);
+  if (features.ClippedVoxelIntensity)
+  {
+    // As VTK: the intensity takes the density's scale and bias, unclamped (its default,
+    // -VTK_FLOAT_MAX, is far below any data); bounded so that float keeps it finite.
+    const double width = range[1] - range[0];
+    const double density =
+      width > 0.0 ? (property->GetClippedVoxelIntensity() - range[0]) / width : 0.0;
+    program->SetUniformf(
+      "in_clippedDensity", static_cast<float>(std::min(std::max(density, -1e30), 1e30)));
+  }
   if (!selection.IsoValues.empty())
   {
     // Iso values as normalized densities, padded so every density has a bracket.

@@ -379,6 +379,7 @@ private:
 
   // The steps of Render, in order (docs/architecture.md).
   bool ValidateInput(vtkImageData*& image, vtkDataArray*& scalars);
+  static bool InsideDepthPeeling(vtkVolume* vol);
   int FrameSamples();
   static void SetCoverageUniforms(vtkShaderProgram* program,
     int samples,

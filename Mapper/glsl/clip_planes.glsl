@@ -3,6 +3,19 @@
 // dot(n, p(t)) + w = dist + rate * t, so each plane moves one end of [tEnter, tStop].
 uniform vec4 in_clippingPlanesTC[RAYMARCH_NUMBER_OF_PLANES];
 
+// Whether a point lies on the removed side of any plane (UseClippedVoxelIntensity's taps).
+bool tapIsClipped(vec3 posTC)
+{
+  for (int i = 0; i < RAYMARCH_NUMBER_OF_PLANES; ++i)
+  {
+    if (dot(in_clippingPlanesTC[i].xyz, posTC) + in_clippingPlanesTC[i].w < 0.0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 void clipRayInterval(inout float tEnter, inout float tExit, inout float tStop)
 {
   for (int i = 0; i < RAYMARCH_NUMBER_OF_PLANES; ++i)

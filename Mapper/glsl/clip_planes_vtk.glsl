@@ -11,6 +11,21 @@ uniform mat4 in_vtkClipTCToWC;  // VTK's unadjusted texture -> world
 uniform mat4 in_vtkClipWCToTC;  // its inverse
 uniform mat3 in_tcToWCLinear;   // the true texture -> world, linear part (ray direction)
 
+// Whether a point lies on the removed side of any plane, as VTK tests its gradient taps:
+// taken to world coordinates with the same unadjusted matrix (clip_texToObjMat).
+bool tapIsClipped(vec3 posTC)
+{
+  vec3 p = (in_vtkClipTCToWC * vec4(posTC, 1.0)).xyz;
+  for (int i = 0; i < RAYMARCH_NUMBER_OF_PLANES; ++i)
+  {
+    if (dot(in_clipOriginsWC[i].xyz - p, in_clipNormalsWC[i].xyz) > 0.0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 void clipRayInterval(inout float tEnter, inout float tExit, inout float tStop)
 {
   vec3 entryTC = g_rayOriginTC + tEnter * g_rayDirTC;

@@ -9,15 +9,32 @@ uniform vec3 in_gradientStepTC;
 uniform vec3 in_gradientStepMC;
 uniform mat3 in_textureAxesToMC;
 
+#ifdef RAYMARCH_CLIPPED_VOXEL_INTENSITY
+// vtkVolumeProperty::UseClippedVoxelIntensity (VTK 9.1, vtkVolumeShaderComposer's
+// ComputeGradient): a tap on the removed side of a clipping plane reads the property's
+// ClippedVoxelIntensity instead of the data, so the cut face is lit as a surface.
+uniform float in_clippedDensity; // (ClippedVoxelIntensity - min) / (max - min), clamped to 1e30
+
+float gradientTap(vec3 posTC)
+{
+  return tapIsClipped(posTC) ? in_clippedDensity : sampleDensity(posTC);
+}
+#else
+float gradientTap(vec3 posTC)
+{
+  return sampleDensity(posTC);
+}
+#endif
+
 vec3 computeGradient(vec3 posTC)
 {
   vec3 g;
   vec3 dx = vec3(in_gradientStepTC.x, 0.0, 0.0);
   vec3 dy = vec3(0.0, in_gradientStepTC.y, 0.0);
   vec3 dz = vec3(0.0, 0.0, in_gradientStepTC.z);
-  g.x = sampleDensity(posTC + dx) - sampleDensity(posTC - dx);
-  g.y = sampleDensity(posTC + dy) - sampleDensity(posTC - dy);
-  g.z = sampleDensity(posTC + dz) - sampleDensity(posTC - dz);
+  g.x = gradientTap(posTC + dx) - gradientTap(posTC - dx);
+  g.y = gradientTap(posTC + dy) - gradientTap(posTC - dy);
+  g.z = gradientTap(posTC + dz) - gradientTap(posTC - dz);
   return in_textureAxesToMC * (g / (2.0 * in_gradientStepMC));
 }
 

@@ -5,6 +5,7 @@
 
 #include "vtkRayMarchVolumeMapper.h"
 
+#include "vtkActor.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -12,8 +13,11 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSphereSource.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
@@ -158,4 +162,32 @@ TEST(MapperFaults, ZeroSpacingIsAnError)
   EXPECT_NE(messages.Errors.find("has a zero or non-finite component"), std::string::npos)
     << messages.Errors;
   EXPECT_EQ(messages.Warnings.find("SampleDistance"), std::string::npos) << messages.Warnings;
+}
+
+TEST(MapperFaults, DepthPeelingForVolumesIsRefusedWithAnError)
+{
+  // VTK's dual depth peeling draws volumes in its own peels among translucent geometry; ours
+  // cannot take part: the frame used to show no volume, silently. Without translucent
+  // geometry VTK does not peel, and the volume renders as usual.
+  auto image = Phantom(16);
+  Stage stage(image, 64);
+  stage.Renderer->UseDepthPeelingOn();
+  stage.Renderer->UseDepthPeelingForVolumesOn();
+  Messages messages(stage.Mapper);
+  auto plain = raymarch_test::Capture(stage.Window);
+  EXPECT_EQ(messages.Errors, "");
+  EXPECT_GT(LitShare(plain), 0.05);
+
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(7.5, 7.5, 7.5);
+  sphere->SetRadius(4);
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> glass;
+  glass->SetMapper(sphereMapper);
+  glass->GetProperty()->SetOpacity(0.4);
+  stage.Renderer->AddActor(glass);
+  raymarch_test::Capture(stage.Window);
+  EXPECT_NE(messages.Errors.find("UseDepthPeelingForVolumes"), std::string::npos)
+    << "errors: '" << messages.Errors << "'";
 }

@@ -288,6 +288,24 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     scene.BlendMode = vtkVolumeMapper::ISOSURFACE_BLEND;
     return true;
   }
+  if (name == "clip-shaded-intensity")
+  {
+    // vtkVolumeProperty::UseClippedVoxelIntensity: the gradient's taps on the removed side of
+    // the plane read ClippedVoxelIntensity (its default, -VTK_FLOAT_MAX), so the cut face of
+    // the shaded phantom is lit as a surface.
+    scene = PhantomScene();
+    scene.Property->ShadeOn();
+    scene.Property->SetAmbient(0.2);
+    scene.Property->SetDiffuse(0.7);
+    scene.Property->SetSpecular(0.3);
+    scene.Property->SetSpecularPower(12);
+    scene.Property->UseClippedVoxelIntensityOn();
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(31.5, 31.5, 36);
+    plane->SetNormal(0.2, -0.3, -1);
+    scene.Planes.push_back(plane);
+    return true;
+  }
   if (name == "clip-1" || name == "clip-2" || name == "clip-6")
   {
     scene = PhantomScene();
@@ -318,6 +336,7 @@ const char* const SceneNames[] = { "phantom",
   "parallel",
   "transformed",
   "opaque-actor",
+  "clip-shaded-intensity",
   "msaa-outline",
   "msaa-plane",
   "transfer-function-nearest",
@@ -398,6 +417,16 @@ int main(int argc, char* argv[])
     std::cerr << "FAILED: the frame is " << (scene.MultiSampled ? "" : "not ")
               << "multisampled but the shader " << (coverage ? "writes" : "does not write")
               << " per-sample coverage\n";
+    return 1;
+  }
+  const bool clippedIntensity =
+    std::string(ours->GetLastFragmentShaderSource())
+      .find("#define RAYMARCH_CLIPPED_VOXEL_INTENSITY") != std::string::npos;
+  if ((scene.Property->GetUseClippedVoxelIntensity() != 0) != clippedIntensity)
+  {
+    std::cerr << "FAILED: UseClippedVoxelIntensity is " << (clippedIntensity ? "off" : "on")
+              << " but the shader " << (clippedIntensity ? "reads" : "does not read")
+              << " the clipped intensity\n";
     return 1;
   }
   volume->SetMapper(theirs);

@@ -250,6 +250,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.EmptySpaceSkipping = !f.EmptySpaceSkipping; },
     [](vtkRayMarchFeatureSet& f) { f.PreIntegrated = !f.PreIntegrated; },
     [](vtkRayMarchFeatureSet& f) { f.FirstSampleAlways = !f.FirstSampleAlways; },
+    [](vtkRayMarchFeatureSet& f) { f.ClippedVoxelIntensity = !f.ClippedVoxelIntensity; },
     [](vtkRayMarchFeatureSet& f) { f.CoverageSamples = 8; },
   };
   for (size_t i = 0; i < changes.size(); ++i)
