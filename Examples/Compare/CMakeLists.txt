@@ -5,6 +5,7 @@
 # raymarch-compare.cxx holds main() and lists which file holds what.
 add_executable(raymarch-compare
   raymarch-compare.cxx
+  CompareActors.cxx
   CompareCommon.h
   CompareOptions.cxx
   CompareOutput.cxx

@@ -44,6 +44,12 @@ struct Skipped : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
+/** Ours rendered a scene it should refuse (expect-error): exit code 3. */
+struct ExpectationMissed : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
 //------------------------------------------------------------------------------
 // Options (CompareOptions.cxx: the command line and the scene file; CompareSettings.cxx:
 // the table of keys that fills them).
@@ -98,6 +104,7 @@ struct Options
   std::string Compositing = "corrected";
   std::string ClipMode = "all";
   bool VTKCompatible = true;
+  bool VTKCompatibleGiven = false; // the defaults mode calls SetVTKCompatible only then
   std::string IsoModel = "vtk";
   double GradientStepInVoxels = 1.0;
 
@@ -119,6 +126,16 @@ struct Options
   bool HaveClippingRange = false;
   double ClippingRange[2] = { 0.1, 1000 };
 
+  // Beside the volume, in the same renderer and window (CompareActors.cxx).
+  std::string Actor = "none"; // none|outline|plane|translucent
+  bool ActorGiven = false;
+  int MultiSamples = 0; // the window's; VTK's default window has 8
+  bool MultiSamplesGiven = false;
+  bool DepthPeeling = false; // UseDepthPeeling and UseDepthPeelingForVolumes
+
+  // Both mappers at their defaults, as a plain VTK program leaves them (key defaults).
+  bool Defaults = false;
+
   // Sampling and image.
   double SampleDistance = 0.0;         // physical units; 0: SampleDistanceInVoxels
   double SampleDistanceInVoxels = 0.5; // in smallest spacings (key sample-distance-voxels)
@@ -134,6 +151,7 @@ struct Options
   double MinPSNR = std::numeric_limits<double>::quiet_NaN();
   double MinWithin2 = std::numeric_limits<double>::quiet_NaN();
   double MinCoverage = 0.05;
+  std::string ExpectError; // ours must refuse the scene with an error (the matrix checks it)
   bool PrintGLInfo = false;
   bool Help = false;
 };
@@ -160,6 +178,10 @@ bool FindKey(const std::string& key, KeyKind& kind);
 /// Apply one `key = value` (already expanded) to @p o; throws UsageError naming the key.
 void ApplySetting(Options& o, const std::string& key, const std::string& value);
 
+/// The settings @p o gives that the defaults mode leaves unset (what only our mapper has,
+/// the step, jitter), as "key value, ..."; "" when none.
+std::string IgnoredByDefaults(const Options& o);
+
 //------------------------------------------------------------------------------
 // The scene (CompareScene.cxx).
 
@@ -179,6 +201,13 @@ Scene MakeScene(const Options& o);
 
 /// The camera of @p renderer on the volume's @p bounds, as the options place it.
 void ArrangeCamera(const Options& o, vtkRenderer* renderer, const double bounds[6]);
+
+//------------------------------------------------------------------------------
+// Beside the volume (CompareActors.cxx).
+
+/// The actor o.Actor names (none adds nothing), placed in the volume's @p bounds, added to
+/// @p renderer.
+void AddSceneActor(const Options& o, vtkRenderer* renderer, const double bounds[6]);
 
 //------------------------------------------------------------------------------
 // The comparison (CompareRun.cxx).
@@ -204,7 +233,9 @@ struct Comparison
   GLInfo GL;
   vtkRayMarchImageMetrics::Result Metrics;
   VTKDifference Difference;
-  std::string CameraText; // the camera both rendered with, for the report
+  std::string CameraText;        // the camera both rendered with, for the report
+  int MultiSamples = 0;          // the window's, as it rendered
+  bool OursVTKCompatible = true; // ours' VTKCompatible, as it rendered
   bool HavePSNR = false, HaveWithin2 = false;
   bool Checked = false; // a threshold was given
   bool PSNROK = true, Within2OK = true, CoverageOK = true;

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -49,7 +50,9 @@ void PrintUsage(std::ostream& os)
         "                                 ct-bone-skin, grayscale-ramp, tissue (the lab's\n"
         "                                 bands, vtkRayMarchTissuePreset::ApplyToProperty),\n"
         "                                 faint (opacities <= 1e-4: VTK skips their\n"
-        "                                 correction) (default phantom)\n"
+        "                                 correction), ct-fat-lung (CT windows one HU wide:\n"
+        "                                 lung 0 at -600 HU, 0.1 at -599; fat 0 at -100 HU,\n"
+        "                                 0.15 at -99) (default phantom)\n"
         "  --interpolation nearest|linear volume and table interpolation (default linear)\n"
         "  --scalar-opacity-unit-distance D  (> 0, default 1)\n"
         "  --shade on|off                 shading (default off); --ambient A, --diffuse D,\n"
@@ -84,6 +87,22 @@ void PrintUsage(std::ostream& os)
         "  --position-relative, --focal-point-relative   in fractions of the bounds\n"
         "  --zoom F                       vtkCamera::Zoom (> 0)\n"
         "  --clipping-range NEAR,FAR      explicit (default: ResetCameraClippingRange)\n"
+        "Beside the volume (the same for both mappers):\n"
+        "  --actor none|outline|plane|translucent  another object in the renderer: the\n"
+        "                                 volume's outline (opaque lines), an opaque plane\n"
+        "                                 through its middle at an angle, or a translucent\n"
+        "                                 sphere (opacity 0.4) inside it (default none)\n"
+        "  --multisamples N               the window's multisampling, 0..32 (default 0: off;\n"
+        "                                 VTK's default window has 8)\n"
+        "  --depth-peeling on|off         the renderer's UseDepthPeeling and\n"
+        "                                 UseDepthPeelingForVolumes (default off)\n"
+        "  --defaults on|off              both mappers with every setting at its default, as\n"
+        "                                 a plain VTK program leaves them: no sample distance\n"
+        "                                 (AutoAdjustSampleDistances), no cap, jitter off, no\n"
+        "                                 VTKCompatible call unless vtk-compatible is given,\n"
+        "                                 the window's multisampling unless multisamples is\n"
+        "                                 given, actor outline unless actor is given; the\n"
+        "                                 settings only ours has are ignored (default off)\n"
         "Sampling and image:\n"
         "  --sample-distance S            physical units, > 0\n"
         "  --sample-distance-voxels F     in smallest voxel spacings (default 0.5)\n"
@@ -97,11 +116,14 @@ void PrintUsage(std::ostream& os)
         "  --output-prefix PREFIX         default ./NAME; its folder is created\n"
         "  --json PATH                    default PREFIX.json\n"
         "  --write-images always|on-failure|never   (default always)\n"
-        "  --min-psnr DB                  fail (exit 3) below this PSNR\n"
-        "  --min-within2 F                fail (exit 3) when fewer than this fraction (0..1)\n"
+        "  --min-psnr DB|none             fail (exit 3) below this PSNR (none: no threshold)\n"
+        "  --min-within2 F|none           fail (exit 3) when fewer than this fraction (0..1)\n"
         "                                 of the pixels are within 2/255\n"
         "  --min-coverage F               with a threshold, also fail when less than this\n"
         "                                 fraction of the image shows the volume (0.05)\n"
+        "  --expect-error REGEX           ours must refuse the scene with an error (the\n"
+        "                                 matrix matches the message): rendering it without\n"
+        "                                 one fails (exit 3)\n"
         "  --print-gl-info                print GL_VENDOR, GL_RENDERER, GL_VERSION and exit\n"
         "  --help                         print this help and exit\n"
         "\n"
@@ -411,9 +433,43 @@ void CompleteScene(Options& options)
   {
     throw UsageError("clip-mode = wedge needs two clipping planes");
   }
+  if (options.Defaults && !options.ActorGiven)
+  {
+    options.Actor = "outline"; // the defaults mode's scene: a VTK program's outline
+  }
 }
 
 } // namespace
+
+std::string IgnoredByDefaults(const Options& o)
+{
+  const Options defaults;
+  auto number = [](double v)
+  {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  };
+  std::ostringstream ignored;
+  auto add = [&ignored](bool differs, const std::string& key, const std::string& value)
+  {
+    if (differs)
+    {
+      ignored << (ignored.tellp() > 0 ? ", " : "") << key << " " << value;
+    }
+  };
+  add(o.SampleDistance > 0.0, "sample-distance", number(o.SampleDistance));
+  add(o.SampleDistance <= 0.0, "sample-distance-voxels", number(o.SampleDistanceInVoxels));
+  add(o.Jitter, "jitter", "on");
+  add(o.Classification != defaults.Classification, "classification", o.Classification);
+  add(o.Compositing != defaults.Compositing, "compositing", o.Compositing);
+  add(o.ClipMode != defaults.ClipMode, "clip-mode", o.ClipMode);
+  add(o.IsoModel != defaults.IsoModel, "iso-model", o.IsoModel);
+  add(o.GradientStepInVoxels != defaults.GradientStepInVoxels,
+    "gradient-step",
+    number(o.GradientStepInVoxels));
+  return ignored.str();
+}
 
 Options ParseArguments(int argc, char* argv[])
 {

@@ -67,26 +67,50 @@ std::string OnOff(bool on)
 }
 
 /** What both mappers were given, for the report. */
-std::string SettingsText(const Options& o, const Scene& scene)
+std::string SettingsText(const Options& o, const Scene& scene, const Comparison& c)
 {
   std::ostringstream settings;
-  settings << "sample distance " << scene.SampleDistance << ", " << o.Interpolation << ", tf "
-           << o.TransferFunction << ", shade " << OnOff(o.Shade) << ", blend " << o.Blend;
+  if (o.Defaults)
+  {
+    settings << "defaults mode (every mapper setting at its default: each mapper's own step)";
+  }
+  else
+  {
+    settings << "sample distance " << scene.SampleDistance;
+  }
+  settings << ", " << o.Interpolation << ", tf " << o.TransferFunction << ", shade "
+           << OnOff(o.Shade) << ", blend " << o.Blend;
   if (!scene.Planes.empty())
   {
     settings << ", " << scene.Planes.size() << " clipping plane(s)";
   }
-  settings << ", ours " << (o.VTKCompatible ? "VTK-compatible" : "exact");
-  if (o.Jitter)
+  settings << ", ours " << (c.OursVTKCompatible ? "VTK-compatible" : "exact")
+           << (o.Defaults && !o.VTKCompatibleGiven ? " (its default)" : "");
+  if (o.Jitter && !o.Defaults)
   {
     settings << ", jitter on (the noises differ: not a parity scene)";
   }
   return settings.str();
 }
 
-/** What only our mapper was given, for the report. */
+/** The window and what is beside the volume, for the report. */
+std::string WindowText(const Options& o, const Comparison& c)
+{
+  std::ostringstream window;
+  window << o.Width << "x" << o.Height << ", multisamples " << c.MultiSamples
+         << (o.Defaults && !o.MultiSamplesGiven ? " (the window's default)" : "") << ", actor "
+         << o.Actor << ", depth peeling " << OnOff(o.DepthPeeling);
+  return window.str();
+}
+
+/** What only our mapper was given (in the defaults mode: what is ignored), for the report. */
 std::string OursOnlyText(const Options& o)
 {
+  if (o.Defaults)
+  {
+    const std::string ignored = IgnoredByDefaults(o);
+    return "none (defaults mode); ignored: " + (ignored.empty() ? "nothing" : ignored);
+  }
   std::ostringstream oursOnly;
   oursOnly << "classification " << o.Classification << ", compositing " << o.Compositing
            << ", clip mode " << o.ClipMode << ", iso model " << o.IsoModel << ", gradient step "
@@ -126,7 +150,8 @@ void PrintReport(const Options& o,
   std::cout << "scene: " << o.Name << (o.SceneFile.empty() ? "" : " (" + o.SceneFile + ")") << "\n"
             << "volume: " << scene.VolumeText << ", range " << scene.Range[0] << ".."
             << scene.Range[1] << "\n"
-            << "settings: " << SettingsText(o, scene) << ", " << o.Width << "x" << o.Height << "\n"
+            << "settings: " << SettingsText(o, scene, c) << "\n"
+            << "window: " << WindowText(o, c) << "\n"
             << "raymarch only: " << OursOnlyText(o) << "\n"
             << "camera: " << c.CameraText << "\n"
             << "OpenGL: " << c.GL.Renderer << " | " << c.GL.Version << "\n"
@@ -178,12 +203,19 @@ void WriteJsonReport(const Options& o,
        << "  \"volume\": " << JsonString(scene.VolumeText) << ",\n"
        << "  \"scalar_range\": [" << Number(scene.Range[0]) << ", " << Number(scene.Range[1])
        << "],\n"
-       << "  \"settings\": " << JsonString(SettingsText(o, scene)) << ",\n"
+       << "  \"settings\": " << JsonString(SettingsText(o, scene, c)) << ",\n"
+       << "  \"window\": " << JsonString(WindowText(o, c)) << ",\n"
+       << "  \"defaults\": " << JsonBool(o.Defaults) << ",\n"
+       << "  \"vtk_compatible\": " << JsonBool(c.OursVTKCompatible) << ",\n"
+       << "  \"multisamples\": " << c.MultiSamples << ",\n"
+       << "  \"actor\": " << JsonString(o.Actor) << ",\n"
+       << "  \"depth_peeling\": " << JsonBool(o.DepthPeeling) << ",\n"
        << "  \"raymarch_only\": " << JsonString(OursOnlyText(o)) << ",\n"
        << "  \"camera\": " << JsonString(c.CameraText) << ",\n"
        << "  \"image_size\": [" << o.Width << ", " << o.Height << "],\n"
-       << "  \"sample_distance\": " << Number(scene.SampleDistance) << ",\n"
-       << "  \"jitter\": " << JsonBool(o.Jitter) << ",\n"
+       << "  \"sample_distance\": " << Number(o.Defaults ? std::nan("") : scene.SampleDistance)
+       << ",\n"
+       << "  \"jitter\": " << JsonBool(o.Jitter && !o.Defaults) << ",\n"
        << "  \"gl_vendor\": " << JsonString(c.GL.Vendor) << ",\n"
        << "  \"gl_renderer\": " << JsonString(c.GL.Renderer) << ",\n"
        << "  \"gl_version\": " << JsonString(c.GL.Version) << ",\n"

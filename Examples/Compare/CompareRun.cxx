@@ -50,10 +50,21 @@ VTKDifference ImageDifference(vtkImageData* test, vtkImageData* baseline)
   return d;
 }
 
-/** Ours, with VTK's behaviour unless the scene asks for the lab's. */
+/**
+ * Ours, with VTK's behaviour unless the scene asks for the lab's; in the defaults mode only
+ * the input (and VTKCompatible where the scene gives it).
+ */
 void SetUpOurs(const Options& o, const Scene& scene, vtkRayMarchVolumeMapper* ours)
 {
   ours->SetInputData(scene.Image);
+  if (o.Defaults)
+  {
+    if (o.VTKCompatibleGiven)
+    {
+      ours->SetVTKCompatible(o.VTKCompatible ? 1 : 0);
+    }
+    return;
+  }
   ours->SetAutoAdjustSampleDistances(0);
   ours->SetSampleDistance(scene.SampleDistance);
   ours->SetMaximumNumberOfSamples(0);
@@ -79,10 +90,14 @@ void SetUpOurs(const Options& o, const Scene& scene, vtkRayMarchVolumeMapper* ou
   }
 }
 
-/** VTK's, as its GPU tests set it up. */
+/** VTK's, as its GPU tests set it up; in the defaults mode only the input. */
 void SetUpTheirs(const Options& o, const Scene& scene, vtkGPUVolumeRayCastMapper* theirs)
 {
   theirs->SetInputData(scene.Image);
+  if (o.Defaults)
+  {
+    return;
+  }
   theirs->SetAutoAdjustSampleDistances(0);
   theirs->SetLockSampleDistanceToInputSpacing(0);
   theirs->SetSampleDistance(static_cast<float>(scene.SampleDistance));
@@ -134,10 +149,18 @@ Comparison Compare(const Options& o, const Scene& scene)
 {
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
+  if (!o.Defaults || o.MultiSamplesGiven)
+  {
+    window->SetMultiSamples(o.MultiSamples);
+  }
   window->SetSize(o.Width, o.Height);
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.0, 0.0, 0.0);
+  if (o.DepthPeeling)
+  {
+    renderer->SetUseDepthPeeling(1);
+    renderer->SetUseDepthPeelingForVolumes(1);
+  }
   window->AddRenderer(renderer);
   CheckDisplay(window);
 
@@ -162,19 +185,35 @@ Comparison Compare(const Options& o, const Scene& scene)
   renderer->AddVolume(volume);
   double bounds[6];
   volume->GetBounds(bounds);
+  AddSceneActor(o, renderer, bounds);
   ArrangeCamera(o, renderer, bounds);
 
   Comparison c;
-  vtkNew<RenderErrors> errors;
-  errors->Start();
+  c.MultiSamples = window->GetMultiSamples();
+  c.OursVTKCompatible = ours->GetVTKCompatible() != 0;
+  vtkNew<RenderErrors> oursErrors;
+  oursErrors->Start();
   c.Ours = Capture(window);
+  oursErrors->Stop();
   c.GL = QueryGLInfo(window);
-  volume->SetMapper(theirs);
-  c.Theirs = Capture(window);
-  errors->Stop();
-  if (!errors->First.empty())
+  if (!oursErrors->First.empty())
   {
-    throw RuntimeError("rendering failed: " + errors->First);
+    // A scene ours cannot render is refused with an error (vtkErrorMacro), never drawn wrong.
+    throw RuntimeError("vtkRayMarchVolumeMapper refused to render the scene: " + oursErrors->First);
+  }
+  if (!o.ExpectError.empty())
+  {
+    throw ExpectationMissed("vtkRayMarchVolumeMapper rendered the scene without an error: "
+                            "the scene expects it to refuse it (expect-error)");
+  }
+  volume->SetMapper(theirs);
+  vtkNew<RenderErrors> theirErrors;
+  theirErrors->Start();
+  c.Theirs = Capture(window);
+  theirErrors->Stop();
+  if (!theirErrors->First.empty())
+  {
+    throw RuntimeError("vtkGPUVolumeRayCastMapper failed to render: " + theirErrors->First);
   }
 
   c.Metrics = vtkRayMarchImageMetrics::Compare(c.Ours, c.Theirs);

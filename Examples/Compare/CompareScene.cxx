@@ -67,6 +67,33 @@ void FaintTransferFunction(vtkVolumeProperty* property, const double range[2])
   property->SetScalarOpacity(opacity);
 }
 
+/**
+ * Two narrow CT windows, in HU, whose opacity steps are one unit wide as in common CT
+ * presets: lung 0 at -600 HU, 0.1 from -599 to -401, 0 from -400; fat 0 at -100 HU, 0.15
+ * from -99 to -31, 0 from -30; everything else transparent. Lung pink, fat yellow.
+ */
+void FatLungTransferFunction(vtkVolumeProperty* property)
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(-400.0, 0.9, 0.55, 0.5);
+  color->AddRGBPoint(-100.0, 0.95, 0.85, 0.4);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  const double steps[][2] = { { -600.0, 0.0 },
+    { -599.0, 0.1 },
+    { -401.0, 0.1 },
+    { -400.0, 0.0 },
+    { -100.0, 0.0 },
+    { -99.0, 0.15 },
+    { -31.0, 0.15 },
+    { -30.0, 0.0 } };
+  for (const auto& point : steps)
+  {
+    opacity->AddPoint(point[0], point[1]);
+  }
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+}
+
 /** A point given in fractions of the bounds, or as it is. */
 void Place(const double in[3], bool relative, const double bounds[6], double out[3])
 {
@@ -156,6 +183,10 @@ vtkSmartPointer<vtkVolumeProperty> MakeProperty(const Options& o, const double r
   else if (o.TransferFunction == "faint")
   {
     FaintTransferFunction(property, range);
+  }
+  else if (o.TransferFunction == "ct-fat-lung")
+  {
+    FatLungTransferFunction(property);
   }
   else if (o.TransferFunction == "tissue")
   {

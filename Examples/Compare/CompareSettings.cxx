@@ -18,6 +18,9 @@ namespace raymarchCompare
 namespace
 {
 
+/// The most samples per pixel --multisamples takes (GL implementations offer 4 to 32).
+constexpr int MaxMultiSamples = 32;
+
 //------------------------------------------------------------------------------
 // Value parsing: each throws UsageError naming the key.
 
@@ -203,8 +206,15 @@ void AddClassificationKeys(KeyTable& t)
   t["transfer-function"] = { KeyKind::Value,
     [](Options& o, const std::string& k, const std::string& v)
     {
-      o.TransferFunction = CheckChoice(
-        k, v, { "phantom", "phantom-iso", "ct-bone-skin", "grayscale-ramp", "tissue", "faint" });
+      o.TransferFunction = CheckChoice(k,
+        v,
+        { "phantom",
+          "phantom-iso",
+          "ct-bone-skin",
+          "grayscale-ramp",
+          "tissue",
+          "faint",
+          "ct-fat-lung" });
     } };
   t["interpolation"] = { KeyKind::Value,
     [](Options& o, const std::string& k, const std::string& v) {
@@ -262,7 +272,10 @@ void AddClippingKeys(KeyTable& t)
   t["clip-relative"] = { KeyKind::Repeatable, clip };
   t["vtk-compatible"] = { KeyKind::Boolean,
     [](Options& o, const std::string& k, const std::string& v)
-    { o.VTKCompatible = Boolean(k, v); } };
+    {
+      o.VTKCompatible = Boolean(k, v);
+      o.VTKCompatibleGiven = true;
+    } };
 }
 
 void AddOursOnlyKeys(KeyTable& t)
@@ -358,6 +371,33 @@ void AddCameraKeys(KeyTable& t)
     } };
 }
 
+void AddSurroundingKeys(KeyTable& t)
+{
+  t["actor"] = { KeyKind::Value,
+    [](Options& o, const std::string& k, const std::string& v)
+    {
+      o.Actor = CheckChoice(k, v, { "none", "outline", "plane", "translucent" });
+      o.ActorGiven = true;
+    } };
+  t["multisamples"] = { KeyKind::Value,
+    [](Options& o, const std::string& k, const std::string& v)
+    {
+      long long n = 0;
+      if (!ParseInt(v, n) || n < 0 || n > MaxMultiSamples)
+      {
+        throw UsageError(k + ": '" + v + "' must be a whole number 0.." +
+          std::to_string(MaxMultiSamples) + " (0: no multisampling)");
+      }
+      o.MultiSamples = static_cast<int>(n);
+      o.MultiSamplesGiven = true;
+    } };
+  t["depth-peeling"] = { KeyKind::Boolean,
+    [](Options& o, const std::string& k, const std::string& v)
+    { o.DepthPeeling = Boolean(k, v); } };
+  t["defaults"] = { KeyKind::Boolean,
+    [](Options& o, const std::string& k, const std::string& v) { o.Defaults = Boolean(k, v); } };
+}
+
 void AddImageKeys(KeyTable& t)
 {
   t["sample-distance"] = { KeyKind::Value,
@@ -393,11 +433,18 @@ void AddOutputKeys(KeyTable& t)
   t["write-images"] = { KeyKind::Value, [](Options& o, const std::string& k, const std::string& v) {
                          o.WriteImages = CheckChoice(k, v, { "always", "on-failure", "never" });
                        } };
-  t["min-psnr"] = { KeyKind::Value,
-    [](Options& o, const std::string& k, const std::string& v) { o.MinPSNR = Number(k, v); } };
+  // "none" takes a threshold back (the matrix's unasserted runs of an asserted scene file).
+  t["min-psnr"] = { KeyKind::Value, [](Options& o, const std::string& k, const std::string& v) {
+                     o.MinPSNR = v == "none" ? std::nan("") : Number(k, v);
+                   } };
   t["min-within2"] = { KeyKind::Value,
     [](Options& o, const std::string& k, const std::string& v)
     {
+      if (v == "none")
+      {
+        o.MinWithin2 = std::nan("");
+        return;
+      }
       const double w = Number(k, v);
       if (w < 0.0 || w > 1.0)
       {
@@ -406,6 +453,8 @@ void AddOutputKeys(KeyTable& t)
       }
       o.MinWithin2 = w;
     } };
+  t["expect-error"] = { KeyKind::Value,
+    [](Options& o, const std::string&, const std::string& v) { o.ExpectError = v; } };
   t["min-coverage"] = { KeyKind::Value, [](Options& o, const std::string& k, const std::string& v) {
                          o.MinCoverage = NumberIn(k, v, 0.0, 1.0);
                        } };
@@ -422,6 +471,7 @@ const KeyTable& Keys()
     AddClippingKeys(t);
     AddOursOnlyKeys(t);
     AddCameraKeys(t);
+    AddSurroundingKeys(t);
     AddImageKeys(t);
     AddOutputKeys(t);
     return t;

@@ -6,10 +6,14 @@
 // Both mappers are set up as the parity tests set them up (Testing/Cxx/TestParity.cxx):
 // automatic sample distance off, the same SampleDistance, jitter off unless asked for, no
 // sample cap for ours (SetMaximumNumberOfSamples(0)), and ours VTK-compatible
-// (SetVTKCompatible(1), its default) unless asked otherwise.
+// (SetVTKCompatible(1), its default) unless asked otherwise: "matched settings". With
+// --defaults on, both mappers keep every setting at its default instead, in the window's
+// default multisampling with an outline beside the volume, as a plain VTK program has them.
 //
-// Exit codes: 0 success (thresholds, if any, met), 1 runtime error, 2 usage error,
-// 3 a threshold was missed, 77 skipped (skip-if-missing and the volume file is absent).
+// Exit codes: 0 success (thresholds, if any, met), 1 runtime error (a mapper's error
+// included: ours refusing a scene it cannot render), 2 usage error, 3 a threshold was missed
+// (or ours rendered a scene it should refuse), 77 skipped (skip-if-missing and the volume
+// file is absent).
 //
 // The sources (Examples/Compare, namespace raymarchCompare):
 // - raymarch-compare.cxx: main() and Run(): the scene, the comparison, the output, the exit;
@@ -17,6 +21,7 @@
 // - CompareOptions.cxx: --help, the command line and the scene file;
 // - CompareSettings.cxx: the table of keys (scene-file keys and options) and their values;
 // - CompareScene.cxx: the volume, the sample distance, the property, the planes, the camera;
+// - CompareActors.cxx: the other object beside the volume (--actor);
 // - CompareRun.cxx: both mappers in one window, the renders and their figures;
 // - CompareOutput.cxx: the PNGs, the report on stdout and the JSON (raymarchJson.h).
 
@@ -69,6 +74,11 @@ int main(int argc, char* argv[])
       {
         std::cout << "skipped: " << e.what() << "\n";
         return ExitSkipped;
+      }
+      catch (const ExpectationMissed& e)
+      {
+        std::cout << "result: FAILED: " << e.what() << "\n";
+        return ExitThresholdMissed;
       }
     });
 }
