@@ -24,13 +24,34 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   selection.Features.CoverageSamples = frameSamples > 1 ? std::min(frameSamples, 32) : 0;
   vtkRayMarchFeatureSet& features = selection.Features;
   const int blendMode = mapper->GetBlendMode();
-  if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
-    blendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
+  using Blend = vtkRayMarchFeatureSet::BlendKind;
+  Blend projection = Blend::Composite;
+  switch (blendMode)
   {
-    std::ostringstream message;
-    message << "blend mode " << blendMode << " is not supported (composite and isosurface are)";
-    selection.Error = message.str();
-    return false;
+    case vtkVolumeMapper::COMPOSITE_BLEND:
+    case vtkVolumeMapper::ISOSURFACE_BLEND:
+      break;
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      projection = Blend::MaximumIntensity;
+      break;
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      projection = Blend::MinimumIntensity;
+      break;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      projection = Blend::AverageIntensity;
+      break;
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      projection = Blend::Additive;
+      break;
+    default:
+    {
+      std::ostringstream message;
+      message << "blend mode " << blendMode
+              << " is not supported (composite, maximum, minimum, average intensity, additive "
+                 "and isosurface are)";
+      selection.Error = message.str();
+      return false;
+    }
   }
   features.TransferFunction = mapper->GetClassification() != vtkRayMarchVolumeMapper::GRAYSCALE;
   features.OpacityCorrected =
@@ -45,6 +66,14 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   if (blendMode == vtkVolumeMapper::ISOSURFACE_BLEND)
   {
     return SelectIsoSurface(mapper, property, scalarRange, selection);
+  }
+  if (projection != Blend::Composite)
+  {
+    // VTK 9.1 shades only composite and isosurface blends; its projections read the table's
+    // opacity as it is. Skipping and pre-integration are the composite blend's.
+    features.Blend = projection;
+    features.OpacityCorrected = false;
+    return true;
   }
   features.Shading = property->GetShade(0) != 0;
   features.PreIntegrated =

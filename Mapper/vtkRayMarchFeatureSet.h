@@ -29,10 +29,26 @@ struct vtkRayMarchFeatureSet
 
   enum class BlendKind
   {
-    Composite,     ///< classify and composite every sample
-    IsoSurfaceVTK, ///< only crossings contribute, composited (vtkGPUVolumeRayCastMapper)
-    IsoSurfaceLab  ///< composite, then the shaded hit ends the ray (the lab)
+    Composite,        ///< classify and composite every sample
+    IsoSurfaceVTK,    ///< only crossings contribute, composited (vtkGPUVolumeRayCastMapper)
+    IsoSurfaceLab,    ///< composite, then the shaded hit ends the ray (the lab)
+    MaximumIntensity, ///< the largest density, classified at the end (MIP)
+    MinimumIntensity, ///< the smallest density, classified at the end
+    AverageIntensity, ///< the mean of a(d) d over the AverageIPScalarRange, grey
+    Additive          ///< the sum of a(d) r d, grey
   };
+
+  /// Whether `blend` is one of the projections (maximum, minimum, average, additive).
+  static bool IsProjection(BlendKind blend)
+  {
+    return blend == BlendKind::MaximumIntensity || blend == BlendKind::MinimumIntensity ||
+      blend == BlendKind::AverageIntensity || blend == BlendKind::Additive;
+  }
+  /// Whether `blend` draws isosurfaces.
+  static bool IsIsoSurface(BlendKind blend)
+  {
+    return blend == BlendKind::IsoSurfaceVTK || blend == BlendKind::IsoSurfaceLab;
+  }
 
   /// Colour and opacity from a 1D lookup table, or the lab's (d, d, d, d).
   bool TransferFunction = true;

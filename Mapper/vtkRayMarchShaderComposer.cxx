@@ -1,9 +1,12 @@
 #include "vtkRayMarchShaderComposer.h"
 
+#include "raymarch_glsl_blend_additive.h"
+#include "raymarch_glsl_blend_average_intensity.h"
 #include "raymarch_glsl_blend_composite.h"
 #include "raymarch_glsl_blend_composite_preintegrated.h"
 #include "raymarch_glsl_blend_composite_shaded.h"
 #include "raymarch_glsl_blend_defaults.h"
+#include "raymarch_glsl_blend_extreme_intensity.h"
 #include "raymarch_glsl_blend_isosurface_lab.h"
 #include "raymarch_glsl_blend_isosurface_vtk.h"
 #include "raymarch_glsl_classify_grayscale.h"
@@ -65,12 +68,17 @@ std::string vtkRayMarchShaderComposer::VertexShader()
 std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSet& features)
 {
   using Blend = vtkRayMarchFeatureSet::BlendKind;
-  const bool isoSurface = features.Blend != Blend::Composite;
+  const bool isoSurface = vtkRayMarchFeatureSet::IsIsoSurface(features.Blend);
+  const bool projection = vtkRayMarchFeatureSet::IsProjection(features.Blend);
 
   std::string defines;
   if (features.OpacityCorrected)
   {
     defines += "#define RAYMARCH_OPACITY_CORRECTED\n";
+  }
+  if (features.Blend == Blend::MinimumIntensity)
+  {
+    defines += "#define RAYMARCH_MINIMUM_INTENSITY\n";
   }
   if (!features.TransferFunction)
   {
@@ -122,6 +130,18 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   {
     blend = raymarch_glsl_blend_isosurface_lab;
   }
+  else if (features.Blend == Blend::MaximumIntensity || features.Blend == Blend::MinimumIntensity)
+  {
+    blend = raymarch_glsl_blend_extreme_intensity;
+  }
+  else if (features.Blend == Blend::AverageIntensity)
+  {
+    blend = raymarch_glsl_blend_average_intensity;
+  }
+  else if (features.Blend == Blend::Additive)
+  {
+    blend = raymarch_glsl_blend_additive;
+  }
 
   // Isosurface hits: refinement, then what the first hit does to the depth buffer.
   std::string hit = features.IsoSurfaceDepth ? raymarch_glsl_hit_depth : raymarch_glsl_hit_none;
@@ -148,7 +168,8 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   const char* composite = features.OpacityCorrected ? raymarch_glsl_composite_corrected
                                                     : raymarch_glsl_composite_first_order;
   ok &= ReplaceHook(fs, "Classify", features.PreIntegrated ? "" : classify);
-  ok &= ReplaceHook(fs, "Composite", features.PreIntegrated ? "" : composite);
+  // The projections composite nothing.
+  ok &= ReplaceHook(fs, "Composite", features.PreIntegrated || projection ? "" : composite);
   ok &= ReplaceHook(
     fs, "Jitter", features.Jitter ? raymarch_glsl_jitter_noise : raymarch_glsl_jitter_none);
   ok &= ReplaceHook(fs, "Clip", clip);

@@ -570,7 +570,8 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
   vtkInternals& in = *this->Internals;
   const double* range = gpu.Volume.GetScalarRange();
   const double opacityExponent = this->OpacityExponent(property);
-  // VTK's isosurface crossings use the table's opacity as it is.
+  // VTK's isosurface crossings use the table's opacity as it is; so do its projections and
+  // first-order compositing, whose features have OpacityCorrected off.
   const bool corrected =
     features.OpacityCorrected && features.Blend != vtkRayMarchFeatureSet::BlendKind::IsoSurfaceVTK;
   const double tableExponent = corrected ? opacityExponent : 0.0;
@@ -689,11 +690,34 @@ void vtkRayMarchVolumeMapper::SetMapperUniforms(vtkShaderProgram* program,
   program->SetUniformi("in_maximumNumberOfSamples", static_cast<int>(cap));
   program->SetUniformf("in_opacityThreshold", 1.0f - 1.0f / 255.0f);
   program->SetUniformf("in_nearCapNDC", static_cast<float>(rays.NearCapNDC));
-  // Grayscale's step opacity and the first-order weight (the table has it baked in).
+  // Grayscale's step opacity, the first-order weight and the additive scale (the table of
+  // the opacity-corrected blends has it baked in; the other projections use none).
+  using Blend = vtkRayMarchFeatureSet::BlendKind;
+  const bool projection = vtkRayMarchFeatureSet::IsProjection(features.Blend);
   if ((!features.TransferFunction && features.OpacityCorrected && !features.PreIntegrated) ||
-    !features.OpacityCorrected)
+    (!features.OpacityCorrected && !projection) || features.Blend == Blend::Additive)
   {
     program->SetUniformf("in_opacityExponent", static_cast<float>(this->OpacityExponent(property)));
+  }
+  if (features.Blend == Blend::Additive)
+  {
+    program->SetUniformf("in_faintOpacityLimit",
+      this->VTKCompatible
+        ? static_cast<float>(vtkRayMarchTransferFunctionTable::VTKUncorrectedOpacity)
+        : -1.0f);
+  }
+  if (features.Blend == Blend::AverageIntensity)
+  {
+    // AverageIPScalarRange (scalar units, default the whole double range) as densities,
+    // bounded so that float keeps them finite.
+    const double width = range[1] - range[0];
+    float bounds[2] = { -1e30f, 1e30f };
+    for (int i = 0; i < 2 && width > 0.0; ++i)
+    {
+      const double d = (this->AverageIPScalarRange[i] - range[0]) / width;
+      bounds[i] = static_cast<float>(std::min(std::max(d, -1e30), 1e30));
+    }
+    program->SetUniform2f("in_averageRange", bounds);
   }
   SetClippingUniforms(program, rays, features);
   if (features.ClippedVoxelIntensity)

@@ -92,8 +92,34 @@ TEST(FeatureSelector, ClippingKinds)
 TEST(FeatureSelector, UnsupportedBlendModeIsAnError)
 {
   Scene scene;
-  scene.Mapper->SetBlendModeToMaximumIntensity();
+  scene.Mapper->SetBlendMode(vtkVolumeMapper::SLICE_BLEND);
   EXPECT_NE(scene.Select(false).Error.find("blend mode"), std::string::npos);
+}
+
+TEST(FeatureSelector, ProjectionsAreUnshadedAndUncorrected)
+{
+  // VTK 9.1 shades only composite and isosurface blends, and its projections read the
+  // table's opacity as it is; skipping and pre-integration are the composite blend's.
+  const std::pair<int, Blend> modes[] = {
+    { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, Blend::MaximumIntensity },
+    { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, Blend::MinimumIntensity },
+    { vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, Blend::AverageIntensity },
+    { vtkVolumeMapper::ADDITIVE_BLEND, Blend::Additive },
+  };
+  for (const auto& mode : modes)
+  {
+    Scene scene;
+    scene.Property->ShadeOn();
+    scene.Mapper->EmptySpaceSkippingOn();
+    scene.Mapper->PreIntegrationOn();
+    scene.Mapper->SetBlendMode(mode.first);
+    const auto features = scene.Select().Features;
+    EXPECT_EQ(features.Blend, mode.second) << mode.first;
+    EXPECT_FALSE(features.Shading) << mode.first;
+    EXPECT_FALSE(features.OpacityCorrected) << mode.first;
+    EXPECT_FALSE(features.EmptySpaceSkipping) << mode.first;
+    EXPECT_FALSE(features.PreIntegrated) << mode.first;
+  }
 }
 
 TEST(FeatureSelector, ShadingAndPreIntegrationAndSkipping)

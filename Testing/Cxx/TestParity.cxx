@@ -21,6 +21,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
 #include "vtkCubeSource.h"
+#include "vtkDataArray.h"
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageData.h"
 #include "vtkNIFTIImageReader.h"
@@ -29,6 +30,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPlaneSource.h"
+#include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -54,6 +56,8 @@ struct Scene
   double SampleDistance = 0.5;
   int Size = 192;
   int BlendMode = vtkVolumeMapper::COMPOSITE_BLEND;
+  // vtkVolumeMapper's AverageIPScalarRange (AVERAGE_INTENSITY_BLEND), VTK's default.
+  double AverageRange[2] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MAX };
   std::vector<vtkSmartPointer<vtkPlane>> Planes;
   // The render window's default multisampling (VTK's default window) instead of none.
   bool MultiSampled = false;
@@ -288,6 +292,60 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     scene.BlendMode = vtkVolumeMapper::ISOSURFACE_BLEND;
     return true;
   }
+  if (name == "mip" || name == "minip" || name == "average" || name == "additive")
+  {
+    // VTK's projections on the phantom: maximum and minimum intensity (the extreme density
+    // classified once), the average of a(d) d over AverageIPScalarRange (here everything but
+    // the air: above a tenth of the range) and the additive sum.
+    scene = PhantomScene();
+    scene.BlendMode = name == "mip" ? vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND
+      : name == "minip"             ? vtkVolumeMapper::MINIMUM_INTENSITY_BLEND
+      : name == "average"           ? vtkVolumeMapper::AVERAGE_INTENSITY_BLEND
+                                    : vtkVolumeMapper::ADDITIVE_BLEND;
+    const double* range = scene.Image->GetScalarRange();
+    if (name == "minip")
+    {
+      // The phantom inverted (air the highest value): the ray's minimum is the densest
+      // tissue it crosses, not the air around the body.
+      vtkDataArray* scalars = scene.Image->GetPointData()->GetScalars();
+      for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+      {
+        scalars->SetTuple1(i, range[0] + range[1] - scalars->GetTuple1(i));
+      }
+      scalars->Modified();
+    }
+    // Opacity rising from 0 to 1 over the range, as projections are commonly set up.
+    vtkPiecewiseFunction* opacity = scene.Property->GetScalarOpacity();
+    opacity->RemoveAllPoints();
+    opacity->AddPoint(range[0], 0.0);
+    opacity->AddPoint(range[1], 1.0);
+    scene.AverageRange[0] = range[0] + 0.1 * (range[1] - range[0]); // all but the air
+    scene.AverageRange[1] = range[1];
+    return true;
+  }
+  if (name == "mip-inside-clip")
+  {
+    // Maximum intensity with two clipping planes and the camera inside the volume.
+    scene = PhantomScene();
+    scene.BlendMode = vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+    vtkNew<vtkPlane> a;
+    a->SetOrigin(31.5, 31.5, 36);
+    a->SetNormal(0.2, -0.3, -1);
+    vtkNew<vtkPlane> b;
+    b->SetOrigin(25, 31.5, 31.5);
+    b->SetNormal(1, 0.4, 0);
+    scene.Planes = { a, b };
+    scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
+    {
+      vtkCamera* cam = ren->GetActiveCamera();
+      cam->SetPosition(31.5, 31.5 - 22.0, 31.5 + 4.0);
+      cam->SetFocalPoint(31.5, 31.5, 31.5);
+      cam->SetViewUp(0, 0, 1);
+      cam->SetViewAngle(60);
+      cam->SetClippingRange(0.5, 200);
+    };
+    return true;
+  }
   if (name == "clip-shaded-intensity")
   {
     // vtkVolumeProperty::UseClippedVoxelIntensity: the gradient's taps on the removed side of
@@ -337,6 +395,11 @@ const char* const SceneNames[] = { "phantom",
   "transformed",
   "opaque-actor",
   "clip-shaded-intensity",
+  "mip",
+  "minip",
+  "average",
+  "additive",
+  "mip-inside-clip",
   "msaa-outline",
   "msaa-plane",
   "transfer-function-nearest",
@@ -396,6 +459,7 @@ int main(int argc, char* argv[])
     { static_cast<vtkVolumeMapper*>(ours), static_cast<vtkVolumeMapper*>(theirs) })
   {
     mapper->SetBlendMode(scene.BlendMode);
+    mapper->SetAverageIPScalarRange(scene.AverageRange);
     for (const auto& plane : scene.Planes)
     {
       mapper->AddClippingPlane(plane);
