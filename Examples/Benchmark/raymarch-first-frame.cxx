@@ -203,7 +203,20 @@ struct Trial
 {
   double First = 0.0;
   double Next = 0.0; // median of the frames after the first
+  double Lit = 0.0;  // share of the last frame's pixels that are not black (a drawn volume)
 };
+
+double LitShare(vtkImageData* rgb)
+{
+  const auto* p = static_cast<const unsigned char*>(rgb->GetScalarPointer());
+  const vtkIdType n = rgb->GetNumberOfPoints();
+  vtkIdType lit = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    lit += (p[3 * i] | p[3 * i + 1] | p[3 * i + 2]) != 0;
+  }
+  return n > 0 ? static_cast<double>(lit) / n : 0.0;
+}
 
 // A fresh mapper (ours or VTK's) on `image`: its first frame and the next ones.
 Trial RunTrial(bool ours,
@@ -242,6 +255,7 @@ Trial RunTrial(bool ours,
     next.push_back(TimedFrame(window));
   }
   t.Next = Median(next);
+  t.Lit = LitShare(CaptureImage(window));
   renderer->RemoveVolume(volume);
   mapper->ReleaseGraphicsResources(window);
   return t;
@@ -277,8 +291,14 @@ int Run(const Options& o)
     o.SampleDistance,
     o.Frames,
     o.Repeats);
-  std::printf(
-    "%-6s %-6s %-10s %5s %10s %10s\n", "size", "type", "mapper", "trial", "first_s", "next_s");
+  std::printf("%-6s %-6s %-10s %5s %10s %10s %6s\n",
+    "size",
+    "type",
+    "mapper",
+    "trial",
+    "first_s",
+    "next_s",
+    "lit");
   for (int n : o.Sizes)
   {
     const auto made = std::chrono::steady_clock::now();
@@ -301,13 +321,14 @@ int Run(const Options& o)
         const Trial t = RunTrial(ours, image, window, renderer, property, o);
         first[ours].push_back(t.First);
         next[ours].push_back(t.Next);
-        std::printf("%-6d %-6s %-10s %5d %10.3f %10.3f\n",
+        std::printf("%-6d %-6s %-10s %5d %10.3f %10.3f %6.3f\n",
           n,
           o.Type.c_str(),
           ours ? "raymarch" : "vtk",
           r + 1,
           t.First,
-          t.Next);
+          t.Next,
+          t.Lit);
         std::fflush(stdout);
       }
     }
