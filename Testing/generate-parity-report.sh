@@ -137,12 +137,12 @@ percent()
   }
   LC_ALL=C awk -v v="$1" 'BEGIN { printf "%.3f %%", 100 * v }'
 }
-# The scene file's first comment paragraph (up to its "Tolerance:" or "Not asserted"
-# paragraph): what it shows, as one line.
+# The scene file's first comment paragraph (up to its "Tolerance:", "Not asserted" or
+# "Expected:" paragraph): what it shows, as one line.
 scene_what()
 {
   awk '
-    !/^#/ || /^# (Tolerance:|Not asserted)/ { exit }
+    !/^#/ || /^# (Tolerance:|Not asserted|Expected:)/ { exit }
     { sub(/^# */, ""); text = text (NR > 1 ? " " : "") $0 }
     END { print text }' "$1"
 }
@@ -156,26 +156,82 @@ scene_comment()
     END { print text }' "$1"
 }
 
+# One run of raymarch-compare on a scene file: run_compare SCENE_FILE PREFIX [OPTIONS...] sets
+# rc and log (stdout and stderr).
+run_compare()
+{
+  local scene_file="$1" prefix="$2"
+  shift 2
+  rm -f "${prefix}.json"
+  set +e
+  log="$("${compare}" --scene-file "${scene_file}" \
+    --define "RAYMARCH_SHARED_DATA_DIR=${shared_dir}" \
+    --define "RAYMARCH_CRANIUM_CT=${cranium}" \
+    --output-prefix "${prefix}" "$@" 2>&1)"
+  rc=$?
+  set -e
+}
+# The figures of a run's JSON, as the tables show them: read_figures JSON sets psnr, rmse,
+# max, w1, w2, ssim, terr, err and verdict (met, **missed** or "not asserted").
+read_figures()
+{
+  local json="$1"
+  [[ -f "${json}" ]] || die "raymarch-compare wrote no ${json}"
+  psnr="$(fmt '%.2f' "$(json_value psnr "${json}")")"
+  rmse="$(fmt '%.3f' "$(json_value rmse "${json}")")"
+  max="$(json_value max_difference "${json}")"
+  w1="$(percent "$(json_value within1 "${json}")")"
+  w2="$(percent "$(json_value within2 "${json}")")"
+  ssim="$(fmt '%.5f' "$(json_value ssim "${json}")")"
+  terr="$(fmt '%.3f' "$(json_vtkdiff thresholded_error "${json}")")"
+  err="$(fmt '%.1f' "$(json_vtkdiff error "${json}")")"
+  if [[ "$(json_value checked "${json}")" != true ]]; then
+    verdict="not asserted"
+  elif [[ "$(json_value pass "${json}")" == true ]]; then
+    verdict="met"
+  else
+    verdict="**missed**"
+  fi
+}
+# A defaults run of the scene as a cell of the defaults table: defaults_cell SCENE_FILE
+# PREFIX [OPTIONS...] sets cell (PSNR, max, within 2/255 and the verdict, or why there are
+# none) and verdict.
+defaults_cell()
+{
+  local scene_file="$1" prefix="$2"
+  shift 2
+  run_compare "${scene_file}" "${prefix}" --defaults on "$@"
+  if [[ ${rc} -eq 1 ]] && grep -q "refused to render the scene" <<< "${log}"; then
+    cell="refused by ours"
+    verdict="refused"
+  elif [[ ${rc} -ne 0 && ${rc} -ne 3 ]]; then
+    echo "${log}" >&2
+    die "raymarch-compare --defaults on $* failed on ${scene_file} (exit ${rc})"
+  else
+    read_figures "${prefix}.json"
+    cell="${psnr} dB, max ${max}, ${w2}"
+  fi
+}
+
 start_time="$(date +%s.%N)"
 parity_rows=""
 diff_rows=""
+open_rows=""
+refused_rows=""
+defaults_rows=""
+defaults_misses=""
 declare -A miss_scenes=() # cause -> the scenes that miss for it
 miss_causes=()            # the causes, in the order met
 known_notes=""
 count=0
 misses=0
 skipped=0
+defaults_asserted=0
+defaults_met=0
 for scene_file in "${scene_dir}"/*.scene; do
   scene="$(basename "${scene_file}" .scene)"
   prefix="${out_dir}/${scene}"
-  rm -f "${prefix}.json"
-  set +e
-  log="$("${compare}" --scene-file "${scene_file}" \
-    --define "RAYMARCH_SHARED_DATA_DIR=${shared_dir}" \
-    --define "RAYMARCH_CRANIUM_CT=${cranium}" \
-    --output-prefix "${prefix}" 2>&1)"
-  rc=$?
-  set -e
+  run_compare "${scene_file}" "${prefix}"
   count=$((count + 1))
   what="$(scene_what "${scene_file}")"
   if [[ ${rc} -eq 77 ]]; then
@@ -188,20 +244,36 @@ for scene_file in "${scene_dir}"/*.scene; do
     fi
     continue
   fi
+  expected_error="$(sed -n 's/^[[:space:]]*expect-error[[:space:]]*=[[:space:]]*//p' "${scene_file}" | head -n 1)"
+  if [[ -n "${expected_error}" ]]; then
+    # A scene ours must refuse: its message (without the object's address), in each mode.
+    if [[ ${rc} -eq 1 ]]; then
+      message="$(sed -n 's/^.*refused to render the scene: //p' <<< "${log}" | head -n 1 | sed 's/ (0x[0-9a-f]*)//')"
+      result="refused: ${message}"
+    else
+      result="**not refused** (exit ${rc})"
+      misses=$((misses + 1))
+      cause="ours rendered a scene it should refuse (expect-error)"
+      if [[ -z "${miss_scenes[${cause}]+set}" ]]; then
+        miss_causes+=("${cause}")
+        miss_scenes[${cause}]=""
+      fi
+      miss_scenes[${cause}]+="${miss_scenes[${cause}]:+; }\`${scene}\`"
+    fi
+    defaults_cell "${scene_file}" "${prefix}.defaults"
+    compatible="${cell}"
+    defaults_cell "${scene_file}" "${prefix}.defaults-exact" --vtk-compatible off \
+      --min-psnr none --min-within2 none
+    refused_rows+="| \`${scene}\` | ${what} | ${result} | ${compatible} | ${cell} |"$'\n'
+    continue
+  fi
   if [[ ${rc} -ne 0 && ${rc} -ne 3 ]]; then
     echo "${log}" >&2
     die "raymarch-compare failed on ${scene_file} (exit ${rc})"
   fi
   json="${prefix}.json"
-  [[ -f "${json}" ]] || die "raymarch-compare wrote no ${json}"
-  psnr="$(fmt '%.2f' "$(json_value psnr "${json}")")"
-  rmse="$(fmt '%.3f' "$(json_value rmse "${json}")")"
-  max="$(json_value max_difference "${json}")"
-  w1="$(percent "$(json_value within1 "${json}")")"
-  w2="$(percent "$(json_value within2 "${json}")")"
-  ssim="$(fmt '%.5f' "$(json_value ssim "${json}")")"
-  terr="$(fmt '%.3f' "$(json_vtkdiff thresholded_error "${json}")")"
-  err="$(fmt '%.1f' "$(json_vtkdiff error "${json}")")"
+  read_figures "${json}"
+  matched="${psnr} dB, ${w2}"
   min_psnr="$(json_value min_psnr "${json}")"
   min_w2="$(json_value min_within2 "${json}")"
   if [[ "$(json_value checked "${json}")" == true ]]; then
@@ -229,8 +301,34 @@ for scene_file in "${scene_dir}"/*.scene; do
   else
     why="$(scene_comment "${scene_file}" "Not asserted")"
     why="${why#Not asserted (a documented difference, docs/parity.md): }"
-    diff_rows+="| \`${scene}\` | ${what} | ${psnr} | ${rmse} | ${max} | ${w1} | ${w2} | ${ssim} | ${terr} / ${err} | ${why} |"$'\n'
+    row="| \`${scene}\` | ${what} | ${psnr} | ${rmse} | ${max} | ${w1} | ${w2} | ${ssim} | ${terr} / ${err} | ${why} |"$'\n'
+    if [[ "${scene}" == diff-* ]]; then
+      diff_rows+="${row}"
+    else
+      open_rows+="${row}"
+    fi
   fi
+
+  # The same scene with every mapper setting at its default: ours VTK-compatible (also where
+  # the matched run turns that off, as ParityMatrix.cmake runs it), then exact.
+  compatible_args=()
+  if grep -Eq '^[[:space:]]*vtk-compatible[[:space:]]*=[[:space:]]*off' "${scene_file}"; then
+    compatible_args=(--vtk-compatible on)
+  fi
+  defaults_cell "${scene_file}" "${prefix}.defaults" "${compatible_args[@]}"
+  compatible="${cell}"
+  compatible_verdict="${verdict}"
+  if [[ "${verdict}" != "not asserted" ]]; then
+    defaults_asserted=$((defaults_asserted + 1))
+    if [[ "${verdict}" == met ]]; then
+      defaults_met=$((defaults_met + 1))
+    else
+      defaults_misses+="${defaults_misses:+, }\`${scene}\`"
+    fi
+  fi
+  defaults_cell "${scene_file}" "${prefix}.defaults-exact" --vtk-compatible off \
+    --min-psnr none --min-within2 none
+  defaults_rows+="| \`${scene}\` | ${matched} | ${compatible} | ${compatible_verdict} | ${cell} |"$'\n'
 done
 elapsed="$(LC_ALL=C awk -v a="${start_time}" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')"
 
@@ -243,26 +341,32 @@ Generated by \`Testing/generate-parity-report.sh BUILD_DIR\` (do not edit by han
 scene files in \`Testing/parity/\` or the script, and run it again). Each row is one scene
 file, rendered by \`raymarch-compare\` (\`Examples/Compare\`) with \`vtkRayMarchVolumeMapper\`
 and with VTK's \`vtkGPUVolumeRayCastMapper\` in the same window, with the same camera, and
-compared pixel by pixel. The same scenes are the ctest matrix \`ParityMatrix.<scene>\`
-(\`Testing/ParityMatrix.cmake\`, labels \`render;parity;matrix\`; run them with
-\`xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --test-dir BUILD_DIR -L matrix\`).
+compared pixel by pixel: with matched settings, and again with every mapper setting left at
+its default ([the defaults mode](#the-defaults-mode-a-plain-class-swap)). The same runs are
+the ctest matrix \`ParityMatrix.<scene>\`, \`ParityMatrix.<scene>.defaults\` and
+\`ParityMatrix.<scene>.defaults-exact\` (\`Testing/ParityMatrix.cmake\`, labels
+\`render;parity;matrix\`, the defaults runs also \`defaults\`; run them with
+\`xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --test-dir BUILD_DIR -L matrix -j2\`).
 
 | | |
 |---|---|
 | machine | ${machine}, ${cpu}, ${cores} cores |
 | OpenGL | $(gl_value GL_RENDERER); $(gl_value GL_VERSION) ($(gl_value GL_VENDOR)) |
 | VTK | $(gl_value VTK) |
-| scenes | ${count} run in ${elapsed} s (${skipped} skipped: their data is not on this machine) |
+| scenes | ${count}, each in three runs (matched, defaults, defaults exact), in ${elapsed} s (${skipped} skipped: their data is not on this machine) |
 | generated | $(date -u '+%Y-%m-%d %H:%M UTC') |
 
 ## How the scenes are set up and measured
 
-Both mappers are set up as VTK's own GPU tests and \`Testing/Cxx/TestParity.cxx\` set them up:
-VTK's automatic sample distance off (\`SetAutoAdjustSampleDistances(0)\`), the same
-\`SampleDistance\` for both, jitter off, no sample cap for ours
-(\`SetMaximumNumberOfSamples(0)\`), and for the clipping scenes ours places its planes as VTK
-9.1 does (\`SetVTKCompatibleClipping(1)\`). One vtkVolume and vtkVolumeProperty, a black
-background, no multisampling, one window (128 x 128 unless a scene says otherwise).
+Matched settings: both mappers are set up as VTK's own GPU tests and
+\`Testing/Cxx/TestParity.cxx\` set them up: the automatic sample distance off
+(\`SetAutoAdjustSampleDistances(0)\`), the same \`SampleDistance\` for both, jitter off, no
+sample cap for ours (\`SetMaximumNumberOfSamples(0)\`), and ours VTK-compatible
+(\`SetVTKCompatible(1)\`, its default: 8-bit scale, faint opacities, first sample and plane
+placement as VTK 9.1) unless a scene turns it off. One vtkVolume and vtkVolumeProperty, a
+black background, no multisampling and nothing else in the renderer unless a scene asks for
+them (\`multisamples\`, \`actor\`, \`depth-peeling\`), one window (128 x 128 unless a scene
+says otherwise).
 
 - PSNR = 20 log10(255 / RMSE), RMSE over all RGB channels in 8-bit levels; max: the largest
   per-channel difference in levels; within 1/255 and 2/255: the share of pixels whose every
@@ -282,9 +386,10 @@ background, no multisampling, one window (128 x 128 unless a scene says otherwis
   Testing/parity/phantom-shaded.scene --output-prefix /tmp/shaded\` (scenes on the CTs also
   need \`--define RAYMARCH_SHARED_DATA_DIR=DIR\` or \`--define RAYMARCH_CRANIUM_CT=FILE\`);
   any option overrides the file, e.g. \`--size 512 --heat-scale 32\`; \`--help\` lists them.
-- Each scene leaves \`*-raymarch.png\`, \`*-vtk.png\`, \`*-diff.png\` (heat map of the largest
+- Each run leaves \`*-raymarch.png\`, \`*-vtk.png\`, \`*-diff.png\` (heat map of the largest
   channel difference, full scale at 8 levels) and \`*.json\` in
-  \`BUILD_DIR/Testing/Temporary/ParityReport/\` (the ctests in \`Testing/Temporary/ParityMatrix-*\`).
+  \`BUILD_DIR/Testing/Temporary/ParityReport/\` (\`SCENE\`, \`SCENE.defaults\`,
+  \`SCENE.defaults-exact\`; the ctests in \`Testing/Temporary/ParityMatrix-*\`).
 
 ## Parity scenes (asserted)
 
@@ -313,26 +418,79 @@ ${known_notes}
 EOF
   fi
   cat << EOF
+## The defaults mode: a plain class swap
+
+A VTK program that swaps \`vtkGPUVolumeRayCastMapper\` for \`vtkRayMarchVolumeMapper\` sets
+the input, the volume property, the camera, the blend mode and the clipping planes, and
+leaves everything else as it is. \`raymarch-compare --defaults on\` renders each scene so:
+no \`SetSampleDistance\` and no \`SetAutoAdjustSampleDistances\` (both mappers choose their
+own step, the smallest voxel spacing), no sample cap, no jitter call, no \`SetVTKCompatible\`
+(unless the run gives \`--vtk-compatible\`), the window at VTK's default multisampling (no
+\`SetMultiSamples\`: 8 samples here) and the volume's outline beside the volume (opaque
+lines, colour (0.9, 0.8, 0.1), line width 1) unless the scene names another actor. What only
+our mapper has (classification, compositing, the wedge, the lab's isosurface, the gradient
+step) is ignored, and the JSON and the printed settings say what was ignored.
+
+- **defaults, VTK-compatible**: ours at its default (\`VTKCompatible\` on; a scene whose
+  matched run turns it off gets \`--vtk-compatible on\`). Held to the scene's target where
+  the scene has one (ctest \`ParityMatrix.<scene>.defaults\`).
+- **defaults, exact**: the same with \`--vtk-compatible off\`, ours' own model (exact 8-bit
+  scale, every opacity corrected, no sample past the exit, exact plane placement); never
+  asserted (ctest \`ParityMatrix.<scene>.defaults-exact\`), its figures are shown here.
+
+Defaults runs held to a target: ${defaults_met} of ${defaults_asserted} meet it${defaults_misses:+; missed by ${defaults_misses}}.
+
+| scene | matched: PSNR, within 2/255 | defaults, VTK-compatible: PSNR, max, within 2/255 | result | defaults, exact: PSNR, max, within 2/255 |
+|---|---|---|---|---|
+${defaults_rows}
+EOF
+  if [[ -n "${refused_rows}" ]]; then
+    cat << EOF
+## Scenes ours refuses
+
+A scene ours cannot render as VTK does is refused with an error (\`vtkErrorMacro\`), never
+drawn wrong in silence; \`raymarch-compare\` exits 1 with the message, and the scene's
+ctests (\`expect-error\` in the scene file) pass only when ours refuses with it.
+
+| scene | what | matched | defaults, VTK-compatible | defaults, exact |
+|---|---|---|---|---|
+${refused_rows}
+EOF
+  fi
+  if [[ -n "${open_rows}" ]]; then
+    cat << EOF
+## Scenes reported, not asserted yet
+
+Their figures are shown; their ctests only check that both mappers render.
+
+| scene | what | PSNR (dB) | RMSE | max | within 1/255 | within 2/255 | SSIM | vtkImageDifference thresholded / total | why not asserted |
+|---|---|---|---|---|---|---|---|---|---|
+${open_rows}
+EOF
+  fi
+  cat << EOF
 ## Where vtkRayMarchVolumeMapper differs on purpose (not asserted)
 
-These scenes show, with their figures, the differences that are there by design; their
-ctests only check that both mappers render.
+These scenes show, with their figures, the differences that are there by design: ours' exact
+model (\`VTKCompatible\` off) and the lab's settings; their ctests only check that both
+mappers render.
 
 - **First-order compositing** (\`Compositing = FIRST_ORDER\`, the lab's
   \`C += ds (1 - A) c\`): a different discretisation of the integral from VTK's opacity
   correction; the error grows with alpha * step.
 - **The wedge clip** (\`ClipMode = CLIP_WEDGE\`, the lab's): removes only what lies behind
   both planes (keeps the union of the kept half-spaces); VTK keeps their intersection.
-- **Exact clip-plane placement** (\`VTKCompatibleClipping\` off, our default): VTK 9.1
-  evaluates its planes at positions it maps from texel-centre texture coordinates with its
-  unadjusted matrix, which displaces a plane by up to half a voxel towards the faces; ours
-  cuts exactly where the plane is. The parity scenes turn VTK-compatible placement on.
-- **Exact 8-bit density**: ours normalizes 8-bit data by the exact 1/255, VTK by 1/256
+- **Exact clip-plane placement** (\`VTKCompatible\` off): VTK 9.1 evaluates its planes at
+  positions it maps from texel-centre texture coordinates with its unadjusted matrix, which
+  displaces a plane by up to half a voxel towards the faces; ours' exact model cuts exactly
+  where the plane is.
+- **Exact 8-bit density** (\`VTKCompatible\` off): ours normalizes 8-bit data by the exact
+  1/255, VTK by 1/256
   (\`vtkVolumeTexture::GetScaleAndBias\`); a steep transfer function turns the 1/255 density
   shift into visible colour (with the smooth phantom TF, \`phantom-uchar\` still matches).
-- **Opacity correction of every table entry**: VTK leaves entries with alpha <= 1e-4
-  uncorrected, so at steps well below the unit distance its faint tissue is too opaque;
-  ours corrects every entry (\`-expm1(r log1p(-a))\`, in double).
+- **Opacity correction of every table entry** (\`VTKCompatible\` off): VTK leaves entries
+  with alpha <= 1e-4 uncorrected, so at steps well below the unit distance its faint tissue
+  is too opaque; ours' exact model corrects every entry (\`-expm1(r log1p(-a))\`, in double).
 - Also shown: jitter (VTK's Perlin noise against our blue noise: never a parity scene), the
   lab's isosurface model, and the lab's 1 x 100 table filtered linearly (with nearest
   filtering it matches VTK: \`phantom-tissue-lab-table\`).
