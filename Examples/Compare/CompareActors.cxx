@@ -27,11 +27,8 @@ namespace
 /** The point at fractions (fx, fy, fz) of @p bounds. */
 void At(const double bounds[6], double fx, double fy, double fz, double point[3])
 {
-  const double f[3] = { fx, fy, fz };
-  for (int a = 0; a < 3; ++a)
-  {
-    point[a] = bounds[2 * a] + f[a] * (bounds[2 * a + 1] - bounds[2 * a]);
-  }
+  const double fractions[3] = { fx, fy, fz };
+  Place(fractions, true, bounds, point);
 }
 
 /**

@@ -199,6 +199,9 @@ struct Scene
 /// Skipped).
 Scene MakeScene(const Options& o);
 
+/// A point given in fractions of @p bounds (@p relative), or as it is.
+void Place(const double in[3], bool relative, const double bounds[6], double out[3]);
+
 /// The camera of @p renderer on the volume's @p bounds, as the options place it.
 void ArrangeCamera(const Options& o, vtkRenderer* renderer, const double bounds[6]);
 

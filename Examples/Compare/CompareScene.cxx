@@ -94,15 +94,6 @@ void FatLungTransferFunction(vtkVolumeProperty* property)
   property->SetScalarOpacity(opacity);
 }
 
-/** A point given in fractions of the bounds, or as it is. */
-void Place(const double in[3], bool relative, const double bounds[6], double out[3])
-{
-  for (int a = 0; a < 3; ++a)
-  {
-    out[a] = relative ? bounds[2 * a] + in[a] * (bounds[2 * a + 1] - bounds[2 * a]) : in[a];
-  }
-}
-
 /** The phantom or the volume file, and its description for the report. */
 void LoadVolume(const Options& o, Scene& scene)
 {
@@ -220,6 +211,14 @@ vtkSmartPointer<vtkVolumeProperty> MakeProperty(const Options& o, const double r
 }
 
 } // namespace
+
+void Place(const double in[3], bool relative, const double bounds[6], double out[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    out[a] = relative ? bounds[2 * a] + in[a] * (bounds[2 * a + 1] - bounds[2 * a]) : in[a];
+  }
+}
 
 Scene MakeScene(const Options& o)
 {
