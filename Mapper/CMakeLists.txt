@@ -13,6 +13,7 @@ set(classes
 set(private_classes
   vtkRayMarchContextResources
   vtkRayMarchFeatureSelector
+  vtkRayMarchGradientOpacityTable
   vtkRayMarchLighting
   vtkRayMarchNoiseTexture
   vtkRayMarchOccupancyGrid

@@ -11,6 +11,10 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   {
     this->Table.Bind(program);
   }
+  if (features.GradientOpacity)
+  {
+    this->GradientOpacity.Bind(program);
+  }
   if (features.Jitter)
   {
     this->Noise.Bind(program, jitterRotation);
@@ -37,6 +41,10 @@ void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) 
   {
     this->Table.Unbind();
   }
+  if (features.GradientOpacity)
+  {
+    this->GradientOpacity.Unbind();
+  }
   if (features.Jitter)
   {
     this->Noise.Unbind();
@@ -60,6 +68,7 @@ void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Volume.ReleaseGraphicsResources(window);
   this->Table.ReleaseGraphicsResources(window);
+  this->GradientOpacity.ReleaseGraphicsResources(window);
   this->Noise.ReleaseGraphicsResources(window);
   this->Occupancy.ReleaseGraphicsResources(window);
   this->PreIntegration.ReleaseGraphicsResources(window);

@@ -12,6 +12,7 @@
 #define vtkRayMarchContextResources_h
 
 #include "vtkRayMarchFeatureSet.h"
+#include "vtkRayMarchGradientOpacityTable.h"
 #include "vtkRayMarchNoiseTexture.h"
 #include "vtkRayMarchOccupancyGrid.h"
 #include "vtkRayMarchOpaqueDepth.h"
@@ -28,6 +29,7 @@ class vtkRayMarchContextResources
 public:
   vtkRayMarchVolumeTexture Volume;
   vtkRayMarchTransferFunctionTable Table;
+  vtkRayMarchGradientOpacityTable GradientOpacity;
   vtkRayMarchNoiseTexture Noise;
   vtkRayMarchOccupancyGrid Occupancy;
   vtkRayMarchPreIntegrationTable PreIntegration;

@@ -1,5 +1,6 @@
 #include "vtkRayMarchFeatureSelector.h"
 
+#include "vtkRayMarchGradientOpacityTable.h"
 #include "vtkRayMarchVolumeMapper.h"
 
 #include "vtkContourValues.h"
@@ -63,6 +64,17 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   {
     return false;
   }
+  // VTK 9.1 multiplies every sample's opacity by the gradient-opacity function; a function
+  // that is 1 everywhere (DisableGradientOpacity's) changes nothing and costs nothing here.
+  const bool gradientOpacity = property->HasGradientOpacity(0) &&
+    vtkRayMarchGradientOpacityTable::Matters(property->GetGradientOpacity(0));
+  if (gradientOpacity && blendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    selection.Error = "gradient opacity (vtkVolumeProperty::SetGradientOpacity) is supported "
+                      "with the composite blend only; turn it off (DisableGradientOpacityOn) "
+                      "for this blend mode";
+    return false;
+  }
   if (blendMode == vtkVolumeMapper::ISOSURFACE_BLEND)
   {
     return SelectIsoSurface(mapper, property, scalarRange, selection);
@@ -76,8 +88,9 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
     return true;
   }
   features.Shading = property->GetShade(0) != 0;
-  features.PreIntegrated =
-    mapper->GetPreIntegration() && !features.Shading && features.OpacityCorrected;
+  features.GradientOpacity = gradientOpacity;
+  features.PreIntegrated = mapper->GetPreIntegration() && !features.Shading &&
+    !features.GradientOpacity && features.OpacityCorrected;
   features.EmptySpaceSkipping = mapper->GetEmptySpaceSkipping() && !features.PreIntegrated;
   features.ClippedVoxelIntensity = ClippedVoxelIntensity(property, features);
   // Pre-integration, which VTK lacks, integrates the ray's ends instead.

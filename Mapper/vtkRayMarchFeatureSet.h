@@ -66,6 +66,9 @@ struct vtkRayMarchFeatureSet
   int IsoValues = 0;
   /// Gradient shading (the property's Shade, or the lab's isosurface).
   bool Shading = false;
+  /// Each sample's opacity times the property's gradient-opacity function of the gradient
+  /// magnitude (composite blend; only when the function is not 1 everywhere).
+  bool GradientOpacity = false;
   /// Bisection steps that refine each isosurface hit (0: none, as VTK).
   int RefinementSteps = 0;
   /// The first isosurface hit writes the depth buffer.
@@ -96,6 +99,7 @@ struct vtkRayMarchFeatureSet
       this->Blend,
       this->IsoValues,
       this->Shading,
+      this->GradientOpacity,
       this->RefinementSteps,
       this->IsoSurfaceDepth,
       this->EmptySpaceSkipping,

@@ -17,9 +17,7 @@
 void vtkRayMarchLighting::SetUniforms(vtkShaderProgram* program,
   vtkRenderer* ren,
   vtkVolumeProperty* property,
-  vtkImageData* image,
-  const vtkRayMarchRaySetup& rays,
-  double gradientStep)
+  const vtkRayMarchRaySetup& rays)
 {
   // The lighting model's coefficients (component 0), as VTK reads them.
   const float shading[4] = { static_cast<float>(property->GetAmbient(0)),
@@ -48,7 +46,14 @@ void vtkRayMarchLighting::SetUniforms(vtkShaderProgram* program,
   program->SetUniform3f("in_lightSpecular", specular);
   program->SetUniformi("in_twoSidedLighting", ren->GetTwoSidedLighting());
   program->SetUniform3f("in_cameraPositionTC", rays.CameraPositionTC.data());
+}
 
+//------------------------------------------------------------------------------
+void vtkRayMarchLighting::SetGradientUniforms(vtkShaderProgram* program,
+  vtkImageData* image,
+  double gradientStep,
+  bool magnitudeScale)
+{
   // Central differences: h voxels along each texture axis.
   int dims[3];
   image->GetDimensions(dims);
@@ -66,4 +71,16 @@ void vtkRayMarchLighting::SetUniforms(vtkShaderProgram* program,
   const double* direction = image->GetDirectionMatrix()->GetData();
   const auto axesToMC = vtkRayMarchColumnMajor<3>(direction);
   program->SetUniformMatrix3x3("in_textureAxesToMC", const_cast<float*>(axesToMC.data()));
+  if (magnitudeScale)
+  {
+    // 4 s_mean N / (N - 1) per axis (gradient_opacity.glsl).
+    const double mean = (std::abs(spacing[0]) + std::abs(spacing[1]) + std::abs(spacing[2])) / 3.0;
+    float scale[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double cells = dims[a] > 1 ? dims[a] - 1 : 1;
+      scale[a] = static_cast<float>(4.0 * mean * dims[a] / cells);
+    }
+    program->SetUniform3f("in_gradientMagnitudeScale", scale);
+  }
 }

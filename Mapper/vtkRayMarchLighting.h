@@ -19,15 +19,22 @@ public:
   /**
    * Set in_shading (ambient, diffuse, specular, specular power of component 0), the first
    * light that is on as the headlight (in_lightDiffuse, in_lightSpecular: colour times
-   * intensity), in_twoSidedLighting, in_cameraPositionTC, and the gradient's step of
-   * `gradientStep` voxels (in_gradientStepTC, in_gradientStepMC, in_textureAxesToMC).
+   * intensity), in_twoSidedLighting and in_cameraPositionTC.
    */
   static void SetUniforms(vtkShaderProgram* program,
     vtkRenderer* ren,
     vtkVolumeProperty* property,
+    const vtkRayMarchRaySetup& rays);
+
+  /**
+   * The gradient's step of `gradientStep` voxels (in_gradientStepTC, in_gradientStepMC,
+   * in_textureAxesToMC), for shading and gradient opacity; with `magnitudeScale`, also
+   * VTK's gradient-magnitude scale of gradient_opacity.glsl (in_gradientMagnitudeScale).
+   */
+  static void SetGradientUniforms(vtkShaderProgram* program,
     vtkImageData* image,
-    const vtkRayMarchRaySetup& rays,
-    double gradientStep);
+    double gradientStep,
+    bool magnitudeScale);
 };
 
 #endif

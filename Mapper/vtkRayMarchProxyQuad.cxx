@@ -21,7 +21,7 @@ void vtkRayMarchProxyQuad::Draw(vtkOpenGLRenderWindow* window,
   const std::array<double, 4>& screenRectNDC,
   int width,
   int height,
-  bool writeDepth)
+  DepthMode depth)
 {
   if (!this->Quad)
   {
@@ -56,7 +56,7 @@ void vtkRayMarchProxyQuad::Draw(vtkOpenGLRenderWindow* window,
   state->vtkglEnable(GL_BLEND);
   state->vtkglDisable(GL_CULL_FACE);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  if (writeDepth)
+  if (depth == DepthMode::Write)
   {
     state->vtkglEnable(GL_DEPTH_TEST);
     state->vtkglDepthFunc(GL_ALWAYS);
@@ -64,7 +64,7 @@ void vtkRayMarchProxyQuad::Draw(vtkOpenGLRenderWindow* window,
   }
   else
   {
-    state->vtkglDisable(GL_DEPTH_TEST);
+    state->SetEnumState(GL_DEPTH_TEST, depth == DepthMode::Test);
     state->vtkglDepthMask(GL_FALSE);
   }
   glDrawArrays(GL_TRIANGLES, 0, 6);

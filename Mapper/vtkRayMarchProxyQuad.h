@@ -24,15 +24,23 @@ public:
   /**
    * Draw the quad over `screenRectNDC` (x0, y0, x1, y1) with `program`, the viewport being
    * width x height pixels: premultiplied colour blended over the frame (ONE,
-   * ONE_MINUS_SRC_ALPHA), no depth test, no depth write unless `writeDepth` (then the depth
-   * test passes ALWAYS, so the shader's gl_FragDepth is written).
+   * ONE_MINUS_SRC_ALPHA), no depth write unless DepthMode::Write (then the depth test
+   * passes ALWAYS, so the shader's gl_FragDepth is written); DepthMode::Test tests the
+   * shader's gl_FragDepth against each sample's depth with the renderer's depth function,
+   * writing none (VTK's state for its box, vtkVolumeStateRAII); DepthMode::None: no test.
    */
+  enum class DepthMode
+  {
+    None,
+    Test,
+    Write
+  };
   void Draw(vtkOpenGLRenderWindow* window,
     vtkShaderProgram* program,
     const std::array<double, 4>& screenRectNDC,
     int width,
     int height,
-    bool writeDepth);
+    DepthMode depth);
 
   /// Free the vertex array and buffer (in the context they were made in, current now).
   void ReleaseGraphicsResources();

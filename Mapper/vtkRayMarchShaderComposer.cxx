@@ -3,6 +3,7 @@
 #include "raymarch_glsl_blend_additive.h"
 #include "raymarch_glsl_blend_average_intensity.h"
 #include "raymarch_glsl_blend_composite.h"
+#include "raymarch_glsl_blend_composite_gradient_opacity.h"
 #include "raymarch_glsl_blend_composite_preintegrated.h"
 #include "raymarch_glsl_blend_composite_shaded.h"
 #include "raymarch_glsl_blend_defaults.h"
@@ -23,6 +24,7 @@
 #include "raymarch_glsl_depth_none.h"
 #include "raymarch_glsl_depth_opaque.h"
 #include "raymarch_glsl_gradient.h"
+#include "raymarch_glsl_gradient_opacity.h"
 #include "raymarch_glsl_hit_depth.h"
 #include "raymarch_glsl_hit_none.h"
 #include "raymarch_glsl_jitter_noise.h"
@@ -65,6 +67,12 @@ std::string vtkRayMarchShaderComposer::VertexShader()
 }
 
 //------------------------------------------------------------------------------
+bool vtkRayMarchShaderComposer::TestsEntryDepth(const vtkRayMarchFeatureSet& features)
+{
+  return features.CoverageSamples > 0 && features.OpaqueDepth && !features.IsoSurfaceDepth;
+}
+
+//------------------------------------------------------------------------------
 std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSet& features)
 {
   using Blend = vtkRayMarchFeatureSet::BlendKind;
@@ -87,6 +95,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   if (features.ClippedVoxelIntensity)
   {
     defines += "#define RAYMARCH_CLIPPED_VOXEL_INTENSITY\n";
+  }
+  if (vtkRayMarchShaderComposer::TestsEntryDepth(features))
+  {
+    defines += "#define RAYMARCH_ENTRY_DEPTH\n";
   }
   if (features.FirstSampleAlways)
   {
@@ -115,9 +127,19 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
       (features.Blend == Blend::IsoSurfaceLab ? raymarch_glsl_shade_lab : raymarch_glsl_shade_vtk) +
       raymarch_glsl_shading_sample;
   }
+  else if (features.GradientOpacity)
+  {
+    shading = std::string(raymarch_glsl_gradient) + raymarch_glsl_shading_off;
+  }
+  if (features.GradientOpacity)
+  {
+    defines += "#define RAYMARCH_GRADIENT_OPACITY\n";
+    shading += raymarch_glsl_gradient_opacity;
+  }
 
-  const char* blend =
-    features.Shading ? raymarch_glsl_blend_composite_shaded : raymarch_glsl_blend_composite;
+  const char* blend = features.Shading ? raymarch_glsl_blend_composite_shaded
+    : features.GradientOpacity         ? raymarch_glsl_blend_composite_gradient_opacity
+                                       : raymarch_glsl_blend_composite;
   if (features.PreIntegrated)
   {
     blend = raymarch_glsl_blend_composite_preintegrated;

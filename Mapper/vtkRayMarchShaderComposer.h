@@ -27,6 +27,14 @@ public:
   static std::string FragmentShader(const vtkRayMarchFeatureSet& features);
 
   /**
+   * Whether the fragment writes the depth where its ray enters the box and is depth-tested
+   * (RAYMARCH_ENTRY_DEPTH): in multisampled frames with opaque geometry, as VTK tests its
+   * rasterized box against each sample's depth, so geometry that covers part of a pixel in
+   * front of the volume keeps its samples.
+   */
+  static bool TestsEntryDepth(const vtkRayMarchFeatureSet& features);
+
+  /**
    * Replace the line holding `//RAYMARCH::<hook>` in `source` with `code`.
    * Returns false (and leaves `source` unchanged) when the hook is not there.
    */

@@ -385,12 +385,25 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   if (features.Shading)
   {
-    vtkRayMarchLighting::SetUniforms(program, ren, property, image, rays, this->GradientStep);
+    vtkRayMarchLighting::SetUniforms(program, ren, property, rays);
+  }
+  if (features.Shading || features.GradientOpacity)
+  {
+    vtkRayMarchLighting::SetGradientUniforms(
+      program, image, this->GradientStep, features.GradientOpacity);
   }
   int dims[3];
   image->GetDimensions(dims);
   gpu.Bind(program, features, dims, this->JitterRotation);
-  gpu.Quad.Draw(window, program, rays.ScreenRectNDC, width, height, features.IsoSurfaceDepth);
+  using DepthMode = vtkRayMarchProxyQuad::DepthMode;
+  gpu.Quad.Draw(window,
+    program,
+    rays.ScreenRectNDC,
+    width,
+    height,
+    features.IsoSurfaceDepth                                 ? DepthMode::Write
+      : vtkRayMarchShaderComposer::TestsEntryDepth(features) ? DepthMode::Test
+                                                             : DepthMode::None);
   gpu.Unbind(features);
   vtkOpenGLCheckErrorMacro("failed after rendering the volume");
 }
@@ -600,6 +613,10 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
     gpu.Table.Update(window, property, range, tableExponent, this->VTKCompatible != 0);
   }
   in.TableBuilds += gpu.Table.GetBuildCount() - builds;
+  if (features.GradientOpacity)
+  {
+    gpu.GradientOpacity.Update(window, property, range);
+  }
   if (features.PreIntegrated)
   {
     // The 1D classification (colour, opacity per unit distance) at densities i / 1023.
@@ -742,7 +759,7 @@ void vtkRayMarchVolumeMapper::SetMapperUniforms(vtkShaderProgram* program,
     normalized.push_back(1e20f);
     program->SetUniform1fv("in_isoValues", static_cast<int>(normalized.size()), normalized.data());
   }
-  if (features.IsoSurfaceDepth)
+  if (features.IsoSurfaceDepth || vtkRayMarchShaderComposer::TestsEntryDepth(features))
   {
     double inverse[16];
     vtkMatrix4x4::Invert(rays.NDCToTC.data(), inverse);

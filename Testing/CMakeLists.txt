@@ -22,7 +22,7 @@ target_link_libraries(TestParity PRIVATE RayMarch::Mapper RayMarch::Reference
   VTK::FiltersSources VTK::IOImage VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS TestParity MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 foreach (scene IN ITEMS phantom trunk-ct inside parallel transformed opaque-actor msaa-outline msaa-plane clip-shaded-intensity
-    mip minip average additive mip-inside-clip
+    mip minip average additive mip-inside-clip gradient-opacity gradient-opacity-shaded
     transfer-function-nearest shaded-composite isosurface isosurface-multi clip-1 clip-2 clip-6)
   add_test(NAME Parity.${scene} COMMAND TestParity ${scene})
   set_tests_properties(Parity.${scene} PROPERTIES

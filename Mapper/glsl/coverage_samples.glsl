@@ -33,3 +33,18 @@ void writeSampleCoverage()
   }
   gl_SampleMask[0] = mask;
 }
+
+#ifdef RAYMARCH_ENTRY_DEPTH
+// VTK draws its box's front faces with the depth test on and depth writes off
+// (vtkVolumeStateRAII): a sample that opaque geometry covers in front of the box keeps the
+// geometry, the pixel's other samples get the volume. The fragment's depth is the window
+// depth where this pixel's ray enters the box (or the pushed-in near plane); the renderer's
+// depth function compares it with each sample's depth.
+uniform mat4 in_tcToNDC;
+
+void writeEntryDepth(float tEnter)
+{
+  vec4 entryNDC = in_tcToNDC * vec4(g_rayOriginTC + tEnter * g_rayDirTC, 1.0);
+  gl_FragDepth = clamp(0.5 * entryNDC.z / entryNDC.w + 0.5, 0.0, 1.0);
+}
+#endif

@@ -26,7 +26,8 @@ float gradientTap(vec3 posTC)
 }
 #endif
 
-vec3 computeGradient(vec3 posTC)
+// The gradient along the texture axes (density per model unit).
+vec3 computeGradientTextureAxes(vec3 posTC)
 {
   vec3 g;
   vec3 dx = vec3(in_gradientStepTC.x, 0.0, 0.0);
@@ -35,7 +36,13 @@ vec3 computeGradient(vec3 posTC)
   g.x = gradientTap(posTC + dx) - gradientTap(posTC - dx);
   g.y = gradientTap(posTC + dy) - gradientTap(posTC - dy);
   g.z = gradientTap(posTC + dz) - gradientTap(posTC - dz);
-  return in_textureAxesToMC * (g / (2.0 * in_gradientStepMC));
+  return g / (2.0 * in_gradientStepMC);
+}
+
+// The gradient in model coordinates.
+vec3 computeGradient(vec3 posTC)
+{
+  return in_textureAxesToMC * computeGradientTextureAxes(posTC);
 }
 
 // The unit normal facing the viewer, or vec3(0) where the gradient vanishes (never NaN:

@@ -23,7 +23,8 @@
 //               on, also the gradient's functions (gradient.glsl) and the lighting model's.
 //   Hit         float refineHit(...) (isosurface blends only), void recordHit(float t) and
 //               void finishRay(); hit_depth.glsl needs RAYMARCH_OPAQUE_DEPTH (Depth).
-//   Coverage    void writeSampleCoverage(): the fragment's samples (multisampled frames).
+//   Coverage    void writeSampleCoverage(): the fragment's samples (multisampled frames);
+//               with RAYMARCH_ENTRY_DEPTH also void writeEntryDepth(float tEnter).
 //   Skip        void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit).
 //   Blend       bool blendSample(t, posTC, density, firstSample, inout color): false ends
 //               the ray; optional beginBlend, flushBlend, endBlend, each announced by
@@ -129,6 +130,9 @@ void main()
   // of constant NDC depth in_nearCapNDC.
   tEnter = max(tEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
   tExit = min(tExit, segmentLengthMC);
+#ifdef RAYMARCH_ENTRY_DEPTH
+  writeEntryDepth(tEnter); // depth-tested against each sample (coverage_samples.glsl)
+#endif
 
   // Opaque geometry and the clipping planes end the ray at tStop.
   float tStop = opaqueGeometryDistance(ndcXY);

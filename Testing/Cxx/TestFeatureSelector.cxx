@@ -6,6 +6,7 @@
 #include "vtkActor.h"
 #include "vtkContourValues.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -209,4 +210,24 @@ TEST(FeatureSelector, OtherPropsAreVisibleNonVolumes)
   EXPECT_FALSE(vtkRayMarchFeatureSelector::SceneHasOtherProps(ren, volume));
   actor->VisibilityOn();
   EXPECT_TRUE(vtkRayMarchFeatureSelector::SceneHasOtherProps(ren, volume));
+}
+
+TEST(FeatureSelector, GradientOpacityOnlyWhereItChangesSomething)
+{
+  Scene scene;
+  EXPECT_FALSE(scene.Select().Features.GradientOpacity); // a new property has none
+  scene.Property->GetGradientOpacity(); // reading it makes VTK's default, 1 everywhere
+  EXPECT_FALSE(scene.Select().Features.GradientOpacity);
+  vtkNew<vtkPiecewiseFunction> ramp;
+  ramp->AddPoint(0, 0.2);
+  ramp->AddPoint(100, 1.0);
+  scene.Property->SetGradientOpacity(ramp);
+  EXPECT_TRUE(scene.Select().Features.GradientOpacity);
+  scene.Mapper->PreIntegrationOn(); // pre-integration has no gradient: it steps aside
+  EXPECT_FALSE(scene.Select().Features.PreIntegrated);
+  scene.Property->DisableGradientOpacityOn();
+  EXPECT_FALSE(scene.Select().Features.GradientOpacity);
+  scene.Property->DisableGradientOpacityOff();
+  scene.Mapper->SetBlendModeToMaximumIntensity();
+  EXPECT_NE(scene.Select(false).Error.find("gradient opacity"), std::string::npos);
 }

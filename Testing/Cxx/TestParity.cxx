@@ -346,6 +346,28 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     };
     return true;
   }
+  if (name == "gradient-opacity" || name == "gradient-opacity-shaded")
+  {
+    // The property's gradient-opacity function: flat regions (small gradient magnitude)
+    // fade, edges stay; over VTK's magnitude scale, 0 .. (max - min) / 4.
+    scene = PhantomScene();
+    const double* range = scene.Image->GetScalarRange();
+    const double top = 0.25 * (range[1] - range[0]);
+    vtkNew<vtkPiecewiseFunction> gradient;
+    gradient->AddPoint(0.0, 0.05);
+    gradient->AddPoint(0.02 * top, 0.3);
+    gradient->AddPoint(0.1 * top, 1.0);
+    scene.Property->SetGradientOpacity(gradient);
+    if (name == "gradient-opacity-shaded")
+    {
+      scene.Property->ShadeOn();
+      scene.Property->SetAmbient(0.2);
+      scene.Property->SetDiffuse(0.7);
+      scene.Property->SetSpecular(0.3);
+      scene.Property->SetSpecularPower(12);
+    }
+    return true;
+  }
   if (name == "clip-shaded-intensity")
   {
     // vtkVolumeProperty::UseClippedVoxelIntensity: the gradient's taps on the removed side of
@@ -395,6 +417,8 @@ const char* const SceneNames[] = { "phantom",
   "transformed",
   "opaque-actor",
   "clip-shaded-intensity",
+  "gradient-opacity",
+  "gradient-opacity-shaded",
   "mip",
   "minip",
   "average",
@@ -492,6 +516,22 @@ int main(int argc, char* argv[])
               << " but the shader " << (clippedIntensity ? "reads" : "does not read")
               << " the clipped intensity\n";
     return 1;
+  }
+  if (scene.Property->HasGradientOpacity(0))
+  {
+    // The gradient opacity must change the image (it once rendered as if absent: 23 dB).
+    scene.Property->DisableGradientOpacityOn();
+    auto without = raymarch_test::Capture(window);
+    scene.Property->DisableGradientOpacityOff();
+    const auto change = vtkRayMarchImageMetrics::Compare(without, imageOurs);
+    std::cout << "parity " << name << " (ours without its gradient opacity, for comparison): "
+              << vtkRayMarchImageMetrics::Format(change) << "\n";
+    if (change.PSNR > 40.0)
+    {
+      std::cerr << "FAILED: the gradient opacity changes our image too little (PSNR " << change.PSNR
+                << " dB against the image without it)\n";
+      return 1;
+    }
   }
   volume->SetMapper(theirs);
   auto imageVTK = raymarch_test::Capture(window);

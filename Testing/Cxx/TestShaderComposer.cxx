@@ -245,6 +245,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.Blend = Blend::IsoSurfaceLab; },
     [](vtkRayMarchFeatureSet& f) { f.IsoValues = 2; },
     [](vtkRayMarchFeatureSet& f) { f.Shading = !f.Shading; },
+    [](vtkRayMarchFeatureSet& f) { f.GradientOpacity = !f.GradientOpacity; },
     [](vtkRayMarchFeatureSet& f) { f.RefinementSteps = 4; },
     [](vtkRayMarchFeatureSet& f) { f.IsoSurfaceDepth = !f.IsoSurfaceDepth; },
     [](vtkRayMarchFeatureSet& f) { f.EmptySpaceSkipping = !f.EmptySpaceSkipping; },

@@ -149,7 +149,7 @@ TEST(TransferFunctionTable, FaintOpacitiesStayUncorrectedUnderVTKsRule)
   vtkRayMarchTransferFunctionTable::Bake(
     property, range, 3, r, vtk, vtkRayMarchTransferFunctionTable::VTKUncorrectedOpacity);
   vtkRayMarchTransferFunctionTable::Bake(property, range, 3, r, exact);
-  EXPECT_NEAR(vtk[3], 5e-5, 1e-12);                        // x = 0: left as it is
+  EXPECT_NEAR(vtk[3], 5e-5, 1e-10); // x = 0: left as it is (float rounding 1e-12)
   EXPECT_NEAR(exact[3], 1 - std::pow(1 - 5e-5, r), 1e-10); // corrected: 5e-6
   EXPECT_NEAR(vtk[4 * 2 + 3], 1 - std::pow(0.5, r), 1e-7); // x = 100: corrected in both
   EXPECT_NEAR(exact[4 * 2 + 3], 1 - std::pow(0.5, r), 1e-7);
