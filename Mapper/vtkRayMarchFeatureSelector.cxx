@@ -64,6 +64,14 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   {
     return false;
   }
+  // Cropping that keeps every one of the 27 regions removes nothing.
+  features.Cropping =
+    mapper->GetCropping() && (mapper->GetCroppingRegionFlags() & 0x7ffffff) != 0x7ffffff;
+  if (features.Cropping && features.Clip == vtkRayMarchFeatureSet::ClipKind::Wedge)
+  {
+    selection.Error = "cropping and the wedge clip (CLIP_WEDGE) cannot be used together";
+    return false;
+  }
   // VTK 9.1 multiplies every sample's opacity by the gradient-opacity function; a function
   // that is 1 everywhere (DisableGradientOpacity's) changes nothing and costs nothing here.
   const bool gradientOpacity = property->HasGradientOpacity(0) &&

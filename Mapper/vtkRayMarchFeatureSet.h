@@ -57,6 +57,8 @@ struct vtkRayMarchFeatureSet
   /// First sample offset by a noise texture instead of one whole step.
   bool Jitter = false;
   ClipKind Clip = ClipKind::None;
+  /// vtkVolumeMapper's cropping: samples in the regions its flags leave out are skipped.
+  bool Cropping = false;
   /// Number of VTK clipping planes (1 to 8) for Planes and PlanesVTK; 0 otherwise.
   int ClippingPlanes = 0;
   /// Rays stop at opaque geometry already in the depth buffer.
@@ -94,6 +96,7 @@ struct vtkRayMarchFeatureSet
       this->OpacityCorrected,
       this->Jitter,
       this->Clip,
+      this->Cropping,
       this->ClippingPlanes,
       this->OpaqueDepth,
       this->Blend,

@@ -12,6 +12,7 @@
 #include "raymarch_glsl_blend_isosurface_vtk.h"
 #include "raymarch_glsl_classify_grayscale.h"
 #include "raymarch_glsl_classify_table.h"
+#include "raymarch_glsl_clip_cropping.h"
 #include "raymarch_glsl_clip_none.h"
 #include "raymarch_glsl_clip_planes.h"
 #include "raymarch_glsl_clip_planes_vtk.h"
@@ -197,7 +198,9 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   ok &= ReplaceHook(fs, "Clip", clip);
   ok &= ReplaceHook(fs,
     "ClipSample",
-    features.Clip == Clip::Wedge ? raymarch_glsl_clip_wedge : raymarch_glsl_clip_sample_none);
+    features.Clip == Clip::Wedge ? raymarch_glsl_clip_wedge
+      : features.Cropping        ? raymarch_glsl_clip_cropping
+                                 : raymarch_glsl_clip_sample_none);
   ok &= ReplaceHook(
     fs, "Depth", features.OpaqueDepth ? raymarch_glsl_depth_opaque : raymarch_glsl_depth_none);
   ok &= ReplaceHook(fs, "Shading", shading);

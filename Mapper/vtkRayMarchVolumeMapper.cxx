@@ -15,6 +15,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkMath.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -348,6 +349,12 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro(<< selection.Error);
     return;
   }
+  if (selection.Features.Cropping && !image->GetDirectionMatrix()->IsIdentity())
+  {
+    vtkErrorMacro("cropping an image with a direction matrix is not supported: its cropping "
+                  "planes are along the data's axes");
+    return;
+  }
   this->WarnAboutIsoValues(selection, gpu.Volume.GetScalarRange());
   const vtkRayMarchFeatureSet& features = selection.Features;
   vtkShaderProgram* program = this->ReadyProgram(window, features);
@@ -379,6 +386,10 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Uniforms, grouped by owner: the mapper's (rays, samples, planes, iso values), the
   // lighting's, then each resource binds its own texture.
   this->SetMapperUniforms(program, rays, selection, gpu.Volume.GetScalarRange(), cap, property);
+  if (features.Cropping)
+  {
+    this->SetCroppingUniforms(program, image);
+  }
   if (features.CoverageSamples > 0)
   {
     SetCoverageUniforms(program, features.CoverageSamples, originX, originY, width, height);
@@ -811,6 +822,37 @@ void vtkRayMarchVolumeMapper::SetClippingUniforms(vtkShaderProgram* program,
   program->SetUniformMatrix4x4("in_vtkClipTCToWC", const_cast<float*>(toWorld.data()));
   program->SetUniformMatrix4x4("in_vtkClipWCToTC", const_cast<float*>(toTC.data()));
   program->SetUniformMatrix3x3("in_tcToWCLinear", const_cast<float*>(linear.data()));
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::SetCroppingUniforms(vtkShaderProgram* program, vtkImageData* image)
+{
+  // VTK 9.1 (SetCroppingRegions): the planes, in the input's coordinates, clamped to the
+  // points' bounds, then as fractions f of those bounds per axis. VTK takes f itself as the
+  // texture coordinate (its unadjusted dataset -> texture matrix), which moves a plane
+  // towards the middle of the texture by up to half a voxel; the exact coordinate of the
+  // plane is (0.5 + f (N - 1)) / N, points lying at texel centres.
+  int dims[3];
+  image->GetDimensions(dims);
+  const double* origin = image->GetOrigin();
+  const double* spacing = image->GetSpacing();
+  const double* planes = this->CroppingRegionPlanes;
+  float low[3], high[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const double length = spacing[a] * (dims[a] - 1);
+    float* out[2] = { &low[a], &high[a] };
+    for (int side = 0; side < 2; ++side)
+    {
+      double f = length != 0.0 ? (planes[2 * a + side] - origin[a]) / length : 0.5;
+      f = std::min(std::max(f, 0.0), 1.0);
+      const double tc = this->VTKCompatible ? f : (0.5 + f * (dims[a] - 1)) / dims[a];
+      *out[side] = static_cast<float>(tc);
+    }
+  }
+  program->SetUniform3f("in_cropLowTC", low);
+  program->SetUniform3f("in_cropHighTC", high);
+  program->SetUniformi("in_cropFlags", this->CroppingRegionFlags);
 }
 
 //------------------------------------------------------------------------------

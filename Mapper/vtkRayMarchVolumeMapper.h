@@ -403,6 +403,7 @@ private:
     const double range[2],
     double cap,
     vtkVolumeProperty* property);
+  void SetCroppingUniforms(vtkShaderProgram* program, vtkImageData* image);
   static void SetClippingUniforms(vtkShaderProgram* program,
     const vtkRayMarchRaySetup& rays,
     const vtkRayMarchFeatureSet& features);

@@ -23,6 +23,8 @@ target_link_libraries(TestParity PRIVATE RayMarch::Mapper RayMarch::Reference
 vtk_module_autoinit(TARGETS TestParity MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 foreach (scene IN ITEMS phantom trunk-ct inside parallel transformed opaque-actor msaa-outline msaa-plane clip-shaded-intensity
     mip minip average additive mip-inside-clip gradient-opacity gradient-opacity-shaded
+    crop-subvolume crop-fence crop-inverted-fence crop-cross crop-inverted-cross crop-arbitrary
+    crop-opaque-actor
     transfer-function-nearest shaded-composite isosurface isosurface-multi clip-1 clip-2 clip-6)
   add_test(NAME Parity.${scene} COMMAND TestParity ${scene})
   set_tests_properties(Parity.${scene} PROPERTIES

@@ -16,7 +16,7 @@
 //               (composite_corrected, composite_first_order; empty with pre-integration).
 //   Jitter      float rayStartOffset(): the first sample's offset in steps, in (0, 1].
 //   Clip        void clipRayInterval(inout tEnter, inout tExit, inout tStop).
-//   ClipSample  bool sampleIsClipped(vec3 posTC): per-sample removal (the wedge).
+//   ClipSample  bool sampleIsClipped(vec3 posTC): per-sample removal (the wedge, cropping).
 //   Depth       float opaqueGeometryDistance(vec2 ndcXY); depth_opaque.glsl also defines
 //               RAYMARCH_OPAQUE_DEPTH and float opaqueDepthAtFragment().
 //   Shading     void initShading() and vec3 shadeSample(vec3 rgb, vec3 posTC); with shading

@@ -231,3 +231,19 @@ TEST(FeatureSelector, GradientOpacityOnlyWhereItChangesSomething)
   scene.Mapper->SetBlendModeToMaximumIntensity();
   EXPECT_NE(scene.Select(false).Error.find("gradient opacity"), std::string::npos);
 }
+
+TEST(FeatureSelector, CroppingOnlyWhereItRemovesARegion)
+{
+  Scene scene;
+  scene.Mapper->CroppingOn();
+  scene.Mapper->SetCroppingRegionFlags(0x7ffffff); // every region kept: nothing to test
+  EXPECT_FALSE(scene.Select().Features.Cropping);
+  scene.Mapper->SetCroppingRegionFlagsToSubVolume();
+  EXPECT_TRUE(scene.Select().Features.Cropping);
+  scene.Mapper->CroppingOff();
+  EXPECT_FALSE(scene.Select().Features.Cropping);
+  scene.Mapper->CroppingOn();
+  scene.Mapper->SetClipMode(vtkRayMarchVolumeMapper::CLIP_WEDGE);
+  scene.Planes = 2;
+  EXPECT_NE(scene.Select(false).Error.find("cropping"), std::string::npos);
+}

@@ -58,6 +58,11 @@ struct Scene
   int BlendMode = vtkVolumeMapper::COMPOSITE_BLEND;
   // vtkVolumeMapper's AverageIPScalarRange (AVERAGE_INTENSITY_BLEND), VTK's default.
   double AverageRange[2] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MAX };
+  // vtkVolumeMapper's cropping: planes at CroppingFraction and 1 - CroppingFraction of each
+  // axis of the points' bounds.
+  bool Cropping = false;
+  int CroppingFlags = VTK_CROP_SUBVOLUME;
+  double CroppingFraction = 0.25;
   std::vector<vtkSmartPointer<vtkPlane>> Planes;
   // The render window's default multisampling (VTK's default window) instead of none.
   bool MultiSampled = false;
@@ -368,6 +373,50 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     }
     return true;
   }
+  if (name.rfind("crop-", 0) == 0)
+  {
+    // vtkVolumeMapper's cropping: planes at a quarter and three quarters of each axis (the
+    // phantom's points span 0 .. 63) unless said otherwise, and the region flags of each kind.
+    scene = PhantomScene();
+    const std::map<std::string, int> flags = { { "crop-subvolume", VTK_CROP_SUBVOLUME },
+      { "crop-fence", VTK_CROP_FENCE },
+      { "crop-inverted-fence", VTK_CROP_INVERTED_FENCE },
+      { "crop-cross", VTK_CROP_CROSS },
+      { "crop-inverted-cross", VTK_CROP_INVERTED_CROSS },
+      { "crop-arbitrary", 0x5a3c96f },
+      { "crop-opaque-actor", VTK_CROP_INVERTED_CROSS } };
+    const auto it = flags.find(name);
+    if (it == flags.end())
+    {
+      return false;
+    }
+    scene.Cropping = true;
+    scene.CroppingFlags = it->second;
+    // The inverted fence keeps the eight corner columns: planes near the middle, so that
+    // they hold the body.
+    scene.CroppingFraction = name == "crop-inverted-fence" ? 0.45 : 0.25;
+    if (name == "crop-opaque-actor")
+    {
+      scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
+      {
+        vtkNew<vtkSphereSource> sphere;
+        sphere->SetCenter(31.5, 31.5, 31.5);
+        sphere->SetRadius(12);
+        sphere->SetThetaResolution(48);
+        sphere->SetPhiResolution(48);
+        vtkNew<vtkPolyDataMapper> sphereMapper;
+        sphereMapper->SetInputConnection(sphere->GetOutputPort());
+        vtkNew<vtkActor> ball;
+        ball->SetMapper(sphereMapper);
+        ball->GetProperty()->SetColor(0.2, 0.4, 1.0);
+        ren->AddActor(ball);
+        ren->GetActiveCamera()->Azimuth(30);
+        ren->GetActiveCamera()->Elevation(20);
+        ren->ResetCameraClippingRange();
+      };
+    }
+    return true;
+  }
   if (name == "clip-shaded-intensity")
   {
     // vtkVolumeProperty::UseClippedVoxelIntensity: the gradient's taps on the removed side of
@@ -417,6 +466,13 @@ const char* const SceneNames[] = { "phantom",
   "transformed",
   "opaque-actor",
   "clip-shaded-intensity",
+  "crop-subvolume",
+  "crop-fence",
+  "crop-inverted-fence",
+  "crop-cross",
+  "crop-inverted-cross",
+  "crop-arbitrary",
+  "crop-opaque-actor",
   "gradient-opacity",
   "gradient-opacity-shaded",
   "mip",
@@ -484,6 +540,21 @@ int main(int argc, char* argv[])
   {
     mapper->SetBlendMode(scene.BlendMode);
     mapper->SetAverageIPScalarRange(scene.AverageRange);
+    if (scene.Cropping)
+    {
+      double bounds[6];
+      scene.Image->GetBounds(bounds);
+      double planes[6];
+      for (int a = 0; a < 3; ++a)
+      {
+        const double f = scene.CroppingFraction, length = bounds[2 * a + 1] - bounds[2 * a];
+        planes[2 * a] = bounds[2 * a] + f * length;
+        planes[2 * a + 1] = bounds[2 * a] + (1.0 - f) * length;
+      }
+      mapper->CroppingOn();
+      mapper->SetCroppingRegionPlanes(planes);
+      mapper->SetCroppingRegionFlags(scene.CroppingFlags);
+    }
     for (const auto& plane : scene.Planes)
     {
       mapper->AddClippingPlane(plane);

@@ -241,6 +241,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.Jitter = !f.Jitter; },
     [](vtkRayMarchFeatureSet& f) { f.ClippingPlanes = 3; },
     [](vtkRayMarchFeatureSet& f) { f.Clip = vtkRayMarchFeatureSet::ClipKind::Wedge; },
+    [](vtkRayMarchFeatureSet& f) { f.Cropping = !f.Cropping; },
     [](vtkRayMarchFeatureSet& f) { f.OpaqueDepth = !f.OpaqueDepth; },
     [](vtkRayMarchFeatureSet& f) { f.Blend = Blend::IsoSurfaceLab; },
     [](vtkRayMarchFeatureSet& f) { f.IsoValues = 2; },
