@@ -16,6 +16,7 @@
 #include <vtkImageData.h>
 #include <vtkPlane.h>
 #include <vtkSmartPointer.h>
+#include <vtkVolumeMapper.h>
 #include <vtkVolumeProperty.h>
 
 #include <limits>
@@ -93,8 +94,19 @@ struct Options
   double Diffuse = 0.7;
   double Specular = 0.2;
   double SpecularPower = 10.0;
-  std::string Blend = "composite";
+  std::string Blend = "composite"; // composite|isosurface|maximum|minimum|average|additive
   std::vector<IsoValue> IsoValues;
+  bool AverageRangeGiven = false;        // else VTK's default AverageIPScalarRange (all doubles)
+  double AverageRange[2] = { 0.0, 0.0 }; // scalar units (AverageIPScalarRange)
+  // vtkVolumeProperty::SetGradientOpacity: (G, A) pairs, G in VTK's gradient-magnitude units
+  // (scalar units per mean spacing, |grad s| s_mean; VTK's table covers 0..(max - min) / 4).
+  std::vector<double> GradientOpacity;
+
+  // Cropping (vtkVolumeMapper): planes in fractions of the volume's bounds, x0 x1 y0 y1 z0 z1.
+  bool Cropping = false;
+  double CroppingPlanes[6] = { 1.0 / 3, 2.0 / 3, 1.0 / 3, 2.0 / 3, 1.0 / 3, 2.0 / 3 };
+  int CroppingFlags = VTK_CROP_SUBVOLUME; // vtkVolumeMapper's default
+  bool CroppingDetailsGiven = false;      // cropping-planes or cropping-flags
 
   // Clipping.
   std::vector<Plane> Planes;
@@ -193,6 +205,7 @@ struct Scene
   double SampleDistance = 0.5;
   vtkSmartPointer<vtkVolumeProperty> Property;
   std::vector<vtkSmartPointer<vtkPlane>> Planes;
+  double CroppingPlanes[6] = { 0, 0, 0, 0, 0, 0 }; // data coordinates (CroppingRegionPlanes)
 };
 
 /// The volume, the sample distance, the property and the planes; throws RuntimeError (or

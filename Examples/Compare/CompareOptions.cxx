@@ -57,13 +57,25 @@ void PrintUsage(std::ostream& os)
         "  --scalar-opacity-unit-distance D  (> 0, default 1)\n"
         "  --shade on|off                 shading (default off); --ambient A, --diffuse D,\n"
         "                                 --specular S (>= 0), --specular-power P (0..128)\n"
-        "  --blend composite|isosurface   blend mode (default composite)\n"
+        "  --blend composite|isosurface|maximum|minimum|average|additive   blend mode\n"
+        "                                 (default composite)\n"
         "  --iso V                        an iso value in scalar units (repeatable)\n"
         "  --iso-normalized F             an iso value as a fraction of the scalar range\n"
+        "  --average-range 'LO HI'        AverageIPScalarRange of blend average, scalar\n"
+        "                                 units (default VTK's: every value)\n"
+        "  --gradient-opacity 'G0 A0 G1 A1 ...'  the property's gradient-opacity function:\n"
+        "                                 G in VTK's gradient-magnitude units (scalar units\n"
+        "                                 per mean spacing; VTK's table covers 0 to\n"
+        "                                 (max - min) / 4), A the opacity factor 0..1\n"
         "  --clip 'OX OY OZ NX NY NZ'     a clipping plane in world units, keeping the side\n"
         "                                 the normal points to (repeatable, at most 8; 'none'\n"
         "                                 clears the list)\n"
         "  --clip-relative 'FX FY FZ NX NY NZ'  the same, origin in fractions of the bounds\n"
+        "  --cropping on|off              vtkVolumeMapper's Cropping (default off)\n"
+        "  --cropping-planes 'X0 X1 Y0 Y1 Z0 Z1'  CroppingRegionPlanes in fractions of the\n"
+        "                                 bounds (default 1/3 2/3 on each axis)\n"
+        "  --cropping-flags subvolume|fence|inverted-fence|cross|inverted-cross|0xHEX\n"
+        "                                 CroppingRegionFlags (default subvolume)\n"
         "  --vtk-compatible on|off  ours renders as VTK 9.1 where the two differ (8-bit scale, "
         "faint\n"
         "                       opacities, first sample, plane placement; default on)\n"
@@ -418,6 +430,14 @@ void CompleteScene(Options& options)
   if (options.Blend != "isosurface" && !options.IsoValues.empty())
   {
     throw UsageError("iso values need blend = isosurface");
+  }
+  if (options.AverageRangeGiven && options.Blend != "average")
+  {
+    throw UsageError("average-range needs blend = average");
+  }
+  if (options.CroppingDetailsGiven && !options.Cropping)
+  {
+    throw UsageError("cropping-planes and cropping-flags need cropping = on");
   }
   if (options.Classification == "lookup-table" && options.TransferFunction != "tissue")
   {

@@ -80,6 +80,21 @@ std::string SettingsText(const Options& o, const Scene& scene, const Comparison&
   }
   settings << ", " << o.Interpolation << ", tf " << o.TransferFunction << ", shade "
            << OnOff(o.Shade) << ", blend " << o.Blend;
+  if (o.AverageRangeGiven)
+  {
+    settings << " (range " << o.AverageRange[0] << " " << o.AverageRange[1] << ")";
+  }
+  if (!o.GradientOpacity.empty())
+  {
+    settings << ", gradient opacity (" << o.GradientOpacity.size() / 2 << " points)";
+  }
+  if (o.Cropping)
+  {
+    settings << ", cropping 0x" << std::hex << o.CroppingFlags << std::dec << " at "
+             << scene.CroppingPlanes[0] << " " << scene.CroppingPlanes[1] << " "
+             << scene.CroppingPlanes[2] << " " << scene.CroppingPlanes[3] << " "
+             << scene.CroppingPlanes[4] << " " << scene.CroppingPlanes[5];
+  }
   if (!scene.Planes.empty())
   {
     settings << ", " << scene.Planes.size() << " clipping plane(s)";

@@ -104,6 +104,20 @@ void SetUpTheirs(const Options& o, const Scene& scene, vtkGPUVolumeRayCastMapper
   theirs->SetUseJittering(o.Jitter ? 1 : 0);
 }
 
+/** vtkVolumeMapper's blend mode of a `blend` key's value. */
+int BlendMode(const std::string& blend)
+{
+  static const std::map<std::string, int> modes = {
+    { "composite", vtkVolumeMapper::COMPOSITE_BLEND },
+    { "isosurface", vtkVolumeMapper::ISOSURFACE_BLEND },
+    { "maximum", vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND },
+    { "minimum", vtkVolumeMapper::MINIMUM_INTENSITY_BLEND },
+    { "average", vtkVolumeMapper::AVERAGE_INTENSITY_BLEND },
+    { "additive", vtkVolumeMapper::ADDITIVE_BLEND },
+  };
+  return modes.at(blend);
+}
+
 std::string CameraText(vtkCamera* camera)
 {
   std::ostringstream os;
@@ -171,8 +185,17 @@ Comparison Compare(const Options& o, const Scene& scene)
   for (vtkVolumeMapper* mapper :
     { static_cast<vtkVolumeMapper*>(ours), static_cast<vtkVolumeMapper*>(theirs) })
   {
-    mapper->SetBlendMode(o.Blend == "isosurface" ? vtkVolumeMapper::ISOSURFACE_BLEND
-                                                 : vtkVolumeMapper::COMPOSITE_BLEND);
+    mapper->SetBlendMode(BlendMode(o.Blend));
+    if (o.AverageRangeGiven)
+    {
+      mapper->SetAverageIPScalarRange(o.AverageRange[0], o.AverageRange[1]);
+    }
+    if (o.Cropping)
+    {
+      mapper->CroppingOn();
+      mapper->SetCroppingRegionPlanes(scene.CroppingPlanes);
+      mapper->SetCroppingRegionFlags(o.CroppingFlags);
+    }
     for (const auto& plane : scene.Planes)
     {
       mapper->AddClippingPlane(plane);

@@ -201,6 +201,15 @@ vtkSmartPointer<vtkVolumeProperty> MakeProperty(const Options& o, const double r
   property->SetDiffuse(o.Diffuse);
   property->SetSpecular(o.Specular);
   property->SetSpecularPower(o.SpecularPower);
+  if (!o.GradientOpacity.empty())
+  {
+    vtkNew<vtkPiecewiseFunction> gradientOpacity;
+    for (size_t i = 0; i + 1 < o.GradientOpacity.size(); i += 2)
+    {
+      gradientOpacity->AddPoint(o.GradientOpacity[i], o.GradientOpacity[i + 1]);
+    }
+    property->SetGradientOpacity(gradientOpacity);
+  }
   for (size_t i = 0; i < o.IsoValues.size(); ++i)
   {
     const IsoValue& iso = o.IsoValues[i];
@@ -244,6 +253,13 @@ Scene MakeScene(const Options& o)
     plane->SetOrigin(origin);
     plane->SetNormal(p.Normal[0], p.Normal[1], p.Normal[2]);
     scene.Planes.push_back(plane);
+  }
+  // Cropping planes in data coordinates: the fractions of the bounds on each axis.
+  for (int i = 0; i < 6; ++i)
+  {
+    const int axis = i / 2;
+    scene.CroppingPlanes[i] =
+      bounds[2 * axis] + o.CroppingPlanes[i] * (bounds[2 * axis + 1] - bounds[2 * axis]);
   }
   return scene;
 }

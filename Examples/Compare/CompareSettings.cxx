@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 namespace raymarchCompare
@@ -82,6 +83,61 @@ std::vector<double> Numbers(const std::string& key, const std::string& value, si
       " numbers (separated by commas or blanks), not " + std::to_string(out.size()));
   }
   return out;
+}
+
+/** "G0 A0 G1 A1 ...": at least one pair, G increasing (>= 0), A in [0, 1]. */
+std::vector<double> GradientOpacityPairs(const std::string& key, const std::string& value)
+{
+  std::string text = value;
+  std::replace(text.begin(), text.end(), ',', ' ');
+  std::istringstream in(text);
+  size_t count = 0;
+  for (std::string word; in >> word;)
+  {
+    ++count;
+  }
+  if (count == 0 || count % 2 != 0)
+  {
+    throw UsageError(key + ": '" + value + "' must be pairs 'G0 A0 G1 A1 ...' (G: gradient " +
+      "magnitude, A: opacity factor 0..1)");
+  }
+  const std::vector<double> pairs = Numbers(key, value, count);
+  for (size_t i = 0; i < pairs.size(); i += 2)
+  {
+    if (pairs[i] < 0.0 || (i > 0 && !(pairs[i] > pairs[i - 2])) || pairs[i + 1] < 0.0 ||
+      pairs[i + 1] > 1.0)
+    {
+      throw UsageError(key + ": '" + value +
+        "': each G must be >= 0 and larger than the one before, each A in 0..1");
+    }
+  }
+  return pairs;
+}
+
+/** A cropping preset's name (vtkVolumeMapper's VTK_CROP_*) or 0xHEX, any of the 27 bits. */
+int CroppingFlags(const std::string& key, const std::string& value)
+{
+  static const std::map<std::string, int> presets = { { "subvolume", VTK_CROP_SUBVOLUME },
+    { "fence", VTK_CROP_FENCE },
+    { "inverted-fence", VTK_CROP_INVERTED_FENCE },
+    { "cross", VTK_CROP_CROSS },
+    { "inverted-cross", VTK_CROP_INVERTED_CROSS } };
+  const auto preset = presets.find(Lower(value));
+  if (preset != presets.end())
+  {
+    return preset->second;
+  }
+  const std::string hex = Lower(value);
+  char* end = nullptr;
+  const long long flags =
+    hex.rfind("0x", 0) == 0 && hex.size() > 2 ? std::strtoll(hex.c_str() + 2, &end, 16) : -1;
+  if (!end || *end != '\0' || flags < 0 || flags > 0x7ffffff)
+  {
+    throw UsageError(key + ": '" + value +
+      "' must be subvolume, fence, inverted-fence, cross, inverted-cross or 0xHEX (27 bits, " +
+      "bit i + 3 j + 9 k keeps region (i, j, k))");
+  }
+  return static_cast<int>(flags);
 }
 
 bool Boolean(const std::string& key, const std::string& value)
@@ -237,9 +293,26 @@ void AddClassificationKeys(KeyTable& t)
   t["specular-power"] = { KeyKind::Value,
     [](Options& o, const std::string& k, const std::string& v)
     { o.SpecularPower = NumberIn(k, v, 0.0, 128.0); } };
-  t["blend"] = { KeyKind::Value, [](Options& o, const std::string& k, const std::string& v) {
-                  o.Blend = CheckChoice(k, v, { "composite", "isosurface" });
-                } };
+  t["blend"] = { KeyKind::Value,
+    [](Options& o, const std::string& k, const std::string& v)
+    {
+      o.Blend = CheckChoice(
+        k, v, { "composite", "isosurface", "maximum", "minimum", "average", "additive" });
+    } };
+  t["average-range"] = { KeyKind::Value,
+    [](Options& o, const std::string& k, const std::string& v)
+    {
+      const auto r = Numbers(k, v, 2);
+      if (!(r[0] <= r[1]))
+      {
+        throw UsageError(k + ": '" + v + "' must be LO HI with LO <= HI (scalar units)");
+      }
+      std::copy(r.begin(), r.end(), o.AverageRange);
+      o.AverageRangeGiven = true;
+    } };
+  t["gradient-opacity"] = { KeyKind::Value,
+    [](Options& o, const std::string& k, const std::string& v)
+    { o.GradientOpacity = GradientOpacityPairs(k, v); } };
   const Setter iso = [](Options& o, const std::string& k, const std::string& v) {
     o.IsoValues.push_back({ Number(k, v), k == "iso-normalized" });
   };
@@ -270,6 +343,29 @@ void AddClippingKeys(KeyTable& t)
   };
   t["clip"] = { KeyKind::Repeatable, clip };
   t["clip-relative"] = { KeyKind::Repeatable, clip };
+  t["cropping"] = { KeyKind::Boolean,
+    [](Options& o, const std::string& k, const std::string& v) { o.Cropping = Boolean(k, v); } };
+  t["cropping-planes"] = { KeyKind::Value,
+    [](Options& o, const std::string& k, const std::string& v)
+    {
+      const auto f = Numbers(k, v, 6);
+      for (int a = 0; a < 3; ++a)
+      {
+        if (!(f[2 * a] <= f[2 * a + 1]))
+        {
+          throw UsageError(k + ": '" + v + "' must be 'X0 X1 Y0 Y1 Z0 Z1' with each low <= " +
+            "its high (fractions of the bounds)");
+        }
+      }
+      std::copy(f.begin(), f.end(), o.CroppingPlanes);
+      o.CroppingDetailsGiven = true;
+    } };
+  t["cropping-flags"] = { KeyKind::Value,
+    [](Options& o, const std::string& k, const std::string& v)
+    {
+      o.CroppingFlags = CroppingFlags(k, v);
+      o.CroppingDetailsGiven = true;
+    } };
   t["vtk-compatible"] = { KeyKind::Boolean,
     [](Options& o, const std::string& k, const std::string& v)
     {
