@@ -19,7 +19,8 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   int clippingPlaneCount,
   const double scalarRange[2],
   vtkRayMarchFeatureSelection& selection,
-  int frameSamples)
+  int frameSamples,
+  int lightComplexity)
 {
   selection = vtkRayMarchFeatureSelection();
   selection.Features.CoverageSamples = frameSamples > 1 ? std::min(frameSamples, 32) : 0;
@@ -85,7 +86,11 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   }
   if (blendMode == vtkVolumeMapper::ISOSURFACE_BLEND)
   {
-    return SelectIsoSurface(mapper, property, scalarRange, selection);
+    const bool ok = SelectIsoSurface(mapper, property, scalarRange, selection);
+    // VTK's lights for VTK's model; the lab's isosurface has its own headlight.
+    const bool vtkModel = features.Shading && features.Blend == Blend::IsoSurfaceVTK;
+    features.LightComplexity = vtkModel ? lightComplexity : 0;
+    return ok;
   }
   if (projection != Blend::Composite)
   {
@@ -96,6 +101,7 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
     return true;
   }
   features.Shading = property->GetShade(0) != 0;
+  features.LightComplexity = features.Shading ? lightComplexity : 0;
   features.GradientOpacity = gradientOpacity;
   features.PreIntegrated = mapper->GetPreIntegration() && !features.Shading &&
     !features.GradientOpacity && features.OpacityCorrected;

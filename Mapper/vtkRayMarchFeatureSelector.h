@@ -39,8 +39,9 @@ public:
   /**
    * The features of a frame: `mapper`'s settings, component 0 of `property`, whether other
    * props may have drawn opaque geometry, the number of clipping planes, the data's scalar
-   * range and the samples per pixel of the frame drawn into (0 or 1: not multisampled). Returns
-   * false (and sets selection.Error) for a scene that cannot be drawn.
+   * range, the samples per pixel of the frame drawn into (0 or 1: not multisampled) and the
+   * renderer's light complexity as VTK 9.1 counts it (vtkRayMarchLighting::Complexity).
+   * Returns false (and sets selection.Error) for a scene that cannot be drawn.
    */
   static bool Select(vtkRayMarchVolumeMapper* mapper,
     vtkVolumeProperty* property,
@@ -48,7 +49,8 @@ public:
     int clippingPlaneCount,
     const double scalarRange[2],
     vtkRayMarchFeatureSelection& selection,
-    int frameSamples = 0);
+    int frameSamples = 0,
+    int lightComplexity = 1);
 
   /**
    * Whether anything else in the renderer may have drawn opaque geometry before the volume:

@@ -68,6 +68,9 @@ struct vtkRayMarchFeatureSet
   int IsoValues = 0;
   /// Gradient shading (the property's Shade, or the lab's isosurface).
   bool Shading = false;
+  /// VTK's LightComplexity when shading with VTK's model: 1 its headlight (one light, a
+  /// headlight of intensity 1), 2 directional lights, 3 positional lights; 0 unshaded.
+  int LightComplexity = 0;
   /// Each sample's opacity times the property's gradient-opacity function of the gradient
   /// magnitude (composite blend; only when the function is not 1 everywhere).
   bool GradientOpacity = false;
@@ -102,6 +105,7 @@ struct vtkRayMarchFeatureSet
       this->Blend,
       this->IsoValues,
       this->Shading,
+      this->LightComplexity,
       this->GradientOpacity,
       this->RefinementSteps,
       this->IsoSurfaceDepth,

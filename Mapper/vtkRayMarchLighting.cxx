@@ -3,15 +3,21 @@
 #include "vtkRayMarchColumnMajor.h"
 #include "vtkRayMarchRaySetup.h"
 
+#include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
+#include "vtkMath.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
+#include "vtkTransform.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 //------------------------------------------------------------------------------
 void vtkRayMarchLighting::SetUniforms(vtkShaderProgram* program,
@@ -83,4 +89,121 @@ void vtkRayMarchLighting::SetGradientUniforms(vtkShaderProgram* program,
     }
     program->SetUniform3f("in_gradientMagnitudeScale", scale);
   }
+}
+
+//------------------------------------------------------------------------------
+int vtkRayMarchLighting::Complexity(vtkRenderer* ren, int& count)
+{
+  int complexity = 0;
+  count = 0;
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (light->GetSwitch() > 0)
+    {
+      ++count;
+      complexity = std::max(complexity, 1);
+    }
+    if (complexity == 1 &&
+      (count > 1 || light->GetIntensity() != 1.0 ||
+        light->GetLightType() != VTK_LIGHT_TYPE_HEADLIGHT))
+    {
+      complexity = 2;
+    }
+    if (complexity < 3 && light->GetPositional())
+    {
+      complexity = 3;
+    }
+  }
+  return complexity;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchLighting::SetSceneLightUniforms(vtkShaderProgram* program,
+  vtkRenderer* ren,
+  vtkImageData* image,
+  const vtkRayMarchRaySetup& rays,
+  int complexity)
+{
+  // As vtkOpenGLGPUVolumeRayCastMapper::SetLightingShaderParameters: colours times intensity,
+  // the direction of travel (focal point - position) and the position in eye coordinates.
+  vtkTransform* view = ren->GetActiveCamera()->GetModelViewTransformObject();
+  std::vector<float> ambient, diffuse, specular, direction, position, attenuation, cone, exponent;
+  std::vector<int> positional;
+  vtkLightCollection* lights = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (light->GetSwitch() <= 0 ||
+      static_cast<int>(positional.size()) == vtkRayMarchLighting::MaximumLights)
+    {
+      continue;
+    }
+    const double intensity = light->GetIntensity();
+    for (int c = 0; c < 3; ++c)
+    {
+      ambient.push_back(static_cast<float>(light->GetAmbientColor()[c] * intensity));
+      diffuse.push_back(static_cast<float>(light->GetDiffuseColor()[c] * intensity));
+      specular.push_back(static_cast<float>(light->GetSpecularColor()[c] * intensity));
+    }
+    double travel[3];
+    vtkMath::Subtract(light->GetTransformedFocalPoint(), light->GetTransformedPosition(), travel);
+    vtkMath::Normalize(travel);
+    const double* travelEC = view->TransformNormal(travel);
+    direction.insert(direction.end(), travelEC, travelEC + 3);
+    const double* positionEC = view->TransformPoint(light->GetTransformedPosition());
+    position.insert(position.end(), positionEC, positionEC + 3);
+    const double* a = light->GetAttenuationValues();
+    attenuation.insert(attenuation.end(), a, a + 3);
+    cone.push_back(static_cast<float>(light->GetConeAngle()));
+    exponent.push_back(static_cast<float>(light->GetExponent()));
+    positional.push_back(light->GetPositional());
+  }
+  const int count = static_cast<int>(positional.size());
+  program->SetUniformi("in_lightCount", count);
+  if (count == 0)
+  {
+    return;
+  }
+  auto vec3s = [](const std::vector<float>& v)
+  { return reinterpret_cast<const float(*)[3]>(v.data()); };
+  program->SetUniform3fv("in_lightAmbientColor", count, vec3s(ambient));
+  program->SetUniform3fv("in_lightDiffuseColor", count, vec3s(diffuse));
+  program->SetUniform3fv("in_lightSpecularColor", count, vec3s(specular));
+  program->SetUniform3fv("in_lightDirectionEC", count, vec3s(direction));
+  if (complexity >= 3)
+  {
+    program->SetUniform1iv("in_lightPositional", count, positional.data());
+    program->SetUniform3fv("in_lightPositionEC", count, vec3s(position));
+    program->SetUniform3fv("in_lightAttenuation", count, vec3s(attenuation));
+    program->SetUniform1fv("in_lightConeAngle", count, cone.data());
+    program->SetUniform1fv("in_lightExponent", count, exponent.data());
+  }
+
+  // VTK's texture -> eye matrix (its unadjusted texture matrix), and what it makes of a
+  // gradient: N = M_linear (Delta_a / spacing_a), our texture-axes gradient being
+  // Delta_a (N_a - 1) / (2 spacing_a N_a) per axis (gradient.glsl, h = 1): the columns of
+  // M_linear scaled by N_a / (N_a - 1) (a common factor does not change the direction).
+  vtkMatrix4x4* worldToEye = ren->GetActiveCamera()->GetModelViewTransformMatrix();
+  vtkRayMarchRaySetup::Matrix4 worldToEyeRows{};
+  std::copy(&worldToEye->Element[0][0], &worldToEye->Element[0][0] + 16, worldToEyeRows.begin());
+  const auto tcToEye = vtkRayMarchRaySetup::Multiply(worldToEyeRows, rays.VTKClipTCToWorld);
+  const auto tcToEyeColumns = vtkRayMarchColumnMajor<4>(tcToEye.data());
+  program->SetUniformMatrix4x4("in_vtkTCToEC", const_cast<float*>(tcToEyeColumns.data()));
+  int dims[3];
+  image->GetDimensions(dims);
+  double gradientToEye[9];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double scale = dims[c] > 1 ? static_cast<double>(dims[c]) / (dims[c] - 1) : 1.0;
+      gradientToEye[3 * r + c] = tcToEye[4 * r + c] * scale;
+    }
+  }
+  const auto gradientColumns = vtkRayMarchColumnMajor<3>(gradientToEye);
+  program->SetUniformMatrix3x3("in_gradientToEC", const_cast<float*>(gradientColumns.data()));
 }

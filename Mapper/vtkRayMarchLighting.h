@@ -16,6 +16,28 @@ class vtkVolumeProperty;
 class vtkRayMarchLighting
 {
 public:
+  /// The most lights VTK 9.1's shader takes (its uniform arrays hold 6).
+  static constexpr int MaximumLights = 6;
+
+  /**
+   * VTK 9.1's LightComplexity of `ren`'s lights that are on (vtkOpenGLGPUVolumeRayCastMapper,
+   * PreLoadData): 0 none, 1 one headlight of intensity 1, 2 anything else directional, 3 a
+   * positional light among them. (VTK keeps the largest it has seen on a mapper; this is the
+   * frame's.) `count` receives the number of lights that are on.
+   */
+  static int Complexity(vtkRenderer* ren, int& count);
+
+  /**
+   * The lights of LightComplexity 2 and 3 (shade_vtk_lights.glsl): their colours times
+   * intensity, directions, positions, attenuation and cones in eye coordinates, and VTK's
+   * texture -> eye matrices.
+   */
+  static void SetSceneLightUniforms(vtkShaderProgram* program,
+    vtkRenderer* ren,
+    vtkImageData* image,
+    const vtkRayMarchRaySetup& rays,
+    int complexity);
+
   /**
    * Set in_shading (ambient, diffuse, specular, specular power of component 0), the first
    * light that is on as the headlight (in_lightDiffuse, in_lightSpecular: colour times

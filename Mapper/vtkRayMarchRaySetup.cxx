@@ -94,9 +94,9 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
 
   this->ClippingPlanesTC.clear();
   this->ClippingPlanesWorld.clear();
+  this->ComputeVTKClipMatrices(indexToMC, mcToWorld, tcToWorld, dims, extent);
   if (planes)
   {
-    this->ComputeVTKClipMatrices(indexToMC, mcToWorld, tcToWorld, dims, extent);
     this->ComputeClippingPlanes(planes, tcToWorld);
   }
   return true;

@@ -55,8 +55,9 @@ public:
   std::vector<std::array<double, 4>> ClippingPlanesTC;
   /// The same planes in world coordinates: origin, unit normal, origin, ... (w unused).
   std::vector<std::array<double, 4>> ClippingPlanesWorld;
-  /// For VTK 9.1's clipping: its unadjusted texture -> world map (TC 0 and 1 at the first
-  /// and last points), its inverse, and the true texture -> world linear part (row-major).
+  /// VTK 9.1's unadjusted texture -> world map (TC 0 and 1 at the first and last points),
+  /// as its clipping and lighting use it, its inverse, and the true texture -> world linear
+  /// part (row-major).
   Matrix4 VTKClipTCToWorld{};
   Matrix4 VTKClipWorldToTC{};
   std::array<double, 9> TCToWorldLinear{};
@@ -88,7 +89,7 @@ private:
   void ComputeScreenRect(const Matrix4& tcToNDC);
   /// NearCapNDC, from the corners' depths along the camera's direction of projection.
   void ComputeNearCap(vtkCamera* camera, const Matrix4& tcToWorld, const Matrix4& worldToNDC);
-  /// VTKClipTCToWorld, VTKClipWorldToTC and TCToWorldLinear (only when there are planes).
+  /// VTKClipTCToWorld, VTKClipWorldToTC and TCToWorldLinear.
   void ComputeVTKClipMatrices(const Matrix4& indexToMC,
     const Matrix4& mcToWorld,
     const Matrix4& tcToWorld,

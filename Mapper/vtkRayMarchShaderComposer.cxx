@@ -36,6 +36,7 @@
 #include "raymarch_glsl_refine_none.h"
 #include "raymarch_glsl_shade_lab.h"
 #include "raymarch_glsl_shade_vtk.h"
+#include "raymarch_glsl_shade_vtk_lights.h"
 #include "raymarch_glsl_shading_off.h"
 #include "raymarch_glsl_shading_on.h"
 #include "raymarch_glsl_shading_sample.h"
@@ -125,8 +126,17 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   if (features.Shading)
   {
     shading = std::string(raymarch_glsl_gradient) + raymarch_glsl_shading_on +
-      (features.Blend == Blend::IsoSurfaceLab ? raymarch_glsl_shade_lab : raymarch_glsl_shade_vtk) +
-      raymarch_glsl_shading_sample;
+      (features.Blend == Blend::IsoSurfaceLab ? raymarch_glsl_shade_lab : raymarch_glsl_shade_vtk);
+    if (features.LightComplexity >= 2)
+    {
+      defines += "#define RAYMARCH_SCENE_LIGHTS\n";
+      if (features.LightComplexity >= 3)
+      {
+        defines += "#define RAYMARCH_POSITIONAL_LIGHTS\n";
+      }
+      shading += raymarch_glsl_shade_vtk_lights;
+    }
+    shading += raymarch_glsl_shading_sample;
   }
   else if (features.GradientOpacity)
   {

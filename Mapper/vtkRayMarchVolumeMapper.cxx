@@ -337,6 +337,15 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // The shader variant for this scene, and its program.
+  int lightCount = 0;
+  const int lightComplexity = vtkRayMarchLighting::Complexity(ren, lightCount);
+  if (property->GetShade(0) && lightCount > vtkRayMarchLighting::MaximumLights)
+  {
+    vtkErrorMacro("shading takes at most " << vtkRayMarchLighting::MaximumLights
+                                           << " lights that are on, as VTK 9.1's; the renderer has "
+                                           << lightCount);
+    return;
+  }
   vtkRayMarchFeatureSelection selection;
   if (!vtkRayMarchFeatureSelector::Select(this,
         property,
@@ -344,7 +353,8 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         static_cast<int>(rays.ClippingPlanesTC.size()),
         gpu.Volume.GetScalarRange(),
         selection,
-        FrameSamples()))
+        FrameSamples(),
+        lightComplexity))
   {
     vtkErrorMacro(<< selection.Error);
     return;
@@ -397,6 +407,10 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (features.Shading)
   {
     vtkRayMarchLighting::SetUniforms(program, ren, property, rays);
+  }
+  if (features.LightComplexity >= 2)
+  {
+    vtkRayMarchLighting::SetSceneLightUniforms(program, ren, image, rays, features.LightComplexity);
   }
   if (features.Shading || features.GradientOpacity)
   {

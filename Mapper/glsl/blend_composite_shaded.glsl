@@ -10,7 +10,7 @@ bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec
 #ifdef RAYMARCH_GRADIENT_OPACITY
     src.a *= gradientOpacity(gradient);
 #endif
-    src.rgb = shade(src.rgb, surfaceNormal(in_textureAxesToMC * gradient));
+    src.rgb = shadeWithGradient(src.rgb, gradient, posTC);
   }
   composite(color, src);
   return true;

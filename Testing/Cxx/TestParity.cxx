@@ -24,6 +24,8 @@
 #include "vtkDataArray.h"
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkOutlineSource.h"
@@ -417,6 +419,62 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     }
     return true;
   }
+  if (name.rfind("lights-", 0) == 0)
+  {
+    // The renderer's lights instead of its headlight (VTK's LightComplexity 2 and 3), on the
+    // shaded phantom: a scene light, a camera light, two lights, a positional spot light.
+    scene = PhantomScene();
+    scene.Property->ShadeOn();
+    scene.Property->SetAmbient(0.2);
+    scene.Property->SetDiffuse(0.7);
+    scene.Property->SetSpecular(0.3);
+    scene.Property->SetSpecularPower(12);
+    const std::string kind = name.substr(7);
+    if (kind != "scene" && kind != "camera" && kind != "two" && kind != "positional")
+    {
+      return false;
+    }
+    scene.Arrange = [kind](vtkRenderer* ren, vtkVolume*)
+    {
+      ren->GetActiveCamera()->Azimuth(30);
+      ren->GetActiveCamera()->Elevation(20);
+      ren->ResetCameraClippingRange();
+      vtkNew<vtkLight> light;
+      if (kind == "camera")
+      {
+        light->SetLightTypeToCameraLight();
+        light->SetPosition(1, 1, 1);
+        light->SetFocalPoint(0, 0, 0);
+      }
+      else
+      {
+        light->SetLightTypeToSceneLight();
+        light->SetPosition(120, 90, 140);
+        light->SetFocalPoint(31.5, 31.5, 31.5);
+      }
+      light->SetColor(1.0, 0.95, 0.85);
+      light->SetAmbientColor(0.3, 0.3, 0.3);
+      light->SetIntensity(0.9);
+      if (kind == "positional")
+      {
+        light->PositionalOn();
+        light->SetConeAngle(25);
+        light->SetExponent(2);
+        light->SetAttenuationValues(1.0, 0.002, 0.0);
+      }
+      ren->AddLight(light);
+      if (kind == "two")
+      {
+        vtkNew<vtkLight> second;
+        second->SetLightTypeToSceneLight();
+        second->SetPosition(-80, 20, -60);
+        second->SetFocalPoint(31.5, 31.5, 31.5);
+        second->SetColor(0.4, 0.5, 1.0);
+        ren->AddLight(second);
+      }
+    };
+    return true;
+  }
   if (name == "clip-shaded-intensity")
   {
     // vtkVolumeProperty::UseClippedVoxelIntensity: the gradient's taps on the removed side of
@@ -466,6 +524,10 @@ const char* const SceneNames[] = { "phantom",
   "transformed",
   "opaque-actor",
   "clip-shaded-intensity",
+  "lights-scene",
+  "lights-camera",
+  "lights-two",
+  "lights-positional",
   "crop-subvolume",
   "crop-fence",
   "crop-inverted-fence",
@@ -587,6 +649,34 @@ int main(int argc, char* argv[])
               << " but the shader " << (clippedIntensity ? "reads" : "does not read")
               << " the clipped intensity\n";
     return 1;
+  }
+  if (name.rfind("lights-", 0) == 0)
+  {
+    // The lights must change the image (only the headlight was once modelled: 31.8 dB).
+    vtkNew<vtkLightCollection> lights;
+    vtkCollectionSimpleIterator it;
+    ren->GetLights()->InitTraversal(it);
+    while (vtkLight* light = ren->GetLights()->GetNextLight(it))
+    {
+      lights->AddItem(light);
+    }
+    ren->RemoveAllLights(); // the renderer makes its default headlight again
+    auto headlight = raymarch_test::Capture(window);
+    ren->RemoveAllLights();
+    lights->InitTraversal(it);
+    while (vtkLight* light = lights->GetNextLight(it))
+    {
+      ren->AddLight(light);
+    }
+    const auto change = vtkRayMarchImageMetrics::Compare(headlight, imageOurs);
+    std::cout << "parity " << name << " (ours with the default headlight, for comparison): "
+              << vtkRayMarchImageMetrics::Format(change) << "\n";
+    if (change.PSNR > 40.0)
+    {
+      std::cerr << "FAILED: the scene's lights change our image too little (PSNR " << change.PSNR
+                << " dB against the headlight's)\n";
+      return 1;
+    }
   }
   if (scene.Property->HasGradientOpacity(0))
   {

@@ -246,6 +246,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.Blend = Blend::IsoSurfaceLab; },
     [](vtkRayMarchFeatureSet& f) { f.IsoValues = 2; },
     [](vtkRayMarchFeatureSet& f) { f.Shading = !f.Shading; },
+    [](vtkRayMarchFeatureSet& f) { f.LightComplexity = 3; },
     [](vtkRayMarchFeatureSet& f) { f.GradientOpacity = !f.GradientOpacity; },
     [](vtkRayMarchFeatureSet& f) { f.RefinementSteps = 4; },
     [](vtkRayMarchFeatureSet& f) { f.IsoSurfaceDepth = !f.IsoSurfaceDepth; },
