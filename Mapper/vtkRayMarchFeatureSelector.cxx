@@ -23,6 +23,12 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   int lightComplexity)
 {
   selection = vtkRayMarchFeatureSelection();
+  if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+  {
+    selection.Error = "2D transfer functions (vtkVolumeProperty::SetTransferFunctionMode TF_2D) "
+                      "are not supported; use TF_1D (the default)";
+    return false;
+  }
   selection.Features.CoverageSamples = frameSamples > 1 ? std::min(frameSamples, 32) : 0;
   vtkRayMarchFeatureSet& features = selection.Features;
   const int blendMode = mapper->GetBlendMode();

@@ -247,3 +247,10 @@ TEST(FeatureSelector, CroppingOnlyWhereItRemovesARegion)
   scene.Planes = 2;
   EXPECT_NE(scene.Select(false).Error.find("cropping"), std::string::npos);
 }
+
+TEST(FeatureSelector, TwoDimensionalTransferFunctionsAreRefused)
+{
+  Scene scene;
+  scene.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+  EXPECT_NE(scene.Select(false).Error.find("TF_2D"), std::string::npos);
+}
