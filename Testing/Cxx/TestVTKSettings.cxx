@@ -220,6 +220,15 @@ vtkSmartPointer<vtkDataArray> Inverted(vtkImageData* image, const char* name)
   return inverted;
 }
 
+// A gray colour function from black to white over the range.
+vtkSmartPointer<vtkPiecewiseFunction> GrayRamp(Scene& s)
+{
+  auto gray = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  gray->AddPoint(s.Range()[0], 0.0);
+  gray->AddPoint(s.Range()[1], 1.0);
+  return gray;
+}
+
 // Opacity rising from 0 to 1 over the range, as projections are commonly set up.
 void ProjectionOpacity(Scene& s)
 {
@@ -411,10 +420,7 @@ std::vector<SettingCase> Cases()
       auto property = vtkSmartPointer<vtkVolumeProperty>::New();
       property->SetScalarOpacity(s.Property->GetScalarOpacity());
       property->SetInterpolationTypeToLinear();
-      vtkNew<vtkPiecewiseFunction> gray;
-      gray->AddPoint(s.Range()[0], 0.0);
-      gray->AddPoint(s.Range()[1], 1.0);
-      property->SetColor(gray);
+      property->SetColor(GrayRamp(s));
       s.Volume->SetProperty(property);
     });
   // VTK 9.1 keeps rendering with the RGB function a gray one replaces (its image does not
@@ -424,13 +430,7 @@ std::vector<SettingCase> Cases()
     "vtkVolumeProperty colour (a gray function after an RGB one)",
     "gray",
     Nothing,
-    [](Scene& s)
-    {
-      vtkNew<vtkPiecewiseFunction> gray;
-      gray->AddPoint(s.Range()[0], 0.0);
-      gray->AddPoint(s.Range()[1], 1.0);
-      s.Property->SetColor(gray);
-    },
+    [](Scene& s) { s.Property->SetColor(GrayRamp(s)); },
     false);
   add("ScalarOpacity",
     "vtkVolumeProperty scalar opacity",
