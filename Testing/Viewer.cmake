@@ -21,6 +21,7 @@ foreach (session IN ITEMS
     "file 40"          # the file field: errors in the panel, a .vti with progress
     "x11 48"           # clicks, drags, keys through the X server and VTK's X interactor
     "beyond 48"        # skipping (same image), pre-integration, hit refinement
+    "blend-crop 48"    # blend modes, cropping box, the lab's sample cap, no automatic step
     "baseline 48")     # the window against Testing/Viewer/Baselines/viewer-panel.png
   separate_arguments(session)
   list(GET session 0 name)

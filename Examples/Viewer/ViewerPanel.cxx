@@ -3,6 +3,7 @@
 #include "ViewerScene.h"
 
 #include "raymarchPresets.h"
+#include "vtkRayMarchTissuePreset.h"
 
 #include <vtkCamera.h>
 #include <vtkImageData.h>
@@ -52,6 +53,26 @@ void OursOnly(const char* what)
   {
     ImGui::SetTooltip("%s\n(vtkRayMarchVolumeMapper only: VTK's mapper ignores it)", what);
   }
+}
+
+/**
+ * Select a tissue preset with the lab's settings: the lab's tissue table brings the lab's
+ * sample cap (vtkRayMarchTissuePreset::LabMaximumNumberOfSamples, 1000); leaving it puts
+ * VTK's (no cap, 0) back unless the cap was changed since.
+ */
+void SelectTissuePreset(ViewerSettings& s, TissuePreset preset)
+{
+  const int labCap = vtkRayMarchTissuePreset::LabMaximumNumberOfSamples;
+  if (preset == TissuePreset::LabTissue && s.Preset != TissuePreset::LabTissue)
+  {
+    s.MaxSamples = labCap;
+  }
+  else if (preset != TissuePreset::LabTissue && s.Preset == TissuePreset::LabTissue &&
+    s.MaxSamples == labCap)
+  {
+    s.MaxSamples = 0;
+  }
+  s.Preset = preset;
 }
 
 double Length3(const double v[3])
@@ -286,6 +307,7 @@ void ViewerPanel::BuildVolumePanel()
   this->BuildMaterial();
   this->BuildBeyondVtk();
   this->BuildClipping();
+  this->BuildBlendAndCropping();
 }
 
 void ViewerPanel::BuildTransform(double size)
@@ -335,7 +357,12 @@ void ViewerPanel::BuildMaterial()
     std::max({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
 
   ImGui::TextUnformatted("Material");
-  ImGui::Checkbox("Threshold", &s.Threshold);
+  // The threshold is the isosurface blend (also in "Blend and cropping"'s list).
+  bool threshold = s.Blend == ViewerBlend::IsoSurface;
+  if (ImGui::Checkbox("Threshold", &threshold))
+  {
+    s.Blend = threshold ? ViewerBlend::IsoSurface : ViewerBlend::Composite;
+  }
   Track("Threshold");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1.0f);
@@ -388,8 +415,11 @@ void ViewerPanel::BuildMaterial()
   ImGui::SetNextItemWidth(-1.0f);
   const char* presets[] = { "lab tissue", "ct-bone-skin", "grayscale" };
   int preset = static_cast<int>(s.Preset);
-  NamedCombo("##preset", preset, presets, 3, [this](const std::string& key) { this->Track(key); });
-  s.Preset = static_cast<TissuePreset>(preset);
+  if (NamedCombo(
+        "##preset", preset, presets, 3, [this](const std::string& key) { this->Track(key); }))
+  {
+    SelectTissuePreset(s, static_cast<TissuePreset>(preset));
+  }
 
   ImGui::Checkbox("Shade", &s.Shade);
   Track("Shade");
@@ -436,6 +466,61 @@ void ViewerPanel::BuildClipping()
   Track("VTK-compatible");
   OursOnly("render as VTK 9.1 where the exact model differs: 8-bit scale, faint opacities, "
            "first sample, plane placement");
+}
+
+void ViewerPanel::BuildBlendAndCropping()
+{
+  ViewerSettings& s = this->Settings;
+  const bool open = ImGui::TreeNode("Blend and cropping");
+  Track("Blend and cropping");
+  if (!open)
+  {
+    return;
+  }
+  auto track = [this](const std::string& key) { this->Track(key); };
+  const double unit[2] = { 0.0, 1.0 };
+  // vtkVolumeMapper's blend modes, in ViewerBlend's order (both mappers).
+  const char* blends[] = { "composite", "maximum", "minimum", "average", "additive", "isosurface" };
+  int blend = static_cast<int>(s.Blend);
+  NamedCombo("##blend", blend, blends, 6, track);
+  s.Blend = static_cast<ViewerBlend>(blend);
+  if (s.Blend == ViewerBlend::Average)
+  {
+    // AverageIPScalarRange, as fractions of the data's range: the values outside are skipped.
+    ImGui::SliderScalar(
+      "Average from", ImGuiDataType_Double, &s.AverageRange[0], &unit[0], &unit[1], "%.3f");
+    TrackField("Average from");
+    ImGui::SliderScalar(
+      "Average to", ImGuiDataType_Double, &s.AverageRange[1], &unit[0], &unit[1], "%.3f");
+    TrackField("Average to");
+    s.AverageRange[1] = std::max(s.AverageRange[0], s.AverageRange[1]);
+  }
+
+  ImGui::Checkbox("Cropping", &s.Cropping);
+  Track("Cropping");
+  ImGui::SameLine(140.0f);
+  ImGui::SetNextItemWidth(-1.0f);
+  const char* flags[] = { "subvolume", "fence", "inverted fence", "cross", "inverted cross" };
+  int preset = static_cast<int>(s.CropFlags);
+  NamedCombo("##crop-flags", preset, flags, 5, track);
+  s.CropFlags = static_cast<ViewerCropFlags>(preset);
+  if (s.Cropping && s.Clipping && s.Wedge)
+  {
+    ImGui::TextDisabled("ours refuses cropping with the wedge");
+  }
+  // CroppingRegionPlanes, as fractions of the data's bounds: low and high on each axis.
+  const char* planes[] = { "crop x0", "crop x1", "crop y0", "crop y1", "crop z0", "crop z1" };
+  for (int i = 0; i < 6; ++i)
+  {
+    ImGui::SliderScalar(
+      planes[i], ImGuiDataType_Double, &s.CropPlanes[i], &unit[0], &unit[1], "%.3f");
+    TrackField(planes[i]);
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    s.CropPlanes[2 * axis + 1] = std::max(s.CropPlanes[2 * axis], s.CropPlanes[2 * axis + 1]);
+  }
+  ImGui::TreePop();
 }
 
 void ViewerPanel::BuildCameraPanel()

@@ -66,6 +66,7 @@ private:
   void BuildMaterial();
   void BuildBeyondVtk();
   void BuildClipping();
+  void BuildBlendAndCropping();
   void BuildCameraPanel();
   bool BuildCameraPlacement(double size);
   bool BuildClippingRange(double size);

@@ -383,6 +383,8 @@ void ViewerScene::Apply(std::string& error)
   const bool all = !this->AppliedOnce;
   this->ApplyTransform(all);
   this->ApplySampling();
+  this->ApplyBlend();
+  this->ApplyCropping();
   this->ApplyClassification(all, error);
   this->ApplyClipping(all);
   this->Style->SetAutoAdjustCameraClippingRange(this->Settings.AutoClippingRange ? 1 : 0);
@@ -426,20 +428,68 @@ void ViewerScene::ApplySampling()
   this->OurMapper->SetPreIntegration(s.PreIntegration);
   this->OurMapper->SetIsoSurfaceRefinementSteps(s.RefinementSteps);
 
-  // Threshold: the isosurface blend at one value, in the data's units.
-  const int blend =
-    s.Threshold ? vtkVolumeMapper::ISOSURFACE_BLEND : vtkVolumeMapper::COMPOSITE_BLEND;
-  this->OurMapper->SetBlendMode(blend);
-  this->VtkMapper->SetBlendMode(blend);
   this->OurMapper->SetIsoSurfaceModel(s.LabIsoSurface ? vtkRayMarchVolumeMapper::LAB_ISOSURFACE
                                                       : vtkRayMarchVolumeMapper::VTK_ISOSURFACE);
+}
+
+void ViewerScene::ApplyBlend()
+{
+  // The blend mode on both mappers; the threshold is the isosurface's one value and the
+  // average's range, both given as fractions of the data's range, in the data's units.
+  static_assert(static_cast<int>(ViewerBlend::IsoSurface) == vtkVolumeMapper::ISOSURFACE_BLEND &&
+      static_cast<int>(ViewerBlend::Additive) == vtkVolumeMapper::ADDITIVE_BLEND,
+    "ViewerBlend holds vtkVolumeMapper's blend modes");
+  const ViewerSettings& s = this->Settings;
   const double* range = this->Volume.Range;
-  const double iso = range[0] + s.ThresholdValue * (range[1] - range[0]);
+  auto scalar = [range](double fraction) { return range[0] + fraction * (range[1] - range[0]); };
+  const double average[2] = { scalar(s.AverageRange[0]), scalar(s.AverageRange[1]) };
+  for (vtkVolumeMapper* mapper :
+    std::initializer_list<vtkVolumeMapper*>{ this->OurMapper.Get(), this->VtkMapper.Get() })
+  {
+    mapper->SetBlendMode(static_cast<int>(s.Blend));
+    mapper->SetAverageIPScalarRange(average[0], average[1]);
+  }
+  const double iso = scalar(s.ThresholdValue);
   vtkContourValues* isoValues = this->Property->GetIsoSurfaceValues();
   if (isoValues->GetNumberOfContours() != 1 || isoValues->GetValue(0) != iso)
   {
     isoValues->SetNumberOfContours(1);
     isoValues->SetValue(0, iso);
+  }
+}
+
+int ViewerScene::CropRegionFlags(ViewerCropFlags preset)
+{
+  const int flags[] = { VTK_CROP_SUBVOLUME,
+    VTK_CROP_FENCE,
+    VTK_CROP_INVERTED_FENCE,
+    VTK_CROP_CROSS,
+    VTK_CROP_INVERTED_CROSS };
+  return flags[static_cast<int>(preset)];
+}
+
+void ViewerScene::ApplyCropping()
+{
+  // vtkVolumeMapper's cropping on both mappers: the planes in the data's coordinates (the
+  // input's bounds, before the vtkVolume's transform), from the settings' fractions.
+  const ViewerSettings& s = this->Settings;
+  double planes[6] = { 0.0, 1.0, 0.0, 1.0, 0.0, 1.0 };
+  if (this->Volume.Image)
+  {
+    double bounds[6];
+    this->Volume.Image->GetBounds(bounds);
+    for (int i = 0; i < 6; ++i)
+    {
+      const int axis = i / 2;
+      planes[i] = bounds[2 * axis] + s.CropPlanes[i] * (bounds[2 * axis + 1] - bounds[2 * axis]);
+    }
+  }
+  for (vtkVolumeMapper* mapper :
+    std::initializer_list<vtkVolumeMapper*>{ this->OurMapper.Get(), this->VtkMapper.Get() })
+  {
+    mapper->SetCropping(s.Cropping ? 1 : 0);
+    mapper->SetCroppingRegionPlanes(planes);
+    mapper->SetCroppingRegionFlags(CropRegionFlags(s.CropFlags));
   }
 }
 

@@ -98,6 +98,9 @@ public:
   vtkRenderer* GetOverlay() { return this->Overlay; }
   vtkCamera* GetCamera() { return this->View->GetActiveCamera(); }
   vtkRayMarchVolumeMapper* GetOurMapper() { return this->OurMapper; }
+  vtkGPUVolumeRayCastMapper* GetVtkMapper() { return this->VtkMapper; }
+  /// vtkVolumeMapper's CroppingRegionFlags of a preset (VTK_CROP_SUBVOLUME, ...).
+  static int CropRegionFlags(ViewerCropFlags preset);
   bool IsWidgetShown(int index) { return this->PlaneWidgets[index]->GetEnabled() != 0; }
 
 private:
@@ -105,6 +108,8 @@ private:
   void OnPlaneInteraction(int index);
   void ApplyTransform(bool all);
   void ApplySampling();
+  void ApplyBlend();
+  void ApplyCropping();
   void ApplyClassification(bool all, std::string& error);
   void ApplyClipping(bool all);
   vtkSmartPointer<vtkImageData> ReadView();

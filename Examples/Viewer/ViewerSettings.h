@@ -26,6 +26,27 @@ enum class TissuePreset
   Grayscale = 2   ///< raymarchPresets' "grayscale-ramp"
 };
 
+/** The blend modes of the panel: the values of vtkVolumeMapper's BlendModes. */
+enum class ViewerBlend
+{
+  Composite = 0, ///< COMPOSITE_BLEND
+  Maximum = 1,   ///< MAXIMUM_INTENSITY_BLEND
+  Minimum = 2,   ///< MINIMUM_INTENSITY_BLEND
+  Average = 3,   ///< AVERAGE_INTENSITY_BLEND (over AverageRange)
+  Additive = 4,  ///< ADDITIVE_BLEND
+  IsoSurface = 5 ///< ISOSURFACE_BLEND at ThresholdValue (the "Threshold" checkbox)
+};
+
+/** vtkVolumeMapper's CroppingRegionFlags presets (VTK_CROP_*), in the panel's order. */
+enum class ViewerCropFlags
+{
+  SubVolume = 0,
+  Fence = 1,
+  InvertedFence = 2,
+  Cross = 3,
+  InvertedCross = 4
+};
+
 /** One clipping plane, in world coordinates. */
 struct ViewerPlane
 {
@@ -57,18 +78,19 @@ struct ViewerSettings
   double Scale[3] = { 1.0, 1.0, 1.0 };
 
   // Material.
-  bool Threshold = false;            ///< ISOSURFACE_BLEND at ThresholdValue
-  double ThresholdValue = 0.5;       ///< normalized density in [0, 1]
-  bool LabIsoSurface = true;         ///< LAB_ISOSURFACE (else VTK_ISOSURFACE); ours only
-  double SampleDistance = 1.0;       ///< physical units (the input's spacing units)
-  double GradientStepInVoxels = 1.0; ///< h (GradientStep); ours only
-  bool Jitter = false;               ///< UseJittering (both mappers)
-  int Noise = 0;                     ///< vtkRayMarchVolumeMapper::JitterNoise (blue or white)
-  bool TransferFunction = true;      ///< off: ours GRAYSCALE, VTK's the grayscale ramp
+  ViewerBlend Blend = ViewerBlend::Composite; ///< both mappers' BlendMode
+  double ThresholdValue = 0.5;                ///< normalized density in [0, 1]
+  double AverageRange[2] = { 0.0, 1.0 };      ///< AverageIPScalarRange, fractions of the range
+  bool LabIsoSurface = true;                  ///< LAB_ISOSURFACE (else VTK_ISOSURFACE); ours only
+  double SampleDistance = 1.0;                ///< physical units (the input's spacing units)
+  double GradientStepInVoxels = 1.0;          ///< h (GradientStep); ours only
+  bool Jitter = false;                        ///< UseJittering (both mappers)
+  int Noise = 0;                ///< vtkRayMarchVolumeMapper::JitterNoise (blue or white)
+  bool TransferFunction = true; ///< off: ours GRAYSCALE, VTK's the grayscale ramp
   TissuePreset Preset = TissuePreset::CtBoneSkin;
   bool Shade = false;      ///< vtkVolumeProperty::Shade
   bool FirstOrder = false; ///< FIRST_ORDER compositing (else OPACITY_CORRECTED); ours only
-  int MaxSamples = 0;      ///< MaximumNumberOfSamples (0: as many as a ray needs)
+  int MaxSamples = 0;      ///< MaximumNumberOfSamples (0: as many as a ray needs; lab: 1000)
   // Beyond VTK 9.1 (ours only).
   bool EmptySpaceSkipping = false; ///< EmptySpaceSkipping
   bool PreIntegration = false;     ///< PreIntegration (unshaded composite)
@@ -77,6 +99,10 @@ struct ViewerSettings
   bool Wedge = true;               ///< CLIP_WEDGE (else CLIP_ALL_PLANES); ours only
   bool VtkCompatible = true;       ///< VTKCompatible of ours (VTK 9.1's image where the two differ)
   ViewerPlane Planes[2];
+  // Cropping (both mappers): the planes in fractions of the data's bounds, x0 x1 y0 y1 z0 z1.
+  bool Cropping = false;
+  double CropPlanes[6] = { 0.25, 0.75, 0.25, 0.75, 0.25, 0.75 };
+  ViewerCropFlags CropFlags = ViewerCropFlags::SubVolume;
 };
 
 #endif

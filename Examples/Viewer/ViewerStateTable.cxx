@@ -8,6 +8,7 @@
 #include <vtkPlaneCollection.h>
 
 #include <sstream>
+#include <utility>
 
 namespace
 {
@@ -54,6 +55,35 @@ const char* PresetName(TissuePreset preset)
   }
 }
 
+/** vtkVolumeMapper's blend mode @p mode (ViewerBlend's values) by the panel's name. */
+std::string BlendName(int mode)
+{
+  const char* names[] = { "composite", "maximum", "minimum", "average", "additive", "isosurface" };
+  return mode >= 0 && mode < 6 ? names[mode] : "other (" + std::to_string(mode) + ")";
+}
+
+/** A cropping preset's name, or the flags as 0xHEX when they are none of the presets. */
+std::string CropFlagsName(int flags)
+{
+  const char* names[] = { "subvolume", "fence", "inverted-fence", "cross", "inverted-cross" };
+  for (int i = 0; i < 5; ++i)
+  {
+    if (ViewerScene::CropRegionFlags(static_cast<ViewerCropFlags>(i)) == flags)
+    {
+      return names[i];
+    }
+  }
+  std::ostringstream os;
+  os << "0x" << std::hex << flags;
+  return os.str();
+}
+
+/** Six numbers as "a b c d e f". */
+std::string Join6(const double v[6])
+{
+  return Join3(v) + " " + Join3(v + 3);
+}
+
 const char* EntityName(ViewerEntity entity)
 {
   const char* names[] = { "volume", "camera", "plane1", "plane2" };
@@ -74,6 +104,7 @@ ViewerStateTable::ViewerStateTable(ViewerApp& app)
 {
   this->AddSettings(app);
   this->AddPlanes(app);
+  this->AddBlendAndCropping(app);
   this->AddCamera(app);
   this->AddVolumeAndStatus(app);
   this->AddFrames(app);
@@ -98,7 +129,7 @@ void ViewerStateTable::AddSettings(ViewerApp& app)
   g["jitter"] = [&s] { return Flag(s.Jitter); };
   g["noise"] = [&s]
   { return std::string(s.Noise == vtkRayMarchVolumeMapper::WHITE_NOISE ? "white" : "blue"); };
-  g["threshold"] = [&s] { return Flag(s.Threshold); };
+  g["threshold"] = [&s] { return Flag(s.Blend == ViewerBlend::IsoSurface); };
   g["threshold.value"] = [&s] { return Text(s.ThresholdValue); };
   g["iso.model"] = [&s] { return std::string(s.LabIsoSurface ? "lab" : "vtk"); };
   g["step"] = [&s] { return Text(s.SampleDistance); };
@@ -144,6 +175,42 @@ void ViewerStateTable::AddPlanes(ViewerApp& app)
     g[prefix + "enabled"] = [&plane] { return Flag(plane.Enabled); };
     g[prefix + "widget"] = [&app, i] { return Flag(app.GetScene().IsWidgetShown(i)); };
   }
+}
+
+void ViewerStateTable::AddBlendAndCropping(ViewerApp& app)
+{
+  // The settings, and what each mapper was given (both must hold the same).
+  std::map<std::string, Getter>& g = this->Getters;
+  const ViewerSettings& s = app.GetSettings();
+  ViewerScene& scene = app.GetScene();
+  const std::pair<std::string, vtkVolumeMapper*> mappers[2] = { { "ours", scene.GetOurMapper() },
+    { "vtk", scene.GetVtkMapper() } };
+  g["blend"] = [&s] { return BlendName(static_cast<int>(s.Blend)); };
+  g["average.range"] = [&s] { return Text(s.AverageRange[0]) + " " + Text(s.AverageRange[1]); };
+  g["cropping"] = [&s] { return Flag(s.Cropping); };
+  g["crop.planes"] = [&s] { return Join6(s.CropPlanes); };
+  g["crop.flags"] = [&s] { return CropFlagsName(ViewerScene::CropRegionFlags(s.CropFlags)); };
+  g["max.samples"] = [&s] { return Text(s.MaxSamples); };
+  g["max.samples.ours"] = [&scene]
+  { return Text(scene.GetOurMapper()->GetMaximumNumberOfSamples()); };
+  for (const auto& named : mappers)
+  {
+    vtkVolumeMapper* mapper = named.second;
+    const std::string suffix = "." + named.first;
+    g["blend" + suffix] = [mapper] { return BlendName(mapper->GetBlendMode()); };
+    g["average.scalars" + suffix] = [mapper]
+    {
+      const double* range = mapper->GetAverageIPScalarRange();
+      return Text(range[0]) + " " + Text(range[1]);
+    };
+    g["cropping" + suffix] = [mapper] { return Flag(mapper->GetCropping() != 0); };
+    g["crop.region" + suffix] = [mapper] { return Join6(mapper->GetCroppingRegionPlanes()); };
+    g["crop.flags" + suffix] = [mapper] { return CropFlagsName(mapper->GetCroppingRegionFlags()); };
+  }
+  g["auto-adjust.ours"] = [&scene]
+  { return Flag(scene.GetOurMapper()->GetAutoAdjustSampleDistances() != 0); };
+  g["auto-adjust.vtk"] = [&scene]
+  { return Flag(scene.GetVtkMapper()->GetAutoAdjustSampleDistances() != 0); };
 }
 
 void ViewerStateTable::AddCamera(ViewerApp& app)

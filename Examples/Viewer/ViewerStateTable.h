@@ -19,6 +19,10 @@
  * | `shader.skipping`, `shader.preintegration` | whether our last fragment shader has the feature's code (0/1) |
  * | `clipping`, `clip.mode`, `clip.planes` | clipping on (0/1), wedge or planes, our mapper's plane count |
  * | `planeN.origin`, `planeN.origin.x` (`.y`, `.z`), `planeN.normal`, `planeN.offset`, `planeN.enabled`, `planeN.widget` | plane N (1 or 2); offset: origin . normal |
+ * | `blend`, `average.range` | the blend mode (composite, maximum, minimum, average, additive, isosurface), the average's range in fractions of the data's range |
+ * | `cropping`, `crop.planes`, `crop.flags` | cropping on (0/1), its planes in fractions of the bounds (x0 x1 y0 y1 z0 z1), its flags (subvolume, fence, inverted-fence, cross, inverted-cross, else 0xHEX) |
+ * | `blend.M`, `average.scalars.M`, `cropping.M`, `crop.region.M`, `crop.flags.M` | what mapper M (ours or vtk) holds: its blend mode, AverageIPScalarRange, Cropping, CroppingRegionPlanes (data units), CroppingRegionFlags |
+ * | `max.samples`, `max.samples.ours`, `auto-adjust.ours`, `auto-adjust.vtk` | the sample cap (setting, ours' MaximumNumberOfSamples; 1000 with the lab's tissue preset), each mapper's AutoAdjustSampleDistances (0/1) |
  * | `translate`, `rotate`, `scale` | the volume's transform |
  * | `camera.parallel`, `camera.position`, `camera.focal`, `camera.fov`, `camera.near`, `camera.far`, `camera.auto` | the camera; auto: near and far follow the volume |
  * | `volume.loaded`, `volume.label`, `volume.path`, `volume.dims` | the volume |
@@ -50,6 +54,7 @@ private:
   using Getter = std::function<std::string()>;
   void AddSettings(ViewerApp& app);
   void AddPlanes(ViewerApp& app);
+  void AddBlendAndCropping(ViewerApp& app);
   void AddCamera(ViewerApp& app);
   void AddVolumeAndStatus(ViewerApp& app);
   void AddFrames(ViewerApp& app);
