@@ -21,6 +21,7 @@ set(private_classes
   vtkRayMarchPreIntegrationTable
   vtkRayMarchProxyQuad
   vtkRayMarchRaySetup
+  vtkRayMarchReducedImage
   vtkRayMarchShaderComposer
   vtkRayMarchTransferFunctionTable
   vtkRayMarchVolumeTexture)

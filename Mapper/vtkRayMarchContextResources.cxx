@@ -74,5 +74,6 @@ void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
   this->PreIntegration.ReleaseGraphicsResources(window);
   this->Depth.ReleaseGraphicsResources(window);
   this->Quad.ReleaseGraphicsResources();
+  this->Reduced.ReleaseGraphicsResources(window);
   this->OccupancyVolumeUpload = -1;
 }

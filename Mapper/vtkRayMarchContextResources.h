@@ -18,6 +18,7 @@
 #include "vtkRayMarchOpaqueDepth.h"
 #include "vtkRayMarchPreIntegrationTable.h"
 #include "vtkRayMarchProxyQuad.h"
+#include "vtkRayMarchReducedImage.h"
 #include "vtkRayMarchTransferFunctionTable.h"
 #include "vtkRayMarchVolumeTexture.h"
 
@@ -35,6 +36,7 @@ public:
   vtkRayMarchPreIntegrationTable PreIntegration;
   vtkRayMarchOpaqueDepth Depth;
   vtkRayMarchProxyQuad Quad;
+  vtkRayMarchReducedImage Reduced;
   int OccupancyVolumeUpload = -1; // the volume upload the block ranges belong to
 
   /// Activate the textures `features` needs and set their uniforms.

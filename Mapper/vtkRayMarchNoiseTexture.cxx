@@ -2,7 +2,9 @@
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPerlinNoise.h"
 #include "vtkPointData.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -197,6 +199,20 @@ vtkRayMarchNoiseTexture::vtkRayMarchNoiseTexture() = default;
 vtkRayMarchNoiseTexture::~vtkRayMarchNoiseTexture() = default;
 
 //------------------------------------------------------------------------------
+std::vector<float> vtkRayMarchNoiseTexture::VTKPerlinNoise()
+{
+  vtkNew<vtkPerlinNoise> generator;
+  generator->SetFrequency(64, 64, 1.0);
+  generator->SetAmplitude(0.5);
+  std::vector<float> values(static_cast<size_t>(Size) * Size);
+  for (int i = 0; i < Size * Size; ++i)
+  {
+    values[i] = static_cast<float>(generator->EvaluateFunction(i % Size, i / Size, 0.0) + 0.5);
+  }
+  return values;
+}
+
+//------------------------------------------------------------------------------
 bool vtkRayMarchNoiseTexture::Update(vtkOpenGLRenderWindow* window,
   int kind,
   vtkImageData* userImage,
@@ -221,6 +237,10 @@ bool vtkRayMarchNoiseTexture::Update(vtkOpenGLRenderWindow* window,
   else if (kind == WHITE)
   {
     values = WhiteNoise(Size);
+  }
+  else if (kind == VTK_PERLIN)
+  {
+    values = VTKPerlinNoise();
   }
   else
   {

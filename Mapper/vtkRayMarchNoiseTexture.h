@@ -36,7 +36,8 @@ public:
   {
     BLUE = 0,
     WHITE = 1,
-    USER = 2
+    USER = 2,
+    VTK_PERLIN = 3
   };
 
   /// Side of the generated square textures.
@@ -50,6 +51,13 @@ public:
    * every value (rank + 0.5) / size^2 appears once. Deterministic.
    */
   static std::vector<float> BlueNoise(int size);
+
+  /**
+   * VTK 9.1's jitter noise (vtkOpenGLRenderWindow::GetNoiseTextureUnit): vtkPerlinNoise of
+   * frequency (64, 64, 1) and amplitude 0.5 at the integer points (x, y, 0), plus 0.5, so in
+   * [0, 1]; 64 x 64.
+   */
+  static std::vector<float> VTKPerlinNoise();
 
   /**
    * A user's image as noise values: component 0 of a 2D image (dimension z = 1), mapped to

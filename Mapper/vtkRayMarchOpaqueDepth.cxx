@@ -84,6 +84,16 @@ void vtkRayMarchOpaqueDepth::Bind(vtkShaderProgram* program) const
   this->Texture->Activate();
   program->SetUniformi("in_opaqueDepth", this->Texture->GetTextureUnit());
   program->SetUniform4f("in_viewport", this->Viewport);
+  program->SetUniform4f("in_fragmentViewport", this->FragmentViewport);
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchOpaqueDepth::SetFragmentViewport(const int viewport[4])
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    this->FragmentViewport[i] = static_cast<float>(viewport[i]);
+  }
 }
 
 //------------------------------------------------------------------------------

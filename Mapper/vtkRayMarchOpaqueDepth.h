@@ -23,7 +23,14 @@ public:
   /// Copy the depth of the viewport (window pixels) from the framebuffer being drawn into.
   void Capture(vtkOpenGLRenderWindow* window, int originX, int originY, int width, int height);
 
-  /// Activate the copy; set in_opaqueDepth and in_viewport.
+  /**
+   * The viewport the rays are drawn in (origin x, y, width, height): the captured one, or a
+   * reduced one (ImageSampleDistance), whose fragments read the depth of the full-resolution
+   * pixel under their centre.
+   */
+  void SetFragmentViewport(const int viewport[4]);
+
+  /// Activate the copy; set in_opaqueDepth, in_viewport and in_fragmentViewport.
   void Bind(vtkShaderProgram* program) const;
   void Unbind() const;
 
@@ -34,6 +41,7 @@ private:
   vtkSmartPointer<vtkTextureObject> Colour;  // completes the framebuffer
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   float Viewport[4] = { 0, 0, 0, 0 };
+  float FragmentViewport[4] = { 0, 0, 0, 0 };
 };
 
 #endif

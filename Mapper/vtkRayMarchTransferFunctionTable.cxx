@@ -3,6 +3,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkMath.h"
+#include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkShaderProgram.h"
@@ -266,7 +267,26 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
   double opacityExponent,
   bool vtkRules)
 {
-  vtkObject* color = property->GetColorChannels(0) == 1
+  // VTK 9.1 colours with the property's RGB function whatever its ColorChannels say (a gray
+  // function is not read), and an RGB function without points as a black to white ramp
+  // over the scalar range (vtkVolumeInputHelper::UpdateColorTransferFunction).
+  vtkNew<vtkVolumeProperty> asVTK;
+  vtkNew<vtkColorTransferFunction> ramp;
+  if (vtkRules)
+  {
+    vtkColorTransferFunction* rgb = property->GetRGBTransferFunction(0);
+    if (rgb->GetSize() < 1)
+    {
+      ramp->AddRGBPoint(range[0], 0.0, 0.0, 0.0);
+      ramp->AddRGBPoint(range[1], 1.0, 1.0, 1.0);
+      rgb = ramp;
+    }
+    asVTK->SetColor(rgb);
+    asVTK->SetScalarOpacity(property->GetScalarOpacity(0));
+  }
+  vtkVolumeProperty* baked = vtkRules ? asVTK.GetPointer() : property;
+  vtkObject* color = vtkRules ? static_cast<vtkObject*>(property->GetRGBTransferFunction(0))
+    : property->GetColorChannels(0) == 1
     ? static_cast<vtkObject*>(property->GetGrayTransferFunction(0))
     : static_cast<vtkObject*>(property->GetRGBTransferFunction(0));
   vtkObject* opacity = property->GetScalarOpacity(0);
@@ -282,14 +302,14 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
     std::vector<float> rgba;
     int colorWidth, opacityWidth;
     FunctionWidths(
-      property, range, vtkTextureObject::GetMaximumTextureSize(window), colorWidth, opacityWidth);
+      baked, range, vtkTextureObject::GetMaximumTextureSize(window), colorWidth, opacityWidth);
     if (!vtkRules)
     {
       // Both functions at the wider width (VTK samples the colour at its own, often narrower).
       colorWidth = opacityWidth = std::max(colorWidth, opacityWidth);
     }
     const int width = std::max(colorWidth, opacityWidth);
-    Bake(property,
+    Bake(baked,
       range,
       colorWidth,
       opacityWidth,

@@ -17,6 +17,7 @@
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -24,6 +25,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
+#include "vtkTimerLog.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
@@ -66,6 +68,11 @@ public:
   bool WarnedNoSampleShading = false; // multisampled, without per-sample coverage
   bool WarnedNoIsoValues = false;
   double Step = 0.0; // the step of the frame being drawn (GetActualSampleDistance)
+  // vtkGPUVolumeRayCastMapper's frame timing (ComputeReductionFactor).
+  double ReductionFactor = 1.0;
+  double TimeToDraw = 0.0;
+  double SmallTimeToDraw = 0.0; // frames given less than a second
+  double BigTimeToDraw = 0.0;
 
   vtkRayMarchContextResources& ContextOf(vtkOpenGLRenderWindow* window)
   {
@@ -236,10 +243,20 @@ double vtkRayMarchVolumeMapper::GetActualSampleDistance() const
 }
 
 //------------------------------------------------------------------------------
-double vtkRayMarchVolumeMapper::StepFor(vtkImageData* image, vtkVolume* vol) const
+double vtkRayMarchVolumeMapper::StepFor(vtkImageData* image, vtkVolume* vol)
 {
   if (!this->AutoAdjustSampleDistances)
   {
+    if (this->LockSampleDistanceToInputSpacing)
+    {
+      // VTK 9.1: half the mean spacing, less for volumes under 100 voxels a side
+      // (vtkVolumeMapper::SpacingAdjustedSampleDistance).
+      double spacing[3];
+      image->GetSpacing(spacing);
+      int extent[6];
+      image->GetExtent(extent);
+      return std::max(this->SpacingAdjustedSampleDistance(spacing, extent), 1e-12);
+    }
     return this->SampleDistance;
   }
   // vtkOpenGLGPUVolumeRayCastMapper 9.1 (UpdateSamplingDistance, still frames): the smallest
@@ -254,7 +271,13 @@ double vtkRayMarchVolumeMapper::StepFor(vtkImageData* image, vtkVolume* vol) con
     };
     step = std::min(step, std::abs(spacing[a] * vtkMath::Norm(column)));
   }
-  return std::isfinite(step) && step > 0.0 ? std::max(step, 1e-12) : this->SampleDistance;
+  if (!(std::isfinite(step) && step > 0.0))
+  {
+    return this->SampleDistance;
+  }
+  // To go faster (reduction factor < 1), longer steps: step / factor.
+  const double factor = this->Internals->ReductionFactor;
+  return std::max(factor < 1.0 && factor > 0.0 ? step / factor : step, 1e-12);
 }
 
 //------------------------------------------------------------------------------
@@ -265,6 +288,65 @@ void vtkRayMarchVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 
 //------------------------------------------------------------------------------
 void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  // As vtkGPUVolumeRayCastMapper 9.1: the reduction factor from the time the volume was
+  // given and the last frames' times, then the frame, timed on the CPU as VTK times it.
+  this->ComputeReductionFactor(vol->GetAllocatedRenderTime());
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  this->RenderFrame(ren, vol);
+  timer->StopTimer();
+  vtkInternals& in = *this->Internals;
+  in.TimeToDraw = timer->GetElapsedTime();
+  (vol->GetAllocatedRenderTime() < 1.0 ? in.SmallTimeToDraw : in.BigTimeToDraw) = in.TimeToDraw;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::ComputeReductionFactor(double allocatedTime)
+{
+  // vtkOpenGLGPUVolumeRayCastMapper::ComputeReductionFactor (VTK 9.1), the same steps.
+  vtkInternals& in = *this->Internals;
+  if (!this->AutoAdjustSampleDistances)
+  {
+    in.ReductionFactor = 1.0 / this->ImageSampleDistance;
+    return;
+  }
+  if (in.TimeToDraw == 0.0)
+  {
+    return; // the first frame keeps its factor
+  }
+  double timeToDraw = allocatedTime < 1.0 ? in.SmallTimeToDraw : in.BigTimeToDraw;
+  if (allocatedTime < 1.0 && timeToDraw == 0.0)
+  {
+    timeToDraw = in.BigTimeToDraw / 3.0;
+  }
+  if (timeToDraw == 0.0)
+  {
+    timeToDraw = 10.0;
+  }
+  const double fullTime = timeToDraw / in.ReductionFactor;
+  double factor = std::min((allocatedTime / fullTime + in.ReductionFactor) / 2.0, 1.0);
+  // Discrete steps, so that the sample distance does not flicker.
+  factor = factor < 0.2 ? 0.1 : (factor < 0.5 ? 0.2 : (factor < 1.0 ? 0.5 : factor));
+  if (1.0 / factor > this->MaximumImageSampleDistance)
+  {
+    factor = 1.0 / this->MaximumImageSampleDistance;
+  }
+  if (1.0 / factor < this->MinimumImageSampleDistance)
+  {
+    factor = 1.0 / this->MinimumImageSampleDistance;
+  }
+  in.ReductionFactor = factor;
+}
+
+//------------------------------------------------------------------------------
+double vtkRayMarchVolumeMapper::GetReductionFactor() const
+{
+  return this->Internals->ReductionFactor;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
   vtkImageData* image = nullptr;
@@ -346,6 +428,19 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
                                            << lightCount);
     return;
   }
+  // VTK shades the composite and isosurface blends (the lab's isosurface has its own light).
+  const bool vtkShaded = property->GetShade(0) &&
+    (this->BlendMode == COMPOSITE_BLEND ||
+      (this->BlendMode == ISOSURFACE_BLEND && this->IsoSurfaceModel == VTK_ISOSURFACE));
+  if (vtkShaded && !ren->GetTwoSidedLighting() && this->VTKCompatible)
+  {
+    vtkErrorMacro("one-sided lighting (vtkRenderer::TwoSidedLightingOff) cannot be rendered as "
+                  "vtkGPUVolumeRayCastMapper 9.1 renders it: it lights with the gradient, which "
+                  "points into the denser side, and takes pow() of the negative N.H there, "
+                  "which GLSL leaves undefined. Turn TwoSidedLighting on, or VTKCompatible off "
+                  "(ours then lights the surface that faces out)");
+    return;
+  }
   vtkRayMarchFeatureSelection selection;
   if (!vtkRayMarchFeatureSelector::Select(this,
         property,
@@ -353,7 +448,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         static_cast<int>(rays.ClippingPlanesTC.size()),
         gpu.Volume.GetScalarRange(),
         selection,
-        FrameSamples(),
+        this->ImageSampleDistance != 1.0 ? 0 : FrameSamples(),
         lightComplexity))
   {
     vtkErrorMacro(<< selection.Error);
@@ -393,12 +488,32 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     gpu.Depth.Capture(window, originX, originY, width, height);
   }
 
+  // Rays for a reduced viewport (ImageSampleDistance), drawn into an offscreen target.
+  int rayViewport[4] = { originX, originY, width, height };
+  const bool reduced = this->ImageSampleDistance != 1.0;
+  if (reduced)
+  {
+    vtkRayMarchReducedImage::ReducedSize(width, height, this->ImageSampleDistance, rayViewport + 2);
+    rayViewport[0] = rayViewport[1] = 0;
+    if (!gpu.Reduced.Begin(window, rayViewport + 2))
+    {
+      vtkErrorMacro(
+        "cannot make the offscreen target of ImageSampleDistance " << this->ImageSampleDistance);
+      return;
+    }
+  }
+  gpu.Depth.SetFragmentViewport(rayViewport);
+
   // Uniforms, grouped by owner: the mapper's (rays, samples, planes, iso values), the
   // lighting's, then each resource binds its own texture.
   this->SetMapperUniforms(program, rays, selection, gpu.Volume.GetScalarRange(), cap, property);
   if (features.Cropping)
   {
     this->SetCroppingUniforms(program, image);
+  }
+  if (features.ClippedVoxelIntensity)
+  {
+    this->SetClippedIntensityUniform(program, property, gpu.Volume);
   }
   if (features.CoverageSamples > 0)
   {
@@ -424,12 +539,16 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   gpu.Quad.Draw(window,
     program,
     rays.ScreenRectNDC,
-    width,
-    height,
+    rayViewport[2],
+    rayViewport[3],
     features.IsoSurfaceDepth                                 ? DepthMode::Write
       : vtkRayMarchShaderComposer::TestsEntryDepth(features) ? DepthMode::Test
                                                              : DepthMode::None);
   gpu.Unbind(features);
+  if (reduced)
+  {
+    gpu.Reduced.End(window, originX, originY, width, height);
+  }
   vtkOpenGLCheckErrorMacro("failed after rendering the volume");
 }
 
@@ -762,16 +881,6 @@ void vtkRayMarchVolumeMapper::SetMapperUniforms(vtkShaderProgram* program,
     program->SetUniform2f("in_averageRange", bounds);
   }
   SetClippingUniforms(program, rays, features);
-  if (features.ClippedVoxelIntensity)
-  {
-    // As VTK: the intensity takes the density's scale and bias, unclamped (its default,
-    // -VTK_FLOAT_MAX, is far below any data); bounded so that float keeps it finite.
-    const double width = range[1] - range[0];
-    const double density =
-      width > 0.0 ? (property->GetClippedVoxelIntensity() - range[0]) / width : 0.0;
-    program->SetUniformf(
-      "in_clippedDensity", static_cast<float>(std::min(std::max(density, -1e30), 1e30)));
-  }
   if (!selection.IsoValues.empty())
   {
     // Iso values as normalized densities, padded so every density has a bracket.
@@ -836,6 +945,25 @@ void vtkRayMarchVolumeMapper::SetClippingUniforms(vtkShaderProgram* program,
   program->SetUniformMatrix4x4("in_vtkClipTCToWC", const_cast<float*>(toWorld.data()));
   program->SetUniformMatrix4x4("in_vtkClipWCToTC", const_cast<float*>(toTC.data()));
   program->SetUniformMatrix3x3("in_tcToWCLinear", const_cast<float*>(linear.data()));
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::SetClippedIntensityUniform(vtkShaderProgram* program,
+  vtkVolumeProperty* property,
+  const vtkRayMarchVolumeTexture& volume)
+{
+  const double* range = volume.GetScalarRange();
+  const int texelType = volume.GetUploadedType();
+  // The intensity takes the density's scale and bias, unclamped (its default,
+  // -VTK_FLOAT_MAX, is far below any data); bounded so that float keeps it finite. VTK
+  // 9.1 puts it in as a raw texel value, which for 8- and 16-bit data it stores
+  // normalized: as VTK under VTKCompatible, in scalar units otherwise.
+  const double width = range[1] - range[0];
+  const double value = property->GetClippedVoxelIntensity() *
+    (this->VTKCompatible ? vtkRayMarchVolumeTexture::VTKTexelToValue(texelType) : 1.0);
+  const double density = width > 0.0 ? (value - range[0]) / width : 0.0;
+  program->SetUniformf(
+    "in_clippedDensity", static_cast<float>(std::min(std::max(density, -1e30), 1e30)));
 }
 
 //------------------------------------------------------------------------------

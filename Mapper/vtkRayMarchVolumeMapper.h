@@ -42,6 +42,7 @@ class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkRayMarchContextResources;
 class vtkRayMarchRaySetup;
+class vtkRayMarchVolumeTexture;
 struct vtkRayMarchFeatureSelection;
 struct vtkRayMarchFeatureSet;
 class vtkRenderer;
@@ -80,9 +81,10 @@ public:
   /// The noise that jitters the first sample of each ray.
   enum JitterNoise
   {
-    BLUE_NOISE = 0,  ///< 64 x 64 void-and-cluster blue noise made by the project (default)
+    BLUE_NOISE = 0,  ///< 64 x 64 void-and-cluster blue noise made by the project (the lab's)
     WHITE_NOISE = 1, ///< 64 x 64 white noise, fixed seed
-    USER_NOISE = 2   ///< SetJitterNoiseImage's 2D image (integers over their type's range)
+    USER_NOISE = 2,  ///< SetJitterNoiseImage's 2D image (integers over their type's range)
+    VTK_NOISE = 3    ///< VTK 9.1's 64 x 64 Perlin noise, as vtkGPUVolumeRayCastMapper (default)
   };
 
   /// Which isosurface model ISOSURFACE_BLEND draws.
@@ -137,6 +139,32 @@ public:
    * first frame).
    */
   double GetActualSampleDistance() const;
+
+  ///@{
+  /**
+   * As vtkGPUVolumeRayCastMapper 9.1. ImageSampleDistance d (default 1, clamped to
+   * [0.1, 100]): rays are cast for a viewport of its size / d (truncated) and the image drawn
+   * over the full viewport with bilinear filtering; opaque geometry still stops each ray at
+   * its depth, read at full resolution. With AutoAdjustSampleDistances, the reduction
+   * factor f (GetReductionFactor) follows the time the volume is given
+   * (vtkVolume::GetAllocatedRenderTime, which the interactor's DesiredUpdateRate sets) and
+   * the last frames' times, in steps of 1, 0.5, 0.2, 0.1, with 1 / f kept within
+   * [MinimumImageSampleDistance, MaximumImageSampleDistance] (defaults 1 and 10); the step
+   * becomes the automatic one / f. Still frames (the default update rate) keep f = 1.
+   * LockSampleDistanceToInputSpacing (AutoAdjust off): the step is half the mean spacing
+   * (vtkVolumeMapper::SpacingAdjustedSampleDistance) whatever SampleDistance says.
+   */
+  vtkSetClampMacro(ImageSampleDistance, double, 0.1, 100.0);
+  vtkGetMacro(ImageSampleDistance, double);
+  vtkSetClampMacro(MinimumImageSampleDistance, double, 0.1, 100.0);
+  vtkGetMacro(MinimumImageSampleDistance, double);
+  vtkSetClampMacro(MaximumImageSampleDistance, double, 0.1, 100.0);
+  vtkGetMacro(MaximumImageSampleDistance, double);
+  vtkSetMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
+  vtkGetMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
+  vtkBooleanMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
+  double GetReductionFactor() const;
+  ///@}
 
   ///@{
   /**
@@ -203,7 +231,7 @@ public:
   vtkSetMacro(UseJittering, vtkTypeBool);
   vtkGetMacro(UseJittering, vtkTypeBool);
   vtkBooleanMacro(UseJittering, vtkTypeBool);
-  vtkSetClampMacro(JitterNoise, int, BLUE_NOISE, USER_NOISE);
+  vtkSetClampMacro(JitterNoise, int, BLUE_NOISE, VTK_NOISE);
   vtkGetMacro(JitterNoise, int);
   void SetJitterNoiseImage(vtkImageData* image);
   vtkImageData* GetJitterNoiseImage() const;
@@ -360,7 +388,7 @@ protected:
   int LookupTableInterpolation = VTK_NEAREST_INTERPOLATION;
   int Compositing = OPACITY_CORRECTED;
   vtkTypeBool UseJittering = 0;
-  int JitterNoise = BLUE_NOISE;
+  int JitterNoise = VTK_NOISE;
   double JitterRotation = 0.0;
   int IsoSurfaceModel = VTK_ISOSURFACE;
   double GradientStep = 1.0;
@@ -371,6 +399,10 @@ protected:
   int ClipMode = CLIP_ALL_PLANES;
   vtkTypeBool VTKCompatible = 1;
   vtkTypeBool AutoAdjustSampleDistances = 1;
+  double ImageSampleDistance = 1.0;
+  double MinimumImageSampleDistance = 1.0;
+  double MaximumImageSampleDistance = 10.0;
+  vtkTypeBool LockSampleDistanceToInputSpacing = 0;
   vtkIdType VolumeMemoryLimit = 0;
 
 private:
@@ -404,12 +436,18 @@ private:
     double cap,
     vtkVolumeProperty* property);
   void SetCroppingUniforms(vtkShaderProgram* program, vtkImageData* image);
+  void SetClippedIntensityUniform(vtkShaderProgram* program,
+    vtkVolumeProperty* property,
+    const vtkRayMarchVolumeTexture& volume);
   static void SetClippingUniforms(vtkShaderProgram* program,
     const vtkRayMarchRaySetup& rays,
     const vtkRayMarchFeatureSet& features);
 
   // The step of this frame: SampleDistance, or VTK's automatic one.
-  double StepFor(vtkImageData* image, vtkVolume* vol) const;
+  double StepFor(vtkImageData* image, vtkVolume* vol);
+  // The frame itself (Render times it); the reduction factor before it.
+  void RenderFrame(vtkRenderer* ren, vtkVolume* vol);
+  void ComputeReductionFactor(double allocatedTime);
 
   // r = step / ScalarOpacityUnitDistance of component 0.
   double OpacityExponent(vtkVolumeProperty* property) const;

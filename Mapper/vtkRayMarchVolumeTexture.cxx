@@ -159,6 +159,24 @@ double vtkRayMarchVolumeTexture::VTKValueFactor(int vtkScalarType)
 }
 
 //------------------------------------------------------------------------------
+double vtkRayMarchVolumeTexture::VTKTexelToValue(int vtkScalarType)
+{
+  switch (vtkScalarType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      return 256.0;
+    case VTK_SIGNED_CHAR:
+      return 128.0;
+    case VTK_SHORT:
+      return 32768.0;
+    case VTK_UNSIGNED_SHORT:
+      return 65536.0;
+    default:
+      return 1.0;
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkRayMarchVolumeTexture::GetNormalizationRange(double range[2]) const
 {
   const double k = this->VTKValueScale ? VTKValueFactor(this->UploadedType) : 1.0;

@@ -115,6 +115,17 @@ public:
   static double VTKValueFactor(int vtkScalarType);
 
   /**
+   * The scalar value VTK 9.1 makes of a raw texel value t of this type: t 2^n for the 8- and
+   * 16-bit integers it stores normalized (1 / glScale of GetScaleAndBias: 256 for unsigned
+   * char, 128 signed char, 32768 short, 65536 unsigned short), t for every other type.
+   * (vtkVolumeProperty's ClippedVoxelIntensity is put in as such a texel value.)
+   */
+  static double VTKTexelToValue(int vtkScalarType);
+
+  /// The VTK type of the scalars last uploaded.
+  int GetUploadedType() const { return this->UploadedType; }
+
+  /**
    * Read the scalars as VTK 9.1 does (k v, see VTKValueFactor) rather than exactly (v).
    * Off by default; changes only what Bind() sets, never the texture.
    */

@@ -8,5 +8,7 @@ uniform float in_jitterRotation;
 
 float rayStartOffset()
 {
-  return fract(texture(in_noiseTexture, gl_FragCoord.xy / in_noiseSize).r + in_jitterRotation);
+  float noise = texture(in_noiseTexture, gl_FragCoord.xy / in_noiseSize).r;
+  // Unrotated, the noise as it is (VTK's Perlin noise reaches 1: a whole step, as VTK).
+  return in_jitterRotation == 0.0 ? noise : fract(noise + in_jitterRotation);
 }

@@ -14,7 +14,7 @@
 //               (classify_table, classify_grayscale; empty with pre-integration).
 //   Composite   void composite(inout vec4 acc, vec4 src): front-to-back "over"
 //               (composite_corrected, composite_first_order; empty with pre-integration).
-//   Jitter      float rayStartOffset(): the first sample's offset in steps, in (0, 1].
+//   Jitter      float rayStartOffset(): the first sample's offset in steps, in [0, 1].
 //   Clip        void clipRayInterval(inout tEnter, inout tExit, inout tStop).
 //   ClipSample  bool sampleIsClipped(vec3 posTC): per-sample removal (the wedge, cropping).
 //   Depth       float opaqueGeometryDistance(vec2 ndcXY); depth_opaque.glsl also defines

@@ -82,6 +82,7 @@ int main(int argc, char* argv[])
     mapper->SetClassificationToGrayscale();
   }
   mapper->SetUseJittering(Has(name, "jitter"));
+  mapper->SetJitterNoise(vtkRayMarchVolumeMapper::BLUE_NOISE); // the lab's noise
   // The wedge: off the front (+y) and top (+z) of the trunk, a triangular region is removed.
   vtkNew<vtkPlane> front, top;
   front->SetOrigin(center[0], center[1] + 20, center[2] + 60);

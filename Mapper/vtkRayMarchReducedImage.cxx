@@ -1,0 +1,127 @@
+#include "vtkRayMarchReducedImage.h"
+
+#include "raymarch_glsl_upsample_fs.h"
+
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+
+//------------------------------------------------------------------------------
+vtkRayMarchReducedImage::vtkRayMarchReducedImage() = default;
+vtkRayMarchReducedImage::~vtkRayMarchReducedImage() = default;
+
+//------------------------------------------------------------------------------
+void vtkRayMarchReducedImage::ReducedSize(int width, int height, double distance, int size[2])
+{
+  // VTK: WindowSize /= ImageSampleDistance, an int divided by a float, truncated.
+  size[0] = std::max(1, static_cast<int>(width / static_cast<float>(distance)));
+  size[1] = std::max(1, static_cast<int>(height / static_cast<float>(distance)));
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchReducedImage::Begin(vtkOpenGLRenderWindow* window, const int size[2])
+{
+  if (!this->Framebuffer || this->Framebuffer->GetContext() != window)
+  {
+    this->ReleaseGraphicsResources(window);
+    this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->Framebuffer->SetContext(window);
+    this->Colour = vtkSmartPointer<vtkTextureObject>::New();
+    this->Colour->SetContext(window);
+    this->Size[0] = this->Size[1] = 0;
+  }
+  vtkOpenGLState* state = window->GetState();
+  state->PushFramebufferBindings();
+  this->Framebuffer->Bind();
+  if (size[0] != this->Size[0] || size[1] != this->Size[1])
+  {
+    this->Colour->Create2D(size[0], size[1], 4, VTK_UNSIGNED_CHAR, false);
+    this->Colour->SetMinificationFilter(vtkTextureObject::Linear);
+    this->Colour->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->Colour->SetWrapS(vtkTextureObject::ClampToEdge);
+    this->Colour->SetWrapT(vtkTextureObject::ClampToEdge);
+    this->Framebuffer->AddColorAttachment(0, this->Colour);
+    this->Size[0] = size[0];
+    this->Size[1] = size[1];
+  }
+  this->Framebuffer->ActivateDrawBuffers(1);
+  if (!this->Framebuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER))
+  {
+    state->PopFramebufferBindings();
+    return false;
+  }
+  state->vtkglViewport(0, 0, size[0], size[1]);
+  state->vtkglScissor(0, 0, size[0], size[1]);
+  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+  state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchReducedImage::End(vtkOpenGLRenderWindow* window,
+  int originX,
+  int originY,
+  int width,
+  int height)
+{
+  vtkOpenGLState* state = window->GetState();
+  state->PopFramebufferBindings();
+  state->vtkglViewport(originX, originY, width, height);
+  state->vtkglScissor(originX, originY, width, height);
+  if (!this->Quad)
+  {
+    this->Quad.reset(new vtkOpenGLQuadHelper(window,
+      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
+      raymarch_glsl_upsample_fs,
+      ""));
+  }
+  else
+  {
+    window->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+  }
+  if (!this->Quad->Program)
+  {
+    return;
+  }
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  this->Colour->Activate();
+  this->Quad->Program->SetUniformi("in_reducedImage", this->Colour->GetTextureUnit());
+  this->Quad->Render();
+  this->Colour->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchReducedImage::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Quad)
+  {
+    this->Quad->ReleaseGraphicsResources(window);
+  }
+  this->Quad.reset();
+  if (this->Framebuffer)
+  {
+    this->Framebuffer->ReleaseGraphicsResources(window);
+  }
+  if (this->Colour)
+  {
+    this->Colour->ReleaseGraphicsResources(window);
+  }
+  this->Framebuffer = nullptr;
+  this->Colour = nullptr;
+  this->Size[0] = this->Size[1] = 0;
+}
