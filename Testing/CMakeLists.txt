@@ -24,7 +24,8 @@ vtk_module_autoinit(TARGETS TestParity MODULES VTK::RenderingOpenGL2 VTK::Render
 foreach (scene IN ITEMS phantom trunk-ct inside parallel transformed opaque-actor msaa-outline msaa-plane clip-shaded-intensity
     mip minip average additive mip-inside-clip gradient-opacity gradient-opacity-shaded
     crop-subvolume crop-fence crop-inverted-fence crop-cross crop-inverted-cross crop-arbitrary
-    crop-opaque-actor lights-scene lights-camera lights-two lights-positional
+    crop-opaque-actor lights-scene lights-camera lights-two lights-positional image-sample-2
+    image-sample-3-actor
     transfer-function-nearest shaded-composite isosurface isosurface-multi clip-1 clip-2 clip-6)
   add_test(NAME Parity.${scene} COMMAND TestParity ${scene})
   set_tests_properties(Parity.${scene} PROPERTIES
@@ -58,8 +59,10 @@ raymarch_discover_tests(RayMarchUnitTests unit PROPERTIES TIMEOUT 60)
 add_executable(RayMarchRenderTests Cxx/TestMapperBehaviour.cxx Cxx/TestMapperFaults.cxx)
 target_link_libraries(RayMarchRenderTests PRIVATE RayMarch::Mapper RayMarch::Reference
   raymarch_test_utilities
-  GTest::gtest GTest::gtest_main VTK::RenderingOpenGL2 VTK::FiltersSources VTK::glew VTK::opengl)
-vtk_module_autoinit(TARGETS RayMarchRenderTests MODULES VTK::RenderingOpenGL2)
+  GTest::gtest GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
+  VTK::FiltersSources VTK::glew VTK::opengl)
+vtk_module_autoinit(TARGETS RayMarchRenderTests MODULES VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2)
 raymarch_discover_tests(RayMarchRenderTests render TEST_PREFIX "Render." PROPERTIES TIMEOUT 120)
 
 # Every setting that changes vtkGPUVolumeRayCastMapper's image: ours renders it as VTK or

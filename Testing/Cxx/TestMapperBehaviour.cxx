@@ -3,6 +3,7 @@
 #include "RayMarchTestUtilities.h"
 #include "TestMapperStage.h"
 
+#include "vtkRayMarchImageMetrics.h"
 #include "vtkRayMarchPhantomSource.h"
 #include "vtkRayMarchVolumeMapper.h"
 #include "vtkRayMarchVolumeTexture.h"
@@ -15,6 +16,7 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
+#include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -342,4 +344,42 @@ TEST(MapperBehaviour, UnconvertedOrSmallVolumesReportNoProgress)
   std::string text;
   EXPECT_LE(FirstFrameProgress(VTK_UNSIGNED_CHAR, large, text).size(), 1u) << text;
   EXPECT_LE(FirstFrameProgress(VTK_FLOAT, small, text).size(), 1u) << text;
+}
+
+TEST(MapperBehaviour, ReductionFactorFollowsTheDesiredUpdateRate)
+{
+  // vtkGPUVolumeRayCastMapper 9.1's AutoAdjustSampleDistances: a frame rate the volume
+  // cannot meet (1e6 frames a second: 1 us per frame) halves the reduction factor towards
+  // it frame by frame, in VTK's steps 1, 0.5, 0.2, 0.1 (1 / 0.1 = MaximumImageSampleDistance),
+  // and the step grows by 1 / factor; still frames (the default rate) bring it back to 1.
+  // Both mappers follow the same sequence, so their frames match at each factor.
+  auto image = Phantom(32);
+  Stage ours(image, 64);
+  ours.Mapper->AutoAdjustSampleDistancesOn();
+  Stage theirs(image, 64);
+  vtkNew<vtkGPUVolumeRayCastMapper> vtk;
+  vtk->SetInputData(image);
+  theirs.Volume->SetMapper(vtk);
+  ours.Window->SetDesiredUpdateRate(1e6);
+  theirs.Window->SetDesiredUpdateRate(1e6);
+  const double expected[5] = { 1.0, 0.5, 0.2, 0.1, 0.1 };
+  for (int frame = 0; frame < 5; ++frame)
+  {
+    ours.Window->Render();
+    theirs.Window->Render();
+    EXPECT_DOUBLE_EQ(ours.Mapper->GetReductionFactor(), expected[frame]) << "frame " << frame;
+    EXPECT_DOUBLE_EQ(ours.Mapper->GetActualSampleDistance(), 1.0 / expected[frame]);
+  }
+  // Both at the factor 0.1 (a step of 10 voxels) now.
+  const auto m = vtkRayMarchImageMetrics::Compare(
+    raymarch_test::Capture(ours.Window), raymarch_test::Capture(theirs.Window));
+  std::cout << "reduction factor 0.1, against vtkGPUVolumeRayCastMapper: "
+            << vtkRayMarchImageMetrics::Format(m) << "\n";
+  EXPECT_DOUBLE_EQ(ours.Mapper->GetReductionFactor(), 0.1);
+  EXPECT_GE(m.PSNR, 45.0);
+  EXPECT_GE(m.Within2, 0.995);
+  ours.Window->SetDesiredUpdateRate(0.0001);
+  raymarch_test::Capture(ours.Window);
+  EXPECT_DOUBLE_EQ(ours.Mapper->GetReductionFactor(), 1.0);
+  EXPECT_DOUBLE_EQ(ours.Mapper->GetActualSampleDistance(), 1.0);
 }

@@ -64,6 +64,8 @@ struct Scene
   // axis of the points' bounds.
   bool Cropping = false;
   int CroppingFlags = VTK_CROP_SUBVOLUME;
+  // vtkGPUVolumeRayCastMapper's ImageSampleDistance, on both mappers.
+  double ImageSampleDistance = 1.0;
   double CroppingFraction = 0.25;
   std::vector<vtkSmartPointer<vtkPlane>> Planes;
   // The render window's default multisampling (VTK's default window) instead of none.
@@ -475,6 +477,31 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     };
     return true;
   }
+  if (name == "image-sample-2" || name == "image-sample-3-actor")
+  {
+    // ImageSampleDistance: rays for a viewport of its size / d, drawn back bilinearly; with
+    // an opaque actor, each ray still stops at its full-resolution depth.
+    scene = PhantomScene();
+    scene.ImageSampleDistance = name == "image-sample-2" ? 2.0 : 3.0;
+    if (name == "image-sample-3-actor")
+    {
+      scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
+      {
+        vtkNew<vtkCubeSource> cube;
+        cube->SetBounds(-10, 75, 20, 24, -10, 75);
+        vtkNew<vtkPolyDataMapper> cubeMapper;
+        cubeMapper->SetInputConnection(cube->GetOutputPort());
+        vtkNew<vtkActor> slab;
+        slab->SetMapper(cubeMapper);
+        slab->GetProperty()->SetColor(0.9, 0.8, 0.1);
+        ren->AddActor(slab);
+        ren->GetActiveCamera()->Azimuth(30);
+        ren->GetActiveCamera()->Elevation(20);
+        ren->ResetCameraClippingRange();
+      };
+    }
+    return true;
+  }
   if (name == "clip-shaded-intensity")
   {
     // vtkVolumeProperty::UseClippedVoxelIntensity: the gradient's taps on the removed side of
@@ -524,6 +551,8 @@ const char* const SceneNames[] = { "phantom",
   "transformed",
   "opaque-actor",
   "clip-shaded-intensity",
+  "image-sample-2",
+  "image-sample-3-actor",
   "lights-scene",
   "lights-camera",
   "lights-two",
@@ -591,10 +620,12 @@ int main(int argc, char* argv[])
   ours->SetInputData(scene.Image);
   ours->SetAutoAdjustSampleDistances(0);
   ours->SetSampleDistance(scene.SampleDistance);
+  ours->SetImageSampleDistance(scene.ImageSampleDistance);
   vtkNew<vtkGPUVolumeRayCastMapper> theirs;
   theirs->SetInputData(scene.Image);
   theirs->SetAutoAdjustSampleDistances(0);
   theirs->SetSampleDistance(scene.SampleDistance);
+  theirs->SetImageSampleDistance(static_cast<float>(scene.ImageSampleDistance));
   theirs->SetUseJittering(0);
 
   for (vtkVolumeMapper* mapper :
@@ -649,6 +680,23 @@ int main(int argc, char* argv[])
               << " but the shader " << (clippedIntensity ? "reads" : "does not read")
               << " the clipped intensity\n";
     return 1;
+  }
+  if (scene.ImageSampleDistance != 1.0)
+  {
+    // The reduced resolution must show: the full-resolution image must miss the parity
+    // bar, or a mapper that ignored the setting would pass.
+    ours->SetImageSampleDistance(1.0);
+    auto full = raymarch_test::Capture(window);
+    ours->SetImageSampleDistance(scene.ImageSampleDistance);
+    const auto change = vtkRayMarchImageMetrics::Compare(full, imageOurs);
+    std::cout << "parity " << name << " (ours at full resolution, for comparison): "
+              << vtkRayMarchImageMetrics::Format(change) << "\n";
+    if (change.PSNR >= 45.0 && change.Within2 >= 0.995) // within the parity bar: no change
+    {
+      std::cerr << "FAILED: ImageSampleDistance changes our image too little (PSNR " << change.PSNR
+                << " dB against the full-resolution image)\n";
+      return 1;
+    }
   }
   if (name.rfind("lights-", 0) == 0)
   {
