@@ -55,7 +55,9 @@ struct Options
   std::string Output = "benchmark-results";
   bool WithVTK = true;
   bool KeepImages = false;
-  std::string Replot; // a results.csv to draw the plots from, without rendering
+  std::vector<std::string> FeatureScenes{ "phantom", "trunk-ct" }; // --feature-scenes
+  bool FeaturesBareOnly = false; // --bare-only: the bare shader both ways and the control
+  std::string Replot;            // a results.csv to draw the plots from, without rendering
 };
 
 /// The --help text.

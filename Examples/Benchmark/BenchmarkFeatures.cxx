@@ -1,6 +1,8 @@
 // raymarch-benchmark's per-feature cost (--features): our mapper alone, each feature
 // (classification, compositing, jitter, clipping, shading, isosurfaces, geometry, skipping,
-// pre-integration) by itself over the bare composite shader.
+// pre-integration; issue #17's projections, gradient opacity, cropping, the renderer's lights,
+// ImageSampleDistance, VTKCompatible) by itself over the bare composite shader, on the phantom
+// and on the trunk CT.
 
 #include "BenchmarkBench.h"
 
@@ -10,6 +12,7 @@
 #include <vtkColorTransferFunction.h>
 #include <vtkContourValues.h>
 #include <vtkFloatArray.h>
+#include <vtkLight.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
@@ -33,9 +36,19 @@ namespace raymarchBenchmark
 namespace
 {
 //------------------------------------------------------------------------------
-// Per-feature cost: our mapper alone on the phantom at 1/2 voxel, each feature switched on
-// by itself over the bare composite shader (transfer function, opacity-corrected, no jitter,
-// clipping, shading or skipping), the settings taking turns (round robin) after a warm-up.
+// Per-feature cost: our mapper alone at 1/2 voxel, each feature switched on by itself over the
+// bare composite shader (transfer function, opacity-corrected, no jitter, clipping, cropping,
+// shading, gradient opacity or skipping; the headlight; one ray per pixel; VTKCompatible on,
+// the default), the settings taking turns (round robin) after a warm-up.
+
+/// Which of the renderer's lights is on (the features' own three: RunFeaturesOn).
+enum class LightSetting
+{
+  Headlight,  // VTK's default light (LightComplexity 1)
+  SceneLight, // one directional scene light (LightComplexity 2)
+  Positional  // one positional scene light with a cone and attenuation (LightComplexity 3)
+};
+
 struct Feature
 {
   std::string Name;
@@ -46,14 +59,26 @@ struct Feature
   bool Cutting = false; // planes that cut the volume (else far outside it, cutting nothing)
   bool Wedge = false;
   bool Shade = false;
-  int Iso = -1; // -1: composite; else the isosurface model
+  int Iso = -1; // -1: not an isosurface; else the isosurface model
   int Refinement = 0;
   bool Geometry = false; // an opaque actor in the scene
   bool Skipping = false;
   bool PreIntegrated = false;
+  int Blend = vtkVolumeMapper::COMPOSITE_BLEND; // or a projection (MIP, MinIP, average, additive)
+  bool GradientOpacity = false;
+  int CroppingFlags = 0; // 0: cropping off; else CroppingRegionFlags
+  LightSetting Light = LightSetting::Headlight;
+  double ImageSampleDistance = 1.0;
+  bool VTKCompatible = true;
 };
 
-std::vector<Feature> Features()
+const char* const BareName = "bare (transfer function, opacity-corrected)";
+const char* const ControlName = "bare again (control, last in each round)";
+const char* const ExactName = "VTKCompatible off (the exact model), bare";
+
+/// Every row, or with @p bareOnly the bare shader both ways (VTKCompatible on and off) and
+/// the control.
+std::vector<Feature> Features(bool bareOnly)
 {
   std::vector<Feature> f;
   auto add = [&](const std::string& name, const std::function<void(Feature&)>& set)
@@ -63,78 +88,100 @@ std::vector<Feature> Features()
     set(x);
     f.push_back(x);
   };
-  add("bare (transfer function, opacity-corrected)", [](Feature&) {});
-  add("grayscale classification",
-    [](Feature& x) { x.Classification = vtkRayMarchVolumeMapper::GRAYSCALE; });
-  add("lookup-table classification (256 entries, nearest)",
-    [](Feature& x) { x.Classification = vtkRayMarchVolumeMapper::LOOKUP_TABLE; });
-  add("first-order compositing", [](Feature& x) { x.FirstOrder = true; });
-  add("jitter (blue noise)", [](Feature& x) { x.Jitter = true; });
-  add("1 clipping plane, cutting nothing", [](Feature& x) { x.Planes = 1; });
-  add("8 clipping planes, cutting nothing", [](Feature& x) { x.Planes = 8; });
-  add("1 clipping plane, cutting half", [](Feature& x) { x.Planes = x.Cutting = 1; });
-  add("8 clipping planes, cutting the corners", [](Feature& x) { x.Planes = 8, x.Cutting = true; });
-  add("wedge clip (2 planes, a quarter removed)", [](Feature& x) { x.Planes = 2, x.Wedge = true; });
-  add("shading (composite, VTK Phong)", [](Feature& x) { x.Shade = true; });
-  add("isosurface, VTK model (unshaded)",
-    [](Feature& x) { x.Iso = vtkRayMarchVolumeMapper::VTK_ISOSURFACE; });
-  add("isosurface, VTK model, shaded",
-    [](Feature& x) { x.Iso = vtkRayMarchVolumeMapper::VTK_ISOSURFACE, x.Shade = true; });
-  add("isosurface, lab model", [](Feature& x) { x.Iso = vtkRayMarchVolumeMapper::LAB_ISOSURFACE; });
-  add("isosurface, VTK model (unshaded) + 4 bisections",
-    [](Feature& x) { x.Iso = vtkRayMarchVolumeMapper::VTK_ISOSURFACE, x.Refinement = 4; });
-  add("isosurface, VTK model, shaded + 4 bisections",
-    [](Feature& x)
-    { x.Iso = vtkRayMarchVolumeMapper::VTK_ISOSURFACE, x.Shade = true, x.Refinement = 4; });
-  add("opaque geometry (an actor behind the volume)", [](Feature& x) { x.Geometry = true; });
-  add("empty-space skipping", [](Feature& x) { x.Skipping = true; });
-  add("pre-integration", [](Feature& x) { x.PreIntegrated = true; });
+  add(BareName, [](Feature&) {});
+  if (!bareOnly)
+  {
+    add("grayscale classification",
+      [](Feature& x) { x.Classification = vtkRayMarchVolumeMapper::GRAYSCALE; });
+    add("lookup-table classification (256 entries, nearest)",
+      [](Feature& x) { x.Classification = vtkRayMarchVolumeMapper::LOOKUP_TABLE; });
+    add("first-order compositing", [](Feature& x) { x.FirstOrder = true; });
+    add("jitter (blue noise)", [](Feature& x) { x.Jitter = true; });
+    add("1 clipping plane, cutting nothing", [](Feature& x) { x.Planes = 1; });
+    add("8 clipping planes, cutting nothing", [](Feature& x) { x.Planes = 8; });
+    add("1 clipping plane, cutting half", [](Feature& x) { x.Planes = x.Cutting = 1; });
+    add(
+      "8 clipping planes, cutting the corners", [](Feature& x) { x.Planes = 8, x.Cutting = true; });
+    add(
+      "wedge clip (2 planes, a quarter removed)", [](Feature& x) { x.Planes = 2, x.Wedge = true; });
+    add("shading (composite, VTK Phong, the headlight)", [](Feature& x) { x.Shade = true; });
+    add("isosurface, VTK model (unshaded)",
+      [](Feature& x) { x.Iso = vtkRayMarchVolumeMapper::VTK_ISOSURFACE; });
+    add("isosurface, VTK model, shaded",
+      [](Feature& x) { x.Iso = vtkRayMarchVolumeMapper::VTK_ISOSURFACE, x.Shade = true; });
+    add(
+      "isosurface, lab model", [](Feature& x) { x.Iso = vtkRayMarchVolumeMapper::LAB_ISOSURFACE; });
+    add("isosurface, VTK model (unshaded) + 4 bisections",
+      [](Feature& x) { x.Iso = vtkRayMarchVolumeMapper::VTK_ISOSURFACE, x.Refinement = 4; });
+    add("isosurface, VTK model, shaded + 4 bisections",
+      [](Feature& x)
+      { x.Iso = vtkRayMarchVolumeMapper::VTK_ISOSURFACE, x.Shade = true, x.Refinement = 4; });
+    add("opaque geometry (an actor behind the volume)", [](Feature& x) { x.Geometry = true; });
+    add("empty-space skipping", [](Feature& x) { x.Skipping = true; });
+    add("pre-integration", [](Feature& x) { x.PreIntegrated = true; });
+    // Issue #17's features.
+    add("maximum intensity projection",
+      [](Feature& x) { x.Blend = vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND; });
+    add("minimum intensity projection",
+      [](Feature& x) { x.Blend = vtkVolumeMapper::MINIMUM_INTENSITY_BLEND; });
+    add("average intensity projection",
+      [](Feature& x) { x.Blend = vtkVolumeMapper::AVERAGE_INTENSITY_BLEND; });
+    add("additive projection", [](Feature& x) { x.Blend = vtkVolumeMapper::ADDITIVE_BLEND; });
+    add("gradient opacity (unshaded)", [](Feature& x) { x.GradientOpacity = true; });
+    add("gradient opacity, shaded (headlight)",
+      [](Feature& x) { x.GradientOpacity = x.Shade = true; });
+    add("cropping, subvolume (the central 1/8 kept)",
+      [](Feature& x) { x.CroppingFlags = VTK_CROP_SUBVOLUME; });
+    add("cropping, fence", [](Feature& x) { x.CroppingFlags = VTK_CROP_FENCE; });
+    add("shading, a directional scene light instead of the headlight",
+      [](Feature& x) { x.Shade = true, x.Light = LightSetting::SceneLight; });
+    add("shading, a positional light (cone, attenuation)",
+      [](Feature& x) { x.Shade = true, x.Light = LightSetting::Positional; });
+    add("ImageSampleDistance 2 (a quarter of the rays)",
+      [](Feature& x) { x.ImageSampleDistance = 2.0; });
+  }
+  add(ExactName, [](Feature& x) { x.VTKCompatible = false; });
   // The bare shader again, last in each round: how far the order and the machine's drift
   // move a setting by themselves.
-  add("bare again (control, last in each round)", [](Feature&) {});
+  add(ControlName, [](Feature&) {});
   return f;
 }
-} // namespace
 
-void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records)
+/// The scene's transfer function sampled at 256 densities, as a raw lookup table.
+vtkSmartPointer<vtkFloatArray> LookupTableOf(const Scene& scene)
 {
-  const auto start = Clock::now();
-  const int n = o.SweepPhantomSize;
-  Scene scene = PhantomScene(n);
   const double* range = scene.Image->GetScalarRange();
-  auto s = [&](double d) { return range[0] + d * (range[1] - range[0]); };
-  // The isosurface settings: the iso scene's bone surface and lighting.
-  scene.Property->SetAmbient(0.15);
-  scene.Property->SetDiffuse(0.75);
-  scene.Property->SetSpecular(0.25);
-  scene.Property->SetSpecularPower(16);
-  scene.Property->GetIsoSurfaceValues()->SetValue(0, s(0.45));
-  bench.Window->SetSize(o.Image, o.Image);
-  bench.SetScene(scene);
-  bench.Show(true);
-  std::cout << "\n== features: " << scene.Description << ", " << o.Image << "x" << o.Image
-            << ", 1/2 voxel, ours only\n";
-
-  // The lookup table: the phantom's transfer function sampled at 256 densities.
-  vtkNew<vtkFloatArray> table;
+  auto table = vtkSmartPointer<vtkFloatArray>::New();
   table->SetNumberOfComponents(4);
   table->SetNumberOfTuples(256);
   for (int i = 0; i < 256; ++i)
   {
     double rgb[3];
-    const double x = s((i + 0.5) / 256.0);
+    const double x = range[0] + (i + 0.5) / 256.0 * (range[1] - range[0]);
     scene.Property->GetRGBTransferFunction()->GetColor(x, rgb);
     const double a = scene.Property->GetScalarOpacity()->GetValue(x);
     table->SetTuple4(i, rgb[0], rgb[1], rgb[2], a);
   }
-  bench.Ours->SetLookupTable(table);
+  return table;
+}
 
-  // The planes, in world coordinates (the volume's matrix is the identity).
-  double b[6];
-  scene.Image->GetBounds(b);
-  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  const double half = 0.5 * (b[1] - b[0]);
-  const double normals[8][3] = { { 1, 0, 0 },
+/// A gradient-opacity function over VTK's magnitude scale 0 .. (max - min) / 4: flat regions
+/// fade, edges stay (the function of TestVTKSettings' gradient-opacity rows).
+vtkSmartPointer<vtkPiecewiseFunction> GradientOpacityOf(const double range[2])
+{
+  const double top = 0.25 * (range[1] - range[0]);
+  auto gradient = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  gradient->AddPoint(0.0, 0.05);
+  gradient->AddPoint(0.02 * top, 0.3);
+  gradient->AddPoint(0.1 * top, 1.0);
+  return gradient;
+}
+
+/// The features' clipping planes, in world coordinates (the volume's matrix is the
+/// identity): the box of @p b, centre @p c.
+vtkSmartPointer<vtkPlaneCollection> PlanesOf(const Feature& f, const double b[6], const double c[3])
+{
+  static const double normals[8][3] = { { 1, 0, 0 },
     { 0, 1, 0 },
     { 0, 0, 1 },
     { -1, 0, 0 },
@@ -142,45 +189,43 @@ void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records)
     { 0, 0, -1 },
     { 1, 1, 1 },
     { -1, -1, -1 } };
-  auto planes = [&](const Feature& f)
+  const double half = 0.5 * (b[1] - b[0]);
+  auto collection = vtkSmartPointer<vtkPlaneCollection>::New();
+  for (int i = 0; i < f.Planes; ++i)
   {
-    vtkNew<vtkPlaneCollection> collection;
-    for (int i = 0; i < f.Planes; ++i)
+    double nrm[3] = { normals[i][0], normals[i][1], normals[i][2] };
+    vtkMath::Normalize(nrm);
+    // Keep the side the normal points to. Far: the plane lies 10 half-sides behind the
+    // centre, cutting nothing. Cutting: one plane through the centre (half removed), or
+    // eight that cut the box's faces and corners (at 0.8 of the half side, 1.2 diagonal).
+    double offset = -10.0 * half;
+    if (f.Cutting)
     {
-      double nrm[3] = { normals[i][0], normals[i][1], normals[i][2] };
-      vtkMath::Normalize(nrm);
-      // Keep the side the normal points to. Far: the plane lies 10 half-sides behind the
-      // centre, cutting nothing. Cutting: one plane through the centre (half removed), or
-      // eight that cut the box's faces and corners (at 0.8 of the half side, 1.2 diagonal).
-      double offset = -10.0 * half;
-      if (f.Cutting)
-      {
-        offset = f.Planes == 1 ? 0.0 : (i < 6 ? -0.8 * half : -1.2 * half);
-      }
-      if (f.Wedge)
-      {
-        offset = 0.0; // both through the centre: the wedge removes the quadrant x < c, y < c
-      }
-      vtkNew<vtkPlane> plane;
-      plane->SetNormal(nrm);
-      plane->SetOrigin(c[0] + offset * nrm[0], c[1] + offset * nrm[1], c[2] + offset * nrm[2]);
-      collection->AddItem(plane);
+      offset = f.Planes == 1 ? 0.0 : (i < 6 ? -0.8 * half : -1.2 * half);
     }
-    return collection;
-  };
-  std::vector<vtkSmartPointer<vtkPlaneCollection>> collections;
+    if (f.Wedge)
+    {
+      offset = 0.0; // both through the centre: the wedge removes the quadrant x < c, y < c
+    }
+    vtkNew<vtkPlane> plane;
+    plane->SetNormal(nrm);
+    plane->SetOrigin(c[0] + offset * nrm[0], c[1] + offset * nrm[1], c[2] + offset * nrm[2]);
+    collection->AddItem(plane);
+  }
+  return collection;
+}
 
-  // The opaque actor: a quad behind the volume, facing the camera, filling the view, so the
-  // mapper copies the depth buffer and tests against it without a ray being cut short.
-  vtkCamera* camera = bench.Renderer->GetActiveCamera();
-  double eye[3], focal[3], up[3], direction[3], right[3];
-  camera->GetPosition(eye);
-  camera->GetFocalPoint(focal);
+/// The opaque actor: a quad behind the volume (box centre @p c, bounding radius @p radius),
+/// facing the camera and filling the view, so the mapper copies the depth buffer and tests
+/// against it without a ray being cut short. Added to the renderer, hidden.
+vtkSmartPointer<vtkActor> WallBehind(vtkRenderer* renderer, const double c[3], double radius)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double up[3], direction[3], right[3];
   camera->GetViewUp(up);
   camera->GetDirectionOfProjection(direction);
   vtkMath::Cross(direction, up, right);
   vtkMath::Normalize(right);
-  const double radius = std::sqrt(3.0) * half;
   double centre[3];
   for (int k = 0; k < 3; ++k)
   {
@@ -203,17 +248,103 @@ void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records)
   wall->SetPolys(quads);
   vtkNew<vtkPolyDataMapper> wallMapper;
   wallMapper->SetInputData(wall);
-  vtkNew<vtkActor> actor;
+  auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(wallMapper);
   actor->GetProperty()->SetColor(0.2, 0.2, 0.6);
   actor->VisibilityOff();
-  bench.Renderer->AddActor(actor);
-  bench.Renderer->ResetCameraClippingRange();
+  renderer->AddActor(actor);
+  renderer->ResetCameraClippingRange();
+  return actor;
+}
 
-  const std::vector<Feature> features = Features();
+/// The features' three lights, one of them on at a time: the headlight, a directional scene
+/// light from the camera's upper right, and a positional one there, its cone (40 degrees) on
+/// the box's centre @p c and its attenuation 1 / (1 + (d / D)^2), D its distance to @p c.
+struct FeatureLights
+{
+  vtkNew<vtkLight> Headlight, SceneLight, Positional;
+
+  FeatureLights(vtkRenderer* renderer, const double c[3], double radius)
+  {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    double up[3], direction[3], right[3], position[3];
+    camera->GetViewUp(up);
+    camera->GetDirectionOfProjection(direction);
+    vtkMath::Cross(direction, up, right);
+    vtkMath::Normalize(right);
+    for (int k = 0; k < 3; ++k)
+    {
+      position[k] = c[k] + radius * (-3.0 * direction[k] + right[k] + up[k]);
+    }
+    const double distance = std::sqrt(vtkMath::Distance2BetweenPoints(position, c));
+    this->Headlight->SetLightTypeToHeadlight();
+    for (vtkLight* light : { this->SceneLight.Get(), this->Positional.Get() })
+    {
+      light->SetLightTypeToSceneLight();
+      light->SetPosition(position);
+      light->SetFocalPoint(c);
+    }
+    this->Positional->PositionalOn();
+    this->Positional->SetConeAngle(40.0);
+    this->Positional->SetAttenuationValues(1.0, 0.0, 1.0 / (distance * distance));
+    // Only these lights, so that the renderer makes no headlight of its own.
+    renderer->RemoveAllLights();
+    renderer->AutomaticLightCreationOff();
+    for (vtkLight* light :
+      { this->Headlight.Get(), this->SceneLight.Get(), this->Positional.Get() })
+    {
+      renderer->AddLight(light);
+    }
+  }
+
+  void Select(LightSetting which)
+  {
+    this->Headlight->SetSwitch(which == LightSetting::Headlight);
+    this->SceneLight->SetSwitch(which == LightSetting::SceneLight);
+    this->Positional->SetSwitch(which == LightSetting::Positional);
+  }
+
+  /// Gives the renderer back its automatic headlight.
+  static void Restore(vtkRenderer* renderer)
+  {
+    renderer->RemoveAllLights();
+    renderer->AutomaticLightCreationOn();
+  }
+};
+
+/// The features on one scene: the scene's image, transfer function and camera, the iso
+/// scene's surface (d = 0.45 of the range) and lighting for the isosurface and shaded rows.
+void RunFeaturesOn(Bench& bench, Scene scene, const Options& o, std::vector<Record>& records)
+{
+  const auto start = Clock::now();
+  const double* range = scene.Image->GetScalarRange();
+  scene.Property->SetAmbient(0.15);
+  scene.Property->SetDiffuse(0.75);
+  scene.Property->SetSpecular(0.25);
+  scene.Property->SetSpecularPower(16);
+  scene.Property->GetIsoSurfaceValues()->SetValue(0, range[0] + 0.45 * (range[1] - range[0]));
+  scene.Property->SetGradientOpacity(GradientOpacityOf(range));
+  bench.Window->SetSize(o.Image, o.Image);
+  bench.SetScene(scene);
+  bench.Show(true);
+  std::cout << "\n== features: " << scene.Description << ", " << o.Image << "x" << o.Image
+            << ", 1/2 voxel, ours only\n";
+  bench.Ours->SetLookupTable(LookupTableOf(scene));
+
+  double b[6];
+  scene.Image->GetBounds(b);
+  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const double radius = 0.5 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
+  vtkSmartPointer<vtkActor> actor = WallBehind(bench.Renderer, c, radius);
+  FeatureLights lights(bench.Renderer, c, radius);
+
+  const std::vector<Feature> features = Features(o.FeaturesBareOnly);
+  std::vector<vtkSmartPointer<vtkPlaneCollection>> collections;
   for (const Feature& f : features)
   {
-    collections.push_back(planes(f));
+    collections.push_back(PlanesOf(f, b, c));
   }
   const double sampleDistanceInVoxels = 0.5;
   const double spacing = SmallestSpacing(scene.Image);
@@ -221,7 +352,7 @@ void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records)
   {
     const Feature& f = features[i];
     vtkRayMarchVolumeMapper* m = bench.Ours;
-    m->SetSampleDistance(sampleDistanceInVoxels * spacing);
+    m->SetSampleDistance(sampleDistanceInVoxels * spacing); // AutoAdjustSampleDistances off
     m->SetClassification(f.Classification);
     m->SetCompositing(f.FirstOrder ? vtkRayMarchVolumeMapper::FIRST_ORDER
                                    : vtkRayMarchVolumeMapper::OPACITY_CORRECTED);
@@ -233,13 +364,25 @@ void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records)
     m->SetClipMode(
       f.Wedge ? vtkRayMarchVolumeMapper::CLIP_WEDGE : vtkRayMarchVolumeMapper::CLIP_ALL_PLANES);
     scene.Property->SetShade(f.Shade ? 1 : 0);
-    m->SetBlendMode(
-      f.Iso >= 0 ? vtkVolumeMapper::ISOSURFACE_BLEND : vtkVolumeMapper::COMPOSITE_BLEND);
+    scene.Property->SetDisableGradientOpacity(f.GradientOpacity ? 0 : 1);
+    m->SetBlendMode(f.Iso >= 0 ? vtkVolumeMapper::ISOSURFACE_BLEND : f.Blend);
     m->SetIsoSurfaceModel(f.Iso >= 0 ? f.Iso : vtkRayMarchVolumeMapper::VTK_ISOSURFACE);
     m->SetIsoSurfaceRefinementSteps(f.Refinement);
     m->SetGradientStep(1.0);
     m->SetEmptySpaceSkipping(f.Skipping);
     m->SetPreIntegration(f.PreIntegrated);
+    // Cropping planes at 1/4 and 3/4 of the bounds along each axis.
+    m->SetCropping(f.CroppingFlags != 0);
+    m->SetCroppingRegionPlanes(0.75 * b[0] + 0.25 * b[1],
+      0.25 * b[0] + 0.75 * b[1],
+      0.75 * b[2] + 0.25 * b[3],
+      0.25 * b[2] + 0.75 * b[3],
+      0.75 * b[4] + 0.25 * b[5],
+      0.25 * b[4] + 0.75 * b[5]);
+    m->SetCroppingRegionFlags(f.CroppingFlags != 0 ? f.CroppingFlags : VTK_CROP_SUBVOLUME);
+    m->SetImageSampleDistance(f.ImageSampleDistance);
+    m->SetVTKCompatible(f.VTKCompatible);
+    lights.Select(f.Light);
     actor->SetVisibility(f.Geometry ? 1 : 0);
   };
 
@@ -270,7 +413,7 @@ void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records)
     FillTiming(t, times[i], gls[i]);
     Record r;
     r.Kind = "features";
-    r.Scene = "features";
+    r.Scene = scene.Name;
     r.Mapper = "raymarch";
     r.Series = features[i].Name;
     r.Jitter = features[i].Jitter;
@@ -280,18 +423,42 @@ void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records)
     r.SampleDistanceInVoxels = sampleDistanceInVoxels;
     r.SampleDistance = sampleDistanceInVoxels * spacing;
     r.GradientStepInVoxels = 1.0;
-    r.VolumeSize = n;
+    r.VolumeSize = LargestDimension(scene.Image);
     r.ImageSize = o.Image;
     r.Frames = o.Frames;
     SetTiming(r, t);
     records.push_back(r);
-    std::cout << "   " << std::left << std::setw(52) << r.Series << std::right << std::setw(8)
+    std::cout << "   " << std::left << std::setw(62) << r.Series << std::right << std::setw(8)
               << Fixed(r.MedianMs, 1) << " ms  " << Fixed(r.MedianMs / bare.Median, 2)
-              << " x bare\n";
+              << " x bare  (" << Fixed(r.MinMs, 1) << " to " << Fixed(r.MaxMs, 1) << ")\n";
   }
   apply(0);
   bench.Renderer->RemoveActor(actor);
+  FeatureLights::Restore(bench.Renderer);
   bench.Ours->SetClippingPlanes(static_cast<vtkPlaneCollection*>(nullptr));
-  std::cout << "   (features: " << Fixed(Seconds(start), 0) << " s)\n";
+  std::cout << "   (features, " << scene.Name << ": " << Fixed(Seconds(start), 0) << " s)\n";
+}
+} // namespace
+
+void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records)
+{
+  for (const std::string& name : o.FeatureScenes)
+  {
+    if (name == "phantom")
+    {
+      RunFeaturesOn(bench, PhantomScene(o.SweepPhantomSize), o, records);
+      continue;
+    }
+    Scene scene;
+    std::string message;
+    if (TrunkScene(name, o, scene, message))
+    {
+      RunFeaturesOn(bench, scene, o, records);
+    }
+    else
+    {
+      std::cout << "\n== features: " << message << "\n";
+    }
+  }
 }
 } // namespace raymarchBenchmark

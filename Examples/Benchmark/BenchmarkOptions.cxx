@@ -122,9 +122,13 @@ void PrintUsage(std::ostream& os)
         "  --quick               a short run (under 2 minutes on 2 cores with llvmpipe)\n"
         "  --scenes LIST         comma-separated, from: phantom, phantom-lab, trunk-lab,\n"
         "                        trunk-ct, iso, scaling, ceiling, features (default: all)\n"
-        "  --features            only the per-feature cost (phantom, 1/2 voxel, ours alone:\n"
-        "                        each feature over the bare composite shader); with --scenes,\n"
+        "  --features            only the per-feature cost (1/2 voxel, ours alone: each\n"
+        "                        feature over the bare composite shader); with --scenes,\n"
         "                        added to them\n"
+        "  --feature-scenes LIST the per-feature cost's scenes, from: phantom, trunk-ct\n"
+        "                        (default: both; trunk-ct needs --ct)\n"
+        "  --bare-only           the per-feature cost of the bare shader only: VTKCompatible\n"
+        "                        on (the default) and off, and the control row\n"
         "  --steps LIST          sample distances in voxels (default 4,2,1,0.5,0.25,0.125)\n"
         "  --iso-steps LIST      sample distances of the isosurface scene (default\n"
         "                        2,1,0.5,0.25,0.125)\n"
@@ -158,7 +162,8 @@ Options ParseOptions(int argc, char* argv[], bool& help)
       help = true;
       return o;
     }
-    if (arg == "--quick" || arg == "--no-vtk" || arg == "--keep-images" || arg == "--features")
+    if (arg == "--quick" || arg == "--no-vtk" || arg == "--keep-images" || arg == "--features" ||
+      arg == "--bare-only")
     {
       given[arg] = "1";
       continue;
@@ -174,6 +179,7 @@ Options ParseOptions(int argc, char* argv[], bool& help)
       "--frames",
       "--reference-step",
       "--ct",
+      "--feature-scenes",
       "--output",
       "--replot" };
     if (std::find(std::begin(valued), std::end(valued), arg) == std::end(valued))
@@ -227,6 +233,22 @@ Options ParseOptions(int argc, char* argv[], bool& help)
     std::find(o.Scenes.begin(), o.Scenes.end(), "features") == o.Scenes.end())
   {
     o.Scenes.push_back("features");
+  }
+  o.FeaturesBareOnly = given.count("--bare-only") != 0;
+  if (given.count("--feature-scenes"))
+  {
+    o.FeatureScenes = SplitList(given["--feature-scenes"]);
+    for (const std::string& s : o.FeatureScenes)
+    {
+      if (s != "phantom" && s != "trunk-ct")
+      {
+        throw UsageError("--feature-scenes: unknown scene '" + s + "' (phantom, trunk-ct)");
+      }
+    }
+    if (o.FeatureScenes.empty())
+    {
+      throw UsageError("--feature-scenes: empty list");
+    }
   }
   if (given.count("--steps"))
   {

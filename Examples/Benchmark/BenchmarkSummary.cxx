@@ -3,7 +3,9 @@
 
 #include "BenchmarkCommon.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -156,6 +158,66 @@ void WriteTargets(std::ostream& os, const std::vector<Record>& records)
     }
   }
 }
+
+// The per-feature cost: one row a feature, for each scene its median and its ratio to the
+// scene's bare shader (the scene's first features record).
+void WriteFeatures(std::ostream& os, const std::vector<Record>& records)
+{
+  std::vector<std::string> scenes, series;
+  std::map<std::pair<std::string, std::string>, const Record*> cell;
+  std::map<std::string, double> bareMs;
+  for (const Record& r : records)
+  {
+    if (r.Kind != "features")
+    {
+      continue;
+    }
+    if (!bareMs.count(r.Scene))
+    {
+      bareMs[r.Scene] = r.MedianMs;
+      scenes.push_back(r.Scene);
+    }
+    if (std::find(series.begin(), series.end(), r.Series) == series.end())
+    {
+      series.push_back(r.Series);
+    }
+    cell[{ r.Scene, r.Series }] = &r;
+  }
+  if (scenes.empty())
+  {
+    return;
+  }
+  const Record& first = *cell[{ scenes[0], series[0] }];
+  os << "\nPer-feature cost (ours, " << first.ImageSize << "^2, "
+     << VoxelsLabel(first.SampleDistanceInVoxels) << " voxel, median of " << first.Frames
+     << " frames, round robin; ratio to the scene's bare shader):\n\n| feature |";
+  for (const std::string& scene : scenes)
+  {
+    os << " " << scene << " ms | ratio |";
+  }
+  os << "\n|---|";
+  for (size_t i = 0; i < scenes.size(); ++i)
+  {
+    os << "---|---|";
+  }
+  os << "\n";
+  for (const std::string& name : series)
+  {
+    os << "| " << name << " |";
+    for (const std::string& scene : scenes)
+    {
+      const auto it = cell.find({ scene, name });
+      if (it == cell.end())
+      {
+        os << " - | - |";
+        continue;
+      }
+      os << " " << Fixed(it->second->MedianMs, 1) << " | "
+         << Fixed(it->second->MedianMs / bareMs[scene], 2) << " |";
+    }
+    os << "\n";
+  }
+}
 } // namespace
 
 // The summary: the sweeps (jitter off, then on), the reference's own convergence, the
@@ -250,23 +312,7 @@ std::string Summary(const std::vector<Record>& records)
          << Fixed(r.MSamplesPerSecond, 1) << " |\n";
     });
   WriteTargets(os, records);
-  double bareMs = NaN;
-  for (const Record& r : records)
-  {
-    if (r.Kind != "features")
-    {
-      continue;
-    }
-    if (std::isnan(bareMs))
-    {
-      bareMs = r.MedianMs; // the first row is the bare shader
-      os << "\nPer-feature cost (ours, phantom " << r.VolumeSize << "^3, " << r.ImageSize << "^2, "
-         << VoxelsLabel(r.SampleDistanceInVoxels) << " voxel, median of " << r.Frames
-         << " frames, round robin):\n\n| feature | ms | ratio to bare |\n|---|---|---|\n";
-    }
-    os << "| " << r.Series << " | " << Fixed(r.MedianMs, 1) << " | "
-       << Fixed(r.MedianMs / bareMs, 2) << " |\n";
-  }
+  WriteFeatures(os, records);
   return os.str();
 }
 } // namespace raymarchBenchmark
