@@ -13,12 +13,14 @@ set(classes
 set(private_classes
   vtkRayMarchContextResources
   vtkRayMarchFeatureSelector
+  vtkRayMarchFrameSignature
   vtkRayMarchGradientOpacityTable
   vtkRayMarchLighting
   vtkRayMarchNoiseTexture
   vtkRayMarchOccupancyGrid
   vtkRayMarchOpaqueDepth
   vtkRayMarchPreIntegrationTable
+  vtkRayMarchProgressiveRefinement
   vtkRayMarchProxyQuad
   vtkRayMarchRaySetup
   vtkRayMarchReducedImage

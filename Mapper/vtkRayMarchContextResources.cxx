@@ -75,5 +75,7 @@ void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
   this->Depth.ReleaseGraphicsResources(window);
   this->Quad.ReleaseGraphicsResources();
   this->Reduced.ReleaseGraphicsResources(window);
+  this->Accumulation.ReleaseGraphicsResources(window);
+  this->Progressive.Reset();
   this->OccupancyVolumeUpload = -1;
 }

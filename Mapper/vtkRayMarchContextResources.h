@@ -1,8 +1,8 @@
 /**
  * @class   vtkRayMarchContextResources
  * @brief   Everything the mapper keeps in one OpenGL context: the volume texture, the
- *          classification tables, the noise, the occupancy grid, the opaque depth and the
- *          quad, with the shader source they were last drawn with.
+ *          classification tables, the noise, the occupancy grid, the opaque depth, the
+ *          quad, the offscreen targets and progressive refinement's schedule.
  *
  * vtkRayMarchVolumeMapper keeps one per render window it draws in, so that one mapper in
  * several windows neither uploads its volume again at every switch nor frees one window's
@@ -12,11 +12,13 @@
 #define vtkRayMarchContextResources_h
 
 #include "vtkRayMarchFeatureSet.h"
+#include "vtkRayMarchFrameSignature.h"
 #include "vtkRayMarchGradientOpacityTable.h"
 #include "vtkRayMarchNoiseTexture.h"
 #include "vtkRayMarchOccupancyGrid.h"
 #include "vtkRayMarchOpaqueDepth.h"
 #include "vtkRayMarchPreIntegrationTable.h"
+#include "vtkRayMarchProgressiveRefinement.h"
 #include "vtkRayMarchProxyQuad.h"
 #include "vtkRayMarchReducedImage.h"
 #include "vtkRayMarchTransferFunctionTable.h"
@@ -38,6 +40,10 @@ public:
   vtkRayMarchProxyQuad Quad;
   vtkRayMarchReducedImage Reduced;
   int OccupancyVolumeUpload = -1; // the volume upload the block ranges belong to
+  // Progressive refinement: the sum of its frames, its schedule, the last frame's signature.
+  vtkRayMarchReducedImage Accumulation{ VTK_FLOAT };
+  vtkRayMarchProgressiveRefinement Progressive;
+  vtkRayMarchFrameSignature ProgressiveSignature;
 
   /// Activate the textures `features` needs and set their uniforms.
   void Bind(vtkShaderProgram* program,

@@ -21,7 +21,8 @@ void vtkRayMarchProxyQuad::Draw(vtkOpenGLRenderWindow* window,
   const std::array<double, 4>& screenRectNDC,
   int width,
   int height,
-  DepthMode depth)
+  DepthMode depth,
+  BlendMode blendMode)
 {
   if (!this->Quad)
   {
@@ -55,7 +56,8 @@ void vtkRayMarchProxyQuad::Draw(vtkOpenGLRenderWindow* window,
   vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
   state->vtkglEnable(GL_BLEND);
   state->vtkglDisable(GL_CULL_FACE);
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  const GLenum destination = blendMode == BlendMode::Add ? GL_ONE : GL_ONE_MINUS_SRC_ALPHA;
+  state->vtkglBlendFuncSeparate(GL_ONE, destination, GL_ONE, destination);
   if (depth == DepthMode::Write)
   {
     state->vtkglEnable(GL_DEPTH_TEST);

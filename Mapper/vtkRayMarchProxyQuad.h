@@ -28,6 +28,8 @@ public:
    * passes ALWAYS, so the shader's gl_FragDepth is written); DepthMode::Test tests the
    * shader's gl_FragDepth against each sample's depth with the renderer's depth function,
    * writing none (VTK's state for its box, vtkVolumeStateRAII); DepthMode::None: no test.
+   * BlendMode::Add adds the colour to what is there instead (ONE, ONE: progressive
+   * refinement's sum of frames).
    */
   enum class DepthMode
   {
@@ -35,12 +37,18 @@ public:
     Test,
     Write
   };
+  enum class BlendMode
+  {
+    Over,
+    Add
+  };
   void Draw(vtkOpenGLRenderWindow* window,
     vtkShaderProgram* program,
     const std::array<double, 4>& screenRectNDC,
     int width,
     int height,
-    DepthMode depth);
+    DepthMode depth,
+    BlendMode blend = BlendMode::Over);
 
   /// Free the vertex array and buffer (in the context they were made in, current now).
   void ReleaseGraphicsResources();

@@ -15,7 +15,10 @@
 #include <algorithm>
 
 //------------------------------------------------------------------------------
-vtkRayMarchReducedImage::vtkRayMarchReducedImage() = default;
+vtkRayMarchReducedImage::vtkRayMarchReducedImage(int texelType)
+  : TexelType(texelType)
+{
+}
 vtkRayMarchReducedImage::~vtkRayMarchReducedImage() = default;
 
 //------------------------------------------------------------------------------
@@ -27,7 +30,7 @@ void vtkRayMarchReducedImage::ReducedSize(int width, int height, double distance
 }
 
 //------------------------------------------------------------------------------
-bool vtkRayMarchReducedImage::Begin(vtkOpenGLRenderWindow* window, const int size[2])
+bool vtkRayMarchReducedImage::Begin(vtkOpenGLRenderWindow* window, const int size[2], bool clear)
 {
   if (!this->Framebuffer || this->Framebuffer->GetContext() != window)
   {
@@ -43,14 +46,13 @@ bool vtkRayMarchReducedImage::Begin(vtkOpenGLRenderWindow* window, const int siz
   this->Framebuffer->Bind();
   if (size[0] != this->Size[0] || size[1] != this->Size[1])
   {
-    this->Colour->Create2D(size[0], size[1], 4, VTK_UNSIGNED_CHAR, false);
-    this->Colour->SetMinificationFilter(vtkTextureObject::Linear);
-    this->Colour->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->Colour->Create2D(size[0], size[1], 4, this->TexelType, false);
     this->Colour->SetWrapS(vtkTextureObject::ClampToEdge);
     this->Colour->SetWrapT(vtkTextureObject::ClampToEdge);
     this->Framebuffer->AddColorAttachment(0, this->Colour);
     this->Size[0] = size[0];
     this->Size[1] = size[1];
+    clear = true;
   }
   this->Framebuffer->ActivateDrawBuffers(1);
   if (!this->Framebuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER))
@@ -60,8 +62,11 @@ bool vtkRayMarchReducedImage::Begin(vtkOpenGLRenderWindow* window, const int siz
   }
   state->vtkglViewport(0, 0, size[0], size[1]);
   state->vtkglScissor(0, 0, size[0], size[1]);
-  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
-  state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  if (clear)
+  {
+    state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  }
   return true;
 }
 
@@ -70,10 +75,26 @@ void vtkRayMarchReducedImage::End(vtkOpenGLRenderWindow* window,
   int originX,
   int originY,
   int width,
-  int height)
+  int height,
+  double weight)
 {
+  window->GetState()->PopFramebufferBindings();
+  this->Draw(window, originX, originY, width, height, weight);
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchReducedImage::Draw(vtkOpenGLRenderWindow* window,
+  int originX,
+  int originY,
+  int width,
+  int height,
+  double weight)
+{
+  if (!this->Colour || this->Size[0] < 1)
+  {
+    return;
+  }
   vtkOpenGLState* state = window->GetState();
-  state->PopFramebufferBindings();
   state->vtkglViewport(originX, originY, width, height);
   state->vtkglScissor(originX, originY, width, height);
   if (!this->Quad)
@@ -99,8 +120,14 @@ void vtkRayMarchReducedImage::End(vtkOpenGLRenderWindow* window,
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  // Texel for pixel at the target's own size (exact), bilinear when drawn larger.
+  const int filter = this->Size[0] == width && this->Size[1] == height ? vtkTextureObject::Nearest
+                                                                       : vtkTextureObject::Linear;
+  this->Colour->SetMinificationFilter(filter);
+  this->Colour->SetMagnificationFilter(filter);
   this->Colour->Activate();
   this->Quad->Program->SetUniformi("in_reducedImage", this->Colour->GetTextureUnit());
+  this->Quad->Program->SetUniformf("in_weight", static_cast<float>(weight));
   this->Quad->Render();
   this->Colour->Deactivate();
 }

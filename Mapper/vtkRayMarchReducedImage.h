@@ -1,18 +1,24 @@
 /**
  * @class   vtkRayMarchReducedImage
- * @brief   Rays at a reduced resolution: an offscreen RGBA8 target of the viewport's size
- *          divided by the image sample distance, drawn back over the viewport.
+ * @brief   Rays drawn offscreen: a target of the viewport's size divided by the image sample
+ *          distance (RGBA8), or the float sum of progressive refinement (RGBA32F), drawn back
+ *          over the viewport.
  *
  * vtkGPUVolumeRayCastMapper 9.1's ImageSampleDistance d: the viewport's width and height are
  * divided by d (truncated), the volume is drawn into a texture of that size, and the
  * texture is drawn over the whole viewport with bilinear filtering, blended over what is
  * there (premultiplied colour), without a depth test (BeginImageSample / EndImageSample).
+ * Progressive refinement keeps the sum of its frames in a float target (not cleared between
+ * them) and draws it back scaled by 1 / frames: the mean. The target is single-sampled; in a
+ * multisampled frame it is drawn as a full-screen quad, every sample of a pixel getting the
+ * pixel's value.
  */
 #ifndef vtkRayMarchReducedImage_h
 #define vtkRayMarchReducedImage_h
 
 #include "vtkRayMarchMapperModule.h" // for export macro
 #include "vtkSmartPointer.h"         // for vtkSmartPointer
+#include "vtkType.h"                 // for VTK_UNSIGNED_CHAR
 
 #include <memory> // for std::unique_ptr
 
@@ -25,27 +31,47 @@ class vtkWindow;
 class VTKRAYMARCHMAPPER_EXPORT vtkRayMarchReducedImage
 {
 public:
-  vtkRayMarchReducedImage();
+  /// The target's texel type: VTK_UNSIGNED_CHAR (RGBA8) or VTK_FLOAT (RGBA32F).
+  explicit vtkRayMarchReducedImage(int texelType = VTK_UNSIGNED_CHAR);
   ~vtkRayMarchReducedImage();
 
   /// The reduced size of a `width` x `height` viewport at image sample distance `distance`.
   static void ReducedSize(int width, int height, double distance, int size[2]);
 
   /**
-   * Bind the offscreen target of `size` pixels, cleared to transparent, with the viewport
-   * on it. Returns false (nothing bound) when the target cannot be made.
+   * Bind the offscreen target of `size` pixels with the viewport on it, cleared to
+   * transparent when `clear` or when it was (re)made at this size. Returns false (nothing
+   * bound) when the target cannot be made.
    */
-  bool Begin(vtkOpenGLRenderWindow* window, const int size[2]);
+  bool Begin(vtkOpenGLRenderWindow* window, const int size[2], bool clear = true);
 
   /**
    * Bind the window's framebuffer again and draw the target over the viewport at
-   * (originX, originY), width x height.
+   * (originX, originY), width x height, its colour times `weight` (Draw).
    */
-  void End(vtkOpenGLRenderWindow* window, int originX, int originY, int width, int height);
+  void End(vtkOpenGLRenderWindow* window,
+    int originX,
+    int originY,
+    int width,
+    int height,
+    double weight = 1.0);
+
+  /**
+   * Draw the target as it is, times `weight`, over the viewport: premultiplied, blended
+   * ONE, ONE_MINUS_SRC_ALPHA, no depth test; bilinear when its size is not the viewport's.
+   * Does nothing when there is no target yet.
+   */
+  void Draw(vtkOpenGLRenderWindow* window,
+    int originX,
+    int originY,
+    int width,
+    int height,
+    double weight = 1.0);
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:
+  int TexelType;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkTextureObject> Colour;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;

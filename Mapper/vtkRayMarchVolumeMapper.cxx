@@ -3,6 +3,7 @@
 #include "vtkRayMarchColumnMajor.h"
 #include "vtkRayMarchContextResources.h"
 #include "vtkRayMarchFeatureSelector.h"
+#include "vtkRayMarchFrameSignature.h"
 #include "vtkRayMarchLighting.h"
 #include "vtkRayMarchRaySetup.h"
 #include "vtkRayMarchShaderComposer.h"
@@ -36,12 +37,43 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <utility>
 
 // The mapper draws with OpenGL: make sure the OpenGL render window factory is registered
 // for programs that link this module but forget vtk_module_autoinit.
 VTK_MODULE_INIT(vtkRenderingOpenGL2);
 
 vtkStandardNewMacro(vtkRayMarchVolumeMapper);
+
+namespace
+{
+// One frame of progressive refinement: committed to its schedule once drawn (its signature
+// kept); a frame that stopped half way (an error) leaves the sum unknown: a restart.
+struct ProgressiveFrame
+{
+  vtkRayMarchProgressiveRefinement* Schedule = nullptr; // null: refinement off
+  vtkRayMarchFrameSignature* Committed = nullptr;       // the last committed frame's
+  vtkRayMarchProgressiveRefinement::Plan Plan;
+  vtkRayMarchFrameSignature Signature;
+  bool Drawn = false;
+
+  ProgressiveFrame() = default;
+  ProgressiveFrame(const ProgressiveFrame&) = delete;
+  ProgressiveFrame& operator=(const ProgressiveFrame&) = delete;
+  ~ProgressiveFrame()
+  {
+    if (this->Schedule && this->Drawn)
+    {
+      this->Schedule->Commit(this->Plan);
+      *this->Committed = std::move(this->Signature);
+    }
+    else if (this->Schedule)
+    {
+      this->Schedule->Reset();
+    }
+  }
+};
+}
 
 //------------------------------------------------------------------------------
 class vtkRayMarchVolumeMapper::vtkInternals
@@ -73,6 +105,8 @@ public:
   double TimeToDraw = 0.0;
   double SmallTimeToDraw = 0.0; // frames given less than a second
   double BigTimeToDraw = 0.0;
+  bool OnlyDrewMean = false; // the last frame drew the converged mean, marching nothing
+  bool Converged = false;    // the last frame completed progressive refinement
 
   vtkRayMarchContextResources& ContextOf(vtkOpenGLRenderWindow* window)
   {
@@ -297,8 +331,39 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->RenderFrame(ren, vol);
   timer->StopTimer();
   vtkInternals& in = *this->Internals;
-  in.TimeToDraw = timer->GetElapsedTime();
-  (vol->GetAllocatedRenderTime() < 1.0 ? in.SmallTimeToDraw : in.BigTimeToDraw) = in.TimeToDraw;
+  if (!in.OnlyDrewMean) // a converged frame's time says nothing about a marched one
+  {
+    in.TimeToDraw = timer->GetElapsedTime();
+    (vol->GetAllocatedRenderTime() < 1.0 ? in.SmallTimeToDraw : in.BigTimeToDraw) = in.TimeToDraw;
+  }
+  if (in.Converged)
+  {
+    int frames = this->GetProgressiveFrameCount();
+    this->InvokeEvent(ProgressiveRefinementConvergedEvent, &frames);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::SetProgressiveFirstStep(double step)
+{
+  if (!std::isfinite(step) || step < 0.0)
+  {
+    vtkErrorMacro("ProgressiveFirstStep must be >= 0 (0: no preview) and finite, not "
+      << step << "; it stays " << this->ProgressiveFirstStep);
+    return;
+  }
+  if (this->ProgressiveFirstStep != step)
+  {
+    this->ProgressiveFirstStep = step;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkRayMarchVolumeMapper::GetProgressiveFrameCount() const
+{
+  const vtkRayMarchContextResources* last = this->Internals->Last;
+  return this->ProgressiveRefinement && last ? last->Progressive.GetFrameCount() : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -349,6 +414,8 @@ double vtkRayMarchVolumeMapper::GetReductionFactor() const
 void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
+  in.OnlyDrewMean = false;
+  in.Converged = false;
   vtkImageData* image = nullptr;
   vtkDataArray* scalars = nullptr;
   if (!this->ValidateInput(image, scalars))
@@ -406,6 +473,41 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   in.VolumeUploads += gpu.Volume.GetUploadCount() - uploads;
   gpu.Volume.SetLinearInterpolation(property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION);
 
+  int width, height, originX, originY;
+  ren->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
+  if (width < 1 || height < 1)
+  {
+    return;
+  }
+
+  // Progressive refinement: what this frame does; once converged, only the mean is drawn.
+  using Refinement = vtkRayMarchProgressiveRefinement;
+  ProgressiveFrame progressive;
+  if (this->ProgressiveRefinement)
+  {
+    const int viewport[4] = { originX, originY, width, height };
+    progressive.Schedule = &gpu.Progressive;
+    progressive.Committed = &gpu.ProgressiveSignature;
+    progressive.Signature =
+      vtkRayMarchFrameSignature::Of(ren, vol, this, image, scalars, viewport, in.Step);
+    progressive.Plan =
+      gpu.Progressive.Next(!progressive.Signature.Matches(gpu.ProgressiveSignature),
+        this->ProgressiveFrames,
+        this->ProgressiveFirstStep > in.Step);
+    if (progressive.Plan.What == Refinement::Kind::Show)
+    {
+      gpu.Accumulation.Draw(
+        window, originX, originY, width, height, 1.0 / progressive.Plan.Divisor);
+      progressive.Drawn = true;
+      in.OnlyDrewMean = true;
+      return;
+    }
+    if (progressive.Plan.What == Refinement::Kind::Preview)
+    {
+      in.Step = this->ProgressiveFirstStep;
+    }
+  }
+
   // Rays: matrices, the data's box and the clipping planes, in texture coordinates.
   vtkRayMarchRaySetup rays;
   if (!rays.Compute(image,
@@ -448,11 +550,15 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
         static_cast<int>(rays.ClippingPlanesTC.size()),
         gpu.Volume.GetScalarRange(),
         selection,
-        this->ImageSampleDistance != 1.0 ? 0 : FrameSamples(),
+        this->ImageSampleDistance != 1.0 || progressive.Schedule ? 0 : FrameSamples(),
         lightComplexity))
   {
     vtkErrorMacro(<< selection.Error);
     return;
+  }
+  if (progressive.Schedule)
+  {
+    selection.Features.Jitter = true; // each frame of the mean its own rotation
   }
   if (selection.Features.Cropping && !image->GetDirectionMatrix()->IsIdentity())
   {
@@ -476,29 +582,26 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   const double cap = this->SampleCap(rays, features);
 
-  // The viewport, and the depth of the opaque geometry drawn so far.
-  int width, height, originX, originY;
-  ren->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
-  if (width < 1 || height < 1)
-  {
-    return;
-  }
+  // The depth of the opaque geometry drawn so far.
   if (features.OpaqueDepth)
   {
     gpu.Depth.Capture(window, originX, originY, width, height);
   }
 
-  // Rays for a reduced viewport (ImageSampleDistance), drawn into an offscreen target.
+  // Rays for a reduced viewport (ImageSampleDistance) drawn into an offscreen target, or
+  // added to progressive refinement's sum.
   int rayViewport[4] = { originX, originY, width, height };
-  const bool reduced = this->ImageSampleDistance != 1.0;
-  if (reduced)
+  vtkRayMarchReducedImage* offscreen = progressive.Schedule ? &gpu.Accumulation
+    : this->ImageSampleDistance != 1.0                      ? &gpu.Reduced
+                                                            : nullptr;
+  if (offscreen)
   {
     vtkRayMarchReducedImage::ReducedSize(width, height, this->ImageSampleDistance, rayViewport + 2);
     rayViewport[0] = rayViewport[1] = 0;
-    if (!gpu.Reduced.Begin(window, rayViewport + 2))
+    if (!offscreen->Begin(window, rayViewport + 2, !progressive.Schedule || progressive.Plan.Clear))
     {
-      vtkErrorMacro(
-        "cannot make the offscreen target of ImageSampleDistance " << this->ImageSampleDistance);
+      vtkErrorMacro("cannot make the offscreen target of "
+        << (progressive.Schedule ? "progressive refinement" : "ImageSampleDistance"));
       return;
     }
   }
@@ -534,7 +637,10 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   int dims[3];
   image->GetDimensions(dims);
-  gpu.Bind(program, features, dims, this->JitterRotation);
+  gpu.Bind(program,
+    features,
+    dims,
+    progressive.Schedule ? progressive.Plan.Rotation : this->JitterRotation);
   using DepthMode = vtkRayMarchProxyQuad::DepthMode;
   gpu.Quad.Draw(window,
     program,
@@ -543,12 +649,16 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     rayViewport[3],
     features.IsoSurfaceDepth                                 ? DepthMode::Write
       : vtkRayMarchShaderComposer::TestsEntryDepth(features) ? DepthMode::Test
-                                                             : DepthMode::None);
+                                                             : DepthMode::None,
+    progressive.Schedule ? vtkRayMarchProxyQuad::BlendMode::Add
+                         : vtkRayMarchProxyQuad::BlendMode::Over);
   gpu.Unbind(features);
-  if (reduced)
+  if (offscreen)
   {
-    gpu.Reduced.End(window, originX, originY, width, height);
+    offscreen->End(window, originX, originY, width, height, 1.0 / progressive.Plan.Divisor);
   }
+  progressive.Drawn = true;
+  in.Converged = progressive.Schedule && progressive.Plan.Converges;
   vtkOpenGLCheckErrorMacro("failed after rendering the volume");
 }
 
@@ -1068,4 +1178,7 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VTKCompatible: " << this->VTKCompatible << "\n";
   os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
   os << indent << "VolumeMemoryLimit: " << this->VolumeMemoryLimit << "\n";
+  os << indent << "ProgressiveRefinement: " << this->ProgressiveRefinement << "\n";
+  os << indent << "ProgressiveFrames: " << this->ProgressiveFrames << "\n";
+  os << indent << "ProgressiveFirstStep: " << this->ProgressiveFirstStep << "\n";
 }

@@ -30,6 +30,7 @@
 #ifndef vtkRayMarchVolumeMapper_h
 #define vtkRayMarchVolumeMapper_h
 
+#include "vtkCommand.h"              // for vtkCommand::UserEvent
 #include "vtkRayMarchMapperModule.h" // for export macro
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h" // for VTK_LINEAR_INTERPOLATION
@@ -241,6 +242,49 @@ public:
 
   ///@{
   /**
+   * Progressive refinement (beyond VTK; off by default). While nothing that changes the image
+   * changes (vtkRayMarchFrameSignature: the camera, the property and its functions, the
+   * input, the clipping planes, cropping, the viewport's size, any setting of this mapper,
+   * the volume's matrix, the renderer's lights, any other 3D prop's time or visibility, the
+   * step), each frame k = 0, 1, ... marches with jittering on (whatever UseJittering says,
+   * with JitterNoise) and the rotation r_k = fract(k 0.618033988749895) (in place of
+   * JitterRotation), and is added to a float (RGBA32F) sum; the frame drawn is the mean of the
+   * frames so far (premultiplied colours averaged), blended over what the renderer drew
+   * before it (ONE, ONE_MINUS_SRC_ALPHA). Each frame's rays stop at the opaque geometry's
+   * depth as without refinement. Any change restarts at k = 0. After ProgressiveFrames
+   * frames (default 16, at least 1) nothing more is marched: each frame draws the mean
+   * again (a full-screen quad, cheap), and the frame that completed it fires
+   * ProgressiveRefinementConvergedEvent (call data: the int frame count). The mapper adds a
+   * frame only when it is rendered: an application renders again (a repeating timer, say)
+   * until the event. ProgressiveFirstStep s (0, default: none) > the step: the first frame
+   * after a change marches at step s, is shown alone as a preview and is not counted; the
+   * next frame starts the mean. The sum is single-sampled, at the size of the rays'
+   * viewport (ImageSampleDistance's, drawn back bilinearly); in a multisampled frame it is
+   * drawn as a full-screen quad (every sample of a pixel gets the pixel's mean, as with
+   * ImageSampleDistance), and the volume's edges are not antialiased per sample. With
+   * refinement on, RenderIsoSurfaceDepth writes no depth (the target has none). The sum is
+   * kept per render window.
+   */
+  vtkSetMacro(ProgressiveRefinement, vtkTypeBool);
+  vtkGetMacro(ProgressiveRefinement, vtkTypeBool);
+  vtkBooleanMacro(ProgressiveRefinement, vtkTypeBool);
+  vtkSetClampMacro(ProgressiveFrames, int, 1, VTK_INT_MAX);
+  vtkGetMacro(ProgressiveFrames, int);
+  /// A non-finite or negative step is refused with an error (the step stays as it was).
+  virtual void SetProgressiveFirstStep(double step);
+  vtkGetMacro(ProgressiveFirstStep, double);
+  /// Frames in the mean the last frame drew (0 without refinement and after a preview).
+  int GetProgressiveFrameCount() const;
+  ///@}
+
+  /// The event fired when progressive refinement has accumulated ProgressiveFrames frames.
+  enum ProgressiveEvents
+  {
+    ProgressiveRefinementConvergedEvent = vtkCommand::UserEvent + 1801
+  };
+
+  ///@{
+  /**
    * ISOSURFACE_BLEND: the iso values come from vtkVolumeProperty::GetIsoSurfaceValues().
    * IsoSurfaceModel chooses VTK's (default) or the lab's. GradientStep h is the central
    * differences' step in voxels (default 1, as VTK), a voxel being, as in VTK, one cell of
@@ -404,6 +448,9 @@ protected:
   double MaximumImageSampleDistance = 10.0;
   vtkTypeBool LockSampleDistanceToInputSpacing = 0;
   vtkIdType VolumeMemoryLimit = 0;
+  vtkTypeBool ProgressiveRefinement = 0;
+  int ProgressiveFrames = 16;
+  double ProgressiveFirstStep = 0.0;
 
 private:
   vtkRayMarchVolumeMapper(const vtkRayMarchVolumeMapper&) = delete;

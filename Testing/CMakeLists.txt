@@ -45,6 +45,7 @@ add_executable(RayMarchUnitTests
   Cxx/TestOccupancyGrid.cxx
   Cxx/TestPhantomSource.cxx
   Cxx/TestPreIntegrationTable.cxx
+  Cxx/TestProgressiveSchedule.cxx
   Cxx/TestRaySetup.cxx
   Cxx/TestShaderComposer.cxx
   Cxx/TestTransferFunctionTable.cxx
@@ -56,7 +57,8 @@ target_link_libraries(RayMarchUnitTests PRIVATE RayMarch::Mapper RayMarch::Refer
 raymarch_discover_tests(RayMarchUnitTests unit PROPERTIES TIMEOUT 60)
 
 # The mapper's behaviour in a real window (needs a display: ctest runs under xvfb-run).
-add_executable(RayMarchRenderTests Cxx/TestMapperBehaviour.cxx Cxx/TestMapperFaults.cxx)
+add_executable(RayMarchRenderTests Cxx/TestMapperBehaviour.cxx Cxx/TestMapperFaults.cxx
+  Cxx/TestProgressiveRefinement.cxx)
 target_link_libraries(RayMarchRenderTests PRIVATE RayMarch::Mapper RayMarch::Reference
   raymarch_test_utilities
   GTest::gtest GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
