@@ -21,6 +21,11 @@ raymarch_add_exit_tests(RenderCommand raymarch-render render-command 30
     "flag-with-value|2|--input,a.mhd,--output,a.png,--skip-empty-space=1|--skip-empty-space takes no value"
     "skip-with-vtk|2|--input,a.mhd,--output,a.png,--mapper,vtk,--skip-empty-space|--skip-empty-space needs --mapper raymarch"
     "pre-integration-with-vtk|2|--input,a.mhd,--output,a.png,--mapper,vtk,--pre-integration|--pre-integration needs --mapper raymarch"
+    "progressive-zero|2|--input,a.mhd,--output,a.png,--progressive,0|--progressive: 0 is out of range \\(1..4096 frames\\)"
+    "progressive-negative|2|--input,a.mhd,--output,a.png,--progressive,-3|--progressive: -3 is out of range"
+    "progressive-not-a-number|2|--input,a.mhd,--output,a.png,--progressive,four|--progressive: 'four' is not a whole number"
+    "progressive-fraction|2|--input,a.mhd,--output,a.png,--progressive,2.5|--progressive: '2.5' is not a whole number"
+    "progressive-with-vtk|2|--input,a.mhd,--output,a.png,--mapper,vtk,--progressive,4|--progressive needs --mapper raymarch"
     "missing-file|1|--input,no-such-volume.mhd,--output,a.png|cannot read volume 'no-such-volume.mhd'")
 
 # Bad volumes (Testing/write-bad-volumes.py writes them, as a fixture): each gets status 1
@@ -114,4 +119,11 @@ set_tests_properties(RenderCommand.pre-integration PROPERTIES
   LABELS "render;render-command" TIMEOUT 60
   PASS_REGULAR_EXPRESSION "pre-integration on.*output: "
   SKIP_REGULAR_EXPRESSION "cannot read volume")
+# --progressive N writes the mean of N frames (RenderProgressive.cmake), on the trunk CT.
+add_test(NAME RenderCommand.progressive
+  COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:raymarch-render>"
+    "-DINPUT=${raymarch_trunk_ct}" "-DOUT=${raymarch_render_out}/progressive"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RenderProgressive.cmake")
+set_tests_properties(RenderCommand.progressive PROPERTIES
+  LABELS "render;render-command" TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIP:")
 file(MAKE_DIRECTORY "${raymarch_render_out}")

@@ -42,6 +42,7 @@ namespace
 {
 
 const char* const Program = "raymarch-render";
+constexpr int MaxProgressiveFrames = 4096;
 
 struct Options
 {
@@ -59,6 +60,7 @@ struct Options
   bool Jitter = false;
   bool SkipEmptySpace = false;
   bool PreIntegration = false;
+  int Progressive = 0; // 0: one frame; N: the mean of N progressive frames
   bool Help = false;
 };
 
@@ -98,6 +100,11 @@ void PrintUsage(std::ostream& os)
         "  --pre-integration       classify each step as a whole (pre-integrated table; thin\n"
         "                          bands of the transfer function survive large steps;\n"
         "                          raymarch only)\n"
+        "  --progressive N         render N frames of progressive refinement (each jittered by\n"
+        "                          the next rotation of the golden-ratio sequence) and write\n"
+        "                          their mean, N in 1.."
+     << MaxProgressiveFrames
+     << " (raymarch only)\n"
         "  --help                  print this help and exit\n"
         "\n"
         "Options take their value as the next argument or after '=' (--size=800x600).\n"
@@ -167,7 +174,8 @@ Options ParseArguments(int argc, char* argv[])
       "--mapper",
       "--preset",
       "--classification",
-      "--max-samples" };
+      "--max-samples",
+      "--progressive" };
     if (std::find(std::begin(valued), std::end(valued), arg) == std::end(valued))
     {
       throw UsageError("unknown option '" + arg + "' (see --help)");
@@ -241,6 +249,20 @@ Options ParseArguments(int argc, char* argv[])
       options.MaxSamples = static_cast<int>(samples);
       options.MaxSamplesGiven = true;
     }
+    else if (arg == "--progressive")
+    {
+      long long frames = 0;
+      if (!ParseInt(value, frames))
+      {
+        throw UsageError("--progressive: '" + value + "' is not a whole number");
+      }
+      if (frames < 1 || frames > MaxProgressiveFrames)
+      {
+        throw UsageError("--progressive: " + value + " is out of range (1.." +
+          std::to_string(MaxProgressiveFrames) + " frames)");
+      }
+      options.Progressive = static_cast<int>(frames);
+    }
   }
   if (options.Help)
   {
@@ -266,6 +288,11 @@ Options ParseArguments(int argc, char* argv[])
   if (options.Mapper == "vtk" && options.MaxSamplesGiven)
   {
     throw UsageError("--max-samples needs --mapper raymarch");
+  }
+  if (options.Mapper == "vtk" && options.Progressive > 0)
+  {
+    throw UsageError("--progressive needs --mapper raymarch "
+                     "(vtkGPUVolumeRayCastMapper has no progressive refinement)");
   }
   if (options.Mapper == "vtk" && (options.SkipEmptySpace || options.PreIntegration))
   {
@@ -376,6 +403,11 @@ int Run(const Options& options)
     rayMarch->SetUseJittering(options.Jitter ? 1 : 0);
     rayMarch->SetEmptySpaceSkipping(options.SkipEmptySpace ? 1 : 0);
     rayMarch->SetPreIntegration(options.PreIntegration ? 1 : 0);
+    if (options.Progressive > 0)
+    {
+      rayMarch->ProgressiveRefinementOn();
+      rayMarch->SetProgressiveFrames(options.Progressive);
+    }
     rayMarch->SetClassification(options.Classification == "grayscale"
         ? vtkRayMarchVolumeMapper::GRAYSCALE
         : vtkRayMarchVolumeMapper::TRANSFER_FUNCTION);
@@ -425,20 +457,34 @@ int Run(const Options& options)
             << options.Camera << ", preset " << options.Preset << " (shade "
             << (property->GetShade() ? "on" : "off") << "), classification "
             << options.Classification << ", max-samples " << options.MaxSamples << ", jitter "
-            << (options.Jitter ? "on" : "off") << ", skip-empty-space "
+            << (options.Jitter || options.Progressive > 0 ? "on" : "off") << ", skip-empty-space "
             << (options.SkipEmptySpace ? "on" : "off") << ", pre-integration "
-            << (options.PreIntegration ? "on" : "off") << ", size " << options.Width << "x"
-            << options.Height << "\n"
+            << (options.PreIntegration ? "on" : "off") << ", progressive "
+            << (options.Progressive > 0 ? std::to_string(options.Progressive) + " frames" : "off")
+            << ", size " << options.Width << "x" << options.Height << "\n"
             << std::flush;
 
-  // Render (timed), then read the frame back and write it.
+  // Render (timed; progressive: every frame of the mean), then read the frame back and
+  // write it.
   const auto start = std::chrono::steady_clock::now();
-  window->Render();
+  const int frames = std::max(options.Progressive, 1);
+  for (int frame = 0; frame < frames && errors->First.empty(); ++frame)
+  {
+    window->Render();
+  }
   const auto stop = std::chrono::steady_clock::now();
   if (!errors->First.empty())
   {
     errors->Stop();
     throw RuntimeError("rendering failed: " + errors->First);
+  }
+  auto* rayMarch = vtkRayMarchVolumeMapper::SafeDownCast(mapper);
+  if (options.Progressive > 0 && rayMarch->GetProgressiveFrameCount() != options.Progressive)
+  {
+    errors->Stop();
+    throw RuntimeError("progressive refinement accumulated " +
+      std::to_string(rayMarch->GetProgressiveFrameCount()) + " frames, not " +
+      std::to_string(options.Progressive));
   }
 
   const bool written = WritePNG(CaptureImage(window), output.string());
@@ -455,7 +501,9 @@ int Run(const Options& options)
   const double ms = std::chrono::duration<double, std::milli>(stop - start).count();
   std::cout << "output: " << output.string() << "\n"
             << "render time: " << std::fixed << std::setprecision(1) << ms
-            << " ms (first frame: includes upload and shader compilation)\n";
+            << (frames > 1 ? " ms for " + std::to_string(frames) + " frames (the first"
+                           : " ms (first frame")
+            << ": includes upload and shader compilation)\n";
   return 0;
 }
 

@@ -218,6 +218,93 @@ TEST(ProgressiveRefinement, MeanOfKFramesIsTheMeanOfKJitteredRenders)
   EXPECT_EQ(stage.Converged, 1);
 }
 
+TEST(ProgressiveRefinement, AtAReducedImageSampleDistance)
+{
+  // ImageSampleDistance 2: each frame's rays for a 48 x 48 viewport, the float mean drawn
+  // back bilinearly. The separate reduced renders pass through the 8-bit reduced target:
+  // rounded by half a level, then filtered by llvmpipe in 8-bit arithmetic (its weights and
+  // sums in 1/256 steps: up to a level more; measured 1.03 levels in all).
+  const int K = 4;
+  Stage stage;
+  stage.Volume->SetVisibility(0);
+  stage.Mapper->SetImageSampleDistance(2.0);
+  stage.Mapper->SetUseJittering(1);
+  std::vector<double> mean;
+  std::vector<float> first;
+  for (int k = 0; k < K; ++k)
+  {
+    stage.Mapper->SetJitterRotation(vtkRayMarchProgressiveRefinement::Rotation(k));
+    const std::vector<float> frame = stage.Float();
+    first = k == 0 ? frame : first;
+    mean.resize(frame.size(), 0.0);
+    for (size_t i = 0; i < frame.size(); ++i)
+    {
+      mean[i] += frame[i] / static_cast<double>(K);
+    }
+  }
+  stage.Mapper->SetJitterRotation(0.0);
+  stage.Mapper->ProgressiveRefinementOn();
+  std::vector<float> progressive;
+  for (int k = 0; k < K; ++k)
+  {
+    progressive = stage.Float();
+  }
+  EXPECT_EQ(stage.Mapper->GetProgressiveFrameCount(), K);
+  const double difference = LargestDifference(progressive, mean);
+  std::cout << "ImageSampleDistance 2: largest difference to the mean of " << K
+            << " renders: " << difference << " (the first alone: " << LargestDifference(first, mean)
+            << ")\n";
+  EXPECT_LE(difference, 1.5 / 255.0);
+  EXPECT_GT(LargestDifference(first, mean), 2.0 / 255.0);
+}
+
+TEST(ProgressiveRefinement, PreviewMarchesTheFirstStepAndIsNotCounted)
+{
+  // ProgressiveFirstStep 8 (the step is 2): the first frame after a change is the frame at
+  // step 8 with the first rotation (0), alone; the next frame starts the mean at step 2.
+  Stage stage;
+  stage.Volume->SetVisibility(0);
+  stage.Mapper->SetUseJittering(1);
+  stage.Mapper->SetSampleDistance(8.0);
+  const std::vector<float> coarse = stage.Float();
+  stage.Mapper->SetSampleDistance(2.0);
+  const std::vector<float> fine = stage.Float();
+  stage.Mapper->SetUseJittering(0);
+  stage.Mapper->ProgressiveRefinementOn();
+  stage.Mapper->SetProgressiveFirstStep(8.0);
+  const std::vector<float> preview = stage.Float();
+  EXPECT_EQ(stage.Mapper->GetProgressiveFrameCount(), 0);
+  EXPECT_DOUBLE_EQ(stage.Mapper->GetActualSampleDistance(), 8.0);
+  EXPECT_LE(LargestDifference(preview, std::vector<double>(coarse.begin(), coarse.end())), 1e-6);
+  const std::vector<float> firstOfMean = stage.Float();
+  EXPECT_EQ(stage.Mapper->GetProgressiveFrameCount(), 1);
+  EXPECT_DOUBLE_EQ(stage.Mapper->GetActualSampleDistance(), 2.0);
+  EXPECT_LE(LargestDifference(firstOfMean, std::vector<double>(fine.begin(), fine.end())), 1e-6);
+  EXPECT_GT(LargestDifference(coarse, std::vector<double>(fine.begin(), fine.end())), 2.0 / 255.0);
+  stage.Float();
+  EXPECT_EQ(stage.Mapper->GetProgressiveFrameCount(), 2);
+  stage.Renderer->GetActiveCamera()->Azimuth(3.0); // a change: the preview again
+  stage.Float();
+  EXPECT_EQ(stage.Mapper->GetProgressiveFrameCount(), 0);
+  EXPECT_DOUBLE_EQ(stage.Mapper->GetActualSampleDistance(), 8.0);
+}
+
+TEST(ProgressiveRefinement, BadFirstStepIsRefused)
+{
+  vtkNew<vtkRayMarchVolumeMapper> mapper;
+  raymarch_test::Messages messages(mapper);
+  mapper->SetProgressiveFirstStep(4.0);
+  for (double bad : { -1.0, std::nan(""), HUGE_VAL })
+  {
+    messages.Clear();
+    mapper->SetProgressiveFirstStep(bad);
+    EXPECT_DOUBLE_EQ(mapper->GetProgressiveFirstStep(), 4.0) << bad;
+    EXPECT_NE(messages.Errors.find("ProgressiveFirstStep must be >= 0"), std::string::npos) << bad;
+  }
+  mapper->SetProgressiveFrames(0);
+  EXPECT_EQ(mapper->GetProgressiveFrames(), 1);
+}
+
 TEST(ProgressiveRefinement, WindowFramesRespectOpaqueGeometry)
 {
   // In the window, an opaque sphere half inside the volume on a grey background: the mean

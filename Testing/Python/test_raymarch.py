@@ -67,6 +67,9 @@ SETTINGS = [
     ("ClipMode", vtkRayMarchVolumeMapper.CLIP_WEDGE, 1),
     ("VTKCompatible", 0, 0),
     ("BlendMode", vtkRayMarchVolumeMapper.ISOSURFACE_BLEND, 5),
+    ("ProgressiveRefinement", 1, 1),
+    ("ProgressiveFrames", 32, 32),
+    ("ProgressiveFirstStep", 2.0, 2.0),
 ]
 
 
@@ -85,6 +88,12 @@ def test_clamped_settings_stay_in_range():
     assert mapper.GetClassification() == vtkRayMarchVolumeMapper.LOOKUP_TABLE
     mapper.SetSampleDistance(-1.0)
     assert mapper.GetSampleDistance() > 0.0
+    mapper.SetProgressiveFrames(0)  # at least one frame
+    assert mapper.GetProgressiveFrames() == 1
+    mapper.SetProgressiveFirstStep(-1.0)  # refused with an error: stays 0 (no preview)
+    assert mapper.GetProgressiveFirstStep() == 0.0
+    assert mapper.GetProgressiveFrameCount() == 0
+    assert vtkRayMarchVolumeMapper.ProgressiveRefinementConvergedEvent > 1000  # UserEvent + n
 
 
 def test_object_settings():
