@@ -104,7 +104,7 @@ std::vector<Feature> Features(bool bareOnly)
       "8 clipping planes, cutting the corners", [](Feature& x) { x.Planes = 8, x.Cutting = true; });
     add(
       "wedge clip (2 planes, a quarter removed)", [](Feature& x) { x.Planes = 2, x.Wedge = true; });
-    add("shading (composite, VTK Phong, the headlight)", [](Feature& x) { x.Shade = true; });
+    add("shading (composite, VTK Phong)", [](Feature& x) { x.Shade = true; });
     add("isosurface, VTK model (unshaded)",
       [](Feature& x) { x.Iso = vtkRayMarchVolumeMapper::VTK_ISOSURFACE; });
     add("isosurface, VTK model, shaded",
