@@ -153,6 +153,31 @@ double LargestDifference(const std::vector<float>& a, const std::vector<double>&
   return largest;
 }
 
+// The mean, in double, of K separate frames drawn by `render` with refinement off,
+// UseJittering on and JitterRotation r_0 .. r_{K-1}, and the first of them in `first`; the
+// mapper is then left ready for refinement (jitter and rotation back to off and 0:
+// refinement jitters whatever they say).
+template<typename Render, typename Frame>
+std::vector<double> MeanOfJitteredFrames(Stage& stage, int K, Render render, Frame& first)
+{
+  std::vector<double> mean;
+  stage.Mapper->SetUseJittering(1);
+  for (int k = 0; k < K; ++k)
+  {
+    stage.Mapper->SetJitterRotation(vtkRayMarchProgressiveRefinement::Rotation(k));
+    const Frame frame = render();
+    first = k == 0 ? frame : first;
+    mean.resize(frame.size(), 0.0);
+    for (size_t i = 0; i < frame.size(); ++i)
+    {
+      mean[i] += frame[i] / static_cast<double>(K);
+    }
+  }
+  stage.Mapper->SetUseJittering(0);
+  stage.Mapper->SetJitterRotation(0.0);
+  return mean;
+}
+
 double MSE(const std::vector<float>& a, const std::vector<float>& b)
 {
   double sum = 0.0;
@@ -172,25 +197,9 @@ TEST(ProgressiveRefinement, MeanOfKFramesIsTheMeanOfKJitteredRenders)
   const int K = 8;
   Stage stage;
   stage.Volume->SetVisibility(0); // the window's render draws no volume: Float() draws it
-  stage.Mapper->SetUseJittering(1);
-  std::vector<double> mean;
   std::vector<float> first;
-  for (int k = 0; k < K; ++k)
-  {
-    stage.Mapper->SetJitterRotation(vtkRayMarchProgressiveRefinement::Rotation(k));
-    const std::vector<float> frame = stage.Float();
-    if (k == 0)
-    {
-      first = frame;
-      mean.assign(frame.size(), 0.0);
-    }
-    for (size_t i = 0; i < frame.size(); ++i)
-    {
-      mean[i] += frame[i] / static_cast<double>(K);
-    }
-  }
-  stage.Mapper->SetUseJittering(0); // refinement jitters whatever this says
-  stage.Mapper->SetJitterRotation(0.0);
+  const std::vector<double> mean = MeanOfJitteredFrames(
+    stage, K, [&] { return stage.Float(); }, first);
   stage.Mapper->ProgressiveRefinementOn();
   stage.Mapper->SetProgressiveFrames(K);
   std::vector<float> progressive;
@@ -228,21 +237,9 @@ TEST(ProgressiveRefinement, AtAReducedImageSampleDistance)
   Stage stage;
   stage.Volume->SetVisibility(0);
   stage.Mapper->SetImageSampleDistance(2.0);
-  stage.Mapper->SetUseJittering(1);
-  std::vector<double> mean;
   std::vector<float> first;
-  for (int k = 0; k < K; ++k)
-  {
-    stage.Mapper->SetJitterRotation(vtkRayMarchProgressiveRefinement::Rotation(k));
-    const std::vector<float> frame = stage.Float();
-    first = k == 0 ? frame : first;
-    mean.resize(frame.size(), 0.0);
-    for (size_t i = 0; i < frame.size(); ++i)
-    {
-      mean[i] += frame[i] / static_cast<double>(K);
-    }
-  }
-  stage.Mapper->SetJitterRotation(0.0);
+  const std::vector<double> mean = MeanOfJitteredFrames(
+    stage, K, [&] { return stage.Float(); }, first);
   stage.Mapper->ProgressiveRefinementOn();
   std::vector<float> progressive;
   for (int k = 0; k < K; ++k)
@@ -324,21 +321,9 @@ TEST(ProgressiveRefinement, WindowFramesRespectOpaqueGeometry)
   actor->SetMapper(sphereMapper);
   stage.Renderer->AddActor(actor);
   stage.Renderer->ResetCameraClippingRange();
-  stage.Mapper->SetUseJittering(1);
-  std::vector<double> mean;
   std::vector<int> first;
-  for (int k = 0; k < K; ++k)
-  {
-    stage.Mapper->SetJitterRotation(vtkRayMarchProgressiveRefinement::Rotation(k));
-    const std::vector<int> frame = stage.Pixels();
-    first = k == 0 ? frame : first;
-    mean.resize(frame.size(), 0.0);
-    for (size_t i = 0; i < frame.size(); ++i)
-    {
-      mean[i] += frame[i] / static_cast<double>(K);
-    }
-  }
-  stage.Mapper->SetJitterRotation(0.0);
+  const std::vector<double> mean = MeanOfJitteredFrames(
+    stage, K, [&] { return stage.Pixels(); }, first);
   stage.Mapper->ProgressiveRefinementOn();
   std::vector<int> progressive;
   for (int k = 0; k < K; ++k)
