@@ -375,6 +375,35 @@ TEST(ProgressiveRefinement, WindowFramesRespectOpaqueGeometry)
   EXPECT_GT(changed, 300u) << "the sphere must show in the volume's mean";
 }
 
+TEST(ProgressiveRefinement, MultisampledWindowDrawsTheMean)
+{
+  // VTK's default multisampled window (8 samples): the sum is single-sampled and drawn back
+  // as a full-screen quad, so the frame is the single-sampled window's mean (resolved: the
+  // same value in every sample of a pixel), to the 8-bit rounding of each.
+  const int K = 4;
+  std::vector<int> images[2];
+  for (int samples : { 0, 8 })
+  {
+    Stage stage;
+    stage.Window->SetMultiSamples(samples);
+    stage.Mapper->ProgressiveRefinementOn();
+    for (int k = 0; k < K; ++k)
+    {
+      images[samples > 0] = stage.Pixels();
+    }
+    EXPECT_EQ(stage.Mapper->GetProgressiveFrameCount(), K) << samples << " samples";
+    EXPECT_EQ(raymarch_test::DrainGLErrors(), 0u) << samples << " samples";
+  }
+  int largest = 0;
+  for (size_t i = 0; i < images[0].size(); ++i)
+  {
+    largest = std::max(largest, std::abs(images[0][i] - images[1][i]));
+  }
+  std::cout << "multisampled window against single-sampled: largest difference " << largest
+            << " levels\n";
+  EXPECT_LE(largest, 1);
+}
+
 // Each kind of change restarts the accumulation: three still frames count 1, 2, 3, the change,
 // and the next frame counts 1 again. Without a change, the count goes on (NothingChanged).
 // The scene: the stage, an opaque sphere beside the volume and one clipping plane.
