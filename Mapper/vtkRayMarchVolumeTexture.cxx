@@ -98,7 +98,16 @@ void ConvertInto(vtkDataArray* scalars,
 // Bytes of one voxel as stored.
 size_t StoredBytes(int vtkType)
 {
-  return vtkType == VTK_UNSIGNED_CHAR ? 1 : (vtkType == VTK_UNSIGNED_SHORT ? 2 : 4);
+  switch (vtkType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      return 1;
+    case VTK_UNSIGNED_SHORT:
+    case VTK_SHORT:
+      return 2;
+    default:
+      return 4;
+  }
 }
 
 std::string MiB(double bytes)
@@ -130,11 +139,16 @@ vtkRayMarchVolumeTexture::Storage vtkRayMarchVolumeTexture::ChooseStorage(int vt
       return { VTK_UNSIGNED_CHAR, GL_R8, 255.0, 0.0 };
     case VTK_CHAR:
     case VTK_SIGNED_CHAR:
+      // Shifted into unsigned bytes: signed normalized storage would read -128 as -127,
+      // 1/255 of the range, which a steep transfer function shows.
       return { VTK_UNSIGNED_CHAR, GL_R8, 255.0, -128.0 };
     case VTK_UNSIGNED_SHORT:
       return { VTK_UNSIGNED_SHORT, GL_R16, 65535.0, 0.0 };
     case VTK_SHORT:
-      return { VTK_UNSIGNED_SHORT, GL_R16, 65535.0, -32768.0 };
+      // Signed normalized, as it is (as VTK stores it), so the usual CT type needs no
+      // conversion: texel = max(v / 32767, -1), so -32768 reads as -32767 (GL's rule for
+      // SNORM; 1/65535 of the range), every other value exactly.
+      return { VTK_SHORT, GL_R16_SNORM, 32767.0, 0.0 };
     default:
       return { VTK_FLOAT, GL_R32F, 1.0, 0.0 };
   }
@@ -249,6 +263,10 @@ void vtkRayMarchVolumeTexture::Convert(vtkDataArray* scalars,
         [&](double v) { return static_cast<std::uint16_t>(v - storage.ValueOffset); },
         progress);
       break;
+    case VTK_SHORT: // only arrays without the standard memory layout get here
+      ConvertInto<std::int16_t>(
+        scalars, buffer, [&](double v) { return static_cast<std::int16_t>(v); }, progress);
+      break;
     default:
       // Stored already normalized, computed in double: a narrow range far from zero
       // (2e9 + 0..4095) or one near the limits of double keeps its precision.
@@ -314,7 +332,7 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
     this->ScalarRange[0] = this->ScalarRange[1] = 0.0;
   }
 
-  // 8- and 16-bit unsigned data go up as they are; everything else is converted.
+  // Unsigned 8/16-bit and short data go up as they are; everything else is converted.
   std::vector<unsigned char> buffer;
   const void* texels = nullptr;
   // (Float storage holds the normalized density, never the raw values.)
@@ -374,9 +392,19 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
 bool vtkRayMarchVolumeTexture::CanAllocate(const Storage& storage, const int dims[3])
 {
   // A proxy texture asks the driver whether it could hold the texture, without memory.
-  const GLenum type = storage.VTKType == VTK_UNSIGNED_CHAR
-    ? GL_UNSIGNED_BYTE
-    : (storage.VTKType == VTK_UNSIGNED_SHORT ? GL_UNSIGNED_SHORT : GL_FLOAT);
+  GLenum type = GL_FLOAT;
+  switch (storage.VTKType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      type = GL_UNSIGNED_BYTE;
+      break;
+    case VTK_UNSIGNED_SHORT:
+      type = GL_UNSIGNED_SHORT;
+      break;
+    case VTK_SHORT:
+      type = GL_SHORT;
+      break;
+  }
   glTexImage3D(GL_PROXY_TEXTURE_3D,
     0,
     static_cast<GLint>(storage.InternalFormat),

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -18,7 +19,8 @@
 
 namespace
 {
-// What OpenGL returns for a stored value: unsigned normalized formats divide by 2^bits - 1.
+// What OpenGL returns for a stored value: unsigned normalized formats divide by 2^bits - 1,
+// signed ones by 2^(bits - 1) - 1 and clamp to -1 (OpenGL 4.5, 2.3.5.1).
 double TexelFromStored(double stored, unsigned int internalFormat)
 {
   switch (internalFormat)
@@ -27,6 +29,10 @@ double TexelFromStored(double stored, unsigned int internalFormat)
       return stored / 255.0;
     case GL_R16:
       return stored / 65535.0;
+    case GL_R8_SNORM:
+      return std::max(stored / 127.0, -1.0);
+    case GL_R16_SNORM:
+      return std::max(stored / 32767.0, -1.0);
     default:
       return stored;
   }
@@ -40,6 +46,10 @@ double StoredValue(const std::vector<unsigned char>& buffer, int vtkType, size_t
       return buffer[i];
     case VTK_UNSIGNED_SHORT:
       return reinterpret_cast<const std::uint16_t*>(buffer.data())[i];
+    case VTK_SIGNED_CHAR:
+      return reinterpret_cast<const std::int8_t*>(buffer.data())[i];
+    case VTK_SHORT:
+      return reinterpret_cast<const std::int16_t*>(buffer.data())[i];
     default:
       return reinterpret_cast<const float*>(buffer.data())[i];
   }
@@ -55,7 +65,7 @@ TEST(VolumeTexture, StorageKeepsPrecisionWithoutGrowing)
   EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(VTK_SIGNED_CHAR).InternalFormat,
     static_cast<unsigned>(GL_R8));
   EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(VTK_SHORT).InternalFormat,
-    static_cast<unsigned>(GL_R16));
+    static_cast<unsigned>(GL_R16_SNORM));
   EXPECT_EQ(vtkRayMarchVolumeTexture::ChooseStorage(VTK_UNSIGNED_SHORT).InternalFormat,
     static_cast<unsigned>(GL_R16));
   for (int type : { VTK_INT, VTK_UNSIGNED_INT, VTK_LONG, VTK_LONG_LONG, VTK_FLOAT, VTK_DOUBLE })
@@ -67,7 +77,8 @@ TEST(VolumeTexture, StorageKeepsPrecisionWithoutGrowing)
 }
 
 // Every type: the values survive storage exactly (or to float precision), and the density
-// the shader computes is (value - min) / (max - min).
+// the shader computes is (value - min) / (max - min); short, stored signed normalized, reads
+// its most negative value as the next one (-32768 as -32767: GL's SNORM rule).
 class VolumeTextureTypes : public ::testing::TestWithParam<int>
 {
 };
@@ -116,7 +127,9 @@ TEST_P(VolumeTextureTypes, DensityIsTheNormalizedValue)
   {
     const double texel =
       TexelFromStored(StoredValue(buffer, storage.VTKType, i), storage.InternalFormat);
-    const double expected = (input[i] - range[0]) / (range[1] - range[0]);
+    const bool snorm = storage.InternalFormat == GL_R16_SNORM;
+    const double value = snorm && input[i] == -32768.0 ? -32767.0 : input[i];
+    const double expected = (value - range[0]) / (range[1] - range[0]);
     EXPECT_NEAR(texel * scale + bias, expected, 1e-6) << "type " << type << " value " << input[i];
   }
 }
