@@ -141,6 +141,11 @@ std::vector<Feature> Features(bool bareOnly)
       [](Feature& x) { x.ImageSampleDistance = 2.0; });
   }
   add(ExactName, [](Feature& x) { x.VTKCompatible = false; });
+  if (!bareOnly)
+  {
+    add("VTKCompatible off, shading (composite, VTK Phong)",
+      [](Feature& x) { x.VTKCompatible = false, x.Shade = true; });
+  }
   // The bare shader again, last in each round: how far the order and the machine's drift
   // move a setting by themselves.
   add(ControlName, [](Feature&) {});
