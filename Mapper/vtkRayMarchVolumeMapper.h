@@ -7,19 +7,27 @@
  * settings VTK already expresses, with VTK's meaning, so that swapping
  * vtkGPUVolumeRayCastMapper for this class is all a VTK user has to do:
  *
- * - the vtkVolumeProperty's colour and scalar-opacity functions, its interpolation type and
- *   its ScalarOpacityUnitDistance (opacity correction as VTK does it);
- * - SampleDistance, in the input's physical (model) units, and AutoAdjustSampleDistances (on
- *   by default: the step follows the spacing, as VTK's still frames);
- * - the blend mode (composite), the clipping planes of vtkAbstractMapper, UseJittering;
- * - opaque geometry already drawn in the frame stops the rays.
+ * - the vtkVolumeProperty's colour and scalar-opacity functions, gradient opacity, its
+ *   interpolation type, ScalarOpacityUnitDistance (opacity correction as VTK does it),
+ *   shading with the renderer's lights (VTK's headlight, scene, camera and positional
+ *   lights), UseClippedVoxelIntensity;
+ * - SampleDistance, in the input's physical (model) units, AutoAdjustSampleDistances (on by
+ *   default: the step follows the spacing and, under an interactor's frame rate, VTK's
+ *   reduction factor), ImageSampleDistance, LockSampleDistanceToInputSpacing;
+ * - every blend mode but slice (composite, maximum, minimum and average intensity, additive,
+ *   isosurface), cropping, the clipping planes of vtkAbstractMapper, UseJittering (with VTK's
+ *   noise by default);
+ * - opaque geometry already drawn in the frame stops the rays, in multisampled windows too.
+ * What it cannot render as VTK does (several components, cell scalars, 2D transfer functions,
+ * the slice blend, dual depth peeling of volumes, ...) is refused with an error naming it.
  *
  * Beyond VTK it offers what the lab's renderer has: grayscale classification (colour =
  * opacity = density, the density being the scalar normalized to [0, 1] by the scalar range)
  * and a raw lookup table, the first-order compositing model, blue/white/user jitter noise,
  * the lab's isosurface model with a gradient step h, the two-plane wedge clip, and a cap on
- * the number of samples per ray (MaximumNumberOfSamples). Where VTK 9.1 and the exact model
- * differ, VTKCompatible (on by default) chooses VTK's image.
+ * the number of samples per ray (MaximumNumberOfSamples); and empty-space skipping,
+ * pre-integration and progressive refinement. Where VTK 9.1 and the exact model differ,
+ * VTKCompatible (on by default) chooses VTK's image.
  *
  * The mapper is made of small parts, one job each: vtkRayMarchVolumeTexture (the 3D texture),
  * vtkRayMarchTransferFunctionTable (the lookup table), vtkRayMarchRaySetup (matrices and box),
