@@ -20,10 +20,12 @@ public:
   static constexpr int MaximumLights = 6;
 
   /**
-   * VTK 9.1's LightComplexity of `ren`'s lights that are on (vtkOpenGLGPUVolumeRayCastMapper,
-   * PreLoadData): 0 none, 1 one headlight of intensity 1, 2 anything else directional, 3 a
-   * positional light among them. (VTK keeps the largest it has seen on a mapper; this is the
-   * frame's.) `count` receives the number of lights that are on.
+   * VTK 9.1's LightComplexity of `ren`'s lights (vtkOpenGLGPUVolumeRayCastMapper,
+   * PreLoadData): 0 none on, 1 one headlight of intensity 1, 2 anything else directional, 3 a
+   * positional light. As VTK's loop, the 2 and 3 tests look at lights that are off too: a
+   * headlight beside a switched-off positional light gives 3 (the scene-light shader, with
+   * the headlight its only light). (VTK keeps the largest it has seen on a mapper; this is
+   * the frame's.) `count` receives the number of lights that are on.
    */
   static int Complexity(vtkRenderer* ren, int& count);
 

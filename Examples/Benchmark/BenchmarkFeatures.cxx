@@ -41,7 +41,7 @@ namespace
 // shading, gradient opacity or skipping; the headlight; one ray per pixel; VTKCompatible on,
 // the default), the settings taking turns (round robin) after a warm-up.
 
-/// Which of the renderer's lights is on (the features' own three: RunFeaturesOn).
+/// Which light the renderer holds (the features' own three: RunFeaturesOn).
 enum class LightSetting
 {
   Headlight,  // VTK's default light (LightComplexity 1)
@@ -262,9 +262,9 @@ vtkSmartPointer<vtkActor> WallBehind(vtkRenderer* renderer, const double c[3], d
   return actor;
 }
 
-/// The features' three lights, one of them on at a time: the headlight, a directional scene
-/// light from the camera's upper right, and a positional one there, its cone (40 degrees) on
-/// the box's centre @p c and its attenuation 1 / (1 + (d / D)^2), D its distance to @p c.
+/// The features' three lights, one in the renderer at a time: the headlight, a directional
+/// scene light from the camera's upper right, and a positional one there, its cone (40 degrees)
+/// on the box's centre @p c and its attenuation 1 / (1 + (d / D)^2), D its distance to @p c.
 struct FeatureLights
 {
   vtkNew<vtkLight> Headlight, SceneLight, Positional;
@@ -292,21 +292,19 @@ struct FeatureLights
     this->Positional->PositionalOn();
     this->Positional->SetConeAngle(40.0);
     this->Positional->SetAttenuationValues(1.0, 0.0, 1.0 / (distance * distance));
-    // Only these lights, so that the renderer makes no headlight of its own.
-    renderer->RemoveAllLights();
+    // Only these lights (Select), so that the renderer makes no headlight of its own.
     renderer->AutomaticLightCreationOff();
-    for (vtkLight* light :
-      { this->Headlight.Get(), this->SceneLight.Get(), this->Positional.Get() })
-    {
-      renderer->AddLight(light);
-    }
+    this->Select(renderer, LightSetting::Headlight);
   }
 
-  void Select(LightSetting which)
+  /// Leaves only the selected light in the renderer: VTK 9.1's LightComplexity
+  /// (vtkRayMarchLighting::Complexity) also looks at lights that are off, so a headlight
+  /// beside a positional light switched off would be shaded as LightComplexity 3.
+  void Select(vtkRenderer* renderer, LightSetting which)
   {
-    this->Headlight->SetSwitch(which == LightSetting::Headlight);
-    this->SceneLight->SetSwitch(which == LightSetting::SceneLight);
-    this->Positional->SetSwitch(which == LightSetting::Positional);
+    renderer->RemoveAllLights();
+    vtkLight* const lights[] = { this->Headlight, this->SceneLight, this->Positional };
+    renderer->AddLight(lights[static_cast<int>(which)]); // LightSetting's order
   }
 
   /// Gives the renderer back its automatic headlight.
@@ -387,7 +385,7 @@ void RunFeaturesOn(Bench& bench, Scene scene, const Options& o, std::vector<Reco
     m->SetCroppingRegionFlags(f.CroppingFlags != 0 ? f.CroppingFlags : VTK_CROP_SUBVOLUME);
     m->SetImageSampleDistance(f.ImageSampleDistance);
     m->SetVTKCompatible(f.VTKCompatible);
-    lights.Select(f.Light);
+    lights.Select(bench.Renderer, f.Light);
     actor->SetVisibility(f.Geometry ? 1 : 0);
   };
 
