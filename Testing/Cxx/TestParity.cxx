@@ -110,18 +110,63 @@ vtkSmartPointer<vtkVolumeProperty> CTProperty()
   return property;
 }
 
+// The shaded scene's lighting coefficients (ambient, diffuse, specular, power), shading on.
+void ShadeLikeTheShadedScene(vtkVolumeProperty* property)
+{
+  property->ShadeOn();
+  property->SetAmbient(0.2);
+  property->SetDiffuse(0.7);
+  property->SetSpecular(0.3);
+  property->SetSpecularPower(12);
+}
+
+// The phantom scenes' camera: ResetCamera's view turned by azimuth 30 and elevation 20.
+void TurnCamera(vtkRenderer* ren)
+{
+  ren->GetActiveCamera()->Azimuth(30);
+  ren->GetActiveCamera()->Elevation(20);
+  ren->ResetCameraClippingRange();
+}
+
+// An opaque yellow slab through the phantom, across y = 20 .. 24.
+void AddSlab(vtkRenderer* ren)
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetBounds(-10, 75, 20, 24, -10, 75);
+  vtkNew<vtkPolyDataMapper> cubeMapper;
+  cubeMapper->SetInputConnection(cube->GetOutputPort());
+  vtkNew<vtkActor> slab;
+  slab->SetMapper(cubeMapper);
+  slab->GetProperty()->SetColor(0.9, 0.8, 0.1);
+  ren->AddActor(slab);
+}
+
+// A scene about a setting: ours without it (`without`) must miss the parity bar against ours
+// with it, or a mapper that ignored the setting would pass. Prints both figures.
+bool SettingChangesTheImage(const std::string& name,
+  const std::string& setting,
+  vtkImageData* without,
+  vtkImageData* with)
+{
+  const auto change = vtkRayMarchImageMetrics::Compare(without, with);
+  std::cout << "parity " << name << " (ours without " << setting
+            << ", for comparison): " << vtkRayMarchImageMetrics::Format(change) << "\n";
+  if (change.PSNR >= 45.0 && change.Within2 >= 0.995)
+  {
+    std::cerr << "FAILED: " << setting << " changes our image too little (PSNR " << change.PSNR
+              << " dB, " << 100.0 * change.Within2 << " % within 2/255 without it)\n";
+    return false;
+  }
+  return true;
+}
+
 Scene PhantomScene()
 {
   Scene scene;
   scene.Image = Phantom(64, VTK_SHORT);
   scene.Property = PhantomProperty(scene.Image->GetScalarRange());
   scene.SampleDistance = 0.5;
-  scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
-  {
-    ren->GetActiveCamera()->Azimuth(30);
-    ren->GetActiveCamera()->Elevation(20);
-    ren->ResetCameraClippingRange();
-  };
+  scene.Arrange = [](vtkRenderer* ren, vtkVolume*) { TurnCamera(ren); };
   return scene;
 }
 
@@ -223,9 +268,7 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
       slab->GetProperty()->SetColor(0.9, 0.8, 0.1);
       ren->AddActor(ball);
       ren->AddActor(slab);
-      ren->GetActiveCamera()->Azimuth(30);
-      ren->GetActiveCamera()->Elevation(20);
-      ren->ResetCameraClippingRange();
+      TurnCamera(ren);
     };
     return true;
   }
@@ -258,9 +301,7 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
       actor->SetMapper(mapper);
       actor->GetProperty()->SetColor(0.9, 0.8, 0.1);
       ren->AddActor(actor);
-      ren->GetActiveCamera()->Azimuth(30);
-      ren->GetActiveCamera()->Elevation(20);
-      ren->ResetCameraClippingRange();
+      TurnCamera(ren);
     };
     return true;
   }
@@ -274,11 +315,7 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
   if (name == "shaded-composite")
   {
     scene = PhantomScene();
-    scene.Property->ShadeOn();
-    scene.Property->SetAmbient(0.2);
-    scene.Property->SetDiffuse(0.7);
-    scene.Property->SetSpecular(0.3);
-    scene.Property->SetSpecularPower(12);
+    ShadeLikeTheShadedScene(scene.Property);
     return true;
   }
   if (name == "isosurface" || name == "isosurface-multi")
@@ -369,11 +406,7 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     scene.Property->SetGradientOpacity(gradient);
     if (name == "gradient-opacity-shaded")
     {
-      scene.Property->ShadeOn();
-      scene.Property->SetAmbient(0.2);
-      scene.Property->SetDiffuse(0.7);
-      scene.Property->SetSpecular(0.3);
-      scene.Property->SetSpecularPower(12);
+      ShadeLikeTheShadedScene(scene.Property);
     }
     return true;
   }
@@ -414,9 +447,7 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
         ball->SetMapper(sphereMapper);
         ball->GetProperty()->SetColor(0.2, 0.4, 1.0);
         ren->AddActor(ball);
-        ren->GetActiveCamera()->Azimuth(30);
-        ren->GetActiveCamera()->Elevation(20);
-        ren->ResetCameraClippingRange();
+        TurnCamera(ren);
       };
     }
     return true;
@@ -426,11 +457,7 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     // The renderer's lights instead of its headlight (VTK's LightComplexity 2 and 3), on the
     // shaded phantom: a scene light, a camera light, two lights, a positional spot light.
     scene = PhantomScene();
-    scene.Property->ShadeOn();
-    scene.Property->SetAmbient(0.2);
-    scene.Property->SetDiffuse(0.7);
-    scene.Property->SetSpecular(0.3);
-    scene.Property->SetSpecularPower(12);
+    ShadeLikeTheShadedScene(scene.Property);
     const std::string kind = name.substr(7);
     if (kind != "scene" && kind != "camera" && kind != "two" && kind != "positional")
     {
@@ -438,9 +465,7 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     }
     scene.Arrange = [kind](vtkRenderer* ren, vtkVolume*)
     {
-      ren->GetActiveCamera()->Azimuth(30);
-      ren->GetActiveCamera()->Elevation(20);
-      ren->ResetCameraClippingRange();
+      TurnCamera(ren);
       vtkNew<vtkLight> light;
       if (kind == "camera")
       {
@@ -487,17 +512,8 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     {
       scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
       {
-        vtkNew<vtkCubeSource> cube;
-        cube->SetBounds(-10, 75, 20, 24, -10, 75);
-        vtkNew<vtkPolyDataMapper> cubeMapper;
-        cubeMapper->SetInputConnection(cube->GetOutputPort());
-        vtkNew<vtkActor> slab;
-        slab->SetMapper(cubeMapper);
-        slab->GetProperty()->SetColor(0.9, 0.8, 0.1);
-        ren->AddActor(slab);
-        ren->GetActiveCamera()->Azimuth(30);
-        ren->GetActiveCamera()->Elevation(20);
-        ren->ResetCameraClippingRange();
+        AddSlab(ren);
+        TurnCamera(ren);
       };
     }
     return true;
@@ -508,11 +524,7 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     // the plane read ClippedVoxelIntensity (its default, -VTK_FLOAT_MAX), so the cut face of
     // the shaded phantom is lit as a surface.
     scene = PhantomScene();
-    scene.Property->ShadeOn();
-    scene.Property->SetAmbient(0.2);
-    scene.Property->SetDiffuse(0.7);
-    scene.Property->SetSpecular(0.3);
-    scene.Property->SetSpecularPower(12);
+    ShadeLikeTheShadedScene(scene.Property);
     scene.Property->UseClippedVoxelIntensityOn();
     vtkNew<vtkPlane> plane;
     plane->SetOrigin(31.5, 31.5, 36);
@@ -688,13 +700,8 @@ int main(int argc, char* argv[])
     ours->SetImageSampleDistance(1.0);
     auto full = raymarch_test::Capture(window);
     ours->SetImageSampleDistance(scene.ImageSampleDistance);
-    const auto change = vtkRayMarchImageMetrics::Compare(full, imageOurs);
-    std::cout << "parity " << name << " (ours at full resolution, for comparison): "
-              << vtkRayMarchImageMetrics::Format(change) << "\n";
-    if (change.PSNR >= 45.0 && change.Within2 >= 0.995) // within the parity bar: no change
+    if (!SettingChangesTheImage(name, "ImageSampleDistance", full, imageOurs))
     {
-      std::cerr << "FAILED: ImageSampleDistance changes our image too little (PSNR " << change.PSNR
-                << " dB against the full-resolution image)\n";
       return 1;
     }
   }
@@ -716,13 +723,8 @@ int main(int argc, char* argv[])
     {
       ren->AddLight(light);
     }
-    const auto change = vtkRayMarchImageMetrics::Compare(headlight, imageOurs);
-    std::cout << "parity " << name << " (ours with the default headlight, for comparison): "
-              << vtkRayMarchImageMetrics::Format(change) << "\n";
-    if (change.PSNR > 40.0)
+    if (!SettingChangesTheImage(name, "the scene's lights", headlight, imageOurs))
     {
-      std::cerr << "FAILED: the scene's lights change our image too little (PSNR " << change.PSNR
-                << " dB against the headlight's)\n";
       return 1;
     }
   }
@@ -732,13 +734,8 @@ int main(int argc, char* argv[])
     scene.Property->DisableGradientOpacityOn();
     auto without = raymarch_test::Capture(window);
     scene.Property->DisableGradientOpacityOff();
-    const auto change = vtkRayMarchImageMetrics::Compare(without, imageOurs);
-    std::cout << "parity " << name << " (ours without its gradient opacity, for comparison): "
-              << vtkRayMarchImageMetrics::Format(change) << "\n";
-    if (change.PSNR > 40.0)
+    if (!SettingChangesTheImage(name, "the gradient opacity", without, imageOurs))
     {
-      std::cerr << "FAILED: the gradient opacity changes our image too little (PSNR " << change.PSNR
-                << " dB against the image without it)\n";
       return 1;
     }
   }
