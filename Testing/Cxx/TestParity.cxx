@@ -128,6 +128,17 @@ void TurnCamera(vtkRenderer* ren)
   ren->ResetCameraClippingRange();
 }
 
+// Inside the phantom's body, between the muscle shell and the skin, looking at the centre.
+void PlaceCameraInside(vtkRenderer* ren)
+{
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetPosition(31.5, 31.5 - 22.0, 31.5 + 4.0);
+  cam->SetFocalPoint(31.5, 31.5, 31.5);
+  cam->SetViewUp(0, 0, 1);
+  cam->SetViewAngle(60);
+  cam->SetClippingRange(0.5, 200);
+}
+
 // An opaque yellow slab through the phantom, across y = 20 .. 24.
 void AddSlab(vtkRenderer* ren)
 {
@@ -205,16 +216,7 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
   if (name == "inside")
   {
     scene = PhantomScene();
-    scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
-    {
-      vtkCamera* cam = ren->GetActiveCamera();
-      // Inside the body, between the muscle shell and the skin, looking at the centre.
-      cam->SetPosition(31.5, 31.5 - 22.0, 31.5 + 4.0);
-      cam->SetFocalPoint(31.5, 31.5, 31.5);
-      cam->SetViewUp(0, 0, 1);
-      cam->SetViewAngle(60);
-      cam->SetClippingRange(0.5, 200);
-    };
+    scene.Arrange = [](vtkRenderer* ren, vtkVolume*) { PlaceCameraInside(ren); };
     return true;
   }
   if (name == "parallel")
@@ -381,15 +383,7 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     b->SetOrigin(25, 31.5, 31.5);
     b->SetNormal(1, 0.4, 0);
     scene.Planes = { a, b };
-    scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
-    {
-      vtkCamera* cam = ren->GetActiveCamera();
-      cam->SetPosition(31.5, 31.5 - 22.0, 31.5 + 4.0);
-      cam->SetFocalPoint(31.5, 31.5, 31.5);
-      cam->SetViewUp(0, 0, 1);
-      cam->SetViewAngle(60);
-      cam->SetClippingRange(0.5, 200);
-    };
+    scene.Arrange = [](vtkRenderer* ren, vtkVolume*) { PlaceCameraInside(ren); };
     return true;
   }
   if (name == "gradient-opacity" || name == "gradient-opacity-shaded")
