@@ -1,10 +1,12 @@
 // What the mapper's settings, the property and the scene ask of the shader: the feature
 // set each frame is drawn with, worked out without OpenGL.
 #include "vtkRayMarchFeatureSelector.h"
+#include "vtkRayMarchLighting.h"
 #include "vtkRayMarchVolumeMapper.h"
 
 #include "vtkActor.h"
 #include "vtkContourValues.h"
+#include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderer.h"
@@ -253,4 +255,36 @@ TEST(FeatureSelector, TwoDimensionalTransferFunctionsAreRefused)
   Scene scene;
   scene.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
   EXPECT_NE(scene.Select(false).Error.find("TF_2D"), std::string::npos);
+}
+
+TEST(FeatureSelector, LightComplexityAsVTKCountsIt)
+{
+  // vtkOpenGLGPUVolumeRayCastMapper 9.1 (PreLoadData): 1 for one headlight of intensity 1,
+  // 2 for anything else directional, 3 with a positional light; its tests run for every
+  // light, switched off or not (a switched-off positional light beside the headlight: 3).
+  vtkNew<vtkRenderer> ren;
+  int count = -1;
+  EXPECT_EQ(vtkRayMarchLighting::Complexity(ren, count), 0); // no light yet
+  EXPECT_EQ(count, 0);
+  vtkNew<vtkLight> headlight;
+  headlight->SetLightTypeToHeadlight();
+  ren->AddLight(headlight);
+  EXPECT_EQ(vtkRayMarchLighting::Complexity(ren, count), 1);
+  EXPECT_EQ(count, 1);
+  headlight->SetIntensity(0.5);
+  EXPECT_EQ(vtkRayMarchLighting::Complexity(ren, count), 2);
+  headlight->SetIntensity(1.0);
+  vtkNew<vtkLight> spot;
+  spot->SetLightTypeToSceneLight();
+  spot->PositionalOn();
+  spot->SwitchOff();
+  ren->AddLight(spot);
+  EXPECT_EQ(vtkRayMarchLighting::Complexity(ren, count), 3);
+  EXPECT_EQ(count, 1); // only the headlight is on
+  ren->RemoveLight(spot);
+  vtkNew<vtkLight> scene;
+  scene->SetLightTypeToSceneLight();
+  ren->AddLight(scene);
+  EXPECT_EQ(vtkRayMarchLighting::Complexity(ren, count), 2);
+  EXPECT_EQ(count, 2);
 }
