@@ -286,6 +286,28 @@ void ArrangeCamera(const Options& o, vtkRenderer* renderer, const double bounds[
   if (o.Camera != "inside" && !explicitPlacement)
   {
     renderer->ResetCamera(bounds); // fit again: the same distance, the parallel scale
+    if (o.ViewAngleGiven)
+    {
+      // vtkRenderer::ResetCamera sets the view angle back to 30 degrees (it fits the
+      // distance for 30): the scene's angle again, the distance fitted for it,
+      // radius / sin(angle / 2), as ResetCamera fits its own.
+      double center[3] = {
+        0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
+      };
+      const double radius = 0.5 *
+        std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+          (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+          (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+      camera->SetViewAngle(o.ViewAngle);
+      const double distance = radius / std::sin(vtkMath::RadiansFromDegrees(o.ViewAngle) / 2.0);
+      double dop[3];
+      camera->GetDirectionOfProjection(dop);
+      camera->SetFocalPoint(center);
+      camera->SetPosition(center[0] - distance * dop[0],
+        center[1] - distance * dop[1],
+        center[2] - distance * dop[2]);
+      renderer->ResetCameraClippingRange(bounds);
+    }
   }
   if (explicitPlacement)
   {
