@@ -17,6 +17,7 @@
 #include "vtkRayMarchVolumeMapper.h"
 
 #include "vtkActor.h"
+#include "vtkAlgorithm.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
@@ -139,17 +140,34 @@ void PlaceCameraInside(vtkRenderer* ren)
   cam->SetClippingRange(0.5, 200);
 }
 
+// An opaque actor of `source`'s output, of colour (r, g, b).
+void AddOpaqueActor(vtkRenderer* ren, vtkAlgorithm* source, double r, double g, double b)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(source->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  ren->AddActor(actor);
+}
+
 // An opaque yellow slab through the phantom, across y = 20 .. 24.
 void AddSlab(vtkRenderer* ren)
 {
   vtkNew<vtkCubeSource> cube;
   cube->SetBounds(-10, 75, 20, 24, -10, 75);
-  vtkNew<vtkPolyDataMapper> cubeMapper;
-  cubeMapper->SetInputConnection(cube->GetOutputPort());
-  vtkNew<vtkActor> slab;
-  slab->SetMapper(cubeMapper);
-  slab->GetProperty()->SetColor(0.9, 0.8, 0.1);
-  ren->AddActor(slab);
+  AddOpaqueActor(ren, cube, 0.9, 0.8, 0.1);
+}
+
+// An opaque blue ball of `radius` around `center`.
+void AddBall(vtkRenderer* ren, double cx, double cy, double cz, double radius)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(cx, cy, cz);
+  sphere->SetRadius(radius);
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(48);
+  AddOpaqueActor(ren, sphere, 0.2, 0.4, 1.0);
 }
 
 // A scene about a setting: ours without it (`without`) must miss the parity bar against ours
@@ -251,25 +269,8 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     scene = PhantomScene();
     scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
     {
-      vtkNew<vtkSphereSource> sphere;
-      sphere->SetCenter(31.5, 31.5, 45);
-      sphere->SetRadius(14);
-      sphere->SetThetaResolution(48);
-      sphere->SetPhiResolution(48);
-      vtkNew<vtkPolyDataMapper> sphereMapper;
-      sphereMapper->SetInputConnection(sphere->GetOutputPort());
-      vtkNew<vtkActor> ball;
-      ball->SetMapper(sphereMapper);
-      ball->GetProperty()->SetColor(0.2, 0.4, 1.0);
-      vtkNew<vtkCubeSource> cube;
-      cube->SetBounds(-10, 75, 20, 24, -10, 75);
-      vtkNew<vtkPolyDataMapper> cubeMapper;
-      cubeMapper->SetInputConnection(cube->GetOutputPort());
-      vtkNew<vtkActor> slab;
-      slab->SetMapper(cubeMapper);
-      slab->GetProperty()->SetColor(0.9, 0.8, 0.1);
-      ren->AddActor(ball);
-      ren->AddActor(slab);
+      AddBall(ren, 31.5, 31.5, 45, 14);
+      AddSlab(ren);
       TurnCamera(ren);
     };
     return true;
@@ -284,12 +285,11 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     const bool outline = name == "msaa-outline";
     scene.Arrange = [outline](vtkRenderer* ren, vtkVolume*)
     {
-      vtkNew<vtkPolyDataMapper> mapper;
       if (outline)
       {
         vtkNew<vtkOutlineSource> box;
         box->SetBounds(0, 63, 0, 63, 0, 63);
-        mapper->SetInputConnection(box->GetOutputPort());
+        AddOpaqueActor(ren, box, 0.9, 0.8, 0.1);
       }
       else
       {
@@ -297,12 +297,8 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
         plane->SetOrigin(-8, -8, 30);
         plane->SetPoint1(72, -8, 30);
         plane->SetPoint2(-8, 72, 30);
-        mapper->SetInputConnection(plane->GetOutputPort());
+        AddOpaqueActor(ren, plane, 0.9, 0.8, 0.1);
       }
-      vtkNew<vtkActor> actor;
-      actor->SetMapper(mapper);
-      actor->GetProperty()->SetColor(0.9, 0.8, 0.1);
-      ren->AddActor(actor);
       TurnCamera(ren);
     };
     return true;
@@ -430,17 +426,7 @@ bool MakeScene(const std::string& name, Scene& scene, bool& skip)
     {
       scene.Arrange = [](vtkRenderer* ren, vtkVolume*)
       {
-        vtkNew<vtkSphereSource> sphere;
-        sphere->SetCenter(31.5, 31.5, 31.5);
-        sphere->SetRadius(12);
-        sphere->SetThetaResolution(48);
-        sphere->SetPhiResolution(48);
-        vtkNew<vtkPolyDataMapper> sphereMapper;
-        sphereMapper->SetInputConnection(sphere->GetOutputPort());
-        vtkNew<vtkActor> ball;
-        ball->SetMapper(sphereMapper);
-        ball->GetProperty()->SetColor(0.2, 0.4, 1.0);
-        ren->AddActor(ball);
+        AddBall(ren, 31.5, 31.5, 31.5, 12);
         TurnCamera(ren);
       };
     }
