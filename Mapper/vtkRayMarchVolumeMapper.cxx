@@ -47,6 +47,19 @@ vtkStandardNewMacro(vtkRayMarchVolumeMapper);
 
 namespace
 {
+// (value - min) / (max - min), not clamped to [0, 1] (VTK compares and differences such
+// densities as they are), bounded to +-1e30 so that float keeps it finite; `constant` for a
+// constant volume.
+float UnclampedDensity(double value, const double range[2], float constant)
+{
+  const double width = range[1] - range[0];
+  if (!(width > 0.0))
+  {
+    return constant;
+  }
+  return static_cast<float>(std::min(std::max((value - range[0]) / width, -1e30), 1e30));
+}
+
 // One frame of progressive refinement: committed to its schedule once drawn (its signature
 // kept); a frame that stopped half way (an error) leaves the sum unknown: a restart.
 struct ProgressiveFrame
@@ -979,15 +992,9 @@ void vtkRayMarchVolumeMapper::SetMapperUniforms(vtkShaderProgram* program,
   }
   if (features.Blend == Blend::AverageIntensity)
   {
-    // AverageIPScalarRange (scalar units, default the whole double range) as densities,
-    // bounded so that float keeps them finite.
-    const double width = range[1] - range[0];
-    float bounds[2] = { -1e30f, 1e30f };
-    for (int i = 0; i < 2 && width > 0.0; ++i)
-    {
-      const double d = (this->AverageIPScalarRange[i] - range[0]) / width;
-      bounds[i] = static_cast<float>(std::min(std::max(d, -1e30), 1e30));
-    }
+    // AverageIPScalarRange (scalar units, default the whole double range) as densities.
+    const float bounds[2] = { UnclampedDensity(this->AverageIPScalarRange[0], range, -1e30f),
+      UnclampedDensity(this->AverageIPScalarRange[1], range, 1e30f) };
     program->SetUniform2f("in_averageRange", bounds);
   }
   SetClippingUniforms(program, rays, features);
@@ -1065,15 +1072,12 @@ void vtkRayMarchVolumeMapper::SetClippedIntensityUniform(vtkShaderProgram* progr
   const double* range = volume.GetScalarRange();
   const int texelType = volume.GetUploadedType();
   // The intensity takes the density's scale and bias, unclamped (its default,
-  // -VTK_FLOAT_MAX, is far below any data); bounded so that float keeps it finite. VTK
+  // -VTK_FLOAT_MAX, is far below any data). VTK
   // 9.1 puts it in as a raw texel value, which for 8- and 16-bit data it stores
   // normalized: as VTK under VTKCompatible, in scalar units otherwise.
-  const double width = range[1] - range[0];
   const double value = property->GetClippedVoxelIntensity() *
     (this->VTKCompatible ? vtkRayMarchVolumeTexture::VTKTexelToValue(texelType) : 1.0);
-  const double density = width > 0.0 ? (value - range[0]) / width : 0.0;
-  program->SetUniformf(
-    "in_clippedDensity", static_cast<float>(std::min(std::max(density, -1e30), 1e30)));
+  program->SetUniformf("in_clippedDensity", UnclampedDensity(value, range, 0.0f));
 }
 
 //------------------------------------------------------------------------------

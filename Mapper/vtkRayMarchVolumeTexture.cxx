@@ -157,19 +157,9 @@ vtkRayMarchVolumeTexture::Storage vtkRayMarchVolumeTexture::ChooseStorage(int vt
 //------------------------------------------------------------------------------
 double vtkRayMarchVolumeTexture::VTKValueFactor(int vtkScalarType)
 {
-  switch (vtkScalarType)
-  {
-    case VTK_UNSIGNED_CHAR:
-      return 256.0 / 255.0;
-    case VTK_SIGNED_CHAR:
-      return 128.0 / 127.0;
-    case VTK_SHORT:
-      return 32768.0 / 32767.0;
-    case VTK_UNSIGNED_SHORT:
-      return 65536.0 / 65535.0;
-    default:
-      return 1.0;
-  }
+  // VTK stores v as the normalized texel v / (2^n - 1) and reads the texel as 2^n per unit.
+  const double perUnit = VTKTexelToValue(vtkScalarType);
+  return perUnit > 1.0 ? perUnit / (perUnit - 1.0) : 1.0;
 }
 
 //------------------------------------------------------------------------------
