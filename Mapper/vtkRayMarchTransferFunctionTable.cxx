@@ -267,24 +267,6 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
   double opacityExponent,
   bool vtkRules)
 {
-  // VTK 9.1 colours with the property's RGB function whatever its ColorChannels say (a gray
-  // function is not read), and an RGB function without points as a black to white ramp
-  // over the scalar range (vtkVolumeInputHelper::UpdateColorTransferFunction).
-  vtkNew<vtkVolumeProperty> asVTK;
-  vtkNew<vtkColorTransferFunction> ramp;
-  if (vtkRules)
-  {
-    vtkColorTransferFunction* rgb = property->GetRGBTransferFunction(0);
-    if (rgb->GetSize() < 1)
-    {
-      ramp->AddRGBPoint(range[0], 0.0, 0.0, 0.0);
-      ramp->AddRGBPoint(range[1], 1.0, 1.0, 1.0);
-      rgb = ramp;
-    }
-    asVTK->SetColor(rgb);
-    asVTK->SetScalarOpacity(property->GetScalarOpacity(0));
-  }
-  vtkVolumeProperty* baked = vtkRules ? asVTK.GetPointer() : property;
   vtkObject* color = vtkRules ? static_cast<vtkObject*>(property->GetRGBTransferFunction(0))
     : property->GetColorChannels(0) == 1
     ? static_cast<vtkObject*>(property->GetGrayTransferFunction(0))
@@ -299,6 +281,24 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
     vtkRules != this->BuiltVTKRules;
   if (changed)
   {
+    // VTK 9.1 colours with the property's RGB function whatever its ColorChannels say (a gray
+    // function is not read), and an RGB function without points as a black to white ramp
+    // over the scalar range (vtkVolumeInputHelper::UpdateColorTransferFunction).
+    vtkNew<vtkVolumeProperty> asVTK;
+    vtkNew<vtkColorTransferFunction> ramp;
+    if (vtkRules)
+    {
+      vtkColorTransferFunction* rgb = property->GetRGBTransferFunction(0);
+      if (rgb->GetSize() < 1)
+      {
+        ramp->AddRGBPoint(range[0], 0.0, 0.0, 0.0);
+        ramp->AddRGBPoint(range[1], 1.0, 1.0, 1.0);
+        rgb = ramp;
+      }
+      asVTK->SetColor(rgb);
+      asVTK->SetScalarOpacity(property->GetScalarOpacity(0));
+    }
+    vtkVolumeProperty* baked = vtkRules ? asVTK.GetPointer() : property;
     std::vector<float> rgba;
     int colorWidth, opacityWidth;
     FunctionWidths(
