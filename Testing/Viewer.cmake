@@ -22,6 +22,7 @@ foreach (session IN ITEMS
     "x11 48"           # clicks, drags, keys through the X server and VTK's X interactor
     "beyond 48"        # skipping (same image), pre-integration, hit refinement
     "blend-crop 48"    # blend modes, cropping box, the lab's sample cap, no automatic step
+    "dial 48"          # frame budget (AutoAdjust, DesiredUpdateRate), refinement when still
     "baseline 48")     # the window against Testing/Viewer/Baselines/viewer-panel.png
   separate_arguments(session)
   list(GET session 0 name)

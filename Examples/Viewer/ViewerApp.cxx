@@ -4,6 +4,7 @@
 
 #include "raymarchPresets.h"
 #include "vtkRayMarchPhantomSource.h"
+#include "vtkRayMarchVolumeMapper.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkDataArray.h>
@@ -208,6 +209,55 @@ bool ViewerApp::Start(const ViewerOptions& options)
   }
   this->LoadFirstVolume(options);
   this->RenderFrame(FrameKind::Full);
+
+  vtkNew<vtkCallbackCommand> onTimer;
+  onTimer->SetCallback(&ViewerApp::OnTimerEvent);
+  onTimer->SetClientData(this);
+  this->Interactor->AddObserver(vtkCommand::TimerEvent, onTimer);
+  this->RefineTimerId = this->Interactor->CreateRepeatingTimer(RefineTimerMs);
+  return true;
+}
+
+void ViewerApp::OnTimerEvent(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  auto* self = static_cast<ViewerApp*>(clientData);
+  if (callData && *static_cast<int*>(callData) == self->RefineTimerId)
+  {
+    self->OnRefineTimer();
+  }
+}
+
+bool ViewerApp::IsRefinementPending()
+{
+  vtkRayMarchVolumeMapper* ours = this->Scene.GetOurMapper();
+  return this->Settings.Refine && this->Settings.Mode != MapperMode::Vtk && this->Volume.Image &&
+    ours->GetProgressiveFrameCount() < ours->GetProgressiveFrames();
+}
+
+bool ViewerApp::OnRefineTimer()
+{
+  // Refinement is the still view's: while a button drags (the style's state) the style's own
+  // renders restart it anyway.
+  if (this->InFrame || this->Style->GetState() != VTKIS_NONE || !this->IsRefinementPending())
+  {
+    return false;
+  }
+  // A mapper that adds nothing (it refused the scene with an error, say) is not asked again
+  // until the scene changes: two frames without a new one (the first may be a preview).
+  const unsigned long long token = this->Scene.Token();
+  if (this->RefineStalls >= 2 && token == this->RefineStalledToken)
+  {
+    return false;
+  }
+  const int before = this->Scene.GetOurMapper()->GetProgressiveFrameCount();
+  this->RenderFrame(FrameKind::Full);
+  const int after = this->Scene.GetOurMapper()->GetProgressiveFrameCount();
+  this->RefineStalls = after > before ? 0 : this->RefineStalls + 1;
+  this->RefineStalledToken = token;
+  if (!this->IsRefinementPending())
+  {
+    this->RenderFrame(FrameKind::PanelOnly); // the panel built before the frame: update it
+  }
   return true;
 }
 

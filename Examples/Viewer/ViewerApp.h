@@ -85,6 +85,20 @@ public:
   const ViewerVolume& GetVolume() const { return this->Volume; }
   const ViewerStatus& GetStatus() const { return this->Status; }
   const ViewerFrameStats& GetFrameStats() const { return this->Stats; }
+  /// The refinement timer's tick (a repeating interactor timer, every RefineTimerMs): one more
+  /// frame while ours refines and the mouse is still; true when it drew one.
+  bool OnRefineTimer();
+  /// Whether ours still has frames to add to its mean (RefineFrames not reached).
+  bool IsRefinementPending();
+  int GetRefineTimerId() const { return this->RefineTimerId; }
+  /// Forget the scene frames' times (GetFrameStats().SceneFrameMs), e.g. before a rotation.
+  void ResetFrameTimes()
+  {
+    this->Stats.SceneFrameMs.clear();
+    this->Stats.AllocatedMsOurs.clear();
+    this->Stats.ReductionOurs.clear();
+  }
+  static constexpr unsigned long RefineTimerMs = 20;
   /// How many events ImGui took from the interactor.
   int GetCapturedEventCount() const { return this->Ui.GetCapturedEventCount(); }
   ///@}
@@ -101,6 +115,7 @@ private:
   static void OnRenderEvent(vtkObject*, unsigned long, void* clientData, void*);
   static void OnVtkError(vtkObject*, unsigned long, void* clientData, void* callData);
   static void OnOverlayStartEvent(vtkObject*, unsigned long, void* clientData, void*);
+  static void OnTimerEvent(vtkObject*, unsigned long, void* clientData, void* callData);
 
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkRenderWindowInteractor> Interactor;
@@ -123,6 +138,9 @@ private:
   unsigned long ErrorTag = 0;
   bool ErrorArrived = false;
   std::string CameraPreset;
+  int RefineTimerId = 0;
+  int RefineStalls = 0; ///< refinement frames in a row that added nothing
+  unsigned long long RefineStalledToken = 0;
 };
 
 #endif

@@ -20,6 +20,7 @@ void ViewerApp::RenderFrame(FrameKind kind)
   this->Ui.Frame(); // the panel's widgets: may change the settings
   this->ApplySettings();
   this->Scene.ApplyLayout(false);
+  this->Scene.ApplyFrameBudget();
 
   const bool scene = kind == FrameKind::Full ||
     (kind == FrameKind::Auto &&
@@ -69,6 +70,10 @@ void ViewerApp::DrawWindow(bool scene, double start)
   {
     this->Stats.FrameMs = 1000.0 * (ViewerSeconds() - start);
     this->Stats.FullFrames++;
+    this->Stats.SceneFrameMs.push_back(this->Stats.FrameMs);
+    this->Stats.AllocatedMsOurs.push_back(
+      1000.0 * this->Scene.GetOurVolume()->GetAllocatedRenderTime());
+    this->Stats.ReductionOurs.push_back(this->Scene.GetOurMapper()->GetReductionFactor());
   }
   else
   {

@@ -4,6 +4,7 @@
 
 #include "raymarchPresets.h"
 #include "vtkRayMarchTissuePreset.h"
+#include "vtkRayMarchVolumeMapper.h"
 
 #include <vtkCamera.h>
 #include <vtkImageData.h>
@@ -252,6 +253,46 @@ void ViewerPanel::BuildMapperSection()
                         "a frame where only the panel changed: %.1f ms",
         stats.PanelMs);
     }
+  }
+}
+
+void ViewerPanel::BuildFrameDial()
+{
+  // The trade as a dial: VTK's frame budget while the mouse drags, our refinement once the
+  // view is still (a repeating interactor timer draws the frames: ViewerApp::OnRefineTimer).
+  ViewerSettings& s = this->Settings;
+  ImGui::Separator();
+  ImGui::TextUnformatted("While moving / once still");
+  ImGui::Checkbox("Frame budget", &s.FrameBudget);
+  Track("Frame budget");
+  if (ImGui::IsItemHovered())
+  {
+    ImGui::SetTooltip("both mappers: VTK's AutoAdjustSampleDistances (the step from the\n"
+                      "spacing, coarser and smaller images while dragging at the rate)");
+  }
+  ImGui::SameLine(140.0f);
+  ImGui::PushItemWidth(90.0f);
+  const double rateRange[2] = { 1.0, 60.0 };
+  ImGui::SliderScalar(
+    "fps", ImGuiDataType_Double, &s.UpdateRate, &rateRange[0], &rateRange[1], "%.0f fps");
+  TrackField("fps");
+  ImGui::PopItemWidth();
+  ImGui::Checkbox("Refine when still", &s.Refine);
+  Track("Refine when still");
+  OursOnly("progressive refinement: each still frame adds a jittered march to the mean");
+  ImGui::SameLine(180.0f);
+  ImGui::PushItemWidth(110.0f);
+  ImGui::SliderInt("##refine-frames", &s.RefineFrames, 1, 64, "%d frames");
+  TrackField("refine frames");
+  ImGui::PopItemWidth();
+  vtkRayMarchVolumeMapper* ours = this->Scene.GetOurMapper();
+  if (s.Mode != MapperMode::Vtk && (s.Refine || s.FrameBudget))
+  {
+    ImGui::Text("ours: %d of %d frames, reduction %.2f",
+      s.Refine ? ours->GetProgressiveFrameCount() : 0,
+      s.Refine ? s.RefineFrames : 0,
+      ours->GetReductionFactor());
+    Track("refine-state", true);
   }
 }
 
@@ -543,6 +584,7 @@ void ViewerPanel::BuildCameraPanel()
   moved |= this->BuildCameraPlacement(size);
   moved |= this->BuildClippingRange(size);
   this->BuildCameraPresets();
+  this->BuildFrameDial();
   if (moved && this->Settings.AutoClippingRange)
   {
     this->Scene.GetView()->ResetCameraClippingRange();

@@ -60,6 +60,7 @@ public:
 private:
   void BuildFileSection();
   void BuildMapperSection();
+  void BuildFrameDial();
   void BuildEntities();
   void BuildVolumePanel();
   void BuildTransform(double size);

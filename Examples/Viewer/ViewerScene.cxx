@@ -90,6 +90,7 @@ void ViewerScene::Attach(vtkRenderWindow* window,
   vtkInteractorStyle* style)
 {
   this->Window = window;
+  this->Interactor = interactor;
   this->Style = style;
   for (vtkRenderer* renderer :
     { this->View.Get(), this->Right.Get(), this->Heat.Get(), this->Overlay.Get() })
@@ -392,6 +393,19 @@ void ViewerScene::Apply(std::string& error)
   this->AppliedOnce = true;
 }
 
+void ViewerScene::ApplyFrameBudget()
+{
+  // vtkRenderWindow::SetDesiredUpdateRate(r) gives each of its renderers 1 / (r n); the
+  // panel's overlay and the heat map draw next to nothing, so the views get the whole frame,
+  // as a VTK program's one renderer would (1 / r, shared by its visible props).
+  const double rate = this->Window ? this->Window->GetDesiredUpdateRate() : 0.0;
+  if (this->Settings.FrameBudget && rate > 0.0)
+  {
+    this->View->SetAllocatedRenderTime(1.0 / rate);
+    this->Right->SetAllocatedRenderTime(1.0 / rate);
+  }
+}
+
 void ViewerScene::ApplyTransform(bool all)
 {
   ViewerSettings& s = this->Settings; // vtkProp3D's setters take non-const arrays
@@ -414,9 +428,19 @@ void ViewerScene::ApplySampling()
 {
   // Sampling, jitter, shading, compositing (setters only mark a change when there is one).
   const ViewerSettings& s = this->Settings;
-  this->OurMapper->SetAutoAdjustSampleDistances(0);
+  // The frame budget: VTK's AutoAdjustSampleDistances on both (the step from the spacing, the
+  // reduction factor from the time the renderer gives the volume), and the interactor's
+  // DesiredUpdateRate, which the style hands to the window while the mouse drags.
+  this->OurMapper->SetAutoAdjustSampleDistances(s.FrameBudget);
+  this->VtkMapper->SetAutoAdjustSampleDistances(s.FrameBudget);
+  if (this->Interactor && s.UpdateRate > 0.0)
+  {
+    this->Interactor->SetDesiredUpdateRate(s.UpdateRate);
+  }
   this->OurMapper->SetSampleDistance(s.SampleDistance);
   this->VtkMapper->SetSampleDistance(static_cast<float>(s.SampleDistance));
+  this->OurMapper->SetProgressiveRefinement(s.Refine);
+  this->OurMapper->SetProgressiveFrames(std::max(1, s.RefineFrames));
   this->OurMapper->SetMaximumNumberOfSamples(s.MaxSamples);
   this->OurMapper->SetUseJittering(s.Jitter);
   this->VtkMapper->SetUseJittering(s.Jitter);

@@ -72,6 +72,10 @@ public:
   /// (not what each renderer draws).
   void ApplyLayout(bool forCapture);
 
+  /// The views' share of the window's DesiredUpdateRate while the frame budget is on (before
+  /// each window render: the style sets the rate as interaction starts and ends).
+  void ApplyFrameBudget();
+
   /// Changes whenever the scene image would: the objects' MTimes, the layout, the window size.
   unsigned long long Token();
 
@@ -98,6 +102,7 @@ public:
   vtkRenderer* GetOverlay() { return this->Overlay; }
   vtkCamera* GetCamera() { return this->View->GetActiveCamera(); }
   vtkRayMarchVolumeMapper* GetOurMapper() { return this->OurMapper; }
+  vtkVolume* GetOurVolume() { return this->OurVolume; }
   vtkGPUVolumeRayCastMapper* GetVtkMapper() { return this->VtkMapper; }
   /// vtkVolumeMapper's CroppingRegionFlags of a preset (VTK_CROP_SUBVOLUME, ...).
   static int CropRegionFlags(ViewerCropFlags preset);
@@ -119,6 +124,7 @@ private:
   ViewerSettings Applied; // what the objects show
   bool AppliedOnce = false;
   vtkRenderWindow* Window = nullptr;
+  vtkRenderWindowInteractor* Interactor = nullptr;
   vtkInteractorStyle* Style = nullptr;
   bool HiddenDraws[3] = { false, false, false }; // View, Right, Heat before HideScene(true)
 

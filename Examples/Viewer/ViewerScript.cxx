@@ -4,17 +4,20 @@
 #include "ViewerScriptImages.h"
 #include "ViewerVolumeWriter.h"
 
+#include <vtkCommand.h>
 #include <vtkImageData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 namespace fs = std::filesystem;
 
@@ -99,6 +102,9 @@ const std::map<std::string, ViewerScript::Handler>& ViewerScript::Commands()
     { "type", &ViewerScript::Type },
     { "x11", &ViewerScript::X11Mode },
     { "render", &ViewerScript::Render },
+    { "idle", &ViewerScript::Idle },
+    { "frame-times", &ViewerScript::FrameTimes },
+    { "print", &ViewerScript::Print },
     { "resize", &ViewerScript::Resize },
     { "capture", &ViewerScript::KeepCapture },
     { "save-capture", &ViewerScript::WriteImage },
@@ -293,6 +299,54 @@ bool ViewerScript::Region(const std::string& text, vtkImageData* image, int box[
 bool ViewerScript::Render(const Words&)
 {
   this->App.RenderFrame(ViewerApp::FrameKind::Auto);
+  return true;
+}
+
+bool ViewerScript::Idle(const Words& words)
+{
+  // What the event loop does while the mouse rests: it fires the repeating refinement timer
+  // every ViewerApp::RefineTimerMs (vtkXRenderWindowInteractor's FireTimers is not public, so
+  // the TimerEvent goes through InvokeEvent, as the other synthetic events here).
+  double seconds = 0.0;
+  if (!this->Need(words, 1) || !ParseNumber(words[1], seconds) || seconds < 0.0)
+  {
+    return this->Fail("usage: idle SECONDS");
+  }
+  const double end = ViewerSeconds() + seconds;
+  while (ViewerSeconds() < end && this->App.IsRefinementPending())
+  {
+    int timerId = this->App.GetRefineTimerId();
+    this->App.GetInteractor()->InvokeEvent(vtkCommand::TimerEvent, &timerId);
+    std::this_thread::sleep_for(std::chrono::milliseconds(ViewerApp::RefineTimerMs));
+  }
+  return true;
+}
+
+bool ViewerScript::FrameTimes(const Words& words)
+{
+  if (words.size() != 2 || words[1] != "reset")
+  {
+    return this->Fail("usage: frame-times reset");
+  }
+  this->App.ResetFrameTimes();
+  return true;
+}
+
+bool ViewerScript::Print(const Words& words)
+{
+  if (!this->Need(words, 1))
+  {
+    return false;
+  }
+  for (size_t i = 1; i < words.size(); ++i)
+  {
+    std::string value;
+    if (!this->State(words[i], value))
+    {
+      return false;
+    }
+    std::cout << words[i] << " = " << value << "\n";
+  }
   return true;
 }
 

@@ -24,6 +24,9 @@
  * | `type TEXT` | one key per character |
  * | `x11 on\|off` | send the events through the X server (XSendEvent) and VTK's X interactor, or not |
  * | `render` | a frame (the scene only when it changed) |
+ * | `idle SECONDS` | the still window: the refinement timer's ticks (as the event loop fires them) for SECONDS at most, until ours has nothing left to refine |
+ * | `frame-times reset` | forget the scene frames' times (`frame-times.median` then counts from here) |
+ * | `print KEY...` | write KEY = value of each state key to stdout (figures from a scripted run) |
  * | `resize W H` | the window's size (64 or more each), then a frame |
  * | `capture NAME` | keep the window's image under NAME |
  * | `save-capture NAME FILE` | write a kept image as PNG |
@@ -92,6 +95,9 @@ private:
   ///@{
   /** The window and its images (ViewerScript.cxx). */
   bool Render(const Words& words);
+  bool Idle(const Words& words);
+  bool FrameTimes(const Words& words);
+  bool Print(const Words& words);
   bool Resize(const Words& words);
   bool KeepCapture(const Words& words);
   bool WriteImage(const Words& words); // save-capture and screenshot

@@ -98,6 +98,13 @@ struct ViewerSettings
   bool Clipping = false;           ///< the enabled planes cut the volume
   bool Wedge = true;               ///< CLIP_WEDGE (else CLIP_ALL_PLANES); ours only
   bool VtkCompatible = true;       ///< VTKCompatible of ours (VTK 9.1's image where the two differ)
+  // The frame-time dial. FrameBudget: both mappers AutoAdjustSampleDistances (VTK's step from
+  // the spacing, reduced while the interactor's DesiredUpdateRate = UpdateRate asks for it).
+  // Refine (ours): ProgressiveRefinement, RefineFrames frames once the view is still.
+  bool FrameBudget = false;
+  double UpdateRate = 10.0; ///< frames per second while interacting (DesiredUpdateRate)
+  bool Refine = false;
+  int RefineFrames = 16; ///< ProgressiveFrames
   ViewerPlane Planes[2];
   // Cropping (both mappers): the planes in fractions of the data's bounds, x0 x1 y0 y1 z0 z1.
   bool Cropping = false;

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <iostream>
 #include <string>
+#include <vector>
 
 /** The steady clock, in seconds (frame times). */
 inline double ViewerSeconds()
@@ -67,6 +68,11 @@ struct ViewerFrameStats
   double VtkMs = 0.0;   ///< difference mode: VTK's mapper's render
   int FullFrames = 0;
   int PanelFrames = 0;
+  // Each scene frame since the last ResetFrameTimes: its time, and what ours was given and did
+  // (vtkProp::GetAllocatedRenderTime, vtkRayMarchVolumeMapper::GetReductionFactor).
+  std::vector<double> SceneFrameMs;
+  std::vector<double> AllocatedMsOurs;
+  std::vector<double> ReductionOurs;
   vtkRayMarchImageMetrics::Result Difference; ///< difference mode: ours against VTK's
 };
 

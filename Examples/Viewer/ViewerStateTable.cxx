@@ -7,8 +7,11 @@
 #include <vtkCamera.h>
 #include <vtkPlaneCollection.h>
 
+#include <algorithm>
+#include <limits>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 namespace
 {
@@ -91,6 +94,25 @@ const char* EntityName(ViewerEntity entity)
 }
 
 /** Whether our mapper's last fragment shader holds @p declaration (a feature's code). */
+/// The median of @p values (NaN when empty).
+double Median(std::vector<double> values)
+{
+  if (values.empty())
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+/// The smallest of @p values (NaN when empty).
+double Smallest(const std::vector<double>& values)
+{
+  return values.empty() ? std::numeric_limits<double>::quiet_NaN()
+                        : *std::min_element(values.begin(), values.end());
+}
+
 bool ShaderHas(ViewerApp& app, const char* declaration)
 {
   const char* source = app.GetScene().GetOurMapper()->GetLastFragmentShaderSource();
@@ -138,6 +160,16 @@ void ViewerStateTable::AddSettings(ViewerApp& app)
   g["preset"] = [&s] { return std::string(PresetName(s.Preset)); };
   g["shade"] = [&s] { return Flag(s.Shade); };
   g["skipping"] = [&s] { return Flag(s.EmptySpaceSkipping); };
+  g["budget"] = [&s] { return Flag(s.FrameBudget); };
+  g["update-rate"] = [&s] { return Text(s.UpdateRate); };
+  g["refine"] = [&s] { return Flag(s.Refine); };
+  g["refine.target"] = [&s] { return Text(s.RefineFrames); };
+  g["refine.frames"] = [&app]
+  { return Text(app.GetScene().GetOurMapper()->GetProgressiveFrameCount()); };
+  g["refine.pending"] = [&app] { return Flag(app.IsRefinementPending()); };
+  g["reduction.ours"] = [&app]
+  { return Text(app.GetScene().GetOurMapper()->GetReductionFactor()); };
+  g["desired-rate"] = [&app] { return Text(app.GetWindow()->GetDesiredUpdateRate()); };
   g["preintegration"] = [&s] { return Flag(s.PreIntegration); };
   g["refinement"] = [&s] { return Text(s.RefinementSteps); };
   g["shader.skipping"] = [&app] { return Flag(ShaderHas(app, "uniform sampler3D in_occupancy")); };
@@ -259,6 +291,10 @@ void ViewerStateTable::AddFrames(ViewerApp& app)
   g["frames.full"] = [&stats] { return Text(stats.FullFrames); };
   g["frames.panel"] = [&stats] { return Text(stats.PanelFrames); };
   g["frame.ms"] = [&stats] { return Text(stats.FrameMs); };
+  g["frame-times.count"] = [&stats] { return Text(stats.SceneFrameMs.size()); };
+  g["frame-times.median"] = [&stats] { return Text(Median(stats.SceneFrameMs)); };
+  g["frame-times.min-allocated-ms"] = [&stats] { return Text(Smallest(stats.AllocatedMsOurs)); };
+  g["frame-times.min-reduction"] = [&stats] { return Text(Smallest(stats.ReductionOurs)); };
   g["panel.ms"] = [&stats] { return Text(stats.PanelMs); };
   g["difference.psnr"] = [&stats] { return Text(stats.Difference.PSNR); };
   g["difference.max"] = [&stats] { return Text(stats.Difference.MaxDifference); };
