@@ -337,17 +337,26 @@ void vtkRayMarchVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   // As vtkGPUVolumeRayCastMapper 9.1: the reduction factor from the time the volume was
-  // given and the last frames' times, then the frame, timed on the CPU as VTK times it.
-  this->ComputeReductionFactor(vol->GetAllocatedRenderTime());
+  // given and the last frames' times, then the frame, timed on the CPU as VTK times it. A
+  // frame with a budget (AutoAdjustSampleDistances, less than a second) waits for the GPU
+  // before the clock stops (glFinish): the CPU alone only queues the work (on llvmpipe it
+  // saw a third of a 160 ms frame and never reduced, while VTK's own frame, which waits for
+  // its work, did), and the budget is about the frame the user sees.
+  const double allocated = vol->GetAllocatedRenderTime();
+  this->ComputeReductionFactor(allocated);
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   this->RenderFrame(ren, vol);
+  if (this->AutoAdjustSampleDistances && allocated < 1.0)
+  {
+    glFinish();
+  }
   timer->StopTimer();
   vtkInternals& in = *this->Internals;
   if (!in.OnlyDrewMean) // a converged frame's time says nothing about a marched one
   {
     in.TimeToDraw = timer->GetElapsedTime();
-    (vol->GetAllocatedRenderTime() < 1.0 ? in.SmallTimeToDraw : in.BigTimeToDraw) = in.TimeToDraw;
+    (allocated < 1.0 ? in.SmallTimeToDraw : in.BigTimeToDraw) = in.TimeToDraw;
   }
   if (in.Converged)
   {
@@ -404,8 +413,11 @@ void vtkRayMarchVolumeMapper::ComputeReductionFactor(double allocatedTime)
   }
   const double fullTime = timeToDraw / in.ReductionFactor;
   double factor = std::min((allocatedTime / fullTime + in.ReductionFactor) / 2.0, 1.0);
-  // Discrete steps, so that the sample distance does not flicker.
-  factor = factor < 0.2 ? 0.1 : (factor < 0.5 ? 0.2 : (factor < 1.0 ? 0.5 : factor));
+  // VTK's discrete steps, so that the sample distance does not flicker (unless continuous).
+  if (!this->ContinuousReductionFactor)
+  {
+    factor = factor < 0.2 ? 0.1 : (factor < 0.5 ? 0.2 : (factor < 1.0 ? 0.5 : factor));
+  }
   if (1.0 / factor > this->MaximumImageSampleDistance)
   {
     factor = 1.0 / this->MaximumImageSampleDistance;
@@ -1181,6 +1193,7 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ClipMode: " << this->ClipMode << "\n";
   os << indent << "VTKCompatible: " << this->VTKCompatible << "\n";
   os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
+  os << indent << "ContinuousReductionFactor: " << this->ContinuousReductionFactor << "\n";
   os << indent << "VolumeMemoryLimit: " << this->VolumeMemoryLimit << "\n";
   os << indent << "ProgressiveRefinement: " << this->ProgressiveRefinement << "\n";
   os << indent << "ProgressiveFrames: " << this->ProgressiveFrames << "\n";

@@ -134,9 +134,8 @@ public:
    * Choose the step from the data as vtkGPUVolumeRayCastMapper 9.1 does (on by default, as
    * VTK): the smallest of the input's spacings, each scaled by the volume's matrix
    * (UpdateSamplingDistance), and SampleDistance is not used. Turn it off to march at
-   * SampleDistance. VTK also lengthens the step (and coarsens the image) while an
-   * interactor asks for frames faster than they render; this mapper does not yet (every
-   * frame is the still frame).
+   * SampleDistance. While an interactor asks for frames faster than they render, the step
+   * is lengthened by the reduction factor, as VTK's (see ImageSampleDistance below).
    */
   vtkSetMacro(AutoAdjustSampleDistances, vtkTypeBool);
   vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
@@ -159,7 +158,11 @@ public:
    * (vtkVolume::GetAllocatedRenderTime, which the interactor's DesiredUpdateRate sets) and
    * the last frames' times, in steps of 1, 0.5, 0.2, 0.1, with 1 / f kept within
    * [MinimumImageSampleDistance, MaximumImageSampleDistance] (defaults 1 and 10); the step
-   * becomes the automatic one / f. Still frames (the default update rate) keep f = 1.
+   * becomes the automatic one / f. Still frames (the default update rate) keep f = 1. A
+   * frame given less than a second waits for the GPU before its time is taken (glFinish),
+   * as VTK's frame in effect does. ContinuousReductionFactor (beyond VTK; off by default):
+   * f is not rounded to those steps, so frames land near the budget instead of in the step
+   * below it (the step changes from frame to frame while the budget is missed).
    * LockSampleDistanceToInputSpacing (AutoAdjust off): the step is half the mean spacing
    * (vtkVolumeMapper::SpacingAdjustedSampleDistance) whatever SampleDistance says.
    */
@@ -173,6 +176,9 @@ public:
   vtkGetMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
   vtkBooleanMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
   double GetReductionFactor() const;
+  vtkSetMacro(ContinuousReductionFactor, vtkTypeBool);
+  vtkGetMacro(ContinuousReductionFactor, vtkTypeBool);
+  vtkBooleanMacro(ContinuousReductionFactor, vtkTypeBool);
   ///@}
 
   ///@{
@@ -451,6 +457,7 @@ protected:
   int ClipMode = CLIP_ALL_PLANES;
   vtkTypeBool VTKCompatible = 1;
   vtkTypeBool AutoAdjustSampleDistances = 1;
+  vtkTypeBool ContinuousReductionFactor = 0;
   double ImageSampleDistance = 1.0;
   double MinimumImageSampleDistance = 1.0;
   double MaximumImageSampleDistance = 10.0;

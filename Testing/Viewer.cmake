@@ -22,7 +22,6 @@ foreach (session IN ITEMS
     "x11 48"           # clicks, drags, keys through the X server and VTK's X interactor
     "beyond 48"        # skipping (same image), pre-integration, hit refinement
     "blend-crop 48"    # blend modes, cropping box, the lab's sample cap, no automatic step
-    "dial 48"          # frame budget (AutoAdjust, DesiredUpdateRate), refinement when still
     "baseline 48")     # the window against Testing/Viewer/Baselines/viewer-panel.png
   separate_arguments(session)
   list(GET session 0 name)
@@ -36,6 +35,12 @@ foreach (session IN ITEMS
 endforeach ()
 
 # No file and no default CT: the panel says what to do (./setup.sh), the session goes on.
+# The frame-time dial (in the camera's inspector, below the presets: a taller window).
+add_test(NAME Viewer.dial
+  COMMAND raymarch-viewer --phantom 48 --size 640x640 --script "${raymarch_viewer_scripts}/dial.txt")
+set_tests_properties(Viewer.dial PROPERTIES
+  LABELS "render;viewer" TIMEOUT 120 ENVIRONMENT "VIEWER_OUT=${raymarch_viewer_output}")
+
 add_test(NAME Viewer.default-missing
   COMMAND raymarch-viewer --size 640x480
     --script "${raymarch_viewer_scripts}/default-missing.txt")

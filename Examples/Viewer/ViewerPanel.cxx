@@ -277,6 +277,9 @@ void ViewerPanel::BuildFrameDial()
     "fps", ImGuiDataType_Double, &s.UpdateRate, &rateRange[0], &rateRange[1], "%.0f fps");
   TrackField("fps");
   ImGui::PopItemWidth();
+  ImGui::Checkbox("Continuous reduction", &s.ContinuousReduction);
+  Track("Continuous reduction");
+  OursOnly("the reduction factor is not rounded to VTK's 1, 0.5, 0.2, 0.1: frames near the budget");
   ImGui::Checkbox("Refine when still", &s.Refine);
   Track("Refine when still");
   OursOnly("progressive refinement: each still frame adds a jittered march to the mean");

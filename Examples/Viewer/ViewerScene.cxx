@@ -433,6 +433,7 @@ void ViewerScene::ApplySampling()
   // DesiredUpdateRate, which the style hands to the window while the mouse drags.
   this->OurMapper->SetAutoAdjustSampleDistances(s.FrameBudget);
   this->VtkMapper->SetAutoAdjustSampleDistances(s.FrameBudget);
+  this->OurMapper->SetContinuousReductionFactor(s.ContinuousReduction);
   if (this->Interactor && s.UpdateRate > 0.0)
   {
     this->Interactor->SetDesiredUpdateRate(s.UpdateRate);

@@ -102,7 +102,8 @@ struct ViewerSettings
   // the spacing, reduced while the interactor's DesiredUpdateRate = UpdateRate asks for it).
   // Refine (ours): ProgressiveRefinement, RefineFrames frames once the view is still.
   bool FrameBudget = false;
-  double UpdateRate = 10.0; ///< frames per second while interacting (DesiredUpdateRate)
+  double UpdateRate = 10.0;         ///< frames per second while interacting (DesiredUpdateRate)
+  bool ContinuousReduction = false; ///< ours' ContinuousReductionFactor (VTK's steps when off)
   bool Refine = false;
   int RefineFrames = 16; ///< ProgressiveFrames
   ViewerPlane Planes[2];

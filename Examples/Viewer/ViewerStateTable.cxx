@@ -162,6 +162,7 @@ void ViewerStateTable::AddSettings(ViewerApp& app)
   g["skipping"] = [&s] { return Flag(s.EmptySpaceSkipping); };
   g["budget"] = [&s] { return Flag(s.FrameBudget); };
   g["update-rate"] = [&s] { return Text(s.UpdateRate); };
+  g["continuous"] = [&s] { return Flag(s.ContinuousReduction); };
   g["refine"] = [&s] { return Flag(s.Refine); };
   g["refine.target"] = [&s] { return Text(s.RefineFrames); };
   g["refine.frames"] = [&app]

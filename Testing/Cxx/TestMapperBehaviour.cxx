@@ -383,3 +383,22 @@ TEST(MapperBehaviour, ReductionFactorFollowsTheDesiredUpdateRate)
   EXPECT_DOUBLE_EQ(ours.Mapper->GetReductionFactor(), 1.0);
   EXPECT_DOUBLE_EQ(ours.Mapper->GetActualSampleDistance(), 1.0);
 }
+
+TEST(MapperBehaviour, ContinuousReductionFactorIsNotRounded)
+{
+  // The same unreachable rate: VTK's average (f_new + f) / 2 with f_new ~ 0 halves f each
+  // frame; unrounded, it goes 1, 1/2, 1/4, 1/8 (VTK: 1, 0.5, 0.2, 0.1), then the clamp
+  // 1 / MaximumImageSampleDistance = 0.1; the step follows 1 / f.
+  Stage ours(Phantom(32), 64);
+  ours.Mapper->AutoAdjustSampleDistancesOn();
+  ours.Mapper->ContinuousReductionFactorOn();
+  ours.Window->SetDesiredUpdateRate(1e6);
+  const double expected[5] = { 1.0, 0.5, 0.25, 0.125, 0.1 };
+  for (int frame = 0; frame < 5; ++frame)
+  {
+    ours.Window->Render();
+    EXPECT_NEAR(ours.Mapper->GetReductionFactor(), expected[frame], 1e-3) << "frame " << frame;
+    EXPECT_NEAR(
+      ours.Mapper->GetActualSampleDistance() * ours.Mapper->GetReductionFactor(), 1.0, 1e-9);
+  }
+}
