@@ -12,11 +12,18 @@ double vtkRayMarchProgressiveRefinement::Rotation(int k)
 //------------------------------------------------------------------------------
 vtkRayMarchProgressiveRefinement::Plan vtkRayMarchProgressiveRefinement::Next(bool changed,
   int frames,
-  bool preview) const
+  bool preview,
+  int halvings) const
 {
   Plan plan;
   plan.Restarted = changed || !this->Started;
-  const int accumulated = plan.Restarted ? 0 : this->Accumulated;
+  int accumulated = plan.Restarted ? 0 : this->Accumulated;
+  plan.Level = plan.Restarted ? 0 : this->Level;
+  if (accumulated >= frames && plan.Level < halvings)
+  {
+    plan.Level++; // the next level: half the step, a new mean
+    accumulated = 0;
+  }
   const bool previewShown = plan.Restarted ? false : this->PreviewShown;
   if (preview && !previewShown && accumulated == 0)
   {
@@ -34,7 +41,7 @@ vtkRayMarchProgressiveRefinement::Plan vtkRayMarchProgressiveRefinement::Next(bo
   plan.Clear = accumulated == 0;
   plan.Rotation = Rotation(accumulated);
   plan.Divisor = accumulated + 1;
-  plan.Converges = plan.Divisor == frames;
+  plan.Converges = plan.Divisor == frames && plan.Level >= halvings;
   return plan;
 }
 
@@ -47,6 +54,8 @@ void vtkRayMarchProgressiveRefinement::Commit(const Plan& plan)
     this->Accumulated = 0;
     this->PreviewShown = false;
   }
+  this->Level = plan.Level;
+  this->Converged = plan.What == Kind::Show || plan.Converges;
   if (plan.What == Kind::Preview)
   {
     this->PreviewShown = true;
@@ -62,5 +71,7 @@ void vtkRayMarchProgressiveRefinement::Reset()
 {
   this->Started = false;
   this->Accumulated = 0;
+  this->Level = 0;
   this->PreviewShown = false;
+  this->Converged = false;
 }

@@ -11,6 +11,13 @@
  * sum / (k + 1). A change restarts at k = 0. After `frames` frames nothing marches:
  * the mean is shown again. With a preview (a coarser first step), the first frame after a
  * restart is the preview, shown alone and not counted; the next one clears it and is k = 0.
+ *
+ * Halvings n > 0: after `frames` frames at a level L (L = 0 first), the step halves (level
+ * L + 1, the step / 2^(L + 1)) and a new mean starts at k = 0 (the sum cleared: the mean of
+ * jittered frames keeps the compositing's bias at its step, e^{-s sum sigma} averaged over
+ * the offset is not e^{-integral sigma} (Jensen), and that bias falls as the step does), until
+ * level n has its `frames` frames. A new level's first frame at half the step is about as
+ * accurate as the last mean at the step before (docs/performance.md, "The dial").
  */
 #ifndef vtkRayMarchProgressiveRefinement_h
 #define vtkRayMarchProgressiveRefinement_h
@@ -41,6 +48,7 @@ public:
     bool Clear = false;     ///< clear the sum before drawing
     double Rotation = 0.0;  ///< the jitter rotation of the frame marched
     int Divisor = 1;        ///< the frames in the sum after this frame (the mean's divisor)
+    int Level = 0;          ///< halvings of the step for this frame (the step / 2^Level)
     bool Converges = false; ///< this frame is the last one marched
   };
 
@@ -49,7 +57,7 @@ public:
    * frame committed, `frames` frames to converge (>= 1) and whether a preview comes first.
    * Changes nothing: Commit does, once the frame is drawn.
    */
-  Plan Next(bool changed, int frames, bool preview) const;
+  Plan Next(bool changed, int frames, bool preview, int halvings = 0) const;
 
   /// The frame of `plan` was drawn.
   void Commit(const Plan& plan);
@@ -57,13 +65,19 @@ public:
   /// Forget everything: the next frame restarts.
   void Reset();
 
-  /// Frames in the mean last shown (0 before the first, and after a preview).
+  /// Frames in the mean last shown (0 before the first, and after a preview), at its level.
   int GetFrameCount() const { return this->Accumulated; }
+  /// The level of the mean last shown (halvings of the step).
+  int GetLevel() const { return this->Level; }
+  /// Whether the last frame committed completed the refinement (or showed its mean after).
+  bool IsConverged() const { return this->Converged; }
 
 private:
   bool Started = false; // a frame was committed since the last Reset
   int Accumulated = 0;
+  int Level = 0;
   bool PreviewShown = false;
+  bool Converged = false;
 };
 
 #endif

@@ -389,6 +389,20 @@ int vtkRayMarchVolumeMapper::GetProgressiveFrameCount() const
 }
 
 //------------------------------------------------------------------------------
+int vtkRayMarchVolumeMapper::GetProgressiveLevel() const
+{
+  const vtkRayMarchContextResources* last = this->Internals->Last;
+  return this->ProgressiveRefinement && last ? last->Progressive.GetLevel() : 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeMapper::GetProgressiveRefinementConverged() const
+{
+  const vtkRayMarchContextResources* last = this->Internals->Last;
+  return this->ProgressiveRefinement && last && last->Progressive.IsConverged();
+}
+
+//------------------------------------------------------------------------------
 void vtkRayMarchVolumeMapper::ComputeReductionFactor(double allocatedTime)
 {
   // vtkOpenGLGPUVolumeRayCastMapper::ComputeReductionFactor (VTK 9.1), the same steps.
@@ -518,7 +532,8 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     progressive.Plan =
       gpu.Progressive.Next(!progressive.Signature.Matches(gpu.ProgressiveSignature),
         this->ProgressiveFrames,
-        this->ProgressiveFirstStep > in.Step);
+        this->ProgressiveFirstStep > in.Step,
+        this->ProgressiveHalvings);
     if (progressive.Plan.What == Refinement::Kind::Show)
     {
       gpu.Accumulation.Draw(
@@ -530,6 +545,10 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     if (progressive.Plan.What == Refinement::Kind::Preview)
     {
       in.Step = this->ProgressiveFirstStep;
+    }
+    else
+    {
+      in.Step = std::ldexp(in.Step, -progressive.Plan.Level); // the level's step / 2^L
     }
   }
 
@@ -1198,4 +1217,5 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ProgressiveRefinement: " << this->ProgressiveRefinement << "\n";
   os << indent << "ProgressiveFrames: " << this->ProgressiveFrames << "\n";
   os << indent << "ProgressiveFirstStep: " << this->ProgressiveFirstStep << "\n";
+  os << indent << "ProgressiveHalvings: " << this->ProgressiveHalvings << "\n";
 }

@@ -278,6 +278,14 @@ public:
    * ImageSampleDistance), and the volume's edges are not antialiased per sample. With
    * refinement on, RenderIsoSurfaceDepth writes no depth (the target has none). The sum is
    * kept per render window.
+   *
+   * ProgressiveHalvings n (default 0, at most 8): the mean of jittered frames converges to
+   * the image averaged over jitter offsets at its step, which keeps a bias of the order of
+   * the step squared (compositing is not linear in the samples); with n > 0, after
+   * ProgressiveFrames frames the step halves and a new mean starts (level L: the step / 2^L),
+   * up to level n, whose ProgressiveFrames-th frame converges. GetProgressiveFrameCount is
+   * then the current level's, GetProgressiveLevel the level, and
+   * GetProgressiveRefinementConverged whether the last frame completed (or showed) it.
    */
   vtkSetMacro(ProgressiveRefinement, vtkTypeBool);
   vtkGetMacro(ProgressiveRefinement, vtkTypeBool);
@@ -289,6 +297,12 @@ public:
   vtkGetMacro(ProgressiveFirstStep, double);
   /// Frames in the mean the last frame drew (0 without refinement and after a preview).
   int GetProgressiveFrameCount() const;
+  vtkSetClampMacro(ProgressiveHalvings, int, 0, 8);
+  vtkGetMacro(ProgressiveHalvings, int);
+  /// The level of the mean the last frame drew (its step: the step / 2^level).
+  int GetProgressiveLevel() const;
+  /// Whether refinement had converged by the last frame (false without refinement).
+  bool GetProgressiveRefinementConverged() const;
   ///@}
 
   /// The event fired when progressive refinement has accumulated ProgressiveFrames frames.
@@ -466,6 +480,7 @@ protected:
   vtkTypeBool ProgressiveRefinement = 0;
   int ProgressiveFrames = 16;
   double ProgressiveFirstStep = 0.0;
+  int ProgressiveHalvings = 0;
 
 private:
   vtkRayMarchVolumeMapper(const vtkRayMarchVolumeMapper&) = delete;

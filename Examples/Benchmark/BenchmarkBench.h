@@ -130,6 +130,10 @@ void RunCeiling(Bench& bench, const Options& o, std::vector<Record>& records);
 /// The cost of each feature of ours alone over the bare composite shader
 /// (BenchmarkFeatures.cxx).
 void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records);
+
+/// Error against the reference versus wall time since the view stopped: ours refining
+/// progressively, VTK's single frames at each step (BenchmarkRefinement.cxx).
+void RunRefinement(Bench& bench, const Options& o, std::vector<Record>& records);
 } // namespace raymarchBenchmark
 
 #endif

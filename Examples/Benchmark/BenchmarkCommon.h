@@ -56,6 +56,7 @@ struct Options
   bool WithVTK = true;
   bool KeepImages = false;
   std::vector<std::string> FeatureScenes{ "phantom", "trunk-ct" }; // --feature-scenes
+  std::vector<std::string> RefinementScenes{ "trunk-ct" };         // the CTs of "refinement"
   bool FeaturesBareOnly = false; // --bare-only: the bare shader both ways and the control
   std::string Replot;            // a results.csv to draw the plots from, without rendering
 };
@@ -133,6 +134,10 @@ std::vector<Record> ReadCSV(const std::string& path);
 /// summary.md's tables (Markdown): the sweeps, the reference's convergence, pre-integration's
 /// bound, the scaling, the ceiling, the targets and the per-feature cost.
 std::string Summary(const std::vector<Record>& records);
+
+/// The refinement run's table: at 0.5 to 10 s after the view stopped, ours' error against
+/// VTK's best single frame (BenchmarkRefinement.cxx); empty without its records.
+std::string RefinementSummary(const std::vector<Record>& records);
 
 /// The PNG plots of @p records into @p dir; a note for each plot written (or one saying the
 /// program was built without plots).

@@ -26,7 +26,8 @@ const char* const AllScenes[] = { "phantom",
   "iso",
   "scaling",
   "ceiling",
-  "features" };
+  "features",
+  "refinement" };
 
 std::vector<std::string> SplitList(const std::string& text)
 {
@@ -121,7 +122,10 @@ void PrintUsage(std::ostream& os)
         "\n"
         "  --quick               a short run (under 2 minutes on 2 cores with llvmpipe)\n"
         "  --scenes LIST         comma-separated, from: phantom, phantom-lab, trunk-lab,\n"
-        "                        trunk-ct, iso, scaling, ceiling, features (default: all)\n"
+        "                        trunk-ct, iso, scaling, ceiling, features, refinement\n"
+        "                        (default: all; refinement: error versus wall time since\n"
+        "                        the view stopped, ours progressive against VTK's single\n"
+        "                        frames, on the CTs; use --image 512)\n"
         "  --features            only the per-feature cost (1/2 voxel, ours alone: each\n"
         "                        feature over the bare composite shader); with --scenes,\n"
         "                        added to them\n"

@@ -58,6 +58,14 @@ void StyleFor(const std::string& series, unsigned char rgb[3], int& lineType)
     rgb[0] = 96, rgb[1] = 96, rgb[2] = 96;
     lineType = vtkPen::DASH_LINE;
   }
+  else if (series.find("halved") != std::string::npos)
+  {
+    rgb[0] = 23, rgb[1] = 190, rgb[2] = 207;
+  }
+  else if (series.find("progressive, step 1/2") != std::string::npos)
+  {
+    rgb[0] = 148, rgb[1] = 103, rgb[2] = 189;
+  }
   else if (series.find("pre-integrated") != std::string::npos ||
     series.find("refined") != std::string::npos)
   {
@@ -176,6 +184,36 @@ void PlotAll(const fs::path& dir,
     }
     return it->second;
   };
+  // The refinement run: error versus wall time since the view stopped, per CT scene.
+  std::vector<std::string> refined;
+  for (const Record& r : records)
+  {
+    if (r.Kind == "refinement" &&
+      std::find(refined.begin(), refined.end(), r.Scene) == refined.end())
+    {
+      refined.push_back(r.Scene);
+    }
+  }
+  for (const std::string& scene : refined)
+  {
+    Series series;
+    for (const Record& r : records)
+    {
+      if (r.Kind == "refinement" && r.Scene == scene && r.HaveMetrics)
+      {
+        curve(series, r.Series).push_back({ r.MedianMs / 1000.0, std::max(r.Metrics.RMSE, 0.01) });
+      }
+    }
+    const fs::path path = dir / ("refinement-" + scene + ".png");
+    if (Plot(path,
+          "Once the view stops: " + scene + " (ours: the mean so far; VTK: one frame a step)",
+          "wall time since the view stopped (s)",
+          "RMSE against the reference (8-bit levels)",
+          series))
+    {
+      notes.push_back("plot " + path.string());
+    }
+  }
   std::vector<std::string> scenes;
   for (const Record& r : records)
   {

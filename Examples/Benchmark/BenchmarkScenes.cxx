@@ -160,4 +160,14 @@ bool TrunkScene(const std::string& name, const Options& o, Scene& scene, std::st
   }
   return true;
 }
+
+bool CTScene(const std::string& name, const Options& o, Scene& scene, std::string& message)
+{
+  if (name == "trunk-lab" || name == "trunk-ct")
+  {
+    return TrunkScene(name, o, scene, message);
+  }
+  message = "skipped " + name + ": not a CT scene of this benchmark";
+  return false;
+}
 } // namespace raymarchBenchmark

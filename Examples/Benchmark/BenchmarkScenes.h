@@ -50,6 +50,9 @@ Scene IsoScene(int n);
 /// The trunk CT of --ct as "trunk-lab" (the lab's tissue preset) or "trunk-ct" (ct-bone-skin);
 /// false, with the reason in @p message, when it cannot be read.
 bool TrunkScene(const std::string& name, const Options& o, Scene& scene, std::string& message);
+
+/// A CT scene by its name (trunk-lab, trunk-ct); false, with the reason in @p message.
+bool CTScene(const std::string& name, const Options& o, Scene& scene, std::string& message);
 } // namespace raymarchBenchmark
 
 #endif

@@ -313,6 +313,7 @@ std::string Summary(const std::vector<Record>& records)
     });
   WriteTargets(os, records);
   WriteFeatures(os, records);
+  os << RefinementSummary(records);
   return os.str();
 }
 } // namespace raymarchBenchmark

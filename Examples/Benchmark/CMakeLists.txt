@@ -19,6 +19,7 @@ add_executable(raymarch-benchmark
   BenchmarkOptions.cxx
   BenchmarkPlots.cxx
   BenchmarkRecords.cxx
+  BenchmarkRefinement.cxx
   BenchmarkScenes.cxx
   BenchmarkScenes.h
   BenchmarkSummary.cxx

@@ -13,6 +13,9 @@
 // - the cost of each feature of ours alone (--features: phantom, 1/2 voxel, our mapper only):
 //   classification, compositing, jitter, clipping, shading, isosurfaces, hit refinement,
 //   opaque geometry, empty-space skipping, pre-integration, over the bare composite shader.
+// - the dial once the view stops (--scenes refinement, the CTs): the error against the
+//   reference versus the wall time since then, ours refining progressively against VTK's
+//   finest single frame that fits in that time.
 // Frame times are medians of N finished frames (glFinish before the clock stops; GL timer
 // queries too when the context has them), the two mappers alternating A B A B, each timed
 // frame after an untimed one of the same mapper and setting; in the sweeps the settings
@@ -22,7 +25,8 @@
 // Output (in --output, default ./benchmark-results): results.csv, results.json, summary.md,
 // performance-<scene>.png (error versus frame time, one curve per mapper and setting),
 // pre-integration-<scene>.png (error versus step: post-classified, pre-integrated and
-// pre-integration's exact integral) and performance-scaling.png. Exit codes: 0 success,
+// pre-integration's exact integral), performance-scaling.png and
+// refinement-<scene>.png (error versus wall time since the view stopped). Exit codes: 0 success,
 // 1 runtime error, 2 usage error.
 //
 // The sources (Examples/Benchmark, namespace raymarchBenchmark):
@@ -34,6 +38,7 @@
 // - BenchmarkSweeps.cxx: the sweeps and the scaling run;
 // - BenchmarkCeiling.cxx: the ceiling (MinimalMarcher);
 // - BenchmarkFeatures.cxx: the per-feature cost;
+// - BenchmarkRefinement.cxx: the refinement run and its table;
 // - BenchmarkRecords.cxx: formatting, results.csv and results.json, reading results.csv;
 // - BenchmarkSummary.cxx: summary.md and the targets;
 // - BenchmarkPlots.cxx: the PNG plots.
@@ -148,6 +153,10 @@ int Run(const Options& o)
   if (wanted("features"))
   {
     RunFeatures(bench, o, records);
+  }
+  if (wanted("refinement"))
+  {
+    RunRefinement(bench, o, records);
   }
 
   const fs::path dir(o.Output);

@@ -231,7 +231,7 @@ bool ViewerApp::IsRefinementPending()
 {
   vtkRayMarchVolumeMapper* ours = this->Scene.GetOurMapper();
   return this->Settings.Refine && this->Settings.Mode != MapperMode::Vtk && this->Volume.Image &&
-    ours->GetProgressiveFrameCount() < ours->GetProgressiveFrames();
+    !ours->GetProgressiveRefinementConverged();
 }
 
 bool ViewerApp::OnRefineTimer()
@@ -249,9 +249,15 @@ bool ViewerApp::OnRefineTimer()
   {
     return false;
   }
-  const int before = this->Scene.GetOurMapper()->GetProgressiveFrameCount();
+  vtkRayMarchVolumeMapper* ours = this->Scene.GetOurMapper();
+  auto progress = [ours]()
+  {
+    return ours->GetProgressiveLevel() * ours->GetProgressiveFrames() +
+      ours->GetProgressiveFrameCount();
+  };
+  const int before = progress();
   this->RenderFrame(FrameKind::Full);
-  const int after = this->Scene.GetOurMapper()->GetProgressiveFrameCount();
+  const int after = progress();
   this->RefineStalls = after > before ? 0 : this->RefineStalls + 1;
   this->RefineStalledToken = token;
   if (!this->IsRefinementPending())

@@ -88,7 +88,7 @@ public:
   /// The refinement timer's tick (a repeating interactor timer, every RefineTimerMs): one more
   /// frame while ours refines and the mouse is still; true when it drew one.
   bool OnRefineTimer();
-  /// Whether ours still has frames to add to its mean (RefineFrames not reached).
+  /// Whether ours still has frames to add to its mean (not converged).
   bool IsRefinementPending();
   int GetRefineTimerId() const { return this->RefineTimerId; }
   /// Forget the scene frames' times (GetFrameStats().SceneFrameMs), e.g. before a rotation.

@@ -20,7 +20,7 @@ void ViewerApp::RenderFrame(FrameKind kind)
   this->Ui.Frame(); // the panel's widgets: may change the settings
   this->ApplySettings();
   this->Scene.ApplyLayout(false);
-  this->Scene.ApplyFrameBudget();
+  this->Scene.ApplyFrameBudget(this->Stats.PanelMs / 1000.0);
 
   const bool scene = kind == FrameKind::Full ||
     (kind == FrameKind::Auto &&

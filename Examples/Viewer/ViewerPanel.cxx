@@ -288,12 +288,17 @@ void ViewerPanel::BuildFrameDial()
   ImGui::SliderInt("##refine-frames", &s.RefineFrames, 1, 64, "%d frames");
   TrackField("refine frames");
   ImGui::PopItemWidth();
+  ImGui::SliderInt("Halvings", &s.RefineHalvings, 0, 4);
+  TrackField("Halvings");
+  OursOnly("after each level's frames the step halves and a new mean starts: the mean of\n"
+           "jittered frames stops at its step's bias, a finer step goes below it");
   vtkRayMarchVolumeMapper* ours = this->Scene.GetOurMapper();
   if (s.Mode != MapperMode::Vtk && (s.Refine || s.FrameBudget))
   {
-    ImGui::Text("ours: %d of %d frames, reduction %.2f",
+    ImGui::Text("ours: %d of %d frames, level %d, reduction %.2f",
       s.Refine ? ours->GetProgressiveFrameCount() : 0,
       s.Refine ? s.RefineFrames : 0,
+      s.Refine ? ours->GetProgressiveLevel() : 0,
       ours->GetReductionFactor());
     Track("refine-state", true);
   }

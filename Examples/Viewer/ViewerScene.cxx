@@ -393,16 +393,18 @@ void ViewerScene::Apply(std::string& error)
   this->AppliedOnce = true;
 }
 
-void ViewerScene::ApplyFrameBudget()
+void ViewerScene::ApplyFrameBudget(double panelSeconds)
 {
-  // vtkRenderWindow::SetDesiredUpdateRate(r) gives each of its renderers 1 / (r n); the
-  // panel's overlay and the heat map draw next to nothing, so the views get the whole frame,
-  // as a VTK program's one renderer would (1 / r, shared by its visible props).
+  // vtkRenderWindow::SetDesiredUpdateRate(r) gives each of its renderers 1 / (r n); here the
+  // views get the frame less what the panel takes (its last panel-only frame, at most half
+  // the frame), as a VTK program's one renderer gets 1 / r, shared by its visible props.
   const double rate = this->Window ? this->Window->GetDesiredUpdateRate() : 0.0;
   if (this->Settings.FrameBudget && rate > 0.0)
   {
-    this->View->SetAllocatedRenderTime(1.0 / rate);
-    this->Right->SetAllocatedRenderTime(1.0 / rate);
+    const double frame = 1.0 / rate;
+    const double views = frame - std::min(std::max(panelSeconds, 0.0), 0.5 * frame);
+    this->View->SetAllocatedRenderTime(views);
+    this->Right->SetAllocatedRenderTime(views);
   }
 }
 
@@ -442,6 +444,7 @@ void ViewerScene::ApplySampling()
   this->VtkMapper->SetSampleDistance(static_cast<float>(s.SampleDistance));
   this->OurMapper->SetProgressiveRefinement(s.Refine);
   this->OurMapper->SetProgressiveFrames(std::max(1, s.RefineFrames));
+  this->OurMapper->SetProgressiveHalvings(s.RefineHalvings);
   this->OurMapper->SetMaximumNumberOfSamples(s.MaxSamples);
   this->OurMapper->SetUseJittering(s.Jitter);
   this->VtkMapper->SetUseJittering(s.Jitter);

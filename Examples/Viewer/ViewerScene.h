@@ -73,8 +73,9 @@ public:
   void ApplyLayout(bool forCapture);
 
   /// The views' share of the window's DesiredUpdateRate while the frame budget is on (before
-  /// each window render: the style sets the rate as interaction starts and ends).
-  void ApplyFrameBudget();
+  /// each window render: the style sets the rate as interaction starts and ends): the frame
+  /// less @p panelSeconds, what drawing the panel takes.
+  void ApplyFrameBudget(double panelSeconds);
 
   /// Changes whenever the scene image would: the objects' MTimes, the layout, the window size.
   unsigned long long Token();

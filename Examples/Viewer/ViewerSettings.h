@@ -105,7 +105,8 @@ struct ViewerSettings
   double UpdateRate = 10.0;         ///< frames per second while interacting (DesiredUpdateRate)
   bool ContinuousReduction = false; ///< ours' ContinuousReductionFactor (VTK's steps when off)
   bool Refine = false;
-  int RefineFrames = 16; ///< ProgressiveFrames
+  int RefineFrames = 16;  ///< ProgressiveFrames (a level's, with halvings)
+  int RefineHalvings = 0; ///< ProgressiveHalvings: the step halves after each level's frames
   ViewerPlane Planes[2];
   // Cropping (both mappers): the planes in fractions of the data's bounds, x0 x1 y0 y1 z0 z1.
   bool Cropping = false;

@@ -165,6 +165,8 @@ void ViewerStateTable::AddSettings(ViewerApp& app)
   g["continuous"] = [&s] { return Flag(s.ContinuousReduction); };
   g["refine"] = [&s] { return Flag(s.Refine); };
   g["refine.target"] = [&s] { return Text(s.RefineFrames); };
+  g["refine.halvings"] = [&s] { return Text(s.RefineHalvings); };
+  g["refine.level"] = [&app] { return Text(app.GetScene().GetOurMapper()->GetProgressiveLevel()); };
   g["refine.frames"] = [&app]
   { return Text(app.GetScene().GetOurMapper()->GetProgressiveFrameCount()); };
   g["refine.pending"] = [&app] { return Flag(app.IsRefinementPending()); };

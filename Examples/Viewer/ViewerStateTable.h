@@ -24,7 +24,7 @@
  * | `blend.M`, `average.scalars.M`, `cropping.M`, `crop.region.M`, `crop.flags.M` | what mapper M (ours or vtk) holds: its blend mode, AverageIPScalarRange, Cropping, CroppingRegionPlanes (data units), CroppingRegionFlags |
  * | `max.samples`, `max.samples.ours`, `auto-adjust.ours`, `auto-adjust.vtk` | the sample cap (setting, ours' MaximumNumberOfSamples; 1000 with the lab's tissue preset), each mapper's AutoAdjustSampleDistances (0/1) |
  * | `budget`, `update-rate`, `continuous`, `desired-rate`, `reduction.ours` | the frame budget on (0/1), its rate (fps), ours' continuous reduction (0/1), the window's DesiredUpdateRate now (the style sets it while dragging), ours' reduction factor |
- * | `refine`, `refine.target`, `refine.frames`, `refine.pending` | refinement on (0/1), its frame count, the frames in ours' mean, whether frames remain (0/1) |
+ * | `refine`, `refine.target`, `refine.halvings`, `refine.frames`, `refine.level`, `refine.pending` | refinement on (0/1), its frames a level, its halvings, the frames in ours' mean and its level, whether frames remain (0/1) |
  * | `translate`, `rotate`, `scale` | the volume's transform |
  * | `camera.parallel`, `camera.position`, `camera.focal`, `camera.fov`, `camera.near`, `camera.far`, `camera.auto` | the camera; auto: near and far follow the volume |
  * | `volume.loaded`, `volume.label`, `volume.path`, `volume.dims` | the volume |

@@ -541,3 +541,45 @@ TEST(ProgressiveRefinement, ErrorToTheReferenceFallsWithK)
     EXPECT_LE(mse.back(), mse.front() / 16.0) << name << " noise";
   }
 }
+
+TEST(ProgressiveRefinement, HalvingsGoBelowTheStepsPlateau)
+{
+  // The mean of jittered frames at a step s converges to the offset-averaged image at s, whose
+  // bias to the exact integral grows with s (compositing is not linear in the samples), most
+  // at a steep opacity step: here the bone's surface, opacity 0 below d = 0.45 and 0.9 from
+  // d = 0.5, per voxel. The exact model at 2 voxels: 8 frames at s (halvings 0) against 8
+  // frames at each of s, s / 2, s / 4 (halvings 2). The halved mean must be well below the
+  // plateau (MSE at most a quarter of it) and converge at level 2, step s / 4.
+  Stage stage(2.0);
+  const double* range = stage.Image->GetScalarRange();
+  stage.Opacity->RemoveAllPoints();
+  stage.Opacity->AddPoint(range[0] + 0.45 * (range[1] - range[0]), 0.0);
+  stage.Opacity->AddPoint(range[0] + 0.5 * (range[1] - range[0]), 0.9);
+  stage.Property->SetScalarOpacityUnitDistance(1.0);
+  stage.Volume->SetVisibility(0);
+  stage.Mapper->SetVTKCompatible(0);
+  stage.Mapper->ProgressiveRefinementOn();
+  stage.Mapper->SetProgressiveFrames(8);
+  const std::vector<float> reference = stage.Reference();
+  ASSERT_FALSE(reference.empty());
+  std::vector<float> plateau;
+  for (int k = 0; k < 8; ++k)
+  {
+    plateau = stage.Float();
+  }
+  EXPECT_TRUE(stage.Mapper->GetProgressiveRefinementConverged());
+  stage.Mapper->SetProgressiveHalvings(2); // a setting: refinement restarts
+  std::vector<float> halved;
+  for (int frame = 0; frame < 24; ++frame)
+  {
+    halved = stage.Float();
+    EXPECT_EQ(stage.Mapper->GetProgressiveLevel(), frame / 8) << frame;
+    EXPECT_EQ(stage.Mapper->GetProgressiveRefinementConverged(), frame == 23) << frame;
+  }
+  EXPECT_DOUBLE_EQ(stage.Mapper->GetActualSampleDistance(), 0.5);
+  const double msePlateau = MSE(plateau, reference);
+  const double mseHalved = MSE(halved, reference);
+  std::cout << "MSE to the reference: 8 frames at 2 voxels " << msePlateau
+            << ", 8 frames each at 2, 1, 1/2 voxels " << mseHalved << "\n";
+  EXPECT_LE(mseHalved, msePlateau / 4.0);
+}

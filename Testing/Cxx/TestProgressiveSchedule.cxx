@@ -69,3 +69,36 @@ TEST(ProgressiveSchedule, PreviewComesFirstAndIsNotCounted)
   schedule.Commit(plan);
   EXPECT_EQ(schedule.GetFrameCount(), 1);
 }
+
+TEST(ProgressiveSchedule, HalvingsStartANewMeanAtEachLevel)
+{
+  // Two frames a level, two halvings: levels 0, 1, 2 of two frames each, each level's first
+  // frame clearing the sum and starting the rotations again; the sixth frame converges.
+  vtkRayMarchProgressiveRefinement schedule;
+  for (int frame = 0; frame < 6; ++frame)
+  {
+    const auto plan = schedule.Next(false, 2, false, 2);
+    const int k = frame % 2;
+    EXPECT_EQ(plan.What, vtkRayMarchProgressiveRefinement::Kind::March) << frame;
+    EXPECT_EQ(plan.Level, frame / 2) << frame;
+    EXPECT_EQ(plan.Clear, k == 0) << frame;
+    EXPECT_EQ(plan.Divisor, k + 1) << frame;
+    EXPECT_DOUBLE_EQ(plan.Rotation, vtkRayMarchProgressiveRefinement::Rotation(k)) << frame;
+    EXPECT_EQ(plan.Converges, frame == 5) << frame;
+    schedule.Commit(plan);
+    EXPECT_EQ(schedule.GetLevel(), frame / 2);
+    EXPECT_EQ(schedule.IsConverged(), frame == 5);
+  }
+  auto plan = schedule.Next(false, 2, false, 2);
+  EXPECT_EQ(plan.What, vtkRayMarchProgressiveRefinement::Kind::Show);
+  EXPECT_EQ(plan.Level, 2);
+  EXPECT_EQ(plan.Divisor, 2);
+  schedule.Commit(plan);
+  EXPECT_TRUE(schedule.IsConverged());
+  // A change goes back to level 0.
+  plan = schedule.Next(true, 2, false, 2);
+  EXPECT_EQ(plan.Level, 0);
+  EXPECT_TRUE(plan.Clear);
+  schedule.Commit(plan);
+  EXPECT_FALSE(schedule.IsConverged());
+}
