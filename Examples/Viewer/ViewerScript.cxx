@@ -243,6 +243,12 @@ bool ViewerScript::Position(const Words& words, size_t& i, double xy[2])
   }
   xy[0] = rect[0] + 0.5 * rect[2];
   xy[1] = rect[1] + 0.5 * rect[3];
+  const int* size = this->App.GetWindow()->GetSize();
+  if (xy[0] < 0.0 || xy[1] < 0.0 || xy[0] >= size[0] || xy[1] >= size[1])
+  {
+    return this->Fail("panel item '" + words[i] + "' is outside the " + std::to_string(size[0]) +
+      "x" + std::to_string(size[1]) + " window (a taller window shows it)");
+  }
   i += 1;
   return true;
 }

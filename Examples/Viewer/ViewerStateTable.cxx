@@ -181,7 +181,10 @@ void ViewerStateTable::AddSettings(ViewerApp& app)
   g["clipping"] = [&s] { return Flag(s.Clipping); };
   g["clip.mode"] = [&s] { return std::string(s.Wedge ? "wedge" : "planes"); };
   g["clip.planes"] = [&app]
-  { return Text(app.GetScene().GetOurMapper()->GetClippingPlanes()->GetNumberOfItems()); };
+  {
+    vtkPlaneCollection* planes = app.GetScene().GetOurMapper()->GetClippingPlanes();
+    return Text(planes ? planes->GetNumberOfItems() : 0); // none set: no collection
+  };
   g["translate"] = [&s] { return Join3(s.Translate); };
   g["rotate"] = [&s] { return Join3(s.Rotate); };
   g["scale"] = [&s] { return Join3(s.Scale); };
