@@ -106,6 +106,58 @@ std::vector<unsigned char> vtkRayMarchOccupancyGrid::Classify(const std::vector<
 }
 
 //------------------------------------------------------------------------------
+std::vector<unsigned char> vtkRayMarchOccupancyGrid::ChebyshevDistances(
+  const std::vector<unsigned char>& occupied,
+  const std::array<int, 3>& blocks)
+{
+  constexpr int unreached = 255;
+  std::vector<unsigned char> distance(occupied.size(), unreached);
+  std::vector<size_t> front;
+  for (size_t b = 0; b < occupied.size(); ++b)
+  {
+    if (occupied[b])
+    {
+      distance[b] = 0;
+      front.push_back(b);
+    }
+  }
+  const size_t nx = blocks[0], nxy = nx * blocks[1];
+  // Breadth first: the blocks first reached from the front at distance d are at d + 1.
+  for (int d = 0; d + 1 < unreached && !front.empty(); ++d)
+  {
+    std::vector<size_t> next;
+    for (size_t b : front)
+    {
+      const int at[3] = {
+        static_cast<int>(b % nx), static_cast<int>((b / nx) % blocks[1]), static_cast<int>(b / nxy)
+      };
+      for (int dz = -1; dz <= 1; ++dz)
+      {
+        for (int dy = -1; dy <= 1; ++dy)
+        {
+          for (int dx = -1; dx <= 1; ++dx)
+          {
+            const int x = at[0] + dx, y = at[1] + dy, z = at[2] + dz;
+            if (x < 0 || y < 0 || z < 0 || x >= blocks[0] || y >= blocks[1] || z >= blocks[2])
+            {
+              continue;
+            }
+            const size_t n = x + y * nx + z * nxy;
+            if (distance[n] == unreached)
+            {
+              distance[n] = static_cast<unsigned char>(d + 1);
+              next.push_back(n);
+            }
+          }
+        }
+      }
+    }
+    front.swap(next);
+  }
+  return distance;
+}
+
+//------------------------------------------------------------------------------
 vtkRayMarchOccupancyGrid::vtkRayMarchOccupancyGrid() = default;
 vtkRayMarchOccupancyGrid::~vtkRayMarchOccupancyGrid() = default;
 
@@ -137,10 +189,7 @@ void vtkRayMarchOccupancyGrid::Update(vtkOpenGLRenderWindow* window,
     empty += o == 0;
   }
   this->EmptyShare = static_cast<double>(empty) / occupied.size();
-  for (unsigned char& o : occupied)
-  {
-    o = o ? 255 : 0;
-  }
+  std::vector<unsigned char> distances = ChebyshevDistances(occupied, this->Blocks);
   if (!this->Texture)
   {
     this->Texture = vtkSmartPointer<vtkTextureObject>::New();
@@ -156,7 +205,7 @@ void vtkRayMarchOccupancyGrid::Update(vtkOpenGLRenderWindow* window,
   vtkOpenGLState* state = window->GetState();
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   this->Texture->Create3DFromRaw(
-    this->Blocks[0], this->Blocks[1], this->Blocks[2], 1, VTK_UNSIGNED_CHAR, occupied.data());
+    this->Blocks[0], this->Blocks[1], this->Blocks[2], 1, VTK_UNSIGNED_CHAR, distances.data());
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   this->BuiltVersion = version;
   this->VolumeChanged = false;

@@ -54,6 +54,15 @@ public:
     const std::vector<float>* table,
     bool linearTable);
 
+  /**
+   * The Chebyshev distance of each block to the nearest occupied one, min(d, 255), from
+   * `occupied` (Classify's, x-fastest over `blocks`): d = min over occupied o of
+   * max_a |o_a - b_a|, found by a breadth-first search over the 26 neighbours (one step
+   * each). Blocks outside the grid count as empty (no sample lies there).
+   */
+  static std::vector<unsigned char> ChebyshevDistances(const std::vector<unsigned char>& occupied,
+    const std::array<int, 3>& blocks);
+
   vtkRayMarchOccupancyGrid();
   ~vtkRayMarchOccupancyGrid();
 

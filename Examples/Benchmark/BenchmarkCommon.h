@@ -52,6 +52,7 @@ struct Options
   double ReferenceSampleDistanceInVoxels = 1.0 / 32; // --reference-step
   double ScalingReferenceSampleDistanceInVoxels = 1.0 / 8;
   std::string CT = RAYMARCH_BENCHMARK_DEFAULT_CT;
+  std::string HeadCT = RAYMARCH_BENCHMARK_DEFAULT_HEAD_CT; // --head-ct
   std::string Output = "benchmark-results";
   bool WithVTK = true;
   bool KeepImages = false;

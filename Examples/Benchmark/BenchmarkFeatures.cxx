@@ -1,8 +1,8 @@
 // raymarch-benchmark's per-feature cost (--features): our mapper alone, each feature
 // (classification, compositing, jitter, clipping, shading, isosurfaces, geometry, skipping,
 // pre-integration; issue #17's projections, gradient opacity, cropping, the renderer's lights,
-// ImageSampleDistance, VTKCompatible) by itself over the bare composite shader, on the phantom
-// and on the trunk CT.
+// ImageSampleDistance, VTKCompatible) by itself over the bare composite shader, on the phantom,
+// the trunk CT and the head CT.
 
 #include "BenchmarkBench.h"
 
@@ -454,7 +454,8 @@ void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records)
     }
     Scene scene;
     std::string message;
-    if (TrunkScene(name, o, scene, message))
+    if (name == "head-ct" ? HeadScene(name, o, scene, message)
+                          : TrunkScene(name, o, scene, message))
     {
       RunFeaturesOn(bench, scene, o, records);
     }

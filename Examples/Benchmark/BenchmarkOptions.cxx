@@ -23,6 +23,9 @@ const char* const AllScenes[] = { "phantom",
   "phantom-lab",
   "trunk-lab",
   "trunk-ct",
+  "trunk-ct-shaded",
+  "head-ct",
+  "head-ct-shaded",
   "iso",
   "scaling",
   "ceiling",
@@ -121,12 +124,14 @@ void PrintUsage(std::ostream& os)
         "\n"
         "  --quick               a short run (under 2 minutes on 2 cores with llvmpipe)\n"
         "  --scenes LIST         comma-separated, from: phantom, phantom-lab, trunk-lab,\n"
-        "                        trunk-ct, iso, scaling, ceiling, features (default: all)\n"
+        "                        trunk-ct, trunk-ct-shaded, head-ct, head-ct-shaded, iso,\n"
+        "                        scaling, ceiling, features (default: all)\n"
         "  --features            only the per-feature cost (1/2 voxel, ours alone: each\n"
         "                        feature over the bare composite shader); with --scenes,\n"
         "                        added to them\n"
-        "  --feature-scenes LIST the per-feature cost's scenes, from: phantom, trunk-ct\n"
-        "                        (default: both; trunk-ct needs --ct)\n"
+        "  --feature-scenes LIST the per-feature cost's scenes, from: phantom, trunk-ct,\n"
+        "                        head-ct (default: phantom, trunk-ct; trunk-ct needs --ct,\n"
+        "                        head-ct --head-ct)\n"
         "  --bare-only           the per-feature cost of the bare shader only: VTKCompatible\n"
         "                        on (the default) and off, and the control row\n"
         "  --steps LIST          sample distances in voxels (default 4,2,1,0.5,0.25,0.125)\n"
@@ -142,6 +147,8 @@ void PrintUsage(std::ostream& os)
         "  --reference-step S    reference segment length in voxels (default 1/32)\n"
         "  --ct PATH             the trunk CT (default Data/ct-trunk-totalsegmentator.nii.gz of\n"
         "                        the source tree)\n"
+        "  --head-ct PATH        the head CT, scene head-ct (default: RAYMARCH_CRANIUM_CT, the\n"
+        "                        setup's conversion; skipped with a message when absent)\n"
         "  --no-vtk              only our mapper\n"
         "  --keep-images         write every rendered and reference image as PNG\n"
         "  --output DIR          where results go (default ./benchmark-results)\n"
@@ -179,6 +186,7 @@ Options ParseOptions(int argc, char* argv[], bool& help)
       "--frames",
       "--reference-step",
       "--ct",
+      "--head-ct",
       "--feature-scenes",
       "--output",
       "--replot" };
@@ -240,9 +248,10 @@ Options ParseOptions(int argc, char* argv[], bool& help)
     o.FeatureScenes = SplitList(given["--feature-scenes"]);
     for (const std::string& s : o.FeatureScenes)
     {
-      if (s != "phantom" && s != "trunk-ct")
+      if (s != "phantom" && s != "trunk-ct" && s != "head-ct")
       {
-        throw UsageError("--feature-scenes: unknown scene '" + s + "' (phantom, trunk-ct)");
+        throw UsageError(
+          "--feature-scenes: unknown scene '" + s + "' (phantom, trunk-ct, head-ct)");
       }
     }
     if (o.FeatureScenes.empty())
@@ -292,6 +301,10 @@ Options ParseOptions(int argc, char* argv[], bool& help)
   if (given.count("--ct"))
   {
     o.CT = given["--ct"];
+  }
+  if (given.count("--head-ct"))
+  {
+    o.HeadCT = given["--head-ct"];
   }
   if (given.count("--replot"))
   {

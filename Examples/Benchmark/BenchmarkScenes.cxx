@@ -1,5 +1,6 @@
 // raymarch-benchmark's scenes: the analytic phantom (phantom, phantom-lab, iso) and the
-// trunk CT (trunk-lab, trunk-ct), each with its volume property and camera.
+// trunk CT (trunk-lab, trunk-ct) and the head CT (head-ct), each with its volume property and
+// camera.
 
 #include "BenchmarkScenes.h"
 
@@ -117,15 +118,26 @@ Scene IsoScene(int n)
   return scene;
 }
 
-bool TrunkScene(const std::string& name, const Options& o, Scene& scene, std::string& message)
+namespace
 {
-  if (!fs::exists(o.CT))
+// The CT at @p path as scene @p name, its size "X x Y x Z" in @p size; false, with the reason
+// in @p message, when it is absent or cannot be read.
+bool ReadCT(const std::string& name,
+  const std::string& what,
+  const std::string& path,
+  const std::string& option,
+  Scene& scene,
+  std::string& size,
+  std::string& message)
+{
+  if (!fs::exists(path))
   {
-    message = "skipped " + name + ": the trunk CT is not at " + o.CT + " (use --ct PATH)";
+    message =
+      "skipped " + name + ": the " + what + " is not at " + path + " (use " + option + " PATH)";
     return false;
   }
   std::string error;
-  auto image = ReadVolume(o.CT, error);
+  auto image = ReadVolume(path, error);
   if (!image)
   {
     message = "skipped " + name + ": " + error;
@@ -138,26 +150,61 @@ bool TrunkScene(const std::string& name, const Options& o, Scene& scene, std::st
   scene.Property->SetInterpolationTypeToLinear();
   int dims[3];
   image->GetDimensions(dims);
-  const std::string size =
-    std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]);
+  size = std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]);
+  return true;
+}
+
+// ct-bone-skin; a scene whose name ends in "-shaded" has the property's Shade on (VTK's
+// default ambient 0.1, diffuse 0.7, specular 0.2, power 10).
+bool BoneSkin(Scene& scene, std::string& message)
+{
+  std::string error;
+  if (!ApplyTransferFunctionPreset("ct-bone-skin", scene.Image, scene.Property, error))
+  {
+    message = "skipped " + scene.Name + ": " + error;
+    return false;
+  }
+  const std::string suffix = "-shaded";
+  const bool shaded = scene.Name.size() > suffix.size() &&
+    scene.Name.compare(scene.Name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  scene.Property->SetShade(shaded ? 1 : 0);
+  if (shaded)
+  {
+    scene.Description += ", shaded";
+  }
+  return true;
+}
+} // namespace
+
+bool TrunkScene(const std::string& name, const Options& o, Scene& scene, std::string& message)
+{
+  std::string size;
+  if (!ReadCT(name, "trunk CT", o.CT, "--ct", scene, size, message))
+  {
+    return false;
+  }
   if (name == "trunk-lab")
   {
-    vtkRayMarchTissuePreset::ApplyToProperty(scene.Property, image->GetScalarRange());
+    vtkRayMarchTissuePreset::ApplyToProperty(scene.Property, scene.Image->GetScalarRange());
     // Opacity per 150 mm, as the lab uses its table (docs/gallery.md); per 1 mm the skin
     // band (air included) would be an opaque red fog at the box's faces.
     scene.Property->SetScalarOpacityUnitDistance(150.0);
     scene.Description =
       "trunk CT " + size + ", the lab's tissue preset (skin/muscle/bone steps, opacity per 150 mm)";
+    return true;
   }
-  else
+  scene.Description = "trunk CT " + size + ", ct-bone-skin (air transparent)";
+  return BoneSkin(scene, message); // trunk-ct, trunk-ct-shaded
+}
+
+bool HeadScene(const std::string& name, const Options& o, Scene& scene, std::string& message)
+{
+  std::string size;
+  if (!ReadCT(name, "head CT", o.HeadCT, "--head-ct", scene, size, message))
   {
-    if (!ApplyTransferFunctionPreset("ct-bone-skin", image, scene.Property, error))
-    {
-      message = "skipped " + name + ": " + error;
-      return false;
-    }
-    scene.Description = "trunk CT " + size + ", ct-bone-skin (air transparent)";
+    return false;
   }
-  return true;
+  scene.Description = "head CT " + size + ", ct-bone-skin (air transparent)";
+  return BoneSkin(scene, message);
 }
 } // namespace raymarchBenchmark

@@ -1,7 +1,8 @@
 /**
  * @file BenchmarkScenes.h
  * @brief raymarch-benchmark's scenes (BenchmarkScenes.cxx): a volume, its property and its
- * camera: the phantom, phantom-lab, the trunk CT (trunk-lab, trunk-ct) and the isosurface.
+ * camera: the phantom, phantom-lab, the trunk CT (trunk-lab, trunk-ct), the head CT (head-ct)
+ * and the isosurface.
  */
 #ifndef BenchmarkScenes_h
 #define BenchmarkScenes_h
@@ -50,6 +51,11 @@ Scene IsoScene(int n);
 /// The trunk CT of --ct as "trunk-lab" (the lab's tissue preset) or "trunk-ct" (ct-bone-skin);
 /// false, with the reason in @p message, when it cannot be read.
 bool TrunkScene(const std::string& name, const Options& o, Scene& scene, std::string& message);
+
+/// The head CT of --head-ct as "head-ct" (ct-bone-skin, air transparent) or "head-ct-shaded"
+/// (the same, Shade on); false, with the reason in @p message, when it cannot be read.
+/// TrunkScene's "trunk-ct-shaded" is trunk-ct shaded.
+bool HeadScene(const std::string& name, const Options& o, Scene& scene, std::string& message);
 } // namespace raymarchBenchmark
 
 #endif

@@ -56,7 +56,11 @@ void WriteTargets(std::ostream& os, const std::vector<Record>& records)
 {
   auto sweep = [](const Record& r, const std::string& scene)
   { return r.Kind == "sweep" && r.Scene == scene && !r.Jitter && r.HaveMetrics; };
-  const std::pair<const char*, double> speedTargets[] = { { "trunk-ct", 2.0 },
+  // Issue #19: 3 x on both CTs (it was 2 x on trunk-ct, issue #13).
+  const std::pair<const char*, double> speedTargets[] = { { "trunk-ct", 3.0 },
+    { "trunk-ct-shaded", 3.0 },
+    { "head-ct", 3.0 },
+    { "head-ct-shaded", 3.0 },
     { "trunk-lab", 1.1 } };
   for (const auto& [scene, target] : speedTargets)
   {

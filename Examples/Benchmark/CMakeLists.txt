@@ -50,8 +50,15 @@ else ()
   message(STATUS "raymarch-benchmark: VTK's chart modules not found, no PNG plots")
 endif ()
 # The trunk CT beside the project's root, when present (--ct overrides it).
+# The head CT of the setup's conversion (RAYMARCH_CRANIUM_CT, else where setup.sh puts it;
+# --head-ct overrides it).
+set(raymarch_benchmark_head_ct "${RAYMARCH_CRANIUM_CT}")
+if (NOT raymarch_benchmark_head_ct)
+  set(raymarch_benchmark_head_ct "${PROJECT_SOURCE_DIR}/build/Data/cranium/cranium.mhd")
+endif ()
 target_compile_definitions(raymarch-benchmark PRIVATE
-  RAYMARCH_BENCHMARK_DEFAULT_CT="${PROJECT_SOURCE_DIR}/Data/ct-trunk-totalsegmentator.nii.gz")
+  RAYMARCH_BENCHMARK_DEFAULT_CT="${PROJECT_SOURCE_DIR}/Data/ct-trunk-totalsegmentator.nii.gz"
+  RAYMARCH_BENCHMARK_DEFAULT_HEAD_CT="${raymarch_benchmark_head_ct}")
 vtk_module_autoinit(TARGETS raymarch-benchmark MODULES ${raymarch_benchmark_modules})
 
 # raymarch-first-frame: time to the first frame of a large volume (512^3, 1 GiB) and the next

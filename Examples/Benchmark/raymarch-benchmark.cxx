@@ -29,7 +29,8 @@
 // - raymarch-benchmark.cxx: main() and Run(), which scenes and runs in which order;
 // - BenchmarkCommon.h: the clock, Options, Record, Machine and the output functions;
 // - BenchmarkOptions.cxx: --help and the command line;
-// - BenchmarkScenes.h/.cxx: the scenes (phantom, phantom-lab, trunk-lab, trunk-ct, iso);
+// - BenchmarkScenes.h/.cxx: the scenes (phantom, phantom-lab, trunk-lab, trunk-ct, head-ct,
+//   their -shaded twins, iso);
 // - BenchmarkBench.h/.cxx: the window with both mappers, frame timing, the reference;
 // - BenchmarkSweeps.cxx: the sweeps and the scaling run;
 // - BenchmarkCeiling.cxx: the ceiling (MinimalMarcher);
@@ -115,15 +116,16 @@ int Run(const Options& o)
   {
     RunSweep(bench, PhantomLabScene(o.SweepPhantomSize), o, records);
   }
-  for (const char* trunk : { "trunk-lab", "trunk-ct" })
+  for (const char* ct : { "trunk-lab", "trunk-ct", "trunk-ct-shaded", "head-ct", "head-ct-shaded" })
   {
-    if (!wanted(trunk))
+    if (!wanted(ct))
     {
       continue;
     }
     Scene scene;
     std::string message;
-    if (TrunkScene(trunk, o, scene, message))
+    const bool head = std::string(ct).rfind("head-ct", 0) == 0;
+    if (head ? HeadScene(ct, o, scene, message) : TrunkScene(ct, o, scene, message))
     {
       RunSweep(bench, scene, o, records);
     }

@@ -25,7 +25,9 @@
 //               void finishRay(); hit_depth.glsl needs RAYMARCH_OPAQUE_DEPTH (Depth).
 //   Coverage    void writeSampleCoverage(): the fragment's samples (multisampled frames);
 //               with RAYMARCH_ENTRY_DEPTH also void writeEntryDepth(float tEnter).
-//   Skip        void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit).
+//   Skip        with RAYMARCH_SKIP_EMPTY, int leapEmptyBlocks(i, tFirst, tLeapEnd): the next
+//               sample index to take, at or after i, and int g_nextBlockLookup, the first
+//               index that must call it again (skip_blocks.glsl; skip_none.glsl: nothing).
 //   Blend       bool blendSample(t, posTC, density, firstSample, inout color): false ends
 //               the ray; optional beginBlend, flushBlend, endBlend, each announced by
 //               RAYMARCH_BLEND_DEFINES_BEGIN/_FLUSH/_END (blend_defaults.glsl, placed after
@@ -159,7 +161,9 @@ void main()
   bool firstSample = true;
   int i = 0;
   beginBlend(tFirst);
-  skipEmptyEnds(tFirst, i, tExit);
+#ifdef RAYMARCH_SKIP_EMPTY
+  float tLeapEnd = min(tExit, tStop + in_sampleDistance); // no sample is taken beyond
+#endif
   // The marching loop, in passes where the blend defines RAYMARCH_LOOP_PAUSES: a blend that
   // defers work (the isosurface's hits, shaded outside the loop, where their gradient taps
   // cost nothing to the samples that need none) asks for a pause when its buffer is full, is
@@ -173,6 +177,16 @@ void main()
 #endif
     for (; i < in_maximumNumberOfSamples; ++i)
     {
+#ifdef RAYMARCH_SKIP_EMPTY
+      if (i >= g_nextBlockLookup)
+      {
+        i = leapEmptyBlocks(i, tFirst, tLeapEnd);
+        if (i >= in_maximumNumberOfSamples)
+        {
+          break;
+        }
+      }
+#endif
       float t = tFirst + float(i) * in_sampleDistance;
 #ifdef RAYMARCH_FIRST_SAMPLE_ALWAYS
       bool pastExit = t > tExit && i > 0;

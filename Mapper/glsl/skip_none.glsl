@@ -1,4 +1,1 @@
-// No empty-space skipping: the ray keeps its whole interval.
-void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit)
-{
-}
+// No empty-space skipping: every sample of the ray is taken (RAYMARCH_SKIP_EMPTY undefined).

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <vector>
@@ -89,4 +90,45 @@ TEST(OccupancyGrid, NonFiniteAndConstantVolumes)
   ASSERT_EQ(minMax.size(), 2u);
   EXPECT_EQ(minMax[0], 0.0f);
   EXPECT_EQ(minMax[1], 0.0f);
+}
+
+TEST(OccupancyGrid, ChebyshevDistanceToTheNearestOccupiedBlock)
+{
+  // A row of 7 blocks, block 2 occupied: |b - 2|.
+  const auto row =
+    vtkRayMarchOccupancyGrid::ChebyshevDistances({ 0, 0, 1, 0, 0, 0, 0 }, { { 7, 1, 1 } });
+  EXPECT_EQ(row, (std::vector<unsigned char>{ 2, 1, 0, 1, 2, 3, 4 }));
+  // 4 x 3 x 2 blocks, only block (0, 0, 0) occupied: max(x, y, z), the chessboard metric
+  // (a diagonal step counts one).
+  std::vector<unsigned char> corner(24, 0);
+  corner[0] = 1;
+  const auto cube = vtkRayMarchOccupancyGrid::ChebyshevDistances(corner, { { 4, 3, 2 } });
+  for (int z = 0; z < 2; ++z)
+  {
+    for (int y = 0; y < 3; ++y)
+    {
+      for (int x = 0; x < 4; ++x)
+      {
+        EXPECT_EQ(cube[x + 4 * (y + 3 * z)], std::max(x, std::max(y, z))) << x << y << z;
+      }
+    }
+  }
+  // The nearer of two occupied blocks wins; nothing occupied: 255 everywhere (no limit).
+  const auto two =
+    vtkRayMarchOccupancyGrid::ChebyshevDistances({ 1, 0, 0, 0, 0, 1 }, { { 6, 1, 1 } });
+  EXPECT_EQ(two, (std::vector<unsigned char>{ 0, 1, 2, 2, 1, 0 }));
+  const auto none = vtkRayMarchOccupancyGrid::ChebyshevDistances({ 0, 0, 0 }, { { 3, 1, 1 } });
+  EXPECT_EQ(none, (std::vector<unsigned char>{ 255, 255, 255 }));
+}
+
+TEST(OccupancyGrid, ChebyshevDistancesAreCappedAt255)
+{
+  // 300 blocks in a row, block 0 occupied: 254 is the largest distance stored as itself;
+  // farther blocks hold 255, and every block within 254 of them is empty, as a leap assumes.
+  std::vector<unsigned char> occupied(300, 0);
+  occupied[0] = 1;
+  const auto d = vtkRayMarchOccupancyGrid::ChebyshevDistances(occupied, { { 300, 1, 1 } });
+  EXPECT_EQ(d[254], 254);
+  EXPECT_EQ(d[255], 255);
+  EXPECT_EQ(d[299], 255);
 }

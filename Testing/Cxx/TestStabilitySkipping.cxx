@@ -2,7 +2,8 @@
 // without it (it only leaps samples in blocks the classification leaves transparent, on the
 // same sample lattice): steps from 1e-4 voxel (the cap cuts the rays) to ten times the
 // volume, spacings from 1e-6 to 1e6, the origin at 1e6, the near plane inside the volume, a
-// one-voxel slab, parallel projection, and a volume where every block is empty.
+// one-voxel slab, parallel projection, empty runs inside the volume, and a volume where
+// every block is empty.
 #include "TestStabilityCommon.h"
 
 using namespace stability;
@@ -154,6 +155,50 @@ TEST(Skipping, SamplesOnTheBoxFacesAreKept)
     }
   }
   Report("skipping vs not, occupied box faces:" + figures);
+}
+
+TEST(Skipping, InteriorEmptyRunsAreLeaptWithoutChangingTheImage)
+{
+  // Three occupied slabs (k in [3, 5], [28, 29], [60, 61] of 64: blocks 0, 3 and 7 of 8 along
+  // z) with empty runs of two and three blocks between them (Chebyshev distances up to 2): a
+  // ray leaps out of each empty block's cube inside the volume and lands back on its lattice
+  // before the next slab. Along +-z (rays parallel to the cube faces), obliquely, at steps
+  // that do and do not divide a block, and shaded (the gradient reads the neighbours of each
+  // sample kept).
+  const int n = 64;
+  auto image = Layers(n,
+    [](int k)
+    { return (k >= 3 && k <= 5) || k == 28 || k == 29 || k == 60 || k == 61 ? 1000.0 : 0.0; });
+  Scene scene(image, 48);
+  scene.Opacity->RemoveAllPoints();
+  scene.Opacity->AddPoint(0.0, 0.0);
+  scene.Opacity->AddPoint(500.0, 0.0);
+  scene.Opacity->AddPoint(1000.0, 0.3);
+  std::string figures;
+  auto check = [&](const std::string& view)
+  {
+    for (double step : { 0.5, 1.0, 2.3, 23.0 / 7, 7.0 })
+    {
+      for (int shade : { 0, 1 })
+      {
+        scene.Property->SetShade(shade);
+        scene.Mapper->SetSampleDistance(step);
+        const std::string label =
+          view + ", step " + Fmt(step) + " voxel" + (shade ? ", shaded" : "");
+        double empty = 0.0;
+        const double difference = SkippingDifference(scene, label, &empty);
+        EXPECT_EQ(difference, 0.0) << label;
+        EXPECT_EQ(empty, 5.0 / 8) << label; // blocks 1, 2 and 4 to 6 along z are empty
+        figures += "\n  " + label + ": " + Fmt(difference * 255, 3) + "/255";
+      }
+    }
+  };
+  check("oblique");
+  scene.LookAlong(2, 1, 40.0);
+  check("+z, parallel");
+  scene.LookAlong(2, -1, 40.0);
+  check("-z, parallel");
+  Report("skipping vs not, interior empty runs:" + figures);
 }
 
 TEST(Skipping, EveryBlockEmptyDrawsNothingAndSaysWhy)
