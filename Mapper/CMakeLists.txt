@@ -15,6 +15,7 @@ set(private_classes
   vtkRayMarchFeatureSelector
   vtkRayMarchFrameSignature
   vtkRayMarchGradientOpacityTable
+  vtkRayMarchGradientTexture
   vtkRayMarchLighting
   vtkRayMarchNoiseTexture
   vtkRayMarchOccupancyGrid

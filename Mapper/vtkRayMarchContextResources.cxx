@@ -15,6 +15,10 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   {
     this->GradientOpacity.Bind(program);
   }
+  if (features.PrecomputedGradients)
+  {
+    this->Gradients.Bind(program);
+  }
   if (features.Jitter)
   {
     this->Noise.Bind(program, jitterRotation);
@@ -45,6 +49,10 @@ void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) 
   {
     this->GradientOpacity.Unbind();
   }
+  if (features.PrecomputedGradients)
+  {
+    this->Gradients.Unbind();
+  }
   if (features.Jitter)
   {
     this->Noise.Unbind();
@@ -69,6 +77,7 @@ void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
   this->Volume.ReleaseGraphicsResources(window);
   this->Table.ReleaseGraphicsResources(window);
   this->GradientOpacity.ReleaseGraphicsResources(window);
+  this->Gradients.ReleaseGraphicsResources(window);
   this->Noise.ReleaseGraphicsResources(window);
   this->Occupancy.ReleaseGraphicsResources(window);
   this->PreIntegration.ReleaseGraphicsResources(window);

@@ -14,6 +14,7 @@
 #include "vtkRayMarchFeatureSet.h"
 #include "vtkRayMarchFrameSignature.h"
 #include "vtkRayMarchGradientOpacityTable.h"
+#include "vtkRayMarchGradientTexture.h"
 #include "vtkRayMarchNoiseTexture.h"
 #include "vtkRayMarchOccupancyGrid.h"
 #include "vtkRayMarchOpaqueDepth.h"
@@ -33,6 +34,7 @@ public:
   vtkRayMarchVolumeTexture Volume;
   vtkRayMarchTransferFunctionTable Table;
   vtkRayMarchGradientOpacityTable GradientOpacity;
+  vtkRayMarchGradientTexture Gradients;
   vtkRayMarchNoiseTexture Noise;
   vtkRayMarchOccupancyGrid Occupancy;
   vtkRayMarchPreIntegrationTable PreIntegration;

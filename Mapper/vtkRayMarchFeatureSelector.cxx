@@ -96,6 +96,7 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
     // VTK's lights for VTK's model; the lab's isosurface has its own headlight.
     const bool vtkModel = features.Shading && features.Blend == Blend::IsoSurfaceVTK;
     features.LightComplexity = vtkModel ? lightComplexity : 0;
+    features.PrecomputedGradients = PrecomputedGradients(mapper, features);
     return ok;
   }
   if (projection != Blend::Composite)
@@ -113,6 +114,7 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
     !features.GradientOpacity && features.OpacityCorrected;
   features.EmptySpaceSkipping = mapper->GetEmptySpaceSkipping() && !features.PreIntegrated;
   features.ClippedVoxelIntensity = ClippedVoxelIntensity(property, features);
+  features.PrecomputedGradients = PrecomputedGradients(mapper, features);
   // Pre-integration, which VTK lacks, integrates the ray's ends instead.
   features.FirstSampleAlways = features.FirstSampleAlways && !features.PreIntegrated;
   return true;
@@ -216,6 +218,14 @@ bool vtkRayMarchFeatureSelector::ClippedVoxelIntensity(vtkVolumeProperty* proper
   using Clip = vtkRayMarchFeatureSet::ClipKind;
   return property->GetUseClippedVoxelIntensity() != 0 && features.Shading &&
     (features.Clip == Clip::Planes || features.Clip == Clip::PlanesVTK);
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchFeatureSelector::PrecomputedGradients(vtkRayMarchVolumeMapper* mapper,
+  const vtkRayMarchFeatureSet& features)
+{
+  return mapper->GetPrecomputedGradients() && (features.Shading || features.GradientOpacity) &&
+    !features.ClippedVoxelIntensity;
 }
 
 //------------------------------------------------------------------------------

@@ -67,6 +67,10 @@ private:
     const double scalarRange[2],
     vtkRayMarchFeatureSelection& selection);
   // Whether the gradient reads the property's ClippedVoxelIntensity on the planes' far side.
+  /// Whether the mapper's PrecomputedGradients applies: a gradient is used (shading or
+  /// gradient opacity) and no tap reads ClippedVoxelIntensity (the texture holds the data's).
+  static bool PrecomputedGradients(vtkRayMarchVolumeMapper* mapper,
+    const vtkRayMarchFeatureSet& features);
   static bool ClippedVoxelIntensity(vtkVolumeProperty* property,
     const vtkRayMarchFeatureSet& features);
 };

@@ -82,6 +82,9 @@ struct vtkRayMarchFeatureSet
   bool EmptySpaceSkipping = false;
   /// Each step classified as a whole from a 2D pre-integrated table (composite, unshaded).
   bool PreIntegrated = false;
+  /// Gradients read from a precomputed texture (vtkRayMarchGradientTexture) instead of six
+  /// taps per sample (shading or gradient opacity; not with ClippedVoxelIntensity).
+  bool PrecomputedGradients = false;
   /// Gradient taps on the removed side of a clipping plane read the property's
   /// ClippedVoxelIntensity (vtkVolumeProperty::UseClippedVoxelIntensity, shading only).
   bool ClippedVoxelIntensity = false;
@@ -113,7 +116,8 @@ struct vtkRayMarchFeatureSet
       this->PreIntegrated,
       this->FirstSampleAlways,
       this->ClippedVoxelIntensity,
-      this->CoverageSamples);
+      this->CoverageSamples,
+      this->PrecomputedGradients);
   }
   bool operator==(const vtkRayMarchFeatureSet& o) const { return this->Tie() == o.Tie(); }
   bool operator!=(const vtkRayMarchFeatureSet& o) const { return !(*this == o); }

@@ -94,6 +94,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   {
     defines += "#define RAYMARCH_GRAYSCALE\n";
   }
+  if (features.PrecomputedGradients)
+  {
+    defines += "#define RAYMARCH_PRECOMPUTED_GRADIENTS\n";
+  }
   if (features.ClippedVoxelIntensity)
   {
     defines += "#define RAYMARCH_CLIPPED_VOXEL_INTENSITY\n";

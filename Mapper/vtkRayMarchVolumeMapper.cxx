@@ -889,6 +889,19 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
     // The 1D classification (colour, opacity per unit distance) at densities i / 1023.
     gpu.PreIntegration.Update(window, this->RawClassification(property, range), opacityExponent);
   }
+  if (features.PrecomputedGradients)
+  {
+    // Once per volume and gradient step.
+    int dims[3];
+    image->GetDimensions(dims);
+    gpu.Gradients.Update(window,
+      scalars,
+      dims,
+      image->GetSpacing(),
+      range,
+      this->GradientStep,
+      gpu.Volume.GetUploadCount());
+  }
   if (features.EmptySpaceSkipping)
   {
     // Block ranges once per volume; occupancy whenever the classification changes.
@@ -1177,6 +1190,7 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IsoSurfaceRefinementSteps: " << this->IsoSurfaceRefinementSteps << "\n";
   os << indent << "RenderIsoSurfaceDepth: " << this->RenderIsoSurfaceDepth << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "PrecomputedGradients: " << this->PrecomputedGradients << "\n";
   os << indent << "PreIntegration: " << this->PreIntegration << "\n";
   os << indent << "ClipMode: " << this->ClipMode << "\n";
   os << indent << "VTKCompatible: " << this->VTKCompatible << "\n";

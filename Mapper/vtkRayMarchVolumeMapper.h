@@ -318,20 +318,33 @@ public:
 
   ///@{
   /**
-   * Empty-space skipping (composite blend): before marching, each ray leaps over the run of
-   * blocks of 8^3 voxels that the classification leaves fully transparent
-   * (vtkRayMarchOccupancyGrid) from where it enters, and back over the run before where it
-   * leaves; it then marches the samples between, on the same sample lattice, so the image
-   * does not change. Empty blocks inside (lungs, say) are marched: a block test per sample
-   * cost more than it saved on llvmpipe (docs/performance.md). The blocks' density ranges are
-   * taken once per volume, their occupancy again only when the classification changes. Off
-   * by default.
+   * Empty-space skipping (composite blend): each ray leaps over the blocks of 8^3 voxels that
+   * the classification leaves fully transparent (vtkRayMarchOccupancyGrid), at its ends and
+   * inside (lungs, the air between skin and holder): one lookup of a block's Chebyshev
+   * distance to the nearest occupied block per leap, one integer comparison per sample
+   * between; the samples it takes stay on the same lattice, so the image does not change.
+   * The blocks' density ranges are taken once per volume, their occupancy and distances
+   * again only when the classification changes. Off by default.
    */
   vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
   vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);
   vtkBooleanMacro(EmptySpaceSkipping, vtkTypeBool);
   /// Share of blocks the last frame could skip (0 when skipping is off).
   double GetEmptyBlockShare() const;
+  ///@}
+
+  ///@{
+  /**
+   * Precomputed gradients (shading, gradient opacity): the central differences of GradientStep
+   * taken once at the grid points (vtkRayMarchGradientTexture, 6 bytes a voxel, rebuilt when
+   * the volume or GradientStep change) and read with one trilinear lookup per sample instead
+   * of six taps. The normal is then the gradient's interpolation rather than the
+   * interpolant's gradient, so the image is not VTK's (docs/performance.md measures both);
+   * ignored with UseClippedVoxelIntensity's clipping. Off by default.
+   */
+  vtkSetMacro(PrecomputedGradients, vtkTypeBool);
+  vtkGetMacro(PrecomputedGradients, vtkTypeBool);
+  vtkBooleanMacro(PrecomputedGradients, vtkTypeBool);
   ///@}
 
   ///@{
@@ -447,6 +460,7 @@ protected:
   int IsoSurfaceRefinementSteps = 0;
   vtkTypeBool RenderIsoSurfaceDepth = 0;
   vtkTypeBool EmptySpaceSkipping = 0;
+  vtkTypeBool PrecomputedGradients = 0;
   vtkTypeBool PreIntegration = 0;
   int ClipMode = CLIP_ALL_PLANES;
   vtkTypeBool VTKCompatible = 1;

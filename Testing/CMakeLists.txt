@@ -40,6 +40,7 @@ include(GoogleTest)
 include(DiscoverTests.cmake)
 add_executable(RayMarchUnitTests
   Cxx/TestFeatureSelector.cxx
+  Cxx/TestGradientTexture.cxx
   Cxx/TestImageMetrics.cxx
   Cxx/TestNoiseTexture.cxx
   Cxx/TestOccupancyGrid.cxx

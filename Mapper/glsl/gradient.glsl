@@ -26,6 +26,16 @@ float gradientTap(vec3 posTC)
 }
 #endif
 
+#ifdef RAYMARCH_PRECOMPUTED_GRADIENTS
+// The same central differences taken at the grid points (vtkRayMarchGradientTexture),
+// interpolated trilinearly: one lookup instead of six taps.
+uniform sampler3D in_gradients;
+
+vec3 computeGradientTextureAxes(vec3 posTC)
+{
+  return textureLod(in_gradients, posTC, 0.0).xyz;
+}
+#else
 // The gradient along the texture axes (density per model unit).
 vec3 computeGradientTextureAxes(vec3 posTC)
 {
@@ -38,6 +48,7 @@ vec3 computeGradientTextureAxes(vec3 posTC)
   g.z = gradientTap(posTC + dz) - gradientTap(posTC - dz);
   return g / (2.0 * in_gradientStepMC);
 }
+#endif
 
 // The gradient in model coordinates.
 vec3 computeGradient(vec3 posTC)

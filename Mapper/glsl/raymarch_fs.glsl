@@ -167,24 +167,27 @@ void main()
   // The marching loop, in passes where the blend defines RAYMARCH_LOOP_PAUSES: a blend that
   // defers work (the isosurface's hits, shaded outside the loop, where their gradient taps
   // cost nothing to the samples that need none) asks for a pause when its buffer is full, is
-  // flushed, and the loop goes on at the next sample. Other blends march in one pass,
-  // without the outer loop (on llvmpipe it cost 0.2 ms a frame at 256 x 256, marching or not).
-#ifdef RAYMARCH_LOOP_PAUSES
+  // flushed, and the loop goes on at the next sample. With RAYMARCH_SKIP_EMPTY each pass
+  // begins with a leap over empty blocks and pauses where the next lookup is due: the lookup
+  // stays outside the per-sample loop (llvmpipe runs both sides of a branch, so inside it
+  // every sample paid for it). Other blends march in one pass, without the outer loop (on
+  // llvmpipe it cost 0.2 ms a frame at 256 x 256, marching or not).
+#if defined(RAYMARCH_LOOP_PAUSES) || defined(RAYMARCH_SKIP_EMPTY)
   bool paused = true;
   while (paused)
   {
     paused = false;
+#endif
+#ifdef RAYMARCH_SKIP_EMPTY
+    i = leapEmptyBlocks(i, tFirst, tLeapEnd);
 #endif
     for (; i < in_maximumNumberOfSamples; ++i)
     {
 #ifdef RAYMARCH_SKIP_EMPTY
       if (i >= g_nextBlockLookup)
       {
-        i = leapEmptyBlocks(i, tFirst, tLeapEnd);
-        if (i >= in_maximumNumberOfSamples)
-        {
-          break;
-        }
+        paused = true;
+        break;
       }
 #endif
       float t = tFirst + float(i) * in_sampleDistance;
@@ -219,7 +222,7 @@ void main()
 #endif
     }
     flushBlend(color);
-#ifdef RAYMARCH_LOOP_PAUSES
+#if defined(RAYMARCH_LOOP_PAUSES) || defined(RAYMARCH_SKIP_EMPTY)
   }
 #endif
   endBlend(tEnd, color);

@@ -255,6 +255,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.FirstSampleAlways = !f.FirstSampleAlways; },
     [](vtkRayMarchFeatureSet& f) { f.ClippedVoxelIntensity = !f.ClippedVoxelIntensity; },
     [](vtkRayMarchFeatureSet& f) { f.CoverageSamples = 8; },
+    [](vtkRayMarchFeatureSet& f) { f.PrecomputedGradients = !f.PrecomputedGradients; },
   };
   for (size_t i = 0; i < changes.size(); ++i)
   {
@@ -264,6 +265,18 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
   }
   // ... and it must be all of them: the struct holds no member these changes miss.
   EXPECT_EQ(std::tuple_size<decltype(base.Tie())>::value, changes.size());
+}
+
+TEST(ShaderComposer, PrecomputedGradientsReplaceTheTaps)
+{
+  vtkRayMarchFeatureSet features;
+  features.Shading = true;
+  const std::string taps = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_FALSE(Has(taps, "#define RAYMARCH_PRECOMPUTED_GRADIENTS"));
+  features.PrecomputedGradients = true;
+  const std::string texture = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_TRUE(Has(texture, "#define RAYMARCH_PRECOMPUTED_GRADIENTS"));
+  EXPECT_TRUE(Has(texture, "uniform sampler3D in_gradients;"));
 }
 
 TEST(ShaderComposer, SkippingAndPreIntegrationOnlyWhenAsked)

@@ -246,3 +246,61 @@ TEST(GradientStep, PhantomShadedAtEveryStep)
     }
   }
 }
+
+TEST(GradientStep, PrecomputedGradientsGiveTheTapsNormalOnLinearRamps)
+{
+  // On a linear ramp both gradients are the ramp's slope wherever neither reaches the
+  // volume's faces (the taps' central difference of a linear function, and the trilinear
+  // interpolation of the same constant at the grid points), so the normals, and the shaded
+  // images, agree to rounding. Ramps f = 8 i along x, y and z in turn (each axis's channel
+  // of the texture); the opacity is 0 outside f in (80, 160) (i in (10, 20)), more than
+  // h (32 / 31) texels, h <= 2, from the faces the ramp varies along, and the gradient
+  // across the ramp is 0 up to the faces. (Across a diagonal ramp the taps differ by up to
+  // 2.8/255 at h = 0.5, shrinking as 1 / h: llvmpipe's 8-bit filtering weights, amplified by
+  // 1 / 2h in the taps, as docs/performance.md notes for the isosurface.)
+  std::string figures;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->SetDimensions(32, 32, 32);
+    image->AllocateScalars(VTK_FLOAT, 1);
+    for (int k = 0; k < 32; ++k)
+    {
+      for (int j = 0; j < 32; ++j)
+      {
+        for (int i = 0; i < 32; ++i)
+        {
+          const int index[3] = { i, j, k };
+          image->SetScalarComponentFromDouble(i, j, k, 0, 8.0 * index[axis]);
+        }
+      }
+    }
+    Scene scene(image, 48);
+    scene.Opacity->RemoveAllPoints();
+    scene.Opacity->AddPoint(0.0, 0.0);
+    scene.Opacity->AddPoint(80.0, 0.0);
+    scene.Opacity->AddPoint(120.0, 0.3);
+    scene.Opacity->AddPoint(160.0, 0.0);
+    scene.Opacity->AddPoint(248.0, 0.0);
+    scene.Property->ShadeOn();
+    for (double h : { 0.5, 1.0, 2.0 })
+    {
+      scene.Mapper->SetGradientStep(h);
+      const std::string label = std::string("ramp along ") + "xyz"[axis] + ", h " + Fmt(h);
+      scene.Mapper->PrecomputedGradientsOff();
+      const Frame taps = Checked(scene, label + ", taps", 0);
+      scene.Mapper->PrecomputedGradientsOn();
+      const Frame texture = Checked(scene, label + ", precomputed", 0);
+      EXPECT_NE(std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_gradients"),
+        std::string::npos)
+        << label << ": the precomputed gradients were not used";
+      scene.Mapper->PrecomputedGradientsOff();
+      const double difference = MaxDifference(taps, texture);
+      EXPECT_GT(Coverage(taps), 0.05) << label;
+      EXPECT_LE(difference, 1.0 / 255) << label;
+      EXPECT_EQ(scene.Log->Errors, "") << label;
+      figures += "\n  " + label + ": max |precomputed - taps| " + Fmt(difference * 255, 3) + "/255";
+    }
+  }
+  Report("precomputed gradients vs taps:" + figures);
+}
