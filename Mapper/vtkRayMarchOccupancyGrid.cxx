@@ -189,27 +189,14 @@ void vtkRayMarchOccupancyGrid::Update(vtkOpenGLRenderWindow* window,
     empty += o == 0;
   }
   this->EmptyShare = static_cast<double>(empty) / occupied.size();
-  // Two channels a block: R the distance to the nearest occupied block (how far a ray may
-  // leap), G the distance to the nearest empty one (how long it may march before a leap can
-  // pay: no lookup before it leaves that cube of occupied blocks).
-  std::vector<unsigned char> isEmpty(occupied.size());
-  std::transform(
-    occupied.begin(), occupied.end(), isEmpty.begin(), [](unsigned char o) { return o ? 0 : 1; });
-  const std::vector<unsigned char> toOccupied = ChebyshevDistances(occupied, this->Blocks);
-  const std::vector<unsigned char> toEmpty = ChebyshevDistances(isEmpty, this->Blocks);
-  std::vector<unsigned char> distances(2 * occupied.size());
-  for (size_t b = 0; b < occupied.size(); ++b)
-  {
-    distances[2 * b] = toOccupied[b];
-    distances[2 * b + 1] = toEmpty[b];
-  }
+  std::vector<unsigned char> distances = ChebyshevDistances(occupied, this->Blocks);
   if (!this->Texture)
   {
     this->Texture = vtkSmartPointer<vtkTextureObject>::New();
   }
   this->Texture->SetContext(window);
-  this->Texture->SetInternalFormat(GL_RG8);
-  this->Texture->SetFormat(GL_RG);
+  this->Texture->SetInternalFormat(GL_R8);
+  this->Texture->SetFormat(GL_RED);
   this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
   this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
   this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
@@ -218,7 +205,7 @@ void vtkRayMarchOccupancyGrid::Update(vtkOpenGLRenderWindow* window,
   vtkOpenGLState* state = window->GetState();
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   this->Texture->Create3DFromRaw(
-    this->Blocks[0], this->Blocks[1], this->Blocks[2], 2, VTK_UNSIGNED_CHAR, distances.data());
+    this->Blocks[0], this->Blocks[1], this->Blocks[2], 1, VTK_UNSIGNED_CHAR, distances.data());
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   this->BuiltVersion = version;
   this->VolumeChanged = false;

@@ -12,12 +12,10 @@
  * blocks (Mapper/glsl/skip_blocks.glsl) and resume on the same sample lattice, so skipping
  * changes no sample that counts: the image is the same as without it.
  *
- * The texture is an RG8 3D texture, one texel a block. R holds the block's Chebyshev
+ * The texture is an R8 3D texture, one texel a block, holding the block's Chebyshev
  * (chessboard) distance d to the nearest occupied block, in blocks: 0 for an occupied block,
  * else every block within d - 1 of it along each axis is empty too, so a ray can leap out of
- * that cube with one lookup (capped at 255; 255 also where no block is occupied). G holds
- * the distance to the nearest empty block: every block within G - 1 of an occupied one is
- * occupied, so a ray marches out of that cube before it looks up again.
+ * that cube with one lookup (capped at 255; 255 also where no block is occupied).
  */
 #ifndef vtkRayMarchOccupancyGrid_h
 #define vtkRayMarchOccupancyGrid_h

@@ -179,17 +179,15 @@ void main()
     paused = false;
 #endif
 #ifdef RAYMARCH_SKIP_EMPTY
+    // The pass ends at the next lookup (the loop's own bound) unless the ray ends first.
     i = leapEmptyBlocks(i, tFirst, tLeapEnd);
+    int passEnd = min(in_maximumNumberOfSamples, g_nextBlockLookup);
+    paused = passEnd < in_maximumNumberOfSamples;
+#else
+    int passEnd = in_maximumNumberOfSamples;
 #endif
-    for (; i < in_maximumNumberOfSamples; ++i)
+    for (; i < passEnd; ++i)
     {
-#ifdef RAYMARCH_SKIP_EMPTY
-      if (i >= g_nextBlockLookup)
-      {
-        paused = true;
-        break;
-      }
-#endif
       float t = tFirst + float(i) * in_sampleDistance;
 #ifdef RAYMARCH_FIRST_SAMPLE_ALWAYS
       bool pastExit = t > tExit && i > 0;
@@ -198,6 +196,9 @@ void main()
 #endif
       if (pastExit || t - in_sampleDistance >= tStop)
       {
+#ifdef RAYMARCH_SKIP_EMPTY
+        paused = false;
+#endif
         break;
       }
       vec3 posTC = g_rayOriginTC + t * g_rayDirTC;
@@ -209,6 +210,9 @@ void main()
       if (!blendSample(t, posTC, sampleDensity(posTC), firstSample, color) ||
         color.a > in_opacityThreshold)
       {
+#ifdef RAYMARCH_SKIP_EMPTY
+        paused = false;
+#endif
         break;
       }
       firstSample = false;

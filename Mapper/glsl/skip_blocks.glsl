@@ -1,17 +1,17 @@
 // Empty-space skipping (vtkRayMarchOccupancyGrid): samples that fall in blocks whose
 // densities the classification makes fully transparent are not taken, wherever the blocks
 // lie along the ray (its ends, the lungs, the air between the skin and the holder).
-// The texture holds each block's Chebyshev distance to the nearest occupied block (R, 0:
-// occupied) and to the nearest empty one (G), so the cube of blocks within R - 1 of an empty
-// block along every axis is empty, and the cube within G - 1 of an occupied one is
-// occupied: the ray leaps to where it leaves the first, or marches every sample up to where
-// it leaves the second, before the next lookup (Cohen and Sheffer 1994, proximity clouds,
-// with the chessboard metric). One lookup per cube, one integer comparison per sample.
-// Samples stay on the lattice tFirst + i * step and each leap stops short of the cube's
-// face, so no sample that counts is lost or moved and the image is
-// unchanged. Voxel index x = posTC * N - 0.5; block b covers x in [b B, (b + 1) B).
+// The texture holds each block's Chebyshev distance d to the nearest occupied block (0:
+// occupied), so the cube of blocks within d - 1 of an empty block along every axis is
+// empty: the ray leaps to where it leaves that cube, one lookup per leap (Cohen and
+// Sheffer 1994, proximity clouds, with the chessboard metric). In occupied blocks the loop
+// marches about one block's worth of samples per pass (lookupPeriod) before it looks up
+// again; the lookups are outside the per-sample loop (raymarch_fs.glsl). Samples stay on the
+// lattice tFirst + i * step and each leap stops short of the cube's face, so no sample that
+// counts is lost or moved and the image is unchanged.
+// Voxel index x = posTC * N - 0.5; block b covers x in [b B, (b + 1) B).
 #define RAYMARCH_SKIP_EMPTY
-uniform sampler3D in_occupancy; // Chebyshev distances / 255: to occupied, to empty (RG8)
+uniform sampler3D in_occupancy; // Chebyshev distance to an occupied block / 255 (R8)
 uniform vec3 in_volumeSize;     // N per axis
 uniform float in_blockSize;     // B voxels
 
@@ -40,11 +40,20 @@ float leapMargin(float t)
   return max(1e-3 * in_sampleDistance, 1e-6 * abs(t));
 }
 
+// Samples between two lookups while the ray is in occupied blocks: about one block's worth,
+// B voxels of the finest spacing over the step, the same for every ray (uniforms only).
+int lookupPeriod()
+{
+  vec3 voxelMC = vec3(length(in_tcToMC[0]), length(in_tcToMC[1]), length(in_tcToMC[2])) /
+    in_volumeSize;
+  float voxel = min(min(voxelMC.x, voxelMC.y), voxelMC.z);
+  return int(clamp(in_blockSize * voxel / in_sampleDistance, 1.0, 65536.0));
+}
+
 // From sample i, leap over empty blocks to the first sample (index returned) in an occupied
-// block, and set g_nextBlockLookup to the first sample past the cube of occupied blocks
-// around it; or leap past tLeapEnd (the last sample the loop can take lies before it), and
-// no lookup is due again. Each leap lands on a later sample (i + 1 at least), so the loop
-// ends.
+// block, and set g_nextBlockLookup to when the next lookup is due; or leap past tLeapEnd
+// (the last sample the loop can take lies before it), and no lookup is due again. Each leap
+// lands on a later sample (i + 1 at least), so the loop ends.
 int leapEmptyBlocks(int i, float tFirst, float tLeapEnd)
 {
   g_nextBlockLookup = in_maximumNumberOfSamples;
@@ -56,18 +65,20 @@ int leapEmptyBlocks(int i, float tFirst, float tLeapEnd)
       break;
     }
     vec3 block = blockOf(g_rayOriginTC + t * g_rayDirTC);
-    vec2 d = floor(texelFetch(in_occupancy, ivec3(block), 0).rg * 255.0 + 0.5);
-    // The cube [block - r, block + r + 1) of empty (d.x > 0) or occupied blocks, r its
-    // distance minus one, and where the ray leaves it.
-    float r = max((d.x > 0.0 ? d.x : d.y) - 1.0, 0.0);
+    float d = floor(texelFetch(in_occupancy, ivec3(block), 0).r * 255.0 + 0.5);
+    if (d == 0.0)
+    {
+      // The next lookup at the next multiple of the lookup period: neighbouring rays (SIMD
+      // lanes on a CPU) march in step and pause together, none waits while another marches.
+      g_nextBlockLookup = (i / lookupPeriod() + 1) * lookupPeriod();
+      break;
+    }
+    // The cube [block - r, block + r + 1) of empty blocks, r = d - 1, and where the ray
+    // leaves it.
+    float r = d - 1.0;
     float tCubeEnter, tCubeExit;
     intersectSlabs(((block - r) * in_blockSize + 0.5) / in_volumeSize,
       ((block + r + 1.0) * in_blockSize + 0.5) / in_volumeSize, tCubeEnter, tCubeExit);
-    if (d.x == 0.0)
-    {
-      g_nextBlockLookup = max(i + 1, sampleIndexAfter(tCubeExit, tFirst));
-      break;
-    }
     i = max(i + 1, sampleIndexAfter(tCubeExit - leapMargin(tCubeExit), tFirst));
   }
   return i;
