@@ -70,6 +70,7 @@ struct Feature
   LightSetting Light = LightSetting::Headlight;
   double ImageSampleDistance = 1.0;
   bool VTKCompatible = true;
+  bool PrecomputedGradients = false;
 };
 
 const char* const BareName = "bare (transfer function, opacity-corrected)";
@@ -105,6 +106,10 @@ std::vector<Feature> Features(bool bareOnly)
     add(
       "wedge clip (2 planes, a quarter removed)", [](Feature& x) { x.Planes = 2, x.Wedge = true; });
     add("shading (composite, VTK Phong)", [](Feature& x) { x.Shade = true; });
+    add("shading, precomputed gradients",
+      [](Feature& x) { x.Shade = x.PrecomputedGradients = true; });
+    add("shading, precomputed gradients + skipping",
+      [](Feature& x) { x.Shade = x.PrecomputedGradients = x.Skipping = true; });
     add("isosurface, VTK model (unshaded)",
       [](Feature& x) { x.Iso = vtkRayMarchVolumeMapper::VTK_ISOSURFACE; });
     add("isosurface, VTK model, shaded",
@@ -385,6 +390,7 @@ void RunFeaturesOn(Bench& bench, Scene scene, const Options& o, std::vector<Reco
     m->SetCroppingRegionFlags(f.CroppingFlags != 0 ? f.CroppingFlags : VTK_CROP_SUBVOLUME);
     m->SetImageSampleDistance(f.ImageSampleDistance);
     m->SetVTKCompatible(f.VTKCompatible);
+    m->SetPrecomputedGradients(f.PrecomputedGradients);
     lights.Select(bench.Renderer, f.Light);
     actor->SetVisibility(f.Geometry ? 1 : 0);
   };

@@ -45,6 +45,7 @@ struct Setting
   bool Skipping = false;
   bool PreIntegrated = false;
   int Refinement = 0;
+  bool PrecomputedGradients = false; // shaded scenes
 };
 
 std::string SeriesName(const std::string& mapper, const Setting& s, bool iso)
@@ -63,6 +64,7 @@ std::string SeriesName(const std::string& mapper, const Setting& s, bool iso)
   }
   name += s.FirstOrder ? " first-order" : " corrected";
   name += s.Skipping ? " skipping" : "";
+  name += s.PrecomputedGradients ? " precomputed-gradients" : "";
   name += s.Jitter ? " jitter" : "";
   return name;
 }
@@ -204,16 +206,26 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
           settings.push_back(s);
         }
       }
-      // Ours only, without jitter: empty-space skipping, and pre-integration.
+      // Ours only, without jitter: empty-space skipping, and pre-integration (unshaded) or
+      // precomputed gradients, without and with skipping (shaded).
       Setting skip;
       skip.SampleDistanceInVoxels = sampleDistanceInVoxels;
       skip.Skipping = true;
       skip.VTKToo = false;
       settings.push_back(skip);
-      Setting pre = skip;
-      pre.Skipping = false;
-      pre.PreIntegrated = true;
-      settings.push_back(pre);
+      Setting other = skip;
+      other.Skipping = false;
+      if (scene.Property->GetShade(0))
+      {
+        other.PrecomputedGradients = true;
+        settings.push_back(other);
+        other.Skipping = true;
+      }
+      else
+      {
+        other.PreIntegrated = true;
+      }
+      settings.push_back(other);
     }
   }
 
@@ -230,6 +242,7 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
     bench.Ours->SetIsoSurfaceModel(vtkRayMarchVolumeMapper::VTK_ISOSURFACE);
     bench.Ours->SetEmptySpaceSkipping(s.Skipping);
     bench.Ours->SetPreIntegration(s.PreIntegrated);
+    bench.Ours->SetPrecomputedGradients(s.PrecomputedGradients);
     bench.Ours->SetIsoSurfaceRefinementSteps(s.Refinement);
     bench.Theirs->SetSampleDistance(static_cast<float>(distance));
     bench.Theirs->SetUseJittering(s.Jitter);
@@ -301,7 +314,8 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
           fs::path(o.Output) /
             (scene.Name + "-" + r.Mapper + "-step" + Fixed(s.SampleDistanceInVoxels, 3) +
               (s.Jitter ? "-j" : "") + (s.FirstOrder ? "-fo" : "") + (s.Skipping ? "-skip" : "") +
-              (s.PreIntegrated ? "-pre" : "") + "-h" + Fixed(s.GradientStepInVoxels, 1) +
+              (s.PreIntegrated ? "-pre" : "") + (s.PrecomputedGradients ? "-pg" : "") + "-h" +
+              Fixed(s.GradientStepInVoxels, 1) +
               (s.Refinement ? "-r" + std::to_string(s.Refinement) : "") + ".png"));
       }
       std::cout << "   " << std::left << std::setw(26) << r.Series << std::right << " step "

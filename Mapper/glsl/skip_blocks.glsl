@@ -41,13 +41,17 @@ float leapMargin(float t)
 }
 
 // Samples between two lookups while the ray is in occupied blocks: about one block's worth,
-// B voxels of the finest spacing over the step, the same for every ray (uniforms only).
+// B voxels of the finest spacing over the step, and at least 16, the same for every ray
+// (uniforms only). A pass costs about as much as a few samples, so at steps of a voxel or
+// more (2 to 8 samples a block) a lookup per block cost more than it saved (trunk-ct at
+// 2 voxels, 512^2: 1.97 x the time without skipping); there an empty run inside the volume
+// is leapt from the first lookup that falls in it, every 16 samples.
 int lookupPeriod()
 {
   vec3 voxelMC = vec3(length(in_tcToMC[0]), length(in_tcToMC[1]), length(in_tcToMC[2])) /
     in_volumeSize;
   float voxel = min(min(voxelMC.x, voxelMC.y), voxelMC.z);
-  return int(clamp(in_blockSize * voxel / in_sampleDistance, 1.0, 65536.0));
+  return int(clamp(in_blockSize * voxel / in_sampleDistance, 16.0, 65536.0));
 }
 
 // From sample i, leap over empty blocks to the first sample (index returned) in an occupied

@@ -288,3 +288,29 @@ TEST(FeatureSelector, LightComplexityAsVTKCountsIt)
   EXPECT_EQ(vtkRayMarchLighting::Complexity(ren, count), 2);
   EXPECT_EQ(count, 2);
 }
+
+TEST(FeatureSelector, PrecomputedGradientsOnlyWhereAGradientIsTakenFromTheData)
+{
+  Scene scene;
+  scene.Mapper->PrecomputedGradientsOn();
+  // Unshaded, no gradient opacity: no gradient, nothing to precompute.
+  EXPECT_FALSE(scene.Select().Features.PrecomputedGradients);
+  scene.Property->ShadeOn();
+  EXPECT_TRUE(scene.Select().Features.PrecomputedGradients);
+  // Shaded isosurface: its hits' gradients too.
+  scene.Mapper->SetBlendModeToIsoSurface();
+  scene.Property->GetIsoSurfaceValues()->SetValue(0, 50.0);
+  EXPECT_TRUE(scene.Select().Features.PrecomputedGradients);
+  scene.Mapper->SetBlendModeToComposite();
+  // ClippedVoxelIntensity replaces the taps beyond a clipping plane: the texture holds the
+  // data's gradient, so the taps are kept.
+  scene.Property->SetUseClippedVoxelIntensity(1);
+  scene.Planes = 1;
+  const vtkRayMarchFeatureSet clipped = scene.Select().Features;
+  EXPECT_TRUE(clipped.ClippedVoxelIntensity);
+  EXPECT_FALSE(clipped.PrecomputedGradients);
+  // Off by default.
+  scene.Property->SetUseClippedVoxelIntensity(0);
+  scene.Mapper->PrecomputedGradientsOff();
+  EXPECT_FALSE(scene.Select().Features.PrecomputedGradients);
+}
