@@ -12,7 +12,10 @@
  * blocks (Mapper/glsl/skip_blocks.glsl) and resume on the same sample lattice, so skipping
  * changes no sample that counts: the image is the same as without it.
  *
- * The occupancy is an R8 3D texture (1 = occupied), one texel a block.
+ * The texture is an R8 3D texture, one texel a block, holding the block's Chebyshev
+ * (chessboard) distance d to the nearest occupied block, in blocks: 0 for an occupied block,
+ * else every block within d - 1 of it along each axis is empty too, so a ray can leap out of
+ * that cube with one lookup (capped at 255; 255 also where no block is occupied).
  */
 #ifndef vtkRayMarchOccupancyGrid_h
 #define vtkRayMarchOccupancyGrid_h
@@ -53,6 +56,15 @@ public:
   static std::vector<unsigned char> Classify(const std::vector<float>& minMax,
     const std::vector<float>* table,
     bool linearTable);
+
+  /**
+   * The Chebyshev distance of each block to the nearest occupied one, min(d, 255), from
+   * `occupied` (Classify's, x-fastest over `blocks`): d = min over occupied o of
+   * max_a |o_a - b_a|, found by a breadth-first search over the 26 neighbours (one step
+   * each). Blocks outside the grid count as empty (no sample lies there).
+   */
+  static std::vector<unsigned char> ChebyshevDistances(const std::vector<unsigned char>& occupied,
+    const std::array<int, 3>& blocks);
 
   vtkRayMarchOccupancyGrid();
   ~vtkRayMarchOccupancyGrid();

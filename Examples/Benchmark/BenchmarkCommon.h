@@ -52,11 +52,12 @@ struct Options
   double ReferenceSampleDistanceInVoxels = 1.0 / 32; // --reference-step
   double ScalingReferenceSampleDistanceInVoxels = 1.0 / 8;
   std::string CT = RAYMARCH_BENCHMARK_DEFAULT_CT;
+  std::string HeadCT = RAYMARCH_BENCHMARK_DEFAULT_HEAD_CT; // --head-ct
   std::string Output = "benchmark-results";
   bool WithVTK = true;
   bool KeepImages = false;
-  std::vector<std::string> FeatureScenes{ "phantom", "trunk-ct" }; // --feature-scenes
-  std::vector<std::string> RefinementScenes{ "trunk-ct" };         // the CTs of "refinement"
+  std::vector<std::string> FeatureScenes{ "phantom", "trunk-ct" };    // --feature-scenes
+  std::vector<std::string> RefinementScenes{ "trunk-ct", "head-ct" }; // the CTs of "refinement"
   bool FeaturesBareOnly = false; // --bare-only: the bare shader both ways and the control
   std::string Replot;            // a results.csv to draw the plots from, without rendering
 };

@@ -25,7 +25,9 @@
 //               void finishRay(); hit_depth.glsl needs RAYMARCH_OPAQUE_DEPTH (Depth).
 //   Coverage    void writeSampleCoverage(): the fragment's samples (multisampled frames);
 //               with RAYMARCH_ENTRY_DEPTH also void writeEntryDepth(float tEnter).
-//   Skip        void skipEmptyEnds(float tFirst, inout int firstIndex, inout float tExit).
+//   Skip        with RAYMARCH_SKIP_EMPTY, int leapEmptyBlocks(i, tFirst, tLeapEnd): the next
+//               sample index to take, at or after i, and int g_nextBlockLookup, the first
+//               index that must call it again (skip_blocks.glsl; skip_none.glsl: nothing).
 //   Blend       bool blendSample(t, posTC, density, firstSample, inout color): false ends
 //               the ray; optional beginBlend, flushBlend, endBlend, each announced by
 //               RAYMARCH_BLEND_DEFINES_BEGIN/_FLUSH/_END (blend_defaults.glsl, placed after
@@ -159,19 +161,32 @@ void main()
   bool firstSample = true;
   int i = 0;
   beginBlend(tFirst);
-  skipEmptyEnds(tFirst, i, tExit);
+#ifdef RAYMARCH_SKIP_EMPTY
+  float tLeapEnd = min(tExit, tStop + in_sampleDistance); // no sample is taken beyond
+#endif
   // The marching loop, in passes where the blend defines RAYMARCH_LOOP_PAUSES: a blend that
   // defers work (the isosurface's hits, shaded outside the loop, where their gradient taps
   // cost nothing to the samples that need none) asks for a pause when its buffer is full, is
-  // flushed, and the loop goes on at the next sample. Other blends march in one pass,
-  // without the outer loop (on llvmpipe it cost 0.2 ms a frame at 256 x 256, marching or not).
-#ifdef RAYMARCH_LOOP_PAUSES
+  // flushed, and the loop goes on at the next sample. With RAYMARCH_SKIP_EMPTY each pass
+  // begins with a leap over empty blocks and pauses where the next lookup is due: the lookup
+  // stays outside the per-sample loop (llvmpipe runs both sides of a branch, so inside it
+  // every sample paid for it). Other blends march in one pass, without the outer loop (on
+  // llvmpipe it cost 0.2 ms a frame at 256 x 256, marching or not).
+#if defined(RAYMARCH_LOOP_PAUSES) || defined(RAYMARCH_SKIP_EMPTY)
   bool paused = true;
   while (paused)
   {
     paused = false;
 #endif
-    for (; i < in_maximumNumberOfSamples; ++i)
+#ifdef RAYMARCH_SKIP_EMPTY
+    // The pass ends at the next lookup (the loop's own bound) unless the ray ends first.
+    i = leapEmptyBlocks(i, tFirst, tLeapEnd);
+    int passEnd = min(in_maximumNumberOfSamples, g_nextBlockLookup);
+    paused = passEnd < in_maximumNumberOfSamples;
+#else
+    int passEnd = in_maximumNumberOfSamples;
+#endif
+    for (; i < passEnd; ++i)
     {
       float t = tFirst + float(i) * in_sampleDistance;
 #ifdef RAYMARCH_FIRST_SAMPLE_ALWAYS
@@ -181,6 +196,9 @@ void main()
 #endif
       if (pastExit || t - in_sampleDistance >= tStop)
       {
+#ifdef RAYMARCH_SKIP_EMPTY
+        paused = false;
+#endif
         break;
       }
       vec3 posTC = g_rayOriginTC + t * g_rayDirTC;
@@ -192,6 +210,9 @@ void main()
       if (!blendSample(t, posTC, sampleDensity(posTC), firstSample, color) ||
         color.a > in_opacityThreshold)
       {
+#ifdef RAYMARCH_SKIP_EMPTY
+        paused = false;
+#endif
         break;
       }
       firstSample = false;
@@ -205,7 +226,7 @@ void main()
 #endif
     }
     flushBlend(color);
-#ifdef RAYMARCH_LOOP_PAUSES
+#if defined(RAYMARCH_LOOP_PAUSES) || defined(RAYMARCH_SKIP_EMPTY)
   }
 #endif
   endBlend(tEnd, color);
