@@ -5,6 +5,10 @@
 # Usage: ./setup.sh [data-outdir]
 #   data-outdir  where the default CT is converted to (default: <repo>/build/Data/cranium)
 #
+# python3-paraview (pvpython) is unpacked, not installed, into SETUP_PARAVIEW_PYTHON_DIR
+# (default: <repo>/build/ParaView/python3-paraview): installed, it would remove VTK 9.1.
+# setup.sh never lets apt remove a package: it simulates the install first and stops if it would.
+#
 # Idempotent: installed packages are not touched, `apt-get update` only runs when something
 # is missing, and a complete earlier conversion is kept. Uses sudo only when not root.
 # When another process holds apt's lock (Debian's apt-daily does on fresh machines), it waits
@@ -19,9 +23,17 @@ readonly PACKAGES=(
   python3-vtk9 python3-pytest python3-dev # the Python module and its tests
   invesalius-examples         # the default CT (Cranium.inv3, GPL-2)
   clang-format
+  paraview paraview-dev mpi-default-bin # the ParaView plugin (ParaView 5.11, pvbatch, mpiexec)
 )
 
+# python3-paraview conflicts with python3-vtk9, on which libvtk9-dev depends: installed with
+# apt it would remove the project's VTK. It is unpacked (apt-get download, dpkg -x) into
+# PARAVIEW_PYTHON_DIR instead, where the plugin's build and tests find pvpython and the
+# paraview package. SETUP_SKIP_PARAVIEW_PYTHON=1 skips that step.
+readonly PARAVIEW_PYTHON_PACKAGE=python3-paraview
+
 script_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+readonly PARAVIEW_PYTHON_DIR="${SETUP_PARAVIEW_PYTHON_DIR:-${script_dir}/build/ParaView/python3-paraview}"
 
 die()
 {
@@ -120,6 +132,13 @@ else
   apt_lock_deadline=$((SECONDS + apt_lock_timeout))
   run_apt "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update \
     || die "apt-get update failed (network? sources.list?)"
+  # Simulate first: never let an install remove a package (python3-vtk9 and libvtk9-dev would
+  # go if python3-paraview or a recommendation that depends on it came in).
+  simulation="$(run_apt apt-get install -s -y --no-install-recommends "${missing[@]}")" \
+    || die "apt-get install -s failed for: ${missing[*]}"
+  removed="$(sed -n 's/^Remv \([^ ]*\).*/\1/p' <<<"${simulation}" | tr '\n' ' ')"
+  [[ -z "${removed}" ]] \
+    || die "installing ${missing[*]} would remove ${removed}(apt-get install -s): refusing"
   run_apt "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive \
     apt-get install -y --no-install-recommends "${missing[@]}" \
     || die "apt-get install failed for: ${missing[*]}"
@@ -128,7 +147,29 @@ else
   done
 fi
 
-# 3. The default CT.
+# 3. python3-paraview, unpacked beside the build (never installed: see PARAVIEW_PYTHON_PACKAGE).
+if [[ "${SETUP_SKIP_PARAVIEW_PYTHON:-0}" == 1 ]]; then
+  echo "setup: ${PARAVIEW_PYTHON_PACKAGE} skipped (SETUP_SKIP_PARAVIEW_PYTHON=1)"
+elif [[ -e "${PARAVIEW_PYTHON_DIR}/usr/lib/python3/dist-packages/paraview/__init__.py" ]]; then
+  echo "setup: ${PARAVIEW_PYTHON_PACKAGE} is unpacked in ${PARAVIEW_PYTHON_DIR}"
+else
+  echo "setup: unpacking ${PARAVIEW_PYTHON_PACKAGE} into ${PARAVIEW_PYTHON_DIR}"
+  apt_lock_deadline=$((SECONDS + apt_lock_timeout))
+  download_dir="$(mktemp -d)"
+  # apt-get download writes into the current folder, as the calling user (no root needed).
+  (cd "${download_dir}" && run_apt apt-get download "${PARAVIEW_PYTHON_PACKAGE}") \
+    || die "apt-get download ${PARAVIEW_PYTHON_PACKAGE} failed (run apt-get update?)"
+  rm -rf "${PARAVIEW_PYTHON_DIR}.partial"
+  mkdir -p "${PARAVIEW_PYTHON_DIR}.partial"
+  dpkg -x "${download_dir}"/"${PARAVIEW_PYTHON_PACKAGE}"_*.deb "${PARAVIEW_PYTHON_DIR}.partial" \
+    || die "dpkg -x of ${PARAVIEW_PYTHON_PACKAGE} failed"
+  rm -rf "${download_dir}" "${PARAVIEW_PYTHON_DIR}"
+  mv "${PARAVIEW_PYTHON_DIR}.partial" "${PARAVIEW_PYTHON_DIR}"
+  [[ -e "${PARAVIEW_PYTHON_DIR}/usr/lib/python3/dist-packages/paraview/__init__.py" ]] \
+    || die "${PARAVIEW_PYTHON_PACKAGE} has no paraview Python package"
+fi
+
+# 4. The default CT.
 "${script_dir}/Data/convert-invesalius.sh" "$@" || die "converting the default CT failed"
 
 echo "setup: done"

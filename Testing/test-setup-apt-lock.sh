@@ -33,6 +33,10 @@ cat >"${stubs}/apt-get" <<'EOF'
 #!/usr/bin/env bash
 # Fails with apt's lock error STUB_LOCKED_TRIES times per command (forever when "always").
 echo "apt-get $*" >>"${STUB_STATE}/calls"
+# A simulation (install -s) removes nothing and takes no lock.
+for arg in "$@"; do
+  [[ "${arg}" == -s ]] && exit 0
+done
 command="update"
 lock="/var/lib/apt/lists/lock"
 for arg in "$@"; do
@@ -67,7 +71,7 @@ fail()
 # 1. The lock is held for the first try of each command: setup.sh waits and succeeds.
 out="${work}/waits.log"
 status=0
-STUB_STATE="${state}" STUB_LOCKED_TRIES=1 PATH="${stubs}:${PATH}" \
+STUB_STATE="${state}" STUB_LOCKED_TRIES=1 SETUP_SKIP_PARAVIEW_PYTHON=1 PATH="${stubs}:${PATH}" \
   "${setup}" "${work}/cranium" >"${out}" 2>&1 || status=$?
 cat "${out}"
 [[ ${status} -eq 0 ]] || fail "setup.sh exited ${status} while the lock was held for a moment"
@@ -84,7 +88,7 @@ grep -q "setup: done" "${out}" || fail "setup.sh did not finish"
 rm -f "${state}"/*
 out="${work}/times-out.log"
 status=0
-STUB_STATE="${state}" STUB_LOCKED_TRIES=always SETUP_APT_LOCK_TIMEOUT=0 PATH="${stubs}:${PATH}" \
+STUB_STATE="${state}" STUB_LOCKED_TRIES=always SETUP_APT_LOCK_TIMEOUT=0 SETUP_SKIP_PARAVIEW_PYTHON=1 PATH="${stubs}:${PATH}" \
   "${setup}" "${work}/cranium" >"${out}" 2>&1 || status=$?
 cat "${out}"
 [[ ${status} -eq 1 ]] || fail "setup.sh exited ${status} with the lock never freed (1 expected)"
