@@ -112,3 +112,6 @@ endif ()
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()
+
+# Step 6: the ParaView plugin, in its own build tree (ParaView 5.11 has its own VTK 9.2).
+include(ParaView/RayMarchParaView.cmake)

@@ -91,6 +91,8 @@ struct vtkRayMarchFeatureSet
   /// Samples per pixel of a multisampled frame (0: single-sampled): the fragment's coverage
   /// is the samples whose rays hit the box, as VTK's rasterized box covers them.
   int CoverageSamples = 0;
+  /// The input is a piece of a larger whole: its samples lie on the whole's lattice.
+  bool Piece = false;
 
   /// Every member, once: what equality (and so the shader cache) keys on.
   auto Tie() const
@@ -113,7 +115,8 @@ struct vtkRayMarchFeatureSet
       this->PreIntegrated,
       this->FirstSampleAlways,
       this->ClippedVoxelIntensity,
-      this->CoverageSamples);
+      this->CoverageSamples,
+      this->Piece);
   }
   bool operator==(const vtkRayMarchFeatureSet& o) const { return this->Tie() == o.Tie(); }
   bool operator!=(const vtkRayMarchFeatureSet& o) const { return !(*this == o); }

@@ -63,7 +63,8 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
   vtkMatrix4x4* modelToWorld,
   vtkCamera* camera,
   double aspect,
-  vtkPlaneCollection* planes)
+  vtkPlaneCollection* planes,
+  const int* wholeExtent)
 {
   int dims[3];
   image->GetDimensions(dims);
@@ -77,6 +78,11 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
   // Index -> MC (origin, spacing and direction of the image), then TC -> MC -> WC -> NDC.
   const Matrix4 indexToMC = FromVTK(image->GetIndexToPhysicalMatrix());
   const Matrix4 tcToMC = this->ComputeTextureToModel(indexToMC, dims, extent);
+  this->Piece = false;
+  if (wholeExtent)
+  {
+    this->ComputePieceBoxes(dims, extent, wholeExtent);
+  }
   const Matrix4 mcToWorld = FromVTK(modelToWorld);
   const Matrix4 worldToNDC = FromVTK(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
   const Matrix4 tcToWorld = Multiply(mcToWorld, tcToMC);
@@ -130,6 +136,46 @@ vtkRayMarchRaySetup::Matrix4 vtkRayMarchRaySetup::ComputeTextureToModel(const Ma
     }
   }
   return tcToMC;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchRaySetup::ComputePieceBoxes(const int dims[3],
+  const int extent[6],
+  const int wholeExtent[6])
+{
+  // Index i lies at TC (i - extent_min + 0.5) / N (ComputeTextureToModel).
+  const double faceShift = 1e-3; // texels
+  for (int a = 0; a < 3; ++a)
+  {
+    if (dims[a] < 2)
+    {
+      continue; // a single slice keeps its one-voxel box
+    }
+    this->WholeBoxMinTC[a] = (wholeExtent[2 * a] - extent[2 * a] + 0.5) / dims[a];
+    this->WholeBoxMaxTC[a] = (wholeExtent[2 * a + 1] - extent[2 * a] + 0.5) / dims[a];
+    if (extent[2 * a] > wholeExtent[2 * a])
+    {
+      this->BoxMinTC[a] -= faceShift / dims[a];
+      this->Piece = true;
+    }
+    if (extent[2 * a + 1] < wholeExtent[2 * a + 1])
+    {
+      this->BoxMaxTC[a] -= faceShift / dims[a];
+      this->Piece = true;
+    }
+  }
+  if (!this->Piece)
+  {
+    return;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (dims[a] < 2)
+    {
+      this->WholeBoxMinTC[a] = this->BoxMinTC[a];
+      this->WholeBoxMaxTC[a] = this->BoxMaxTC[a];
+    }
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -39,6 +39,15 @@ public:
   /// The data's box in TC.
   std::array<double, 3> BoxMinTC{};
   std::array<double, 3> BoxMaxTC{};
+  /**
+   * For a piece of a larger whole (Compute's wholeExtent): the whole's box in this piece's TC,
+   * whose entry starts the sample lattice. The piece's own box then ends 1e-3 texel short of
+   * each face it shares with another piece (max faces) and starts 1e-3 texel before it (min
+   * faces), so that a sample on such a face belongs to exactly one piece, the one above.
+   */
+  bool Piece = false;
+  std::array<double, 3> WholeBoxMinTC{};
+  std::array<double, 3> WholeBoxMaxTC{};
   /// Length of the box's diagonal in MC: no ray inside the box is longer.
   double BoxDiagonalMC = 0.0;
   /// The box's projection, a rectangle in NDC (xmin, ymin, xmax, ymax), clamped to [-1, 1].
@@ -65,14 +74,16 @@ public:
   /**
    * Fill every member. `modelToWorld` is the vtkVolume's matrix; the camera's projection is
    * taken for the viewport's `aspect` (width / height), z in [-1, 1], as vtkOpenGLCamera
-   * does. `planes` (world coordinates) may be null. Returns false when the image has no
-   * points.
+   * does. `planes` (world coordinates) may be null. `wholeExtent`, when not null, is the
+   * extent of the whole of which the image is a piece (it holds the image's extent). Returns
+   * false when the image has no points.
    */
   bool Compute(vtkImageData* image,
     vtkMatrix4x4* modelToWorld,
     vtkCamera* camera,
     double aspect,
-    vtkPlaneCollection* planes);
+    vtkPlaneCollection* planes,
+    const int* wholeExtent = nullptr);
 
   /// Row-major product a * b.
   static Matrix4 Multiply(const Matrix4& a, const Matrix4& b);
@@ -83,6 +94,8 @@ private:
   // The phases of Compute, in its order.
   /// BoxMinTC, BoxMaxTC, MCToTC and TCToMC from index -> MC; returns TC -> MC.
   Matrix4 ComputeTextureToModel(const Matrix4& indexToMC, const int dims[3], const int extent[6]);
+  /// Piece, WholeBoxMinTC, WholeBoxMaxTC and the piece's shifted faces.
+  void ComputePieceBoxes(const int dims[3], const int extent[6], const int wholeExtent[6]);
   /// BoxDiagonalMC, the distance in MC between the box's first and last corners.
   void ComputeBoxDiagonal(const Matrix4& tcToMC);
   /// ScreenRectNDC, the box's corners projected by TC -> NDC.

@@ -106,6 +106,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   {
     defines += "#define RAYMARCH_FIRST_SAMPLE_ALWAYS\n";
   }
+  if (features.Piece)
+  {
+    defines += "#define RAYMARCH_PIECE\n";
+  }
   if (isoSurface)
   {
     defines += "#define RAYMARCH_NUMBER_OF_ISO_VALUES " + std::to_string(features.IsoValues) + "\n";

@@ -26,6 +26,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -521,13 +522,20 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     }
   }
 
-  // Rays: matrices, the data's box and the clipping planes, in texture coordinates.
+  // Rays: matrices, the data's box and the clipping planes, in texture coordinates; for a
+  // piece of a larger whole, the whole's box too.
+  int wholeExtent[6];
+  if (!this->PieceWholeExtent(image, wholeExtent))
+  {
+    return;
+  }
   vtkRayMarchRaySetup rays;
   if (!rays.Compute(image,
         vol->GetMatrix(),
         ren->GetActiveCamera(),
         ren->GetTiledAspectRatio(),
-        this->ClippingPlanes))
+        this->ClippingPlanes,
+        wholeExtent))
   {
     vtkErrorMacro("the input image has no points");
     return;
@@ -573,6 +581,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   {
     selection.Features.Jitter = true; // each frame of the mean its own rotation
   }
+  selection.Features.Piece = rays.Piece;
   if (selection.Features.Cropping && !image->GetDirectionMatrix()->IsIdentity())
   {
     vtkErrorMacro("cropping an image with a direction matrix is not supported: its cropping "
@@ -796,6 +805,39 @@ bool vtkRayMarchVolumeMapper::ValidateInput(vtkImageData*& image, vtkDataArray*&
 }
 
 //------------------------------------------------------------------------------
+bool vtkRayMarchVolumeMapper::PieceWholeExtent(vtkImageData* image, int whole[6])
+{
+  // WholeExtent when set, else the pipeline's WHOLE_EXTENT, else the image's own extent.
+  int extent[6];
+  image->GetExtent(extent);
+  std::copy(extent, extent + 6, whole);
+  vtkInformation* info =
+    this->GetNumberOfInputConnections(0) ? this->GetInputInformation() : nullptr;
+  if (this->WholeExtent[0] <= this->WholeExtent[1] &&
+    this->WholeExtent[2] <= this->WholeExtent[3] && this->WholeExtent[4] <= this->WholeExtent[5])
+  {
+    std::copy(this->WholeExtent, this->WholeExtent + 6, whole);
+  }
+  else if (info && info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (whole[2 * a] > extent[2 * a] || whole[2 * a + 1] < extent[2 * a + 1])
+    {
+      vtkErrorMacro("the whole extent ("
+        << whole[0] << ", " << whole[1] << ", " << whole[2] << ", " << whole[3] << ", " << whole[4]
+        << ", " << whole[5] << ") does not hold the input's extent (" << extent[0] << ", "
+        << extent[1] << ", " << extent[2] << ", " << extent[3] << ", " << extent[4] << ", "
+        << extent[5] << ")");
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkRayMarchVolumeMapper::WarnAboutIsoValues(const vtkRayMarchFeatureSelection& selection,
   const double range[2])
 {
@@ -970,6 +1012,11 @@ void vtkRayMarchVolumeMapper::SetMapperUniforms(vtkShaderProgram* program,
   program->SetUniformMatrix3x3("in_tcToMC", const_cast<float*>(tcToMC.data()));
   program->SetUniform3f("in_boxMinTC", rays.BoxMinTC.data());
   program->SetUniform3f("in_boxMaxTC", rays.BoxMaxTC.data());
+  if (features.Piece)
+  {
+    program->SetUniform3f("in_wholeBoxMinTC", rays.WholeBoxMinTC.data());
+    program->SetUniform3f("in_wholeBoxMaxTC", rays.WholeBoxMaxTC.data());
+  }
   program->SetUniformf("in_sampleDistance", static_cast<float>(this->Internals->Step));
   program->SetUniformi("in_maximumNumberOfSamples", static_cast<int>(cap));
   program->SetUniformf("in_opacityThreshold", 1.0f - 1.0f / 255.0f);

@@ -401,6 +401,22 @@ public:
   vtkGetMacro(VolumeMemoryLimit, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * The extent of the whole data set of which the input is a piece (one process's share of
+   * a distributed image, as ParaView's ranks hold). When it is larger than the input's
+   * extent, the piece's samples lie where the whole's would (each ray's samples through the
+   * whole box, taken where they fall inside the piece; a sample on a face between two pieces
+   * goes to the piece above it), so that the pieces, composited in visibility order, give the
+   * image of the whole. Default empty (0, -1, 0, -1, 0, -1): the pipeline's WHOLE_EXTENT of
+   * the input, where it has one. A whole extent that does not hold the input's extent is
+   * refused with an error. The whole lattice starts at the whole box's entry: clipping
+   * planes, which move the entry of a single volume, do not move it.
+   */
+  vtkSetVector6Macro(WholeExtent, int);
+  vtkGetVector6Macro(WholeExtent, int);
+  ///@}
+
   /**
    * Draw the volume into the current frame. Called by vtkVolume; not meant to be called
    * directly.
@@ -459,6 +475,7 @@ protected:
   vtkTypeBool ProgressiveRefinement = 0;
   int ProgressiveFrames = 16;
   double ProgressiveFirstStep = 0.0;
+  int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
 
 private:
   vtkRayMarchVolumeMapper(const vtkRayMarchVolumeMapper&) = delete;
@@ -466,6 +483,7 @@ private:
 
   // The steps of Render, in order (docs/architecture.md).
   bool ValidateInput(vtkImageData*& image, vtkDataArray*& scalars);
+  bool PieceWholeExtent(vtkImageData* image, int whole[6]);
   static bool InsideDepthPeeling(vtkVolume* vol);
   int FrameSamples();
   static void SetCoverageUniforms(vtkShaderProgram* program,

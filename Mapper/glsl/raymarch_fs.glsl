@@ -52,6 +52,11 @@ noperspective in vec4 v_nearTC; // in_ndcToTC * (x, y, -1, 1)
 noperspective in vec4 v_farTC;  // in_ndcToTC * (x, y, +1, 1)
 noperspective in vec4 v_capTC;  // in_ndcToTC * (x, y, in_nearCapNDC, 1)
 uniform vec2 in_densityOffsetScale;  // density = (texel - offset) * scale, in [0, 1]
+#ifdef RAYMARCH_PIECE
+uniform vec3 in_wholeBoxMinTC; // the box of the whole data set this input is a piece of,
+uniform vec3 in_wholeBoxMaxTC; // in this piece's TC
+bool g_holdsWholeFirst; // this piece's first sample is the whole ray's first
+#endif
 
 vec3 g_rayOriginTC;
 vec3 g_rayDirTC;   // TC displacement per MC unit
@@ -108,6 +113,24 @@ bool intersectBox(out float tEnter, out float tExit)
 //RAYMARCH::Skip
 //RAYMARCH::Blend
 
+#ifdef RAYMARCH_PIECE
+// A piece of a larger whole takes the samples the whole would take, where they fall in the
+// piece: the whole's lattice tWhole + (offset + k) step, tWhole where the ray enters the
+// whole box (beyond the near cap), k the first index at or past the piece's entry tEnter:
+//   k = max(0, ceil((tEnter - tWhole - offset step) / step)).
+float pieceFirstSample(float tEnter, float offset)
+{
+  float tWholeEnter;
+  float tWholeExit;
+  intersectSlabs(in_wholeBoxMinTC, in_wholeBoxMaxTC, tWholeEnter, tWholeExit);
+  tWholeEnter = max(tWholeEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
+  float tLattice = tWholeEnter + offset * in_sampleDistance;
+  float k = max(0.0, ceil((tEnter - tLattice) / in_sampleDistance));
+  g_holdsWholeFirst = k == 0.0 && tEnter <= tWholeEnter + 1e-3 * in_sampleDistance;
+  return tLattice + k * in_sampleDistance;
+}
+#endif
+
 void main()
 {
   writeSampleCoverage(); // before any discard: every path that goes on has its mask
@@ -153,7 +176,11 @@ void main()
   g_tEnter = tEnter;
   float tEnd = min(tExit, tStop); // the ray's end, before skipping moves tExit
   initShading();
+#ifdef RAYMARCH_PIECE
+  float tFirst = pieceFirstSample(tEnter, rayStartOffset());
+#else
   float tFirst = tEnter + rayStartOffset() * in_sampleDistance;
+#endif
   g_tFirst = tFirst;
   vec4 color = vec4(0.0);
   bool firstSample = true;
@@ -174,7 +201,9 @@ void main()
     for (; i < in_maximumNumberOfSamples; ++i)
     {
       float t = tFirst + float(i) * in_sampleDistance;
-#ifdef RAYMARCH_FIRST_SAMPLE_ALWAYS
+#if defined(RAYMARCH_FIRST_SAMPLE_ALWAYS) && defined(RAYMARCH_PIECE)
+      bool pastExit = t > tExit && (i > 0 || !g_holdsWholeFirst);
+#elif defined(RAYMARCH_FIRST_SAMPLE_ALWAYS)
       bool pastExit = t > tExit && i > 0;
 #else
       bool pastExit = t > tExit;

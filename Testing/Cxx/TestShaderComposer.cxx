@@ -255,6 +255,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.FirstSampleAlways = !f.FirstSampleAlways; },
     [](vtkRayMarchFeatureSet& f) { f.ClippedVoxelIntensity = !f.ClippedVoxelIntensity; },
     [](vtkRayMarchFeatureSet& f) { f.CoverageSamples = 8; },
+    [](vtkRayMarchFeatureSet& f) { f.Piece = !f.Piece; },
   };
   for (size_t i = 0; i < changes.size(); ++i)
   {

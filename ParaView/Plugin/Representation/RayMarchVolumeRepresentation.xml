@@ -1,0 +1,111 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <!-- ParaView's image volume representation (UniformGridVolumeRepresentation) drawn by
+         vtkRayMarchVolumeMapper, with the mapper's settings as properties. -->
+    <RepresentationProxy name="RayMarchVolumeRepresentation"
+                         class="vtkRayMarchVolumeRepresentation"
+                         processes="client|renderserver|dataserver"
+                         si_class="vtkSIProxy"
+                         base_proxygroup="representations"
+                         base_proxyname="UniformGridVolumeRepresentation">
+      <Documentation>Volume rendering of image data with vtkRayMarchVolumeMapper.</Documentation>
+      <DoubleVectorProperty name="RayMarchSampleDistance"
+                            command="SetSampleDistance"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="1e-12" />
+        <Documentation>Distance between two samples along a ray, in the data's units (used
+        when RayMarchAutoAdjustSampleDistances is off).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="RayMarchAutoAdjustSampleDistances"
+                         command="SetAutoAdjustSampleDistances"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>The step follows the data's spacing (as VTK's
+        AutoAdjustSampleDistances).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RayMarchJittering"
+                         command="SetUseJittering"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Jitter each ray's first sample by a fraction of a step.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RayMarchJitterNoise"
+                         command="SetJitterNoise"
+                         number_of_elements="1"
+                         default_values="3">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Blue noise" />
+          <Entry value="1" text="White noise" />
+          <Entry value="3" text="VTK noise" />
+        </EnumerationDomain>
+        <Documentation>The noise that jitters the first samples.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RayMarchPreIntegration"
+                         command="SetPreIntegration"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Pre-integrated classification of each segment between two
+        samples.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RayMarchEmptySpaceSkipping"
+                         command="SetEmptySpaceSkipping"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Leap over blocks that the transfer function leaves
+        transparent.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RayMarchProgressiveRefinement"
+                         command="SetProgressiveRefinement"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Still frames accumulate jittered frames towards the
+        integral.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RayMarchProgressiveFrames"
+                         command="SetProgressiveFrames"
+                         number_of_elements="1"
+                         default_values="16">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>Frames that progressive refinement accumulates.</Documentation>
+      </IntVectorProperty>
+    </RepresentationProxy>
+
+    <!-- "Ray March Volume" beside "Volume" for image data. -->
+    <Extension name="UniformGridRepresentation">
+      <RepresentationType subproxy="RayMarchVolumeRepresentation" text="Ray March Volume" />
+      <SubProxy>
+        <Proxy name="RayMarchVolumeRepresentation"
+               proxygroup="representations"
+               proxyname="RayMarchVolumeRepresentation" />
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Ray March Volume">
+            <Property name="RayMarchSampleDistance" />
+            <Property name="RayMarchAutoAdjustSampleDistances" />
+            <Property name="RayMarchJittering" />
+            <Property name="RayMarchJitterNoise" />
+            <Property name="RayMarchPreIntegration" />
+            <Property name="RayMarchEmptySpaceSkipping" />
+            <Property name="RayMarchProgressiveRefinement" />
+            <Property name="RayMarchProgressiveFrames" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="Ray March Volume" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>
