@@ -55,7 +55,7 @@ uniform vec2 in_densityOffsetScale;  // density = (texel - offset) * scale, in [
 #ifdef RAYMARCH_PIECE
 uniform vec3 in_wholeBoxMinTC; // the box of the whole data set this input is a piece of,
 uniform vec3 in_wholeBoxMaxTC; // in this piece's TC
-bool g_holdsWholeFirst; // this piece's first sample is the whole ray's first
+bool g_holdsWholeFirst; // this piece takes the whole ray's sample 0 past the whole's exit
 #endif
 
 vec3 g_rayOriginTC;
@@ -126,7 +126,12 @@ float pieceFirstSample(float tEnter, float offset)
   tWholeEnter = max(tWholeEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
   float tLattice = tWholeEnter + offset * in_sampleDistance;
   float k = max(0.0, ceil((tEnter - tLattice) / in_sampleDistance));
-  g_holdsWholeFirst = k == 0.0 && tEnter <= tWholeEnter + 1e-3 * in_sampleDistance;
+  // A whole ray shorter than its first step still takes sample 0 (RAYMARCH_FIRST_SAMPLE_ALWAYS),
+  // read clamped to the whole box: it belongs to the one piece that holds that clamped point.
+  vec3 clampedTC =
+    clamp(g_rayOriginTC + tLattice * g_rayDirTC, in_wholeBoxMinTC, in_wholeBoxMaxTC);
+  g_holdsWholeFirst = tLattice > tWholeExit && all(greaterThanEqual(clampedTC, in_boxMinTC)) &&
+    all(lessThanEqual(clampedTC, in_boxMaxTC));
   return tLattice + k * in_sampleDistance;
 }
 #endif
