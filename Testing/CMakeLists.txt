@@ -58,7 +58,7 @@ raymarch_discover_tests(RayMarchUnitTests unit PROPERTIES TIMEOUT 60)
 
 # The mapper's behaviour in a real window (needs a display: ctest runs under xvfb-run).
 add_executable(RayMarchRenderTests Cxx/TestMapperBehaviour.cxx Cxx/TestMapperFaults.cxx
-  Cxx/TestProgressiveRefinement.cxx)
+  Cxx/TestPieces.cxx Cxx/TestProgressiveRefinement.cxx)
 target_link_libraries(RayMarchRenderTests PRIVATE RayMarch::Mapper RayMarch::Reference
   raymarch_test_utilities
   GTest::gtest GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2

@@ -6,7 +6,7 @@ pvpython connected to a pvserver (--server host:port). Used by the ctests of the
 
   raymarch_paraview.py --plugin RayMarch.so --output out.png
       [--representation "Ray March Volume" | Volume] [--ct cranium.mhd] [--size 256]
-      [--server localhost:11111] [--check-ranks N]
+      [--server localhost:11111] [--check-ranks N] [--jitter] [--step S] [--front]
 """
 import sys
 
@@ -29,6 +29,8 @@ parser.add_argument("--server", help="host:port of a pvserver to render on")
 parser.add_argument("--check-ranks", type=int, default=0,
                     help="fail unless the data is split across this many ranks")
 parser.add_argument("--jitter", action="store_true", help="the representation's jittering on")
+parser.add_argument("--front", action="store_true",
+                    help="look at the data's +y side, z up (the CT's face), not obliquely")
 parser.add_argument("--step", type=float, default=0.0,
                     help="a fixed sample distance (AutoAdjustSampleDistances off): the step "
                     "then does not follow each rank's own frame time")
@@ -85,8 +87,15 @@ if args.check_ranks:
 
 view.ResetCamera()
 camera = view.GetActiveCamera()
-camera.Azimuth(30.0)
-camera.Elevation(20.0)
+if args.front:
+    camera.SetFocalPoint(0.0, 0.0, 0.0)
+    camera.SetPosition(0.0, 1.0, 0.0)
+    camera.SetViewUp(0.0, 0.0, 1.0)
+    camera.Azimuth(-25.0)
+    camera.Elevation(10.0)
+else:
+    camera.Azimuth(30.0)
+    camera.Elevation(20.0)
 view.ResetCamera()
 Render(view)
 SaveScreenshot(args.output, view, ImageResolution=[args.size, args.size])

@@ -1,0 +1,169 @@
+// A volume split into two pieces (one process's share each, as ParaView's ranks hold them)
+// renders as the whole when each piece's mapper knows the whole extent (WholeExtent): its
+// samples lie on the whole's lattice. Each piece is drawn alone into a float framebuffer,
+// the two composited front to back on the CPU (C = C_front + (1 - A_front) C_back,
+// premultiplied), against the whole drawn the same way: no 8-bit framebuffer in between.
+#include "RayMarchTestUtilities.h"
+
+#include "vtkRayMarchVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkExtractVOI.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr int ImageSize = 128;
+constexpr int PhantomSize = 40;
+
+struct PiecesStage
+{
+  vtkSmartPointer<vtkImageData> Image = raymarch_test::Phantom(PhantomSize);
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkColorTransferFunction> Color;
+  vtkNew<vtkPiecewiseFunction> Opacity;
+
+  PiecesStage()
+  {
+    this->Window->SetSize(ImageSize, ImageSize);
+    this->Window->SetMultiSamples(0);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->AddRenderer(this->Renderer);
+    const double* range = this->Image->GetScalarRange();
+    const double lo = range[0], span = range[1] - range[0];
+    this->Color->AddRGBPoint(lo, 0.2, 0.1, 0.1);
+    this->Color->AddRGBPoint(lo + 0.3 * span, 0.3, 0.8, 0.4);
+    this->Color->AddRGBPoint(lo + span, 1.0, 1.0, 1.0);
+    this->Opacity->AddPoint(lo, 0.0);
+    this->Opacity->AddPoint(lo + 0.15 * span, 0.1);
+    this->Opacity->AddPoint(lo + span, 0.6);
+    this->Property->SetColor(this->Color);
+    this->Property->SetScalarOpacity(this->Opacity);
+    this->Property->SetInterpolationTypeToLinear();
+    double bounds[6];
+    this->Image->GetBounds(bounds);
+    this->Renderer->ResetCamera(bounds);
+    this->Renderer->GetActiveCamera()->Azimuth(30.0);
+    this->Renderer->GetActiveCamera()->Elevation(20.0);
+    this->Renderer->ResetCamera(bounds);
+  }
+
+  // The premultiplied RGBA float image of `extent` (a piece of the image, or all of it).
+  std::vector<float> Render(const int extent[6], bool wholeLattice, bool jitter)
+  {
+    vtkNew<vtkExtractVOI> piece;
+    piece->SetInputData(this->Image);
+    piece->SetVOI(extent[0], extent[1], extent[2], extent[3], extent[4], extent[5]);
+    piece->Update();
+    vtkNew<vtkRayMarchVolumeMapper> mapper;
+    mapper->SetInputData(piece->GetOutput());
+    mapper->SetAutoAdjustSampleDistances(0);
+    mapper->SetSampleDistance(0.7);
+    mapper->SetUseJittering(jitter);
+    if (wholeLattice)
+    {
+      mapper->SetWholeExtent(this->Image->GetExtent());
+    }
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(volume);
+    auto pixels = raymarch_test::RenderVolumeToFloat(this->Window, this->Renderer, volume);
+    this->Renderer->RemoveVolume(volume);
+    return pixels;
+  }
+
+  // The two pieces of the image split at the middle point plane of `axis` (they share it),
+  // composited in visibility order, and the PSNR (RGB, on 0..255) against the whole.
+  double SplitPSNR(int axis, bool wholeLattice, bool jitter)
+  {
+    const int* whole = this->Image->GetExtent();
+    std::array<int, 6> low{}, high{};
+    std::copy(whole, whole + 6, low.begin());
+    std::copy(whole, whole + 6, high.begin());
+    const int middle = (whole[2 * axis] + whole[2 * axis + 1]) / 2;
+    low[2 * axis + 1] = middle;
+    high[2 * axis] = middle;
+    const auto reference = this->Render(whole, false, jitter);
+    auto front = this->Render(low.data(), wholeLattice, jitter);
+    auto back = this->Render(high.data(), wholeLattice, jitter);
+    // The piece nearer the camera along the split axis is in front.
+    double position[3], origin[3], spacing[3];
+    this->Renderer->GetActiveCamera()->GetPosition(position);
+    this->Image->GetOrigin(origin);
+    this->Image->GetSpacing(spacing);
+    if (position[axis] > origin[axis] + middle * spacing[axis])
+    {
+      std::swap(front, back);
+    }
+    double squared = 0.0;
+    size_t count = 0;
+    for (size_t p = 0; p < reference.size(); p += 4)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double composited = front[p + c] + (1.0 - front[p + 3]) * back[p + c];
+        const double d = 255.0 * (composited - reference[p + c]);
+        squared += d * d;
+        ++count;
+      }
+    }
+    const double rmse = std::sqrt(squared / count);
+    return rmse > 0.0 ? 20.0 * std::log10(255.0 / rmse) : 1000.0;
+  }
+};
+}
+
+// On the whole's lattice the pieces give the whole's image (>= 60 dB, the bar for
+// ranks); with each piece restarting its rays at its own entry (no WholeExtent) the seam shows.
+TEST(Pieces, OnTheWholeLatticeTheyCompositeToTheWhole)
+{
+  PiecesStage stage;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (bool jitter : { false, true })
+    {
+      const double lattice = stage.SplitPSNR(axis, true, jitter);
+      const double restarted = stage.SplitPSNR(axis, false, jitter);
+      std::cout << "axis " << axis << (jitter ? " jittered" : "") << ": " << lattice
+                << " dB on the whole lattice, " << restarted << " dB restarted\n";
+      EXPECT_GE(lattice, 60.0) << "axis " << axis << " jitter " << jitter;
+      EXPECT_GT(lattice, restarted) << "axis " << axis << " jitter " << jitter;
+    }
+  }
+}
+
+// A whole extent that does not hold the input's extent is refused with an error.
+TEST(Pieces, AWholeExtentSmallerThanTheInputIsRefused)
+{
+  PiecesStage stage;
+  vtkNew<vtkRayMarchVolumeMapper> mapper;
+  mapper->SetInputData(stage.Image);
+  mapper->SetWholeExtent(0, 10, 0, 10, 0, 10);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(stage.Property);
+  stage.Renderer->AddVolume(volume);
+  raymarch_test::Messages messages(mapper);
+  stage.Window->Render();
+  EXPECT_EQ(raymarch_test::Messages::Count(messages.Errors, "does not hold the input's extent"), 1u)
+    << messages.Errors;
+}
