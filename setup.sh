@@ -24,6 +24,7 @@ readonly PACKAGES=(
   invesalius-examples         # the default CT (Cranium.inv3, GPL-2)
   clang-format
   paraview paraview-dev mpi-default-bin # the ParaView plugin (ParaView 5.11, pvbatch, mpiexec)
+  iproute2                    # ip: loopback up in the pvserver test's network namespace
 )
 
 # python3-paraview conflicts with python3-vtk9, on which libvtk9-dev depends: installed with

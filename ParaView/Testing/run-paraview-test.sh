@@ -60,6 +60,10 @@ case "${test_name}" in
     exit "${status}"
     ;;
   pvserver-2)
+    command -v ip >/dev/null 2>&1 || {
+      echo "SKIP: ip (iproute2, which ./setup.sh installs) is needed to bring loopback up"
+      exit 0
+    }
     namespace=(unshare -n)
     if ! "${namespace[@]}" true 2>/dev/null; then
       namespace=(unshare -rn)
