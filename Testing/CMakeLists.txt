@@ -86,7 +86,8 @@ if (CLANG_FORMAT_EXECUTABLE)
     "${PROJECT_SOURCE_DIR}/Mapper/*.h" "${PROJECT_SOURCE_DIR}/Mapper/*.cxx"
     "${PROJECT_SOURCE_DIR}/Reference/*.h" "${PROJECT_SOURCE_DIR}/Reference/*.cxx"
     "${PROJECT_SOURCE_DIR}/Testing/*.h" "${PROJECT_SOURCE_DIR}/Testing/*.cxx"
-    "${PROJECT_SOURCE_DIR}/Examples/*.h" "${PROJECT_SOURCE_DIR}/Examples/*.cxx")
+    "${PROJECT_SOURCE_DIR}/Examples/*.h" "${PROJECT_SOURCE_DIR}/Examples/*.cxx"
+    "${PROJECT_SOURCE_DIR}/ParaView/*.h" "${PROJECT_SOURCE_DIR}/ParaView/*.cxx")
   add_test(NAME Style.clang-format
     COMMAND "${CLANG_FORMAT_EXECUTABLE}" --dry-run -Werror ${raymarch_cxx_files})
   set_tests_properties(Style.clang-format PROPERTIES LABELS style TIMEOUT 60)

@@ -24,61 +24,22 @@ void vtkRayMarchVolumeRepresentation::UpdateMapperParameters()
   this->RayMarchMapper->SetWholeExtent(this->WholeExtent);
 }
 
-//------------------------------------------------------------------------------
-void vtkRayMarchVolumeRepresentation::SetSampleDistance(double distance)
-{
-  this->RayMarchMapper->SetSampleDistance(distance);
-  this->Modified();
-}
-
-//------------------------------------------------------------------------------
-void vtkRayMarchVolumeRepresentation::SetAutoAdjustSampleDistances(int on)
-{
-  this->RayMarchMapper->SetAutoAdjustSampleDistances(on);
-  this->Modified();
-}
-
-//------------------------------------------------------------------------------
-void vtkRayMarchVolumeRepresentation::SetUseJittering(int on)
-{
-  this->RayMarchMapper->SetUseJittering(on);
-  this->Modified();
-}
-
-//------------------------------------------------------------------------------
-void vtkRayMarchVolumeRepresentation::SetJitterNoise(int noise)
-{
-  this->RayMarchMapper->SetJitterNoise(noise);
-  this->Modified();
-}
-
-//------------------------------------------------------------------------------
-void vtkRayMarchVolumeRepresentation::SetPreIntegration(int on)
-{
-  this->RayMarchMapper->SetPreIntegration(on);
-  this->Modified();
-}
-
-//------------------------------------------------------------------------------
-void vtkRayMarchVolumeRepresentation::SetEmptySpaceSkipping(int on)
-{
-  this->RayMarchMapper->SetEmptySpaceSkipping(on);
-  this->Modified();
-}
-
-//------------------------------------------------------------------------------
-void vtkRayMarchVolumeRepresentation::SetProgressiveRefinement(int on)
-{
-  this->RayMarchMapper->SetProgressiveRefinement(on);
-  this->Modified();
-}
-
-//------------------------------------------------------------------------------
-void vtkRayMarchVolumeRepresentation::SetProgressiveFrames(int frames)
-{
-  this->RayMarchMapper->SetProgressiveFrames(frames);
-  this->Modified();
-}
+// The mapper's settings, passed on as they are (the mapper checks them).
+#define vtkRayMarchForwardToMapper(name, type)                                                     \
+  void vtkRayMarchVolumeRepresentation::Set##name(type value)                                      \
+  {                                                                                                \
+    this->RayMarchMapper->Set##name(value);                                                        \
+    this->Modified();                                                                              \
+  }
+vtkRayMarchForwardToMapper(SampleDistance, double);
+vtkRayMarchForwardToMapper(AutoAdjustSampleDistances, int);
+vtkRayMarchForwardToMapper(UseJittering, int);
+vtkRayMarchForwardToMapper(JitterNoise, int);
+vtkRayMarchForwardToMapper(PreIntegration, int);
+vtkRayMarchForwardToMapper(EmptySpaceSkipping, int);
+vtkRayMarchForwardToMapper(ProgressiveRefinement, int);
+vtkRayMarchForwardToMapper(ProgressiveFrames, int);
+#undef vtkRayMarchForwardToMapper
 
 //------------------------------------------------------------------------------
 void vtkRayMarchVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
