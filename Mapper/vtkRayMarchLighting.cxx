@@ -58,7 +58,8 @@ void vtkRayMarchLighting::SetUniforms(vtkShaderProgram* program,
 void vtkRayMarchLighting::SetGradientUniforms(vtkShaderProgram* program,
   vtkImageData* image,
   double gradientStep,
-  bool magnitudeScale)
+  bool magnitudeScale,
+  const int* wholeExtent)
 {
   // Central differences: h voxels along each texture axis.
   int dims[3];
@@ -71,6 +72,14 @@ void vtkRayMarchLighting::SetGradientUniforms(vtkShaderProgram* program,
     const double cells = dims[a] > 1 ? dims[a] - 1 : 1;
     stepTC[a] = static_cast<float>(gradientStep / cells);
     stepMC[a] = static_cast<float>(gradientStep * std::abs(spacing[a]) * dims[a] / cells);
+    if (wholeExtent)
+    {
+      // A piece steps as the whole does: h N_w / (N_w - 1) texels, N_w the whole's points.
+      const double wholePoints = wholeExtent[2 * a + 1] - wholeExtent[2 * a] + 1;
+      const double texels = gradientStep * wholePoints / std::max(wholePoints - 1.0, 1.0);
+      stepTC[a] = static_cast<float>(texels / dims[a]);
+      stepMC[a] = static_cast<float>(texels * std::abs(spacing[a]));
+    }
   }
   program->SetUniform3f("in_gradientStepTC", stepTC);
   program->SetUniform3f("in_gradientStepMC", stepMC);
@@ -84,8 +93,10 @@ void vtkRayMarchLighting::SetGradientUniforms(vtkShaderProgram* program,
     float scale[3];
     for (int a = 0; a < 3; ++a)
     {
-      const double cells = dims[a] > 1 ? dims[a] - 1 : 1;
-      scale[a] = static_cast<float>(4.0 * mean * dims[a] / cells);
+      const double points = wholeExtent ? wholeExtent[2 * a + 1] - wholeExtent[2 * a] + 1
+                                        : dims[a]; // a piece: the whole's
+      const double cells = points > 1 ? points - 1 : 1;
+      scale[a] = static_cast<float>(4.0 * mean * points / cells);
     }
     program->SetUniform3f("in_gradientMagnitudeScale", scale);
   }

@@ -54,11 +54,13 @@ public:
    * The gradient's step of `gradientStep` voxels (in_gradientStepTC, in_gradientStepMC,
    * in_textureAxesToMC), for shading and gradient opacity; with `magnitudeScale`, also
    * VTK's gradient-magnitude scale of gradient_opacity.glsl (in_gradientMagnitudeScale).
+   * `wholeExtent`, for a piece of a larger whole: the step is the whole's voxel.
    */
   static void SetGradientUniforms(vtkShaderProgram* program,
     vtkImageData* image,
     double gradientStep,
-    bool magnitudeScale);
+    bool magnitudeScale,
+    const int* wholeExtent = nullptr);
 };
 
 #endif

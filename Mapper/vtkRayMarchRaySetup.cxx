@@ -64,7 +64,8 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
   vtkCamera* camera,
   double aspect,
   vtkPlaneCollection* planes,
-  const int* wholeExtent)
+  const int* wholeExtent,
+  const int* ownedExtent)
 {
   int dims[3];
   image->GetDimensions(dims);
@@ -81,7 +82,7 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
   this->Piece = false;
   if (wholeExtent)
   {
-    this->ComputePieceBoxes(dims, extent, wholeExtent);
+    this->ComputePieceBoxes(dims, extent, wholeExtent, ownedExtent ? ownedExtent : extent);
   }
   const Matrix4 mcToWorld = FromVTK(modelToWorld);
   const Matrix4 worldToNDC = FromVTK(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
@@ -141,9 +142,11 @@ vtkRayMarchRaySetup::Matrix4 vtkRayMarchRaySetup::ComputeTextureToModel(const Ma
 //------------------------------------------------------------------------------
 void vtkRayMarchRaySetup::ComputePieceBoxes(const int dims[3],
   const int extent[6],
-  const int wholeExtent[6])
+  const int wholeExtent[6],
+  const int ownedExtent[6])
 {
-  // Index i lies at TC (i - extent_min + 0.5) / N (ComputeTextureToModel).
+  // Index i lies at TC (i - extent_min + 0.5) / N (ComputeTextureToModel). The box is the
+  // owned extent's: the image's layers around it are ghosts, read, never marched.
   const double faceShift = 1e-3; // texels
   for (int a = 0; a < 3; ++a)
   {
@@ -153,12 +156,17 @@ void vtkRayMarchRaySetup::ComputePieceBoxes(const int dims[3],
     }
     this->WholeBoxMinTC[a] = (wholeExtent[2 * a] - extent[2 * a] + 0.5) / dims[a];
     this->WholeBoxMaxTC[a] = (wholeExtent[2 * a + 1] - extent[2 * a] + 0.5) / dims[a];
-    if (extent[2 * a] > wholeExtent[2 * a])
+    if (ownedExtent[2 * a] != extent[2 * a] || ownedExtent[2 * a + 1] != extent[2 * a + 1])
+    {
+      this->BoxMinTC[a] = (ownedExtent[2 * a] - extent[2 * a] + 0.5) / dims[a];
+      this->BoxMaxTC[a] = (ownedExtent[2 * a + 1] - extent[2 * a] + 0.5) / dims[a];
+    }
+    if (ownedExtent[2 * a] > wholeExtent[2 * a])
     {
       this->BoxMinTC[a] -= faceShift / dims[a];
       this->Piece = true;
     }
-    if (extent[2 * a + 1] < wholeExtent[2 * a + 1])
+    if (ownedExtent[2 * a + 1] < wholeExtent[2 * a + 1])
     {
       this->BoxMaxTC[a] -= faceShift / dims[a];
       this->Piece = true;

@@ -75,15 +75,18 @@ public:
    * Fill every member. `modelToWorld` is the vtkVolume's matrix; the camera's projection is
    * taken for the viewport's `aspect` (width / height), z in [-1, 1], as vtkOpenGLCamera
    * does. `planes` (world coordinates) may be null. `wholeExtent`, when not null, is the
-   * extent of the whole of which the image is a piece (it holds the image's extent). Returns
-   * false when the image has no points.
+   * extent of the whole of which the image is a piece (it holds the image's extent);
+   * `ownedExtent`, when not null, the part of the image that is this piece's (within the
+   * image's extent; the layers around it are ghosts, read for interpolation and gradients
+   * but not marched). Returns false when the image has no points.
    */
   bool Compute(vtkImageData* image,
     vtkMatrix4x4* modelToWorld,
     vtkCamera* camera,
     double aspect,
     vtkPlaneCollection* planes,
-    const int* wholeExtent = nullptr);
+    const int* wholeExtent = nullptr,
+    const int* ownedExtent = nullptr);
 
   /// Row-major product a * b.
   static Matrix4 Multiply(const Matrix4& a, const Matrix4& b);
@@ -95,7 +98,10 @@ private:
   /// BoxMinTC, BoxMaxTC, MCToTC and TCToMC from index -> MC; returns TC -> MC.
   Matrix4 ComputeTextureToModel(const Matrix4& indexToMC, const int dims[3], const int extent[6]);
   /// Piece, WholeBoxMinTC, WholeBoxMaxTC and the piece's shifted faces.
-  void ComputePieceBoxes(const int dims[3], const int extent[6], const int wholeExtent[6]);
+  void ComputePieceBoxes(const int dims[3],
+    const int extent[6],
+    const int wholeExtent[6],
+    const int ownedExtent[6]);
   /// BoxDiagonalMC, the distance in MC between the box's first and last corners.
   void ComputeBoxDiagonal(const Matrix4& tcToMC);
   /// ScreenRectNDC, the box's corners projected by TC -> NDC.

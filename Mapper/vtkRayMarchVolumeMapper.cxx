@@ -9,6 +9,7 @@
 #include "vtkRayMarchShaderComposer.h"
 
 #include "vtkAutoInit.h"
+#include "vtkCellData.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkDualDepthPeelingPass.h"
@@ -27,7 +28,9 @@
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStructuredData.h"
 #include "vtkTimerLog.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
@@ -59,6 +62,50 @@ float UnclampedDensity(double value, const double range[2], float constant)
     return constant;
   }
   return static_cast<float>(std::min(std::max((value - range[0]) / width, -1e30), 1e30));
+}
+
+// The point extent of the image's cells that are not ghosts (vtkGhostType's DUPLICATECELL),
+// which lie inside a shell of ghost layers: the first and the last such cell in memory
+// order are its corners (cells i..j hold points i..j + 1). The image's extent when it has no
+// ghost cells; false when every cell is a ghost.
+bool NonGhostExtent(vtkImageData* image, int owned[6])
+{
+  image->GetExtent(owned);
+  auto* ghosts = vtkUnsignedCharArray::SafeDownCast(
+    image->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  if (!ghosts || ghosts->GetNumberOfTuples() != image->GetNumberOfCells())
+  {
+    return true;
+  }
+  int pointExtent[6];
+  image->GetExtent(pointExtent);
+  const vtkIdType cells = ghosts->GetNumberOfTuples();
+  vtkIdType first = 0;
+  while (first < cells && (ghosts->GetValue(first) & vtkDataSetAttributes::DUPLICATECELL))
+  {
+    ++first;
+  }
+  if (first == cells)
+  {
+    return false;
+  }
+  vtkIdType last = cells - 1;
+  while (ghosts->GetValue(last) & vtkDataSetAttributes::DUPLICATECELL)
+  {
+    --last;
+  }
+  int low[3], high[3];
+  vtkStructuredData::ComputeCellStructuredCoordsForExtent(first, pointExtent, low);
+  vtkStructuredData::ComputeCellStructuredCoordsForExtent(last, pointExtent, high);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (pointExtent[2 * a] < pointExtent[2 * a + 1]) // an axis with cells
+    {
+      owned[2 * a] = low[a];
+      owned[2 * a + 1] = high[a] + 1;
+    }
+  }
+  return true;
 }
 
 // One frame of progressive refinement: committed to its schedule once drawn (its signature
@@ -523,10 +570,17 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // Rays: matrices, the data's box and the clipping planes, in texture coordinates; for a
-  // piece of a larger whole, the whole's box too.
+  // piece of a larger whole, the whole's box too, and the piece's own part of the image
+  // (without its ghost layers).
   int wholeExtent[6];
+  int ownedExtent[6];
   if (!this->PieceWholeExtent(image, wholeExtent))
   {
+    return;
+  }
+  if (!NonGhostExtent(image, ownedExtent))
+  {
+    vtkErrorMacro("every cell of the input is a ghost cell (vtkGhostType): nothing to draw");
     return;
   }
   vtkRayMarchRaySetup rays;
@@ -535,7 +589,8 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
         ren->GetActiveCamera(),
         ren->GetTiledAspectRatio(),
         this->ClippingPlanes,
-        wholeExtent))
+        wholeExtent,
+        ownedExtent))
   {
     vtkErrorMacro("the input image has no points");
     return;
@@ -654,8 +709,11 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   if (features.Shading || features.GradientOpacity)
   {
-    vtkRayMarchLighting::SetGradientUniforms(
-      program, image, this->GradientStep, features.GradientOpacity);
+    vtkRayMarchLighting::SetGradientUniforms(program,
+      image,
+      this->GradientStep,
+      features.GradientOpacity,
+      features.Piece ? wholeExtent : nullptr);
   }
   int dims[3];
   image->GetDimensions(dims);

@@ -409,7 +409,9 @@ public:
    * whole box, taken where they fall inside the piece; a sample on a face between two pieces
    * goes to the piece above it), so that the pieces, composited in visibility order, give the
    * image of the whole. Default empty (0, -1, 0, -1, 0, -1): the pipeline's WHOLE_EXTENT of
-   * the input, where it has one. A whole extent that does not hold the input's extent is
+   * the input, where it has one. A piece's ghost layers (cells marked DUPLICATECELL in the
+   * vtkGhostType cell array) are read for interpolation and gradients but not marched: the
+   * rays march the box of its other cells. A whole extent that does not hold the input's extent is
    * refused with an error. The whole lattice starts at the whole box's entry: clipping
    * planes, which move the entry of a single volume, do not move it.
    */

@@ -56,6 +56,7 @@ uniform vec2 in_densityOffsetScale;  // density = (texel - offset) * scale, in [
 uniform vec3 in_wholeBoxMinTC; // the box of the whole data set this input is a piece of,
 uniform vec3 in_wholeBoxMaxTC; // in this piece's TC
 bool g_holdsWholeFirst; // this piece takes the whole ray's sample 0 past the whole's exit
+vec3 g_wholeEntryTC;    // where the ray enters the whole box (its light vector's origin)
 #endif
 
 vec3 g_rayOriginTC;
@@ -124,6 +125,7 @@ float pieceFirstSample(float tEnter, float offset)
   float tWholeExit;
   intersectSlabs(in_wholeBoxMinTC, in_wholeBoxMaxTC, tWholeEnter, tWholeExit);
   tWholeEnter = max(tWholeEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
+  g_wholeEntryTC = g_rayOriginTC + tWholeEnter * g_rayDirTC;
   float tLattice = tWholeEnter + offset * in_sampleDistance;
   float k = max(0.0, ceil((tEnter - tLattice) / in_sampleDistance));
   // A whole ray shorter than its first step still takes sample 0 (RAYMARCH_FIRST_SAMPLE_ALWAYS),
@@ -180,10 +182,11 @@ void main()
   g_entryTC = g_rayOriginTC + tEnter * g_rayDirTC;
   g_tEnter = tEnter;
   float tEnd = min(tExit, tStop); // the ray's end, before skipping moves tExit
-  initShading();
 #ifdef RAYMARCH_PIECE
-  float tFirst = pieceFirstSample(tEnter, rayStartOffset());
+  float tFirst = pieceFirstSample(tEnter, rayStartOffset()); // and g_wholeEntryTC
+  initShading();
 #else
+  initShading();
   float tFirst = tEnter + rayStartOffset() * in_sampleDistance;
 #endif
   g_tFirst = tFirst;

@@ -6,7 +6,7 @@ pvpython connected to a pvserver (--server host:port). Used by the ctests of the
 
   raymarch_paraview.py --plugin RayMarch.so --output out.png
       [--representation "Ray March Volume" | Volume] [--ct cranium.mhd] [--size 256]
-      [--server localhost:11111] [--check-ranks N] [--jitter] [--step S] [--front]
+      [--server localhost:11111] [--check-ranks N] [--jitter] [--shade] [--step S] [--front]
 """
 import sys
 
@@ -29,6 +29,7 @@ parser.add_argument("--server", help="host:port of a pvserver to render on")
 parser.add_argument("--check-ranks", type=int, default=0,
                     help="fail unless the data is split across this many ranks")
 parser.add_argument("--jitter", action="store_true", help="the representation's jittering on")
+parser.add_argument("--shade", action="store_true", help="shaded (the volume property's Shade)")
 parser.add_argument("--front", action="store_true",
                     help="look at the data's +y side, z up (the CT's face), not obliquely")
 parser.add_argument("--step", type=float, default=0.0,
@@ -73,6 +74,8 @@ if args.ct:
                       400.0, 0.15, 0.5, 0.0, 2000.0, 0.8, 0.5, 0.0]
 if args.jitter:
     display.RayMarchJittering = 1
+if args.shade:
+    display.Shade = 1
 if args.step > 0.0:
     display.RayMarchAutoAdjustSampleDistances = 0
     display.RayMarchSampleDistance = args.step

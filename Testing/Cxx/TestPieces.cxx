@@ -8,6 +8,7 @@
 #include "vtkRayMarchVolumeMapper.h"
 
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkExtractVOI.h"
 #include "vtkImageData.h"
@@ -15,6 +16,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -66,15 +68,49 @@ struct PiecesStage
     this->Renderer->ResetCamera(bounds);
   }
 
-  // The premultiplied RGBA float image of `extent` (a piece of the image, or all of it).
-  std::vector<float> Render(const int extent[6], bool wholeLattice, bool jitter)
+  // The premultiplied RGBA float image of `extent` (a piece of the image, or all of it),
+  // with `ghostLayers` layers of ghost cells (vtkGhostType) beyond each face it shares with
+  // the rest of the image.
+  std::vector<float> Render(const int extent[6],
+    bool wholeLattice,
+    bool jitter,
+    int ghostLayers = 0)
   {
+    const int* whole = this->Image->GetExtent();
+    int padded[6];
+    for (int a = 0; a < 3; ++a)
+    {
+      padded[2 * a] = std::max(whole[2 * a], extent[2 * a] - ghostLayers);
+      padded[2 * a + 1] = std::min(whole[2 * a + 1], extent[2 * a + 1] + ghostLayers);
+    }
     vtkNew<vtkExtractVOI> piece;
     piece->SetInputData(this->Image);
-    piece->SetVOI(extent[0], extent[1], extent[2], extent[3], extent[4], extent[5]);
+    piece->SetVOI(padded[0], padded[1], padded[2], padded[3], padded[4], padded[5]);
     piece->Update();
+    vtkImageData* data = piece->GetOutput();
+    if (ghostLayers > 0)
+    {
+      // Cell (i, j, k) is a ghost where it lies outside the piece's own cells.
+      vtkNew<vtkUnsignedCharArray> ghosts;
+      ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+      ghosts->SetNumberOfTuples(data->GetNumberOfCells());
+      vtkIdType id = 0;
+      for (int k = padded[4]; k < std::max(padded[5], padded[4] + 1); ++k)
+      {
+        for (int j = padded[2]; j < std::max(padded[3], padded[2] + 1); ++j)
+        {
+          for (int i = padded[0]; i < std::max(padded[1], padded[0] + 1); ++i, ++id)
+          {
+            const bool own = i >= extent[0] && i < extent[1] && j >= extent[2] && j < extent[3] &&
+              k >= extent[4] && k < extent[5];
+            ghosts->SetValue(id, own ? 0 : vtkDataSetAttributes::DUPLICATECELL);
+          }
+        }
+      }
+      data->GetCellData()->AddArray(ghosts);
+    }
     vtkNew<vtkRayMarchVolumeMapper> mapper;
-    mapper->SetInputData(piece->GetOutput());
+    mapper->SetInputData(data);
     mapper->SetAutoAdjustSampleDistances(0);
     mapper->SetSampleDistance(0.7);
     mapper->SetUseJittering(jitter);
@@ -93,7 +129,7 @@ struct PiecesStage
 
   // The two pieces of the image split at the middle point plane of `axis` (they share it),
   // composited in visibility order, and the PSNR (RGB, on 0..255) against the whole.
-  double SplitPSNR(int axis, bool wholeLattice, bool jitter)
+  double SplitPSNR(int axis, bool wholeLattice, bool jitter, int ghostLayers = 0)
   {
     const int* whole = this->Image->GetExtent();
     std::array<int, 6> low{}, high{};
@@ -103,8 +139,8 @@ struct PiecesStage
     low[2 * axis + 1] = middle;
     high[2 * axis] = middle;
     const auto reference = this->Render(whole, false, jitter);
-    auto front = this->Render(low.data(), wholeLattice, jitter);
-    auto back = this->Render(high.data(), wholeLattice, jitter);
+    auto front = this->Render(low.data(), wholeLattice, jitter, ghostLayers);
+    auto back = this->Render(high.data(), wholeLattice, jitter, ghostLayers);
     // The piece nearer the camera along the split axis is in front.
     double position[3], origin[3], spacing[3];
     this->Renderer->GetActiveCamera()->GetPosition(position);
@@ -148,6 +184,24 @@ TEST(Pieces, OnTheWholeLatticeTheyCompositeToTheWhole)
       EXPECT_GE(lattice, 60.0) << "axis " << axis << " jitter " << jitter;
       EXPECT_GT(lattice, restarted) << "axis " << axis << " jitter " << jitter;
     }
+  }
+}
+
+// Shaded, the gradients at the seam need the neighbour's points: with one ghost layer each
+// side (read, not marched) the pieces give the whole's image; without, each piece's gradient
+// is one-sided at its faces.
+TEST(Pieces, GhostLayersGiveTheSeamItsGradients)
+{
+  PiecesStage stage;
+  stage.Property->ShadeOn();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double ghosts = stage.SplitPSNR(axis, true, false, 1);
+    const double none = stage.SplitPSNR(axis, true, false, 0);
+    std::cout << "axis " << axis << ", shaded: " << ghosts << " dB with a ghost layer, " << none
+              << " dB without\n";
+    EXPECT_GE(ghosts, 60.0) << "axis " << axis;
+    EXPECT_GT(ghosts, none) << "axis " << axis;
   }
 }
 

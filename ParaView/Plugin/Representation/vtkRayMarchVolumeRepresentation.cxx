@@ -1,7 +1,12 @@
 #include "vtkRayMarchVolumeRepresentation.h"
 
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkRayMarchVolumeMapper.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 vtkStandardNewMacro(vtkRayMarchVolumeRepresentation);
 
@@ -22,6 +27,45 @@ void vtkRayMarchVolumeRepresentation::UpdateMapperParameters()
 {
   this->Superclass::UpdateMapperParameters();
   this->RayMarchMapper->SetWholeExtent(this->WholeExtent);
+}
+
+//------------------------------------------------------------------------------
+int vtkRayMarchVolumeRepresentation::RequestUpdateExtent(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  for (int i = 0; i < inputVector[0]->GetNumberOfInformationObjects(); ++i)
+  {
+    inputVector[0]->GetInformationObject(i)->Set(
+      vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 1);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkRayMarchVolumeRepresentation::RequestData(vtkInformation* request,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestData(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  vtkImageData* input = inputVector[0]->GetNumberOfInformationObjects() == 1
+    ? vtkImageData::GetData(inputVector[0], 0)
+    : nullptr;
+  if (input && input->HasAnyGhostCells() && vtkImageData::SafeDownCast(this->Cache))
+  {
+    // The bounds, the outline and the ordering stay the cropped piece's (the superclass's).
+    vtkNew<vtkImageData> withGhosts;
+    withGhosts->ShallowCopy(input);
+    this->Cache = withGhosts;
+  }
+  return 1;
 }
 
 // The mapper's settings, passed on as they are (the mapper checks them).

@@ -10,7 +10,9 @@
  *
  * Each rank's piece is marched on the sample lattice of the whole data set (the mapper's
  * WholeExtent, set to the representation's whole extent), so that the composited image of the
- * pieces is the image of the whole.
+ * pieces is the image of the whole. It asks its input for one layer of ghost cells and, unlike
+ * its superclass, which crops them, gives them to the mapper, which reads them for
+ * interpolation and gradients across the faces between pieces but does not march them.
  */
 #ifndef vtkRayMarchVolumeRepresentation_h
 #define vtkRayMarchVolumeRepresentation_h
@@ -49,6 +51,16 @@ protected:
 
   /// The superclass's, then the whole extent of the data that this rank holds a piece of.
   void UpdateMapperParameters() override;
+
+  /// The superclass's request, with one layer of ghost cells.
+  int RequestUpdateExtent(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  /// The superclass's, then the piece with its ghost layers (the superclass crops them).
+  int RequestData(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
 
 private:
   vtkRayMarchVolumeRepresentation(const vtkRayMarchVolumeRepresentation&) = delete;
