@@ -63,7 +63,9 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
   vtkMatrix4x4* modelToWorld,
   vtkCamera* camera,
   double aspect,
-  vtkPlaneCollection* planes)
+  vtkPlaneCollection* planes,
+  const int* wholeExtent,
+  const int* ownedExtent)
 {
   int dims[3];
   image->GetDimensions(dims);
@@ -77,6 +79,11 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
   // Index -> MC (origin, spacing and direction of the image), then TC -> MC -> WC -> NDC.
   const Matrix4 indexToMC = FromVTK(image->GetIndexToPhysicalMatrix());
   const Matrix4 tcToMC = this->ComputeTextureToModel(indexToMC, dims, extent);
+  this->Piece = false;
+  if (wholeExtent)
+  {
+    this->ComputePieceBoxes(dims, extent, wholeExtent, ownedExtent ? ownedExtent : extent);
+  }
   const Matrix4 mcToWorld = FromVTK(modelToWorld);
   const Matrix4 worldToNDC = FromVTK(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
   const Matrix4 tcToWorld = Multiply(mcToWorld, tcToMC);
@@ -130,6 +137,53 @@ vtkRayMarchRaySetup::Matrix4 vtkRayMarchRaySetup::ComputeTextureToModel(const Ma
     }
   }
   return tcToMC;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchRaySetup::ComputePieceBoxes(const int dims[3],
+  const int extent[6],
+  const int wholeExtent[6],
+  const int ownedExtent[6])
+{
+  // Index i lies at TC (i - extent_min + 0.5) / N (ComputeTextureToModel). The box is the
+  // owned extent's: the image's layers around it are ghosts, read, never marched.
+  const double faceShift = 1e-3; // texels
+  for (int a = 0; a < 3; ++a)
+  {
+    if (dims[a] < 2)
+    {
+      continue; // a single slice keeps its one-voxel box
+    }
+    this->WholeBoxMinTC[a] = (wholeExtent[2 * a] - extent[2 * a] + 0.5) / dims[a];
+    this->WholeBoxMaxTC[a] = (wholeExtent[2 * a + 1] - extent[2 * a] + 0.5) / dims[a];
+    if (ownedExtent[2 * a] != extent[2 * a] || ownedExtent[2 * a + 1] != extent[2 * a + 1])
+    {
+      this->BoxMinTC[a] = (ownedExtent[2 * a] - extent[2 * a] + 0.5) / dims[a];
+      this->BoxMaxTC[a] = (ownedExtent[2 * a + 1] - extent[2 * a] + 0.5) / dims[a];
+    }
+    if (ownedExtent[2 * a] > wholeExtent[2 * a])
+    {
+      this->BoxMinTC[a] -= faceShift / dims[a];
+      this->Piece = true;
+    }
+    if (ownedExtent[2 * a + 1] < wholeExtent[2 * a + 1])
+    {
+      this->BoxMaxTC[a] -= faceShift / dims[a];
+      this->Piece = true;
+    }
+  }
+  if (!this->Piece)
+  {
+    return;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (dims[a] < 2)
+    {
+      this->WholeBoxMinTC[a] = this->BoxMinTC[a];
+      this->WholeBoxMaxTC[a] = this->BoxMaxTC[a];
+    }
+  }
 }
 
 //------------------------------------------------------------------------------

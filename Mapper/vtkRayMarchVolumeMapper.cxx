@@ -9,6 +9,7 @@
 #include "vtkRayMarchShaderComposer.h"
 
 #include "vtkAutoInit.h"
+#include "vtkCellData.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkDualDepthPeelingPass.h"
@@ -26,7 +27,10 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStructuredData.h"
 #include "vtkTimerLog.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
@@ -58,6 +62,50 @@ float UnclampedDensity(double value, const double range[2], float constant)
     return constant;
   }
   return static_cast<float>(std::min(std::max((value - range[0]) / width, -1e30), 1e30));
+}
+
+// The point extent of the image's cells that are not ghosts (vtkGhostType's DUPLICATECELL),
+// which lie inside a shell of ghost layers: the first and the last such cell in memory
+// order are its corners (cells i..j hold points i..j + 1). The image's extent when it has no
+// ghost cells; false when every cell is a ghost.
+bool NonGhostExtent(vtkImageData* image, int owned[6])
+{
+  image->GetExtent(owned);
+  auto* ghosts = vtkUnsignedCharArray::SafeDownCast(
+    image->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  if (!ghosts || ghosts->GetNumberOfTuples() != image->GetNumberOfCells())
+  {
+    return true;
+  }
+  int pointExtent[6];
+  image->GetExtent(pointExtent);
+  const vtkIdType cells = ghosts->GetNumberOfTuples();
+  vtkIdType first = 0;
+  while (first < cells && (ghosts->GetValue(first) & vtkDataSetAttributes::DUPLICATECELL))
+  {
+    ++first;
+  }
+  if (first == cells)
+  {
+    return false;
+  }
+  vtkIdType last = cells - 1;
+  while (ghosts->GetValue(last) & vtkDataSetAttributes::DUPLICATECELL)
+  {
+    --last;
+  }
+  int low[3], high[3];
+  vtkStructuredData::ComputeCellStructuredCoordsForExtent(first, pointExtent, low);
+  vtkStructuredData::ComputeCellStructuredCoordsForExtent(last, pointExtent, high);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (pointExtent[2 * a] < pointExtent[2 * a + 1]) // an axis with cells
+    {
+      owned[2 * a] = low[a];
+      owned[2 * a + 1] = high[a] + 1;
+    }
+  }
+  return true;
 }
 
 // One frame of progressive refinement: committed to its schedule once drawn (its signature
@@ -552,13 +600,28 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     }
   }
 
-  // Rays: matrices, the data's box and the clipping planes, in texture coordinates.
+  // Rays: matrices, the data's box and the clipping planes, in texture coordinates; for a
+  // piece of a larger whole, the whole's box too, and the piece's own part of the image
+  // (without its ghost layers).
+  int wholeExtent[6];
+  int ownedExtent[6];
+  if (!this->PieceWholeExtent(image, wholeExtent))
+  {
+    return;
+  }
+  if (!NonGhostExtent(image, ownedExtent))
+  {
+    vtkErrorMacro("every cell of the input is a ghost cell (vtkGhostType): nothing to draw");
+    return;
+  }
   vtkRayMarchRaySetup rays;
   if (!rays.Compute(image,
         vol->GetMatrix(),
         ren->GetActiveCamera(),
         ren->GetTiledAspectRatio(),
-        this->ClippingPlanes))
+        this->ClippingPlanes,
+        wholeExtent,
+        ownedExtent))
   {
     vtkErrorMacro("the input image has no points");
     return;
@@ -604,6 +667,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   {
     selection.Features.Jitter = true; // each frame of the mean its own rotation
   }
+  selection.Features.Piece = rays.Piece;
   if (selection.Features.Cropping && !image->GetDirectionMatrix()->IsIdentity())
   {
     vtkErrorMacro("cropping an image with a direction matrix is not supported: its cropping "
@@ -676,8 +740,11 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   if (features.Shading || features.GradientOpacity)
   {
-    vtkRayMarchLighting::SetGradientUniforms(
-      program, image, this->GradientStep, features.GradientOpacity);
+    vtkRayMarchLighting::SetGradientUniforms(program,
+      image,
+      this->GradientStep,
+      features.GradientOpacity,
+      features.Piece ? wholeExtent : nullptr);
   }
   int dims[3];
   image->GetDimensions(dims);
@@ -820,6 +887,39 @@ bool vtkRayMarchVolumeMapper::ValidateInput(vtkImageData*& image, vtkDataArray*&
                                             << spacing[2]
                                             << ") has a zero or non-finite component: the "
                                                "volume has no extent to march along it");
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeMapper::PieceWholeExtent(vtkImageData* image, int whole[6])
+{
+  // WholeExtent when set, else the pipeline's WHOLE_EXTENT, else the image's own extent.
+  int extent[6];
+  image->GetExtent(extent);
+  std::copy(extent, extent + 6, whole);
+  vtkInformation* info =
+    this->GetNumberOfInputConnections(0) ? this->GetInputInformation() : nullptr;
+  if (this->WholeExtent[0] <= this->WholeExtent[1] &&
+    this->WholeExtent[2] <= this->WholeExtent[3] && this->WholeExtent[4] <= this->WholeExtent[5])
+  {
+    std::copy(this->WholeExtent, this->WholeExtent + 6, whole);
+  }
+  else if (info && info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (whole[2 * a] > extent[2 * a] || whole[2 * a + 1] < extent[2 * a + 1])
+    {
+      vtkErrorMacro("the whole extent ("
+        << whole[0] << ", " << whole[1] << ", " << whole[2] << ", " << whole[3] << ", " << whole[4]
+        << ", " << whole[5] << ") does not hold the input's extent (" << extent[0] << ", "
+        << extent[1] << ", " << extent[2] << ", " << extent[3] << ", " << extent[4] << ", "
+        << extent[5] << ")");
       return false;
     }
   }
@@ -1014,6 +1114,11 @@ void vtkRayMarchVolumeMapper::SetMapperUniforms(vtkShaderProgram* program,
   program->SetUniformMatrix3x3("in_tcToMC", const_cast<float*>(tcToMC.data()));
   program->SetUniform3f("in_boxMinTC", rays.BoxMinTC.data());
   program->SetUniform3f("in_boxMaxTC", rays.BoxMaxTC.data());
+  if (features.Piece)
+  {
+    program->SetUniform3f("in_wholeBoxMinTC", rays.WholeBoxMinTC.data());
+    program->SetUniform3f("in_wholeBoxMaxTC", rays.WholeBoxMaxTC.data());
+  }
   program->SetUniformf("in_sampleDistance", static_cast<float>(this->Internals->Step));
   program->SetUniformi("in_maximumNumberOfSamples", static_cast<int>(cap));
   program->SetUniformf("in_opacityThreshold", 1.0f - 1.0f / 255.0f);

@@ -59,7 +59,7 @@ raymarch_discover_tests(RayMarchUnitTests unit PROPERTIES TIMEOUT 60)
 
 # The mapper's behaviour in a real window (needs a display: ctest runs under xvfb-run).
 add_executable(RayMarchRenderTests Cxx/TestMapperBehaviour.cxx Cxx/TestMapperFaults.cxx
-  Cxx/TestProgressiveRefinement.cxx)
+  Cxx/TestPieces.cxx Cxx/TestProgressiveRefinement.cxx)
 target_link_libraries(RayMarchRenderTests PRIVATE RayMarch::Mapper RayMarch::Reference
   raymarch_test_utilities
   GTest::gtest GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
@@ -87,7 +87,8 @@ if (CLANG_FORMAT_EXECUTABLE)
     "${PROJECT_SOURCE_DIR}/Mapper/*.h" "${PROJECT_SOURCE_DIR}/Mapper/*.cxx"
     "${PROJECT_SOURCE_DIR}/Reference/*.h" "${PROJECT_SOURCE_DIR}/Reference/*.cxx"
     "${PROJECT_SOURCE_DIR}/Testing/*.h" "${PROJECT_SOURCE_DIR}/Testing/*.cxx"
-    "${PROJECT_SOURCE_DIR}/Examples/*.h" "${PROJECT_SOURCE_DIR}/Examples/*.cxx")
+    "${PROJECT_SOURCE_DIR}/Examples/*.h" "${PROJECT_SOURCE_DIR}/Examples/*.cxx"
+    "${PROJECT_SOURCE_DIR}/ParaView/*.h" "${PROJECT_SOURCE_DIR}/ParaView/*.cxx")
   add_test(NAME Style.clang-format
     COMMAND "${CLANG_FORMAT_EXECUTABLE}" --dry-run -Werror ${raymarch_cxx_files})
   set_tests_properties(Style.clang-format PROPERTIES LABELS style TIMEOUT 60)

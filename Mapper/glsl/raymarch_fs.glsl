@@ -54,6 +54,12 @@ noperspective in vec4 v_nearTC; // in_ndcToTC * (x, y, -1, 1)
 noperspective in vec4 v_farTC;  // in_ndcToTC * (x, y, +1, 1)
 noperspective in vec4 v_capTC;  // in_ndcToTC * (x, y, in_nearCapNDC, 1)
 uniform vec2 in_densityOffsetScale;  // density = (texel - offset) * scale, in [0, 1]
+#ifdef RAYMARCH_PIECE
+uniform vec3 in_wholeBoxMinTC; // the box of the whole data set this input is a piece of,
+uniform vec3 in_wholeBoxMaxTC; // in this piece's TC
+bool g_holdsWholeFirst; // this piece takes the whole ray's sample 0 past the whole's exit
+vec3 g_wholeEntryTC;    // where the ray enters the whole box (its light vector's origin)
+#endif
 
 vec3 g_rayOriginTC;
 vec3 g_rayDirTC;   // TC displacement per MC unit
@@ -110,6 +116,30 @@ bool intersectBox(out float tEnter, out float tExit)
 //RAYMARCH::Skip
 //RAYMARCH::Blend
 
+#ifdef RAYMARCH_PIECE
+// A piece of a larger whole takes the samples the whole would take, where they fall in the
+// piece: the whole's lattice tWhole + (offset + k) step, tWhole where the ray enters the
+// whole box (beyond the near cap), k the first index at or past the piece's entry tEnter:
+//   k = max(0, ceil((tEnter - tWhole - offset step) / step)).
+float pieceFirstSample(float tEnter, float offset)
+{
+  float tWholeEnter;
+  float tWholeExit;
+  intersectSlabs(in_wholeBoxMinTC, in_wholeBoxMaxTC, tWholeEnter, tWholeExit);
+  tWholeEnter = max(tWholeEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
+  g_wholeEntryTC = g_rayOriginTC + tWholeEnter * g_rayDirTC;
+  float tLattice = tWholeEnter + offset * in_sampleDistance;
+  float k = max(0.0, ceil((tEnter - tLattice) / in_sampleDistance));
+  // A whole ray shorter than its first step still takes sample 0 (RAYMARCH_FIRST_SAMPLE_ALWAYS),
+  // read clamped to the whole box: it belongs to the one piece that holds that clamped point.
+  vec3 clampedTC =
+    clamp(g_rayOriginTC + tLattice * g_rayDirTC, in_wholeBoxMinTC, in_wholeBoxMaxTC);
+  g_holdsWholeFirst = tLattice > tWholeExit && all(greaterThanEqual(clampedTC, in_boxMinTC)) &&
+    all(lessThanEqual(clampedTC, in_boxMaxTC));
+  return tLattice + k * in_sampleDistance;
+}
+#endif
+
 void main()
 {
   writeSampleCoverage(); // before any discard: every path that goes on has its mask
@@ -154,8 +184,13 @@ void main()
   g_entryTC = g_rayOriginTC + tEnter * g_rayDirTC;
   g_tEnter = tEnter;
   float tEnd = min(tExit, tStop); // the ray's end, before skipping moves tExit
+#ifdef RAYMARCH_PIECE
+  float tFirst = pieceFirstSample(tEnter, rayStartOffset()); // and g_wholeEntryTC
+  initShading();
+#else
   initShading();
   float tFirst = tEnter + rayStartOffset() * in_sampleDistance;
+#endif
   g_tFirst = tFirst;
   vec4 color = vec4(0.0);
   bool firstSample = true;
@@ -189,7 +224,9 @@ void main()
     for (; i < passEnd; ++i)
     {
       float t = tFirst + float(i) * in_sampleDistance;
-#ifdef RAYMARCH_FIRST_SAMPLE_ALWAYS
+#if defined(RAYMARCH_FIRST_SAMPLE_ALWAYS) && defined(RAYMARCH_PIECE)
+      bool pastExit = t > tExit && (i > 0 || !g_holdsWholeFirst);
+#elif defined(RAYMARCH_FIRST_SAMPLE_ALWAYS)
       bool pastExit = t > tExit && i > 0;
 #else
       bool pastExit = t > tExit;

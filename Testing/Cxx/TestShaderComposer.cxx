@@ -256,6 +256,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.ClippedVoxelIntensity = !f.ClippedVoxelIntensity; },
     [](vtkRayMarchFeatureSet& f) { f.CoverageSamples = 8; },
     [](vtkRayMarchFeatureSet& f) { f.PrecomputedGradients = !f.PrecomputedGradients; },
+    [](vtkRayMarchFeatureSet& f) { f.Piece = !f.Piece; },
   };
   for (size_t i = 0; i < changes.size(); ++i)
   {
