@@ -6,8 +6,14 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   const int dims[3],
   double jitterRotation) const
 {
-  this->Volume.Bind(program);
-  if (features.TransferFunction && !features.PreIntegrated)
+  // RGBA data are coloured with their texels as VTK 9.1 reads them, not their ranges.
+  this->Volume.Bind(program, features.Components == vtkRayMarchFeatureSet::ComponentKind::RGBA);
+  const bool components = features.ComponentCount > 1;
+  if (components)
+  {
+    this->ComponentTables.Bind(program);
+  }
+  else if (features.TransferFunction && !features.PreIntegrated)
   {
     this->Table.Bind(program);
   }
@@ -37,7 +43,11 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
 void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) const
 {
   this->Volume.Unbind();
-  if (features.TransferFunction && !features.PreIntegrated)
+  if (features.ComponentCount > 1)
+  {
+    this->ComponentTables.Unbind();
+  }
+  else if (features.TransferFunction && !features.PreIntegrated)
   {
     this->Table.Unbind();
   }
@@ -68,6 +78,7 @@ void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Volume.ReleaseGraphicsResources(window);
   this->Table.ReleaseGraphicsResources(window);
+  this->ComponentTables.ReleaseGraphicsResources(window);
   this->GradientOpacity.ReleaseGraphicsResources(window);
   this->Noise.ReleaseGraphicsResources(window);
   this->Occupancy.ReleaseGraphicsResources(window);

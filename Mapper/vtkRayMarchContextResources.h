@@ -1,8 +1,9 @@
 /**
  * @class   vtkRayMarchContextResources
  * @brief   Everything the mapper keeps in one OpenGL context: the volume texture, the
- *          classification tables, the noise, the occupancy grid, the opaque depth, the
- *          quad, the offscreen targets and progressive refinement's schedule.
+ *          classification tables (one component's, or several components'), the noise, the
+ * occupancy grid, the opaque depth, the quad, the offscreen targets and progressive refinement's
+ * schedule.
  *
  * vtkRayMarchVolumeMapper keeps one per render window it draws in, so that one mapper in
  * several windows neither uploads its volume again at every switch nor frees one window's
@@ -11,6 +12,7 @@
 #ifndef vtkRayMarchContextResources_h
 #define vtkRayMarchContextResources_h
 
+#include "vtkRayMarchComponentTables.h"
 #include "vtkRayMarchFeatureSet.h"
 #include "vtkRayMarchFrameSignature.h"
 #include "vtkRayMarchGradientOpacityTable.h"
@@ -32,6 +34,7 @@ class vtkRayMarchContextResources
 public:
   vtkRayMarchVolumeTexture Volume;
   vtkRayMarchTransferFunctionTable Table;
+  vtkRayMarchComponentTables ComponentTables; // 2 to 4 components
   vtkRayMarchGradientOpacityTable GradientOpacity;
   vtkRayMarchNoiseTexture Noise;
   vtkRayMarchOccupancyGrid Occupancy;

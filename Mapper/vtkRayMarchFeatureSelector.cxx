@@ -20,7 +20,8 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   const double scalarRange[2],
   vtkRayMarchFeatureSelection& selection,
   int frameSamples,
-  int lightComplexity)
+  int lightComplexity,
+  int components)
 {
   selection = vtkRayMarchFeatureSelection();
   if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
@@ -60,6 +61,10 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
       selection.Error = message.str();
       return false;
     }
+  }
+  if (!SelectComponents(mapper, property, components, selection))
+  {
+    return false;
   }
   features.TransferFunction = mapper->GetClassification() != vtkRayMarchVolumeMapper::GRAYSCALE;
   features.OpacityCorrected =
@@ -111,10 +116,83 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   features.GradientOpacity = gradientOpacity;
   features.PreIntegrated = mapper->GetPreIntegration() && !features.Shading &&
     !features.GradientOpacity && features.OpacityCorrected;
-  features.EmptySpaceSkipping = mapper->GetEmptySpaceSkipping() && !features.PreIntegrated;
+  // The occupancy grid classifies one component.
+  features.EmptySpaceSkipping =
+    mapper->GetEmptySpaceSkipping() && !features.PreIntegrated && features.ComponentCount == 1;
   features.ClippedVoxelIntensity = ClippedVoxelIntensity(property, features);
   // Pre-integration, which VTK lacks, integrates the ray's ends instead.
   features.FirstSampleAlways = features.FirstSampleAlways && !features.PreIntegrated;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchFeatureSelector::SelectComponents(vtkRayMarchVolumeMapper* mapper,
+  vtkVolumeProperty* property,
+  int components,
+  vtkRayMarchFeatureSelection& selection)
+{
+  using Kind = vtkRayMarchFeatureSet::ComponentKind;
+  vtkRayMarchFeatureSet& features = selection.Features;
+  if (components == 1)
+  {
+    return true;
+  }
+  std::ostringstream message;
+  message << "scalars of " << components << " components";
+  const bool independent = property->GetIndependentComponents() != 0;
+  if (components < 1 || components > 4)
+  {
+    message << " cannot be rendered: VTK 9.1 renders 1 to 4 components";
+    selection.Error = message.str();
+    return false;
+  }
+  // VTK 9.1's modes (vtkOpenGLGPUVolumeRayCastMapper GetComponentMode): independent, or two
+  // dependent components (LA) or four (RGBA); three dependent ones it does not render.
+  if (!independent && components == 3)
+  {
+    message << " with IndependentComponents off are not supported (as in VTK 9.1: 2 dependent "
+               "components are colour and opacity, 4 are RGBA); turn IndependentComponents on";
+    selection.Error = message.str();
+    return false;
+  }
+  features.ComponentCount = components;
+  features.Components =
+    independent ? Kind::Independent : (components == 2 ? Kind::ColorOpacity : Kind::RGBA);
+  // What is rendered for them: the composite blend, unshaded, with VTK's transfer functions.
+  const char* unsupported = nullptr;
+  if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    unsupported = "a blend mode other than composite (SetBlendMode)";
+  }
+  else if (mapper->GetClassification() != vtkRayMarchVolumeMapper::TRANSFER_FUNCTION)
+  {
+    unsupported = "GRAYSCALE or LOOKUP_TABLE classification";
+  }
+  else if (property->GetShade(0) != 0)
+  {
+    unsupported = "shading (vtkVolumeProperty::ShadeOn)";
+  }
+  else if (property->HasGradientOpacity(0) &&
+    vtkRayMarchGradientOpacityTable::Matters(property->GetGradientOpacity(0)))
+  {
+    unsupported = "gradient opacity (vtkVolumeProperty::SetGradientOpacity)";
+  }
+  else if (mapper->GetPreIntegration())
+  {
+    unsupported = "pre-integration (PreIntegration)";
+  }
+  else if (mapper->GetCompositing() != vtkRayMarchVolumeMapper::OPACITY_CORRECTED)
+  {
+    unsupported = "first-order compositing (Compositing FIRST_ORDER)";
+  }
+  if (unsupported)
+  {
+    message << " are rendered with the composite blend, unshaded, with transfer functions "
+               "only: "
+            << unsupported << " is not supported with them";
+    selection.Error = message.str();
+    return false;
+  }
   return true;
 }
 

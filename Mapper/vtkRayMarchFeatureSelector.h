@@ -40,8 +40,10 @@ public:
    * The features of a frame: `mapper`'s settings, component 0 of `property`, whether other
    * props may have drawn opaque geometry, the number of clipping planes, the data's scalar
    * range, the samples per pixel of the frame drawn into (0 or 1: not multisampled) and the
-   * renderer's light complexity as VTK 9.1 counts it (vtkRayMarchLighting::Complexity).
-   * Returns false (and sets selection.Error) for a scene that cannot be drawn.
+   * renderer's light complexity as VTK 9.1 counts it (vtkRayMarchLighting::Complexity)
+   * and the scalars' number of components (1 to 4; the property's IndependentComponents
+   * says how 2 to 4 are classified). Returns false (and sets selection.Error) for a scene
+   * that cannot be drawn.
    */
   static bool Select(vtkRayMarchVolumeMapper* mapper,
     vtkVolumeProperty* property,
@@ -50,7 +52,8 @@ public:
     const double scalarRange[2],
     vtkRayMarchFeatureSelection& selection,
     int frameSamples = 0,
-    int lightComplexity = 1);
+    int lightComplexity = 1,
+    int components = 1);
 
   /**
    * Whether anything else in the renderer may have drawn opaque geometry before the volume:
@@ -59,6 +62,10 @@ public:
   static bool SceneHasOtherProps(vtkRenderer* ren, vtkVolume* vol);
 
 private:
+  static bool SelectComponents(vtkRayMarchVolumeMapper* mapper,
+    vtkVolumeProperty* property,
+    int components,
+    vtkRayMarchFeatureSelection& selection);
   static bool SelectClipping(vtkRayMarchVolumeMapper* mapper,
     int planeCount,
     vtkRayMarchFeatureSelection& selection);

@@ -38,6 +38,15 @@ struct vtkRayMarchFeatureSet
     Additive          ///< the sum of a(d) r d, grey
   };
 
+  /// How the scalars' components are classified (VTK 9.1's component modes).
+  enum class ComponentKind
+  {
+    One,          ///< one component, the 1D table
+    Independent,  ///< 2 to 4, each its own table and weight (IndependentComponents on)
+    ColorOpacity, ///< 2, colour from the first, opacity from the second (off, VTK's LA)
+    RGBA          ///< 4, the colour itself and opacity from the fourth (off)
+  };
+
   /// Whether `blend` is one of the projections (maximum, minimum, average, additive).
   static bool IsProjection(BlendKind blend)
   {
@@ -52,6 +61,10 @@ struct vtkRayMarchFeatureSet
 
   /// Colour and opacity from a 1D lookup table, or the lab's (d, d, d, d).
   bool TransferFunction = true;
+  /// The scalars' components and how they are classified (composite blend, unshaded).
+  ComponentKind Components = ComponentKind::One;
+  /// Number of components (1 to 4).
+  int ComponentCount = 1;
   /// Opacity correction exp(-tau ds) as VTK (false: the lab's first-order ds * alpha).
   bool OpacityCorrected = true;
   /// First sample offset by a noise texture instead of one whole step.
@@ -96,6 +109,8 @@ struct vtkRayMarchFeatureSet
   auto Tie() const
   {
     return std::tie(this->TransferFunction,
+      this->Components,
+      this->ComponentCount,
       this->OpacityCorrected,
       this->Jitter,
       this->Clip,

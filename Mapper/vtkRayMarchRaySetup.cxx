@@ -63,7 +63,8 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
   vtkMatrix4x4* modelToWorld,
   vtkCamera* camera,
   double aspect,
-  vtkPlaneCollection* planes)
+  vtkPlaneCollection* planes,
+  bool cellLattice)
 {
   int dims[3];
   image->GetDimensions(dims);
@@ -76,7 +77,7 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
 
   // Index -> MC (origin, spacing and direction of the image), then TC -> MC -> WC -> NDC.
   const Matrix4 indexToMC = FromVTK(image->GetIndexToPhysicalMatrix());
-  const Matrix4 tcToMC = this->ComputeTextureToModel(indexToMC, dims, extent);
+  const Matrix4 tcToMC = this->ComputeTextureToModel(indexToMC, dims, extent, cellLattice);
   const Matrix4 mcToWorld = FromVTK(modelToWorld);
   const Matrix4 worldToNDC = FromVTK(camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1));
   const Matrix4 tcToWorld = Multiply(mcToWorld, tcToMC);
@@ -94,7 +95,7 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
 
   this->ClippingPlanesTC.clear();
   this->ClippingPlanesWorld.clear();
-  this->ComputeVTKClipMatrices(indexToMC, mcToWorld, tcToWorld, dims, extent);
+  this->ComputeVTKClipMatrices(indexToMC, mcToWorld, tcToWorld, dims, extent, cellLattice);
   if (planes)
   {
     this->ComputeClippingPlanes(planes, tcToWorld);
@@ -105,7 +106,8 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
 //------------------------------------------------------------------------------
 vtkRayMarchRaySetup::Matrix4 vtkRayMarchRaySetup::ComputeTextureToModel(const Matrix4& indexToMC,
   const int dims[3],
-  const int extent[6])
+  const int extent[6],
+  bool cellLattice)
 {
   // Index -> TC: tc = (i - extent_min + 0.5) / N.
   Matrix4 indexToTC{};
@@ -115,8 +117,10 @@ vtkRayMarchRaySetup::Matrix4 vtkRayMarchRaySetup::ComputeTextureToModel(const Ma
     indexToTC[4 * a + 3] = (0.5 - extent[2 * a]) / dims[a];
     // Point data lie at texel centres: the data's box spans [0.5 / N, 1 - 0.5 / N]. A single
     // slice (N = 1) gets the width of one voxel so that it still has a box to march through.
-    this->BoxMinTC[a] = dims[a] > 1 ? 0.5 / dims[a] : 0.0;
-    this->BoxMaxTC[a] = dims[a] > 1 ? 1.0 - 0.5 / dims[a] : 1.0;
+    // Cell data fill their texture to its edges, the points' box (VTK 9.1).
+    const bool edges = cellLattice || dims[a] == 1;
+    this->BoxMinTC[a] = edges ? 0.0 : 0.5 / dims[a];
+    this->BoxMaxTC[a] = edges ? 1.0 : 1.0 - 0.5 / dims[a];
   }
   indexToTC[15] = 1.0;
   // TC -> MC = (index -> MC) (TC -> index).
@@ -222,16 +226,18 @@ void vtkRayMarchRaySetup::ComputeVTKClipMatrices(const Matrix4& indexToMC,
   const Matrix4& mcToWorld,
   const Matrix4& tcToWorld,
   const int dims[3],
-  const int extent[6])
+  const int extent[6],
+  bool cellLattice)
 {
   // VTK 9.1's clipping maps texture coordinates as if 0 and 1 were the first and last
   // points (its unadjusted TextureToDataset matrix), not texel edges:
-  // index = (N - 1) tc + extent_min.
+  // index = (N - 1) tc + extent_min. For cell data those points are the input's, half a
+  // cell beyond the lattice's first and last: index = N tc + extent_min - 1/2.
   Matrix4 tcToIndexUnadjusted{};
   for (int a = 0; a < 3; ++a)
   {
-    tcToIndexUnadjusted[5 * a] = dims[a] - 1;
-    tcToIndexUnadjusted[4 * a + 3] = extent[2 * a];
+    tcToIndexUnadjusted[5 * a] = cellLattice ? dims[a] : dims[a] - 1;
+    tcToIndexUnadjusted[4 * a + 3] = extent[2 * a] - (cellLattice ? 0.5 : 0.0);
   }
   tcToIndexUnadjusted[15] = 1.0;
   this->VTKClipTCToWorld = Multiply(mcToWorld, Multiply(indexToMC, tcToIndexUnadjusted));

@@ -8,6 +8,8 @@
  *
  * Point data sit at texel centres: index i of N maps to TC (i + 0.5) / N, so the box that
  * holds the data is [0.5 / N, 1 - 0.5 / N] on each axis, as in vtkGPUVolumeRayCastMapper.
+ * For cell data the image is the lattice of the cell centres (vtkRayMarchCellLattice) and
+ * the box is the points' box, [0, 1]: VTK 9.1 stretches a cell texture over it.
  * Composing NDC -> TC in double keeps float ray positions exact to about 1e-7 of the box even
  * when the volume sits far from the world origin.
  */
@@ -65,14 +67,16 @@ public:
   /**
    * Fill every member. `modelToWorld` is the vtkVolume's matrix; the camera's projection is
    * taken for the viewport's `aspect` (width / height), z in [-1, 1], as vtkOpenGLCamera
-   * does. `planes` (world coordinates) may be null. Returns false when the image has no
-   * points.
+   * does. `planes` (world coordinates) may be null. `cellLattice`: `image` is the lattice of
+   * an input's cell centres, whose box reaches half a texel further. Returns false when the
+   * image has no points.
    */
   bool Compute(vtkImageData* image,
     vtkMatrix4x4* modelToWorld,
     vtkCamera* camera,
     double aspect,
-    vtkPlaneCollection* planes);
+    vtkPlaneCollection* planes,
+    bool cellLattice = false);
 
   /// Row-major product a * b.
   static Matrix4 Multiply(const Matrix4& a, const Matrix4& b);
@@ -82,7 +86,10 @@ public:
 private:
   // The phases of Compute, in its order.
   /// BoxMinTC, BoxMaxTC, MCToTC and TCToMC from index -> MC; returns TC -> MC.
-  Matrix4 ComputeTextureToModel(const Matrix4& indexToMC, const int dims[3], const int extent[6]);
+  Matrix4 ComputeTextureToModel(const Matrix4& indexToMC,
+    const int dims[3],
+    const int extent[6],
+    bool cellLattice);
   /// BoxDiagonalMC, the distance in MC between the box's first and last corners.
   void ComputeBoxDiagonal(const Matrix4& tcToMC);
   /// ScreenRectNDC, the box's corners projected by TC -> NDC.
@@ -94,7 +101,8 @@ private:
     const Matrix4& mcToWorld,
     const Matrix4& tcToWorld,
     const int dims[3],
-    const int extent[6]);
+    const int extent[6],
+    bool cellLattice);
   /// ClippingPlanesTC and ClippingPlanesWorld from the world planes.
   void ComputeClippingPlanes(vtkPlaneCollection* planes, const Matrix4& tcToWorld);
 };

@@ -3,6 +3,7 @@
 #include "raymarch_glsl_blend_additive.h"
 #include "raymarch_glsl_blend_average_intensity.h"
 #include "raymarch_glsl_blend_composite.h"
+#include "raymarch_glsl_blend_composite_components.h"
 #include "raymarch_glsl_blend_composite_gradient_opacity.h"
 #include "raymarch_glsl_blend_composite_preintegrated.h"
 #include "raymarch_glsl_blend_composite_shaded.h"
@@ -10,6 +11,7 @@
 #include "raymarch_glsl_blend_extreme_intensity.h"
 #include "raymarch_glsl_blend_isosurface_lab.h"
 #include "raymarch_glsl_blend_isosurface_vtk.h"
+#include "raymarch_glsl_classify_components.h"
 #include "raymarch_glsl_classify_grayscale.h"
 #include "raymarch_glsl_classify_table.h"
 #include "raymarch_glsl_clip_cropping.h"
@@ -106,6 +108,16 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   {
     defines += "#define RAYMARCH_FIRST_SAMPLE_ALWAYS\n";
   }
+  using Components = vtkRayMarchFeatureSet::ComponentKind;
+  const bool components = features.Components != Components::One;
+  if (components)
+  {
+    defines += "#define RAYMARCH_COMPONENTS " + std::to_string(features.ComponentCount) + "\n" +
+      (features.Components == Components::Independent ? "#define RAYMARCH_COMPONENTS_INDEPENDENT\n"
+          : features.Components == Components::ColorOpacity
+          ? "#define RAYMARCH_COMPONENTS_COLOR_OPACITY\n"
+          : "#define RAYMARCH_COMPONENTS_RGBA\n");
+  }
   if (isoSurface)
   {
     defines += "#define RAYMARCH_NUMBER_OF_ISO_VALUES " + std::to_string(features.IsoValues) + "\n";
@@ -155,6 +167,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   {
     blend = raymarch_glsl_blend_composite_preintegrated;
   }
+  if (components)
+  {
+    blend = raymarch_glsl_blend_composite_components; // composite only (the selector's rule)
+  }
   if (features.Blend == Blend::IsoSurfaceVTK)
   {
     blend = raymarch_glsl_blend_isosurface_vtk;
@@ -200,9 +216,14 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
     features.TransferFunction ? raymarch_glsl_classify_table : raymarch_glsl_classify_grayscale;
   const char* composite = features.OpacityCorrected ? raymarch_glsl_composite_corrected
                                                     : raymarch_glsl_composite_first_order;
-  ok &= ReplaceHook(fs, "Classify", features.PreIntegrated ? "" : classify);
-  // The projections composite nothing.
-  ok &= ReplaceHook(fs, "Composite", features.PreIntegrated || projection ? "" : composite);
+  ok &= ReplaceHook(fs,
+    "Classify",
+    features.PreIntegrated ? ""
+      : components         ? raymarch_glsl_classify_components
+                           : classify);
+  // The projections composite nothing; components composite premultiplied colour themselves.
+  ok &= ReplaceHook(
+    fs, "Composite", features.PreIntegrated || projection || components ? "" : composite);
   ok &= ReplaceHook(
     fs, "Jitter", features.Jitter ? raymarch_glsl_jitter_noise : raymarch_glsl_jitter_none);
   ok &= ReplaceHook(fs, "Clip", clip);

@@ -370,10 +370,10 @@ vtkTextureObject* vtkRayMarchTransferFunctionTable::GetTexture() const
 }
 
 //------------------------------------------------------------------------------
-void vtkRayMarchTransferFunctionTable::Bind(vtkShaderProgram* program) const
+void vtkRayMarchTransferFunctionTable::Bind(vtkShaderProgram* program, const char* uniform) const
 {
   this->Texture->Activate();
-  program->SetUniformi("in_transferFunction", this->Texture->GetTextureUnit());
+  program->SetUniformi(uniform, this->Texture->GetTextureUnit());
 }
 
 //------------------------------------------------------------------------------

@@ -128,8 +128,8 @@ public:
 
   vtkTextureObject* GetTexture() const;
 
-  /// Activate the table and set in_transferFunction to its unit.
-  void Bind(vtkShaderProgram* program) const;
+  /// Activate the table and set in_transferFunction (or `uniform`) to its unit.
+  void Bind(vtkShaderProgram* program, const char* uniform = "in_transferFunction") const;
   void Unbind() const;
   int GetBuildCount() const { return this->BuildCount; }
   /// The table as last uploaded (W x RGBA), and whether it is filtered linearly.

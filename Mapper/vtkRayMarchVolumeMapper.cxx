@@ -1,5 +1,6 @@
 #include "vtkRayMarchVolumeMapper.h"
 
+#include "vtkRayMarchCellLattice.h"
 #include "vtkRayMarchColumnMajor.h"
 #include "vtkRayMarchContextResources.h"
 #include "vtkRayMarchFeatureSelector.h"
@@ -98,6 +99,7 @@ public:
   vtkRayMarchContextResources* Last = nullptr; // the resources of the last frame drawn
   vtkSmartPointer<vtkDataArray> LookupTable;
   vtkSmartPointer<vtkImageData> JitterNoiseImage;
+  vtkRayMarchCellLattice CellLattice; // what cell scalars are rendered as
   vtkShaderProgram* LastProgram = nullptr;
   std::string FragmentShader;
   std::string VertexShader;
@@ -431,9 +433,23 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   in.Converged = false;
   vtkImageData* image = nullptr;
   vtkDataArray* scalars = nullptr;
-  if (!this->ValidateInput(image, scalars))
+  bool cellData = false;
+  if (!this->ValidateInput(image, scalars, cellData))
   {
     return;
+  }
+  // Cell scalars are drawn as the point scalars of the cell centres' lattice (VTK 9.1's
+  // texture of the cell dimensions), over the input's box.
+  vtkImageData* input = image;
+  if (cellData)
+  {
+    std::string latticeError;
+    image = in.CellLattice.Update(input, scalars, latticeError);
+    if (!image)
+    {
+      vtkErrorMacro(<< latticeError);
+      return;
+    }
   }
   vtkVolumeProperty* property = vol->GetProperty();
   if (this->BlendMode == ISOSURFACE_BLEND &&
@@ -456,7 +472,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
                   "after the translucent geometry) or use vtkGPUVolumeRayCastMapper");
     return;
   }
-  in.Step = this->StepFor(image, vol);
+  in.Step = this->StepFor(input, vol);
   vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!window)
   {
@@ -472,6 +488,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   const int uploads = gpu.Volume.GetUploadCount();
   gpu.Volume.SetMemoryLimit(static_cast<long long>(this->VolumeMemoryLimit));
   gpu.Volume.SetVTKValueScale(this->VTKCompatible != 0);
+  gpu.Volume.SetVTKComponentStorage(this->VTKCompatible != 0);
   // A large conversion is reported as VTK's filters report theirs: ProgressEvent, GetProgress.
   auto progress = [this](double fraction, const std::string& what)
   {
@@ -527,7 +544,8 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
         vol->GetMatrix(),
         ren->GetActiveCamera(),
         ren->GetTiledAspectRatio(),
-        this->ClippingPlanes))
+        this->ClippingPlanes,
+        cellData))
   {
     vtkErrorMacro("the input image has no points");
     return;
@@ -564,7 +582,8 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
         gpu.Volume.GetScalarRange(),
         selection,
         this->ImageSampleDistance != 1.0 || progressive.Schedule ? 0 : FrameSamples(),
-        lightComplexity))
+        lightComplexity,
+        scalars->GetNumberOfComponents()))
   {
     vtkErrorMacro(<< selection.Error);
     return;
@@ -625,7 +644,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   this->SetMapperUniforms(program, rays, selection, gpu.Volume.GetScalarRange(), cap, property);
   if (features.Cropping)
   {
-    this->SetCroppingUniforms(program, image);
+    this->SetCroppingUniforms(program, input, cellData);
   }
   if (features.ClippedVoxelIntensity)
   {
@@ -739,9 +758,11 @@ void vtkRayMarchVolumeMapper::SetCoverageUniforms(vtkShaderProgram* program,
 }
 
 //------------------------------------------------------------------------------
-bool vtkRayMarchVolumeMapper::ValidateInput(vtkImageData*& image, vtkDataArray*& scalars)
+bool vtkRayMarchVolumeMapper::ValidateInput(vtkImageData*& image,
+  vtkDataArray*& scalars,
+  bool& cellData)
 {
-  // What to draw: a vtkImageData with one component of point scalars.
+  // What to draw: a vtkImageData with one component of point or cell scalars.
   image = vtkImageData::SafeDownCast(this->GetInput());
   if (!image)
   {
@@ -761,23 +782,15 @@ bool vtkRayMarchVolumeMapper::ValidateInput(vtkImageData*& image, vtkDataArray*&
     vtkErrorMacro("the input has no scalars to render");
     return false;
   }
-  if (cellFlag)
+  cellData = cellFlag == 1;
+  // Before anything reads the array: it must hold a value for every point (cell).
+  const vtkIdType needed = cellData ? image->GetNumberOfCells() : image->GetNumberOfPoints();
+  if (scalars->GetNumberOfTuples() < needed)
   {
-    vtkErrorMacro("cell scalars are not supported; use point scalars");
-    return false;
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("the scalars have " << scalars->GetNumberOfComponents()
-                                      << " components; this mapper renders 1-component data");
-    return false;
-  }
-  // Before anything reads the array: it must hold a value for every point.
-  if (scalars->GetNumberOfTuples() < image->GetNumberOfPoints())
-  {
-    vtkErrorMacro("the scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' hold "
-                                  << scalars->GetNumberOfTuples() << " values but the image has "
-                                  << image->GetNumberOfPoints() << " points");
+    vtkErrorMacro("the " << (cellData ? "cell" : "point") << " scalars '"
+                         << (scalars->GetName() ? scalars->GetName() : "") << "' hold "
+                         << scalars->GetNumberOfTuples() << " values but the image has " << needed
+                         << (cellData ? " cells" : " points"));
     return false;
   }
   const double* spacing = image->GetSpacing();
@@ -855,8 +868,25 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
   const bool corrected =
     features.OpacityCorrected && features.Blend != vtkRayMarchFeatureSet::BlendKind::IsoSurfaceVTK;
   const double tableExponent = corrected ? opacityExponent : 0.0;
-  const int builds = gpu.Table.GetBuildCount();
-  if (this->Classification == LOOKUP_TABLE)
+  const int builds = gpu.Table.GetBuildCount() + gpu.ComponentTables.GetBuildCount();
+  std::string error;
+  if (features.ComponentCount > 1)
+  {
+    // 2 to 4 components: the tables VTK 9.1 gives them (composite blend, corrected).
+    if (!gpu.ComponentTables.Update(window,
+          property,
+          features.Components,
+          features.ComponentCount,
+          gpu.Volume,
+          in.Step,
+          this->VTKCompatible != 0,
+          error))
+    {
+      vtkErrorMacro(<< error);
+      return false;
+    }
+  }
+  else if (this->Classification == LOOKUP_TABLE)
   {
     if (!in.LookupTable ||
       !gpu.Table.UpdateRaw(window,
@@ -879,7 +909,7 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
     }
     gpu.Table.Update(window, property, range, tableExponent, this->VTKCompatible != 0);
   }
-  in.TableBuilds += gpu.Table.GetBuildCount() - builds;
+  in.TableBuilds += gpu.Table.GetBuildCount() + gpu.ComponentTables.GetBuildCount() - builds;
   if (features.GradientOpacity)
   {
     gpu.GradientOpacity.Update(window, property, range);
@@ -904,7 +934,6 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
     gpu.Occupancy.Update(
       window, grayscale ? nullptr : &gpu.Table.GetData(), gpu.Table.GetLinear(), version);
   }
-  std::string error;
   if (features.Jitter && !gpu.Noise.Update(window, this->JitterNoise, in.JitterNoiseImage, error))
   {
     vtkErrorMacro("cannot jitter: " << error);
@@ -1081,17 +1110,20 @@ void vtkRayMarchVolumeMapper::SetClippedIntensityUniform(vtkShaderProgram* progr
 }
 
 //------------------------------------------------------------------------------
-void vtkRayMarchVolumeMapper::SetCroppingUniforms(vtkShaderProgram* program, vtkImageData* image)
+void vtkRayMarchVolumeMapper::SetCroppingUniforms(vtkShaderProgram* program,
+  vtkImageData* input,
+  bool cellData)
 {
   // VTK 9.1 (SetCroppingRegions): the planes, in the input's coordinates, clamped to the
   // points' bounds, then as fractions f of those bounds per axis. VTK takes f itself as the
   // texture coordinate (its unadjusted dataset -> texture matrix), which moves a plane
   // towards the middle of the texture by up to half a voxel; the exact coordinate of the
-  // plane is (0.5 + f (N - 1)) / N, points lying at texel centres.
+  // plane is (0.5 + f (N - 1)) / N, points lying at texel centres; cell data's texture
+  // spans the points' bounds, so there f is exact.
   int dims[3];
-  image->GetDimensions(dims);
-  const double* origin = image->GetOrigin();
-  const double* spacing = image->GetSpacing();
+  input->GetDimensions(dims);
+  const double* origin = input->GetOrigin();
+  const double* spacing = input->GetSpacing();
   const double* planes = this->CroppingRegionPlanes;
   float low[3], high[3];
   for (int a = 0; a < 3; ++a)
@@ -1102,7 +1134,7 @@ void vtkRayMarchVolumeMapper::SetCroppingUniforms(vtkShaderProgram* program, vtk
     {
       double f = length != 0.0 ? (planes[2 * a + side] - origin[a]) / length : 0.5;
       f = std::min(std::max(f, 0.0), 1.0);
-      const double tc = this->VTKCompatible ? f : (0.5 + f * (dims[a] - 1)) / dims[a];
+      const double tc = this->VTKCompatible || cellData ? f : (0.5 + f * (dims[a] - 1)) / dims[a];
       *out[side] = static_cast<float>(tc);
     }
   }

@@ -465,7 +465,7 @@ private:
   void operator=(const vtkRayMarchVolumeMapper&) = delete;
 
   // The steps of Render, in order (docs/architecture.md).
-  bool ValidateInput(vtkImageData*& image, vtkDataArray*& scalars);
+  bool ValidateInput(vtkImageData*& image, vtkDataArray*& scalars, bool& cellData);
   static bool InsideDepthPeeling(vtkVolume* vol);
   int FrameSamples();
   static void SetCoverageUniforms(vtkShaderProgram* program,
@@ -490,7 +490,7 @@ private:
     const double range[2],
     double cap,
     vtkVolumeProperty* property);
-  void SetCroppingUniforms(vtkShaderProgram* program, vtkImageData* image);
+  void SetCroppingUniforms(vtkShaderProgram* program, vtkImageData* input, bool cellData);
   void SetClippedIntensityUniform(vtkShaderProgram* program,
     vtkVolumeProperty* property,
     const vtkRayMarchVolumeTexture& volume);

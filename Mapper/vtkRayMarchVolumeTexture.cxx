@@ -37,18 +37,21 @@ void InChunks(vtkIdType n,
   }
 }
 
-// Component 0 of every tuple, transformed, into `out`: straight from the array's memory
-// when it is a plain 1-component array of a built-in type (no virtual call per voxel),
-// through GetComponent otherwise; the same double goes into `transform` either way.
+// The first `components` components of every tuple, transformed (transform(value, c)),
+// into `out` (tuple after tuple): straight from the array's memory when it has the standard
+// layout and a built-in type (no virtual call per value), through GetComponent otherwise;
+// the same double goes into `transform` either way.
 template<typename T, typename F>
 void ConvertInto(vtkDataArray* scalars,
+  int components,
   T* out,
   F transform,
   const vtkRayMarchVolumeTexture::ProgressCallback& progress,
   const std::string& what)
 {
   const vtkIdType n = scalars->GetNumberOfTuples();
-  if (scalars->HasStandardMemoryLayout() && scalars->GetNumberOfComponents() == 1)
+  const int stride = scalars->GetNumberOfComponents();
+  if (scalars->HasStandardMemoryLayout())
   {
     switch (scalars->GetDataType())
     {
@@ -61,7 +64,10 @@ void ConvertInto(vtkDataArray* scalars,
           {
             for (vtkIdType i = begin; i < end; ++i)
             {
-              out[i] = transform(static_cast<double>(in[i]));
+              for (int c = 0; c < components; ++c)
+              {
+                out[i * components + c] = transform(static_cast<double>(in[i * stride + c]), c);
+              }
             }
           });
         return;
@@ -75,24 +81,52 @@ void ConvertInto(vtkDataArray* scalars,
     {
       for (vtkIdType i = begin; i < end; ++i)
       {
-        out[i] = transform(scalars->GetComponent(i, 0));
+        for (int c = 0; c < components; ++c)
+        {
+          out[i * components + c] = transform(scalars->GetComponent(i, c), c);
+        }
       }
     });
 }
 
 template<typename T, typename F>
 void ConvertInto(vtkDataArray* scalars,
+  int components,
   std::vector<unsigned char>& buffer,
   F transform,
   const vtkRayMarchVolumeTexture::ProgressCallback& progress)
 {
   const vtkIdType n = scalars->GetNumberOfTuples();
-  buffer.resize(static_cast<size_t>(n) * sizeof(T));
+  buffer.resize(static_cast<size_t>(n) * components * sizeof(T));
   // "converting 16777216 voxels of double to 32-bit texels for the 3D texture"
   const std::string what = "converting " + std::to_string(n) + " voxels of " +
     scalars->GetDataTypeAsString() + " to " + std::to_string(8 * sizeof(T)) +
     "-bit texels for the 3D texture";
-  ConvertInto(scalars, reinterpret_cast<T*>(buffer.data()), transform, progress, what);
+  ConvertInto(scalars, components, reinterpret_cast<T*>(buffer.data()), transform, progress, what);
+}
+
+// The GL internal format of `components` channels of the one-channel format `red`.
+unsigned int ChannelsFormat(unsigned int red, int components)
+{
+  static const unsigned int formats[][4] = { { GL_R8, GL_RG8, GL_RGB8, GL_RGBA8 },
+    { GL_R16, GL_RG16, GL_RGB16, GL_RGBA16 },
+    { GL_R16_SNORM, GL_RG16_SNORM, GL_RGB16_SNORM, GL_RGBA16_SNORM },
+    { GL_R32F, GL_RG32F, GL_RGB32F, GL_RGBA32F } };
+  for (const auto& row : formats)
+  {
+    if (row[0] == red)
+    {
+      return row[components - 1];
+    }
+  }
+  return red;
+}
+
+// The pixel format of `components` channels.
+unsigned int PixelFormat(int components)
+{
+  static const unsigned int formats[4] = { GL_RED, GL_RG, GL_RGB, GL_RGBA };
+  return formats[components - 1];
 }
 
 // Bytes of one voxel as stored.
@@ -181,11 +215,22 @@ double vtkRayMarchVolumeTexture::VTKTexelToValue(int vtkScalarType)
 }
 
 //------------------------------------------------------------------------------
-void vtkRayMarchVolumeTexture::GetNormalizationRange(double range[2]) const
+void vtkRayMarchVolumeTexture::GetNormalizationRange(double range[2], int component) const
 {
   const double k = this->VTKValueScale ? VTKValueFactor(this->UploadedType) : 1.0;
-  range[0] = this->ScalarRange[0] / k;
-  range[1] = this->ScalarRange[1] / k;
+  range[0] = this->ComponentRanges[component][0] / k;
+  range[1] = this->ComponentRanges[component][1] / k;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeTexture::OffsetScale(int component, float offsetScale[2]) const
+{
+  double range[2];
+  this->GetNormalizationRange(range, component);
+  double scale, bias;
+  DensityScaleBias(this->UploadedStorage, range, scale, bias);
+  offsetScale[0] = static_cast<float>(scale != 0.0 ? -bias / scale : 0.0);
+  offsetScale[1] = static_cast<float>(scale);
 }
 
 //------------------------------------------------------------------------------
@@ -211,9 +256,9 @@ void vtkRayMarchVolumeTexture::DensityScaleBias(const Storage& storage,
   double& scale,
   double& bias)
 {
-  if (storage.VTKType == VTK_FLOAT)
+  if (storage.VTKType == VTK_FLOAT || storage.QuantizedDensity)
   {
-    // 32-bit float storage holds the normalized density itself.
+    // 32-bit float (and the quantized) storage holds the normalized density itself.
     scale = 1.0;
     bias = 0.0;
     return;
@@ -237,33 +282,65 @@ void vtkRayMarchVolumeTexture::Convert(vtkDataArray* scalars,
   std::vector<unsigned char>& buffer,
   const ProgressCallback& progress)
 {
+  const double ranges[1][2] = { { range[0], range[1] } };
+  ConvertComponents(scalars, 1, storage, ranges, buffer, progress);
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeTexture::ConvertComponents(vtkDataArray* scalars,
+  int components,
+  const Storage& storage,
+  const double ranges[][2],
+  std::vector<unsigned char>& buffer,
+  const ProgressCallback& progress)
+{
+  if (storage.QuantizedDensity)
+  {
+    // As GL stores a float in [0, 1] in 8 bits: round(255 d).
+    ConvertInto<std::uint8_t>(
+      scalars,
+      components,
+      buffer,
+      [&](double v, int c)
+      { return static_cast<std::uint8_t>(std::lround(255.0 * NormalizedDensity(v, ranges[c]))); },
+      progress);
+    return;
+  }
   switch (storage.VTKType)
   {
     case VTK_UNSIGNED_CHAR:
       ConvertInto<std::uint8_t>(
         scalars,
+        components,
         buffer,
-        [&](double v) { return static_cast<std::uint8_t>(v - storage.ValueOffset); },
+        [&](double v, int) { return static_cast<std::uint8_t>(v - storage.ValueOffset); },
         progress);
       break;
     case VTK_UNSIGNED_SHORT:
       ConvertInto<std::uint16_t>(
         scalars,
+        components,
         buffer,
-        [&](double v) { return static_cast<std::uint16_t>(v - storage.ValueOffset); },
+        [&](double v, int) { return static_cast<std::uint16_t>(v - storage.ValueOffset); },
         progress);
       break;
     case VTK_SHORT: // only arrays without the standard memory layout get here
       ConvertInto<std::int16_t>(
-        scalars, buffer, [&](double v) { return static_cast<std::int16_t>(v); }, progress);
+        scalars,
+        components,
+        buffer,
+        [&](double v, int) { return static_cast<std::int16_t>(v); },
+        progress);
       break;
     default:
-      // Stored already normalized, computed in double: a narrow range far from zero
-      // (2e9 + 0..4095) or one near the limits of double keeps its precision.
+      // Stored already normalized (each component by its own range), computed in double: a
+      // narrow range far from zero (2e9 + 0..4095) or one near the limits of double keeps its
+      // precision.
       ConvertInto<float>(
         scalars,
+        components,
         buffer,
-        [&](double v) { return static_cast<float>(NormalizedDensity(v, range)); },
+        [&](double v, int c) { return static_cast<float>(NormalizedDensity(v, ranges[c])); },
         progress);
       break;
   }
@@ -282,7 +359,8 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
   }
   const bool contextChanged = this->Texture->GetContext() != window;
   const bool dataChanged = scalars != this->UploadedArray ||
-    scalars->GetMTime() > this->UploadTime || image->GetMTime() > this->UploadTime;
+    scalars->GetMTime() > this->UploadTime || image->GetMTime() > this->UploadTime ||
+    this->VTKComponentStorage != this->UploadedVTKComponentStorage;
   if (!contextChanged && !dataChanged && this->Texture->GetHandle() != 0)
   {
     return true;
@@ -299,8 +377,20 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
     return false;
   }
 
-  const Storage storage = ChooseStorage(scalars->GetDataType());
-  const double bytes = static_cast<double>(dims[0]) * dims[1] * dims[2] *
+  const int components = scalars->GetNumberOfComponents();
+  if (components < 1 || components > MaximumComponents)
+  {
+    error = "the scalars have " + std::to_string(components) + " components; at most " +
+      std::to_string(MaximumComponents) + " can be rendered (as VTK 9.1)";
+    return false;
+  }
+  Storage storage = ChooseStorage(scalars->GetDataType());
+  if (components > 1 && this->VTKComponentStorage && storage.VTKType == VTK_FLOAT &&
+    scalars->GetDataType() != VTK_FLOAT)
+  {
+    storage = { VTK_UNSIGNED_CHAR, GL_R8, 1.0, 0.0, true };
+  }
+  const double bytes = static_cast<double>(dims[0]) * dims[1] * dims[2] * components *
     static_cast<double>(StoredBytes(storage.VTKType));
   if (this->MemoryLimit > 0 && bytes > static_cast<double>(this->MemoryLimit))
   {
@@ -308,19 +398,25 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
       MiB(static_cast<double>(this->MemoryLimit));
     return false;
   }
-  if (!CanAllocate(storage, dims))
+  if (!CanAllocate(storage, components, dims))
   {
     error = "this OpenGL context cannot hold a 3D texture of " + std::to_string(dims[0]) + " x " +
       std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " voxels (" + MiB(bytes) + ")";
     return false;
   }
 
-  scalars->GetFiniteRange(this->ScalarRange, 0);
-  if (!(this->ScalarRange[0] <= this->ScalarRange[1]))
+  for (int c = 0; c < components; ++c)
   {
-    // No finite value at all.
-    this->ScalarRange[0] = this->ScalarRange[1] = 0.0;
+    double* range = this->ComponentRanges[c];
+    scalars->GetFiniteRange(range, c);
+    if (!(range[0] <= range[1]))
+    {
+      // No finite value at all.
+      range[0] = range[1] = 0.0;
+    }
   }
+  this->ScalarRange[0] = this->ComponentRanges[0][0];
+  this->ScalarRange[1] = this->ComponentRanges[0][1];
 
   // Unsigned 8/16-bit and short data go up as they are; everything else is converted.
   std::vector<unsigned char> buffer;
@@ -335,15 +431,20 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
   {
     const bool large =
       static_cast<long long>(scalars->GetNumberOfTuples()) >= ProgressMinimumVoxels;
-    Convert(scalars, storage, this->ScalarRange, buffer, large ? progress : ProgressCallback());
+    ConvertComponents(scalars,
+      components,
+      storage,
+      this->ComponentRanges,
+      buffer,
+      large ? progress : ProgressCallback());
     texels = buffer.data();
   }
 
   this->Texture->SetContext(window);
   // vtkTextureObject keeps the GL type of its first upload: forget it, the type may change.
   this->Texture->ResetFormatAndType();
-  this->Texture->SetInternalFormat(storage.InternalFormat);
-  this->Texture->SetFormat(GL_RED);
+  this->Texture->SetInternalFormat(ChannelsFormat(storage.InternalFormat, components));
+  this->Texture->SetFormat(PixelFormat(components));
   this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
   this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
   this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
@@ -357,7 +458,7 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
   const bool ok = this->Texture->Create3DFromRaw(static_cast<unsigned int>(dims[0]),
     static_cast<unsigned int>(dims[1]),
     static_cast<unsigned int>(dims[2]),
-    1,
+    components,
     storage.VTKType,
     const_cast<void*>(texels));
   const GLenum glError = glGetError();
@@ -373,13 +474,17 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
   this->UploadedArray = scalars;
   this->UploadedStorage = storage;
   this->UploadedType = scalars->GetDataType();
+  this->UploadedComponents = components;
+  this->UploadedVTKComponentStorage = this->VTKComponentStorage;
   this->UploadTime.Modified();
   ++this->UploadCount;
   return true;
 }
 
 //------------------------------------------------------------------------------
-bool vtkRayMarchVolumeTexture::CanAllocate(const Storage& storage, const int dims[3])
+bool vtkRayMarchVolumeTexture::CanAllocate(const Storage& storage,
+  int components,
+  const int dims[3])
 {
   // A proxy texture asks the driver whether it could hold the texture, without memory.
   GLenum type = GL_FLOAT;
@@ -397,12 +502,12 @@ bool vtkRayMarchVolumeTexture::CanAllocate(const Storage& storage, const int dim
   }
   glTexImage3D(GL_PROXY_TEXTURE_3D,
     0,
-    static_cast<GLint>(storage.InternalFormat),
+    static_cast<GLint>(ChannelsFormat(storage.InternalFormat, components)),
     dims[0],
     dims[1],
     dims[2],
     0,
-    GL_RED,
+    PixelFormat(components),
     type,
     nullptr);
   GLint width = 0;
@@ -442,17 +547,65 @@ vtkTextureObject* vtkRayMarchVolumeTexture::GetTexture() const
 }
 
 //------------------------------------------------------------------------------
-void vtkRayMarchVolumeTexture::Bind(vtkShaderProgram* program) const
+void vtkRayMarchVolumeTexture::TexelReading(int component, float offsetScale[2]) const
+{
+  const Storage& storage = this->UploadedStorage;
+  offsetScale[0] = 0.0f;
+  offsetScale[1] = 1.0f;
+  if (storage.QuantizedDensity || storage.VTKType != VTK_FLOAT)
+  {
+    if (storage.ValueOffset != 0.0) // signed char, shifted: texel = (v + 128) / 255 -> v / 127
+    {
+      offsetScale[0] = static_cast<float>(-storage.ValueOffset / storage.ValueScale);
+      offsetScale[1] = static_cast<float>(storage.ValueScale / 127.0);
+    }
+    return;
+  }
+  if (this->UploadedType == VTK_FLOAT)
+  {
+    // The float texel is d = (v - min) / (max - min): v = (d + min / (max - min)) (max - min).
+    const double* range = this->ComponentRanges[component];
+    const double width = range[1] - range[0];
+    if (width > 0.0)
+    {
+      offsetScale[0] = static_cast<float>(-range[0] / width);
+      offsetScale[1] = static_cast<float>(width);
+    }
+    else
+    {
+      offsetScale[0] = static_cast<float>(-range[0]);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeTexture::Bind(vtkShaderProgram* program, bool texelReading) const
 {
   this->Texture->Activate();
   program->SetUniformi("in_volume", this->Texture->GetTextureUnit());
-  double range[2];
-  this->GetNormalizationRange(range);
-  double scale, bias;
-  DensityScaleBias(this->UploadedStorage, range, scale, bias);
-  const float offsetScale[2] = { static_cast<float>(scale != 0.0 ? -bias / scale : 0.0),
-    static_cast<float>(scale) };
+  float offsetScale[2];
+  this->OffsetScale(0, offsetScale);
   program->SetUniform2f("in_densityOffsetScale", offsetScale);
+  if (this->UploadedComponents > 1)
+  {
+    // Each component's density = (texel - offset) * scale (classify_components.glsl).
+    float offsets[4] = { 0, 0, 0, 0 }, scales[4] = { 1, 1, 1, 1 };
+    for (int c = 0; c < this->UploadedComponents; ++c)
+    {
+      if (texelReading)
+      {
+        this->TexelReading(c, offsetScale);
+      }
+      else
+      {
+        this->OffsetScale(c, offsetScale);
+      }
+      offsets[c] = offsetScale[0];
+      scales[c] = offsetScale[1];
+    }
+    program->SetUniform4f("in_componentOffsets", offsets);
+    program->SetUniform4f("in_componentScales", scales);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -12,7 +12,8 @@
  *
  * The shader turns a texel t into the normalized density d = t * scale + bias, with
  * d = (value - min) / (max - min) over the finite scalar range. A constant volume (min = max)
- * maps to d = 0 everywhere.
+ * maps to d = 0 everywhere. Scalars of 2 to 4 components go up as 2 to 4 channels of the
+ * same storage, each component normalized by its own range (as VTK 9.1's vtkVolumeTexture).
  *
  * The texture is uploaded again only when the image, its scalars or the context change.
  *
@@ -50,6 +51,9 @@ public:
     unsigned int InternalFormat; ///< GL internal format
     double ValueScale;
     double ValueOffset;
+    /// The texel holds the density in 8 bits, round(255 d) (VTK 9.1's storage of 2 to 4
+    /// components of the types it converts: int, long, double, ...; SetVTKComponentStorage).
+    bool QuantizedDensity = false;
   };
 
   /// Called during a conversion with the fraction done, in [0, 1], and what is being done.
@@ -89,6 +93,18 @@ public:
     const double range[2],
     std::vector<unsigned char>& buffer,
     const ProgressCallback& progress = ProgressCallback());
+
+  /// The same for the first `components` components (interleaved, tuple after tuple), each
+  /// normalized by its own finite range `ranges[c]` where the storage holds densities.
+  static void ConvertComponents(vtkDataArray* scalars,
+    int components,
+    const Storage& storage,
+    const double ranges[][2],
+    std::vector<unsigned char>& buffer,
+    const ProgressCallback& progress = ProgressCallback());
+
+  /// Most components a texel holds (RGBA); VTK 9.1 renders 1 to 4.
+  static constexpr int MaximumComponents = 4;
 
   vtkRayMarchVolumeTexture();
   ~vtkRayMarchVolumeTexture();
@@ -132,10 +148,21 @@ public:
   void SetVTKValueScale(bool on) { this->VTKValueScale = on; }
 
   /**
-   * The range the density is normalized by: the scalar range, divided by k when
+   * The range a component's density is normalized by: its finite range, divided by k when
    * VTKValueScale is on ((k v - min) / (max - min) = (v - min / k) / ((max - min) / k)).
    */
-  void GetNormalizationRange(double range[2]) const;
+  void GetNormalizationRange(double range[2], int component = 0) const;
+
+  /// A component's (offset, scale): density = (texel - offset) * scale.
+  void OffsetScale(int component, float offsetScale[2]) const;
+
+  /**
+   * Store 2 to 4 components of the types VTK 9.1 converts to float (every type but the 8- and
+   * 16-bit integers and float) as it does: the densities in 8 bits (it uploads them into an
+   * unsized GL_RG, GL_RGB or GL_RGBA texture); otherwise as 32-bit float densities. Off by
+   * default; a change uploads the texture again.
+   */
+  void SetVTKComponentStorage(bool on) { this->VTKComponentStorage = on; }
 
   /// Nearest or trilinear filtering (vtkVolumeProperty's interpolation type).
   void SetLinearInterpolation(bool linear);
@@ -150,14 +177,28 @@ public:
 
   /**
    * Activate the texture and set what the shader reads of it: in_volume and
-   * in_densityOffsetScale, density = (texel - offset) * scale. The subtraction of two nearby
-   * floats is exact (Sterbenz), so the density keeps float precision near 1 too, where
-   * texel * scale + bias would cancel (1e-6 off for 16-bit data).
+   * in_densityOffsetScale, density = (texel - offset) * scale; for 2 to 4 components also
+   * in_componentOffsets and in_componentScales, each component's density, or with
+   * `texelReading` each component as VTK 9.1 reads RGBA data (TexelReading). The subtraction of two
+   * nearby floats is exact (Sterbenz), so the density keeps float precision near 1 too, where texel
+   * * scale + bias would cancel (1e-6 off for 16-bit data).
    */
-  void Bind(vtkShaderProgram* program) const;
+  void Bind(vtkShaderProgram* program, bool texelReading = false) const;
+
+  /**
+   * A component's (offset, scale) such that (texel - offset) * scale is the value VTK 9.1
+   * colours RGBA data with (its four dependent components, which it reads without their
+   * ranges: in_volume_scale 1, bias 0): the value as GL normalizes the type (v / 255 for
+   * unsigned char, v / 127 signed char, v / 32767 short, v / 65535 unsigned short), float
+   * values as they are, and the range-normalized density for the types it converts.
+   */
+  void TexelReading(int component, float offsetScale[2]) const;
   void Unbind() const;
-  /// The finite scalar range the density is normalized by.
+  /// The finite scalar range the density is normalized by (component 0's).
   const double* GetScalarRange() const { return this->ScalarRange; }
+  /// The finite range of each component uploaded (c below GetUploadedComponents()).
+  const double* GetComponentRange(int c) const { return this->ComponentRanges[c]; }
+  int GetUploadedComponents() const { return this->UploadedComponents; }
   int GetUploadCount() const { return this->UploadCount; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
@@ -167,14 +208,18 @@ private:
   vtkTimeStamp UploadTime;
   vtkDataArray* UploadedArray = nullptr; // identity only, never dereferenced
   double ScalarRange[2] = { 0.0, 1.0 };
+  double ComponentRanges[MaximumComponents][2] = { { 0.0, 1.0 } };
+  int UploadedComponents = 1;
   Storage UploadedStorage = { 0, 0, 1.0, 0.0 };
   int UploadedType = 0; // the VTK type of the uploaded scalars
   bool VTKValueScale = false;
+  bool VTKComponentStorage = false;
+  bool UploadedVTKComponentStorage = false;
   int UploadCount = 0;
   long long MemoryLimit = 0;
 
   // Whether the context can hold a texture of `dims` in `storage` (a proxy texture).
-  static bool CanAllocate(const Storage& storage, const int dims[3]);
+  static bool CanAllocate(const Storage& storage, int components, const int dims[3]);
 };
 
 #endif

@@ -7,6 +7,7 @@ add_executable(raymarch-compare
   raymarch-compare.cxx
   CompareActors.cxx
   CompareCommon.h
+  CompareComponents.cxx
   CompareOptions.cxx
   CompareOutput.cxx
   CompareRun.cxx

@@ -84,6 +84,14 @@ struct Options
   std::string PhantomType = "short";
   double Spacing[3] = { 1, 1, 1 };
   bool SpacingGiven = false;
+  // The scalars as the mappers get them (CompareComponents.cxx): "cells" makes the volume's
+  // values the cell scalars of an image one point larger along each axis (cell centres on the
+  // volume's points); `Components` > 1 builds that many components from the volume (component
+  // 0 the volume itself), independent (each with its own functions and weight) or not.
+  std::string Scalars = "points";
+  int Components = 1;
+  bool IndependentComponents = true; // vtkVolumeProperty's default
+  double ComponentWeights[4] = { 1, 1, 1, 1 };
 
   // Classification and lighting.
   std::string TransferFunction = "phantom";
@@ -211,6 +219,14 @@ struct Scene
 /// The volume, the sample distance, the property and the planes; throws RuntimeError (or
 /// Skipped).
 Scene MakeScene(const Options& o);
+
+/// The volume's scalars made into what o.Scalars and o.Components ask for
+/// (CompareComponents.cxx); `range` is component 0's. Throws RuntimeError.
+void ShapeScalars(const Options& o, Scene& scene);
+
+/// Each component's colour and opacity functions and weight (independent components), or
+/// IndependentComponents off, on @p property whose component 0 the scene's preset set.
+void ApplyComponentFunctions(const Options& o, const Scene& scene, vtkVolumeProperty* property);
 
 /// A point given in fractions of @p bounds (@p relative), or as it is.
 void Place(const double in[3], bool relative, const double bounds[6], double out[3]);

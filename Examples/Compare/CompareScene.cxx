@@ -239,10 +239,12 @@ Scene MakeScene(const Options& o)
     throw RuntimeError("the volume has no point scalars");
   }
   scalars->GetFiniteRange(scene.Range, 0);
+  ShapeScalars(o, scene);
   double bounds[6];
   scene.Image->GetBounds(bounds);
   ChooseSampleDistance(o, scene, bounds);
   scene.Property = MakeProperty(o, scene.Range);
+  ApplyComponentFunctions(o, scene, scene.Property);
 
   // Clipping planes in world coordinates (the volume is not transformed).
   for (const Plane& p : o.Planes)

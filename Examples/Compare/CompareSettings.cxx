@@ -255,6 +255,24 @@ void AddVolumeKeys(KeyTable& t)
       }
       o.SpacingGiven = true;
     } };
+  t["scalars"] = { KeyKind::Value, [](Options& o, const std::string& k, const std::string& v) {
+                    o.Scalars = CheckChoice(k, v, { "points", "cells" });
+                  } };
+  t["components"] = { KeyKind::Value, [](Options& o, const std::string& k, const std::string& v) {
+                       o.Components = static_cast<int>(NumberIn(k, v, 1, 4));
+                     } };
+  t["independent-components"] = { KeyKind::Boolean,
+    [](Options& o, const std::string& k, const std::string& v)
+    { o.IndependentComponents = Boolean(k, v); } };
+  t["component-weights"] = { KeyKind::Value,
+    [](Options& o, const std::string& k, const std::string& v)
+    {
+      const auto w = Numbers(k, v, 4);
+      for (int i = 0; i < 4; ++i)
+      {
+        o.ComponentWeights[i] = w[i];
+      }
+    } };
 }
 
 void AddClassificationKeys(KeyTable& t)

@@ -11,7 +11,9 @@
 // declares above the hooks (uniforms, g_* ray state, sampleDensity, intersectSlabsAlong,
 // intersectSlabs, intersectBox) and what the hooks before it define; nothing else.
 //   Classify    vec4 classify(float density): colour and opacity of one step
-//               (classify_table, classify_grayscale; empty with pre-integration).
+//               (classify_table, classify_grayscale; empty with pre-integration); for 2 to
+//               4 components instead vec4 sampleComponents(vec3 posTC) and the premultiplied
+//               vec4 classifyComponents(vec4 densities) (classify_components).
 //   Composite   void composite(inout vec4 acc, vec4 src): front-to-back "over"
 //               (composite_corrected, composite_first_order; empty with pre-integration).
 //   Jitter      float rayStartOffset(): the first sample's offset in steps, in [0, 1].

@@ -15,10 +15,13 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 namespace
 {
 using Blend = vtkRayMarchFeatureSet::BlendKind;
 using Clip = vtkRayMarchFeatureSet::ClipKind;
+using Components = vtkRayMarchFeatureSet::ComponentKind;
 const double Range[2] = { 0.0, 100.0 };
 
 struct Scene
@@ -27,12 +30,20 @@ struct Scene
   vtkNew<vtkVolumeProperty> Property;
   bool OtherProps = false;
   int Planes = 0;
+  int Components = 1;
 
   vtkRayMarchFeatureSelection Select(bool expectOk = true)
   {
     vtkRayMarchFeatureSelection selection;
-    const bool ok = vtkRayMarchFeatureSelector::Select(
-      this->Mapper, this->Property, this->OtherProps, this->Planes, Range, selection);
+    const bool ok = vtkRayMarchFeatureSelector::Select(this->Mapper,
+      this->Property,
+      this->OtherProps,
+      this->Planes,
+      Range,
+      selection,
+      0,
+      1,
+      this->Components);
     EXPECT_EQ(ok, expectOk) << selection.Error;
     EXPECT_EQ(ok, selection.Error.empty());
     return selection;
@@ -54,6 +65,8 @@ TEST(FeatureSelector, DefaultsAreVTKsCompositeBlend)
   EXPECT_FALSE(f.Shading);
   EXPECT_FALSE(f.PreIntegrated);
   EXPECT_FALSE(f.EmptySpaceSkipping);
+  EXPECT_EQ(f.Components, Components::One);
+  EXPECT_EQ(f.ComponentCount, 1);
 }
 
 TEST(FeatureSelector, MapperSettingsTurnFeaturesOn)
@@ -287,4 +300,71 @@ TEST(FeatureSelector, LightComplexityAsVTKCountsIt)
   ren->AddLight(scene);
   EXPECT_EQ(vtkRayMarchLighting::Complexity(ren, count), 2);
   EXPECT_EQ(count, 2);
+}
+
+TEST(FeatureSelector, ComponentModesAsVTK)
+{
+  // VTK 9.1's modes: independent (its default) for 2 to 4, dependent 2 (colour, opacity)
+  // and 4 (RGBA); the feature set keys on the mode and the count.
+  Scene scene;
+  for (int n : { 2, 3, 4 })
+  {
+    scene.Components = n;
+    const vtkRayMarchFeatureSet f = scene.Select().Features;
+    EXPECT_EQ(f.Components, Components::Independent) << n;
+    EXPECT_EQ(f.ComponentCount, n);
+  }
+  scene.Property->IndependentComponentsOff();
+  scene.Components = 2;
+  EXPECT_EQ(scene.Select().Features.Components, Components::ColorOpacity);
+  scene.Components = 4;
+  const vtkRayMarchFeatureSet rgba = scene.Select().Features;
+  EXPECT_EQ(rgba.Components, Components::RGBA);
+  scene.Property->IndependentComponentsOn();
+  EXPECT_NE(scene.Select().Features, rgba);
+  // Skipping classifies one component: off for several (the same image, only slower).
+  scene.Mapper->EmptySpaceSkippingOn();
+  EXPECT_FALSE(scene.Select().Features.EmptySpaceSkipping);
+  scene.Components = 1;
+  EXPECT_TRUE(scene.Select().Features.EmptySpaceSkipping);
+}
+
+TEST(FeatureSelector, WhatComponentsCannotBeRenderedWithIsRefused)
+{
+  auto refusal = [](const std::function<void(Scene&)>& set, int components)
+  {
+    Scene scene;
+    scene.Components = components;
+    set(scene);
+    return scene.Select(false).Error;
+  };
+  const auto none = [](Scene&) {};
+  EXPECT_NE(refusal(none, 5).find("1 to 4 components"), std::string::npos);
+  EXPECT_NE(refusal([](Scene& s) { s.Property->IndependentComponentsOff(); }, 3)
+              .find("IndependentComponents off"),
+    std::string::npos);
+  EXPECT_NE(
+    refusal([](Scene& s) { s.Mapper->SetBlendModeToMaximumIntensity(); }, 2).find("blend mode"),
+    std::string::npos);
+  EXPECT_NE(refusal([](Scene& s) { s.Property->ShadeOn(); }, 2).find("shading"), std::string::npos);
+  EXPECT_NE(
+    refusal([](Scene& s) { s.Mapper->SetClassificationToGrayscale(); }, 4).find("GRAYSCALE"),
+    std::string::npos);
+  EXPECT_NE(refusal([](Scene& s) { s.Mapper->PreIntegrationOn(); }, 2).find("pre-integration"),
+    std::string::npos);
+  EXPECT_NE(
+    refusal([](Scene& s) { s.Mapper->SetCompositing(vtkRayMarchVolumeMapper::FIRST_ORDER); }, 2)
+      .find("first-order"),
+    std::string::npos);
+  EXPECT_NE(refusal(
+              [](Scene& s)
+              {
+                vtkNew<vtkPiecewiseFunction> gradient;
+                gradient->AddPoint(0.0, 0.0);
+                gradient->AddPoint(10.0, 1.0);
+                s.Property->SetGradientOpacity(gradient);
+              },
+              2)
+              .find("gradient opacity"),
+    std::string::npos);
 }

@@ -88,29 +88,37 @@ TEST(MapperBehaviour, ImageWithoutScalarsIsAnError)
   EXPECT_NE(messages.Errors.find("no scalars"), std::string::npos) << messages.Errors;
 }
 
-TEST(MapperBehaviour, ThreeComponentsAreRefused)
+TEST(MapperBehaviour, ThreeDependentComponentsAreRefused)
 {
+  // Three independent components render (TestVTKSettings, the parity matrix's
+  // phantom-components-* scenes); dependent ones VTK 9.1 takes as 2 (LA) or 4 (RGBA) only.
   vtkNew<vtkImageData> image;
   image->SetDimensions(4, 4, 4);
   image->AllocateScalars(VTK_FLOAT, 3);
+  image->GetPointData()->GetScalars()->Fill(1.0);
   Stage stage(image);
+  stage.Property->IndependentComponentsOff();
   Messages messages(stage.Mapper);
   raymarch_test::Capture(stage.Window);
-  EXPECT_NE(messages.Errors.find("3 components"), std::string::npos) << messages.Errors;
+  EXPECT_NE(messages.Errors.find("3 components with IndependentComponents off"), std::string::npos)
+    << messages.Errors;
 }
 
-TEST(MapperBehaviour, CellScalarsAreRefused)
+TEST(MapperBehaviour, CellScalarsOfASingleSliceAreRefused)
 {
+  // Cell scalars render as VTK renders them (TestVTKSettings' CellScalars, the parity
+  // matrix's *-cell-* scenes); an axis of one point has no cell along it.
   vtkNew<vtkImageData> image;
-  image->SetDimensions(4, 4, 4);
+  image->SetDimensions(4, 4, 1);
   vtkNew<vtkFloatArray> cells;
-  cells->SetNumberOfTuples(27);
+  cells->SetNumberOfTuples(9);
   cells->Fill(1.0f);
   image->GetCellData()->SetScalars(cells);
   Stage stage(image);
   Messages messages(stage.Mapper);
   raymarch_test::Capture(stage.Window);
-  EXPECT_NE(messages.Errors.find("cell scalars"), std::string::npos) << messages.Errors;
+  EXPECT_NE(messages.Errors.find("cell scalars need at least two points"), std::string::npos)
+    << messages.Errors;
 }
 
 TEST(MapperBehaviour, UnsupportedBlendModeIsAnError)

@@ -255,6 +255,8 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.FirstSampleAlways = !f.FirstSampleAlways; },
     [](vtkRayMarchFeatureSet& f) { f.ClippedVoxelIntensity = !f.ClippedVoxelIntensity; },
     [](vtkRayMarchFeatureSet& f) { f.CoverageSamples = 8; },
+    [](vtkRayMarchFeatureSet& f) { f.Components = vtkRayMarchFeatureSet::ComponentKind::RGBA; },
+    [](vtkRayMarchFeatureSet& f) { f.ComponentCount = 4; },
   };
   for (size_t i = 0; i < changes.size(); ++i)
   {
@@ -280,4 +282,38 @@ TEST(ShaderComposer, SkippingAndPreIntegrationOnlyWhenAsked)
   const std::string pre = vtkRayMarchShaderComposer::FragmentShader(features);
   EXPECT_TRUE(Has(pre, "uniform sampler2D in_preIntegrated;"));
   EXPECT_FALSE(Has(pre, "in_transferFunction"));
+}
+
+TEST(ShaderComposer, ComponentsOnlyWhenAsked)
+{
+  // One component: no component code at all (the bare source as before). 2 to 4: their
+  // classification and blend, each mode declaring only the tables it reads, none unused.
+  using Kind = vtkRayMarchFeatureSet::ComponentKind;
+  vtkRayMarchFeatureSet features;
+  const std::string plain = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_FALSE(Has(plain, "in_component"));
+  EXPECT_FALSE(Has(plain, "RAYMARCH_COMPONENTS"));
+  struct Mode
+  {
+    Kind Mode;
+    int Count;
+    const char* Define;
+  };
+  for (const Mode& mode : { Mode{ Kind::Independent, 2, "RAYMARCH_COMPONENTS_INDEPENDENT" },
+         Mode{ Kind::Independent, 3, "RAYMARCH_COMPONENTS_INDEPENDENT" },
+         Mode{ Kind::Independent, 4, "RAYMARCH_COMPONENTS_INDEPENDENT" },
+         Mode{ Kind::ColorOpacity, 2, "RAYMARCH_COMPONENTS_COLOR_OPACITY" },
+         Mode{ Kind::RGBA, 4, "RAYMARCH_COMPONENTS_RGBA" } })
+  {
+    features.Components = mode.Mode;
+    features.ComponentCount = mode.Count;
+    const std::string fs = vtkRayMarchShaderComposer::FragmentShader(features);
+    EXPECT_TRUE(Has(fs, "#define RAYMARCH_COMPONENTS " + std::to_string(mode.Count) + "\n"));
+    EXPECT_TRUE(Has(fs, std::string("#define ") + mode.Define + "\n"));
+    EXPECT_TRUE(Has(fs, "classifyComponents(sampleComponents(posTC))"));
+    EXPECT_FALSE(Has(fs, "in_transferFunction")) << "the one-component table";
+    EXPECT_FALSE(Has(fs, "void composite(inout vec4 acc, vec4 src)\n"))
+      << "the blend composites premultiplied colour itself";
+    EXPECT_TRUE(Has(fs, "uniform sampler1D in_componentTable0;"));
+  }
 }

@@ -241,20 +241,53 @@ TEST(Data, NarrowRangeFarFromZero)
   Report("a range of 4095 far from zero, max difference to offset 0:" + figures);
 }
 
-TEST(Data, TwoAndFourComponentsAreRefused)
+TEST(Data, TwoAndFourComponentsRenderAsVTK)
 {
+  // Refused before issue #17; VTK 9.1 renders them. Independent components (VTK's default):
+  // the phantom in every component, 1000 d, the scene's ramp on component 0 and VTK's default
+  // functions on the others; ours must match vtkGPUVolumeRayCastMapper's frame to 2/255.
+  std::string figures;
   for (int components : { 2, 4 })
   {
-    vtkNew<vtkImageData> image;
-    image->SetDimensions(8, 8, 8);
+    auto one = Scaled(VTK_FLOAT, 1000.0, 0.0);
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->SetDimensions(one->GetDimensions());
     image->AllocateScalars(VTK_FLOAT, components);
-    image->GetPointData()->GetScalars()->Fill(1.0);
-    Scene scene(image, 16);
-    Frame frame = Checked(scene, std::to_string(components) + " components");
-    EXPECT_NE(scene.Log->Errors.find(std::to_string(components) + " components"), std::string::npos)
-      << scene.Log->Errors;
-    EXPECT_EQ(Coverage(frame), 0.0);
+    vtkDataArray* from = one->GetPointData()->GetScalars();
+    vtkDataArray* to = image->GetPointData()->GetScalars();
+    for (vtkIdType i = 0; i < from->GetNumberOfTuples(); ++i)
+    {
+      for (int c = 0; c < components; ++c)
+      {
+        to->SetComponent(i, c, from->GetComponent(i, 0));
+      }
+    }
+    Scene scene(image, 48);
+    const double range[2] = { 0.0, 1000.0 };
+    scene.Ramp(range, 0.2);
+    scene.Mapper->SetSampleDistance(0.5);
+    const std::string label = std::to_string(components) + " components";
+    Frame ours = Checked(scene, label);
+    EXPECT_EQ(scene.Log->Errors, "") << label;
+    EXPECT_GT(Coverage(ours), 0.05) << label;
+    Frame theirs = scene.FloatWith(VTKMapper(image, 0.5));
+    EXPECT_LE(MaxDifference(ours, theirs), 2.0 / 255) << label;
+    figures += "\n  " + label + ": max difference to vtkGPUVolumeRayCastMapper " +
+      Fmt(MaxDifference(ours, theirs) * 255, 3) + "/255";
   }
+  Report("2 and 4 independent components:" + figures);
+}
+
+TEST(Data, FiveComponentsAreRefused)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(8, 8, 8);
+  image->AllocateScalars(VTK_FLOAT, 5);
+  image->GetPointData()->GetScalars()->Fill(1.0);
+  Scene scene(image, 16);
+  Frame frame = Checked(scene, "5 components");
+  EXPECT_NE(scene.Log->Errors.find("5 components"), std::string::npos) << scene.Log->Errors;
+  EXPECT_EQ(Coverage(frame), 0.0);
 }
 
 TEST(Data, NoInputAndEmptyImage)
