@@ -2,15 +2,16 @@
  * @class   vtkRayMarchVolumeMapper
  * @brief   A GPU volume mapper with its own GLSL ray marcher.
  *
- * vtkRayMarchVolumeMapper renders a 1-component vtkImageData (point scalars) by marching one
- * ray per pixel through the volume's box, in the volume's texture coordinates. It reads the
- * settings VTK already expresses, with VTK's meaning, so that swapping
+ * vtkRayMarchVolumeMapper renders a vtkImageData (1 to 4 components of point or cell scalars)
+ * by marching one ray per pixel through the volume's box, in the volume's texture coordinates. It
+ * reads the settings VTK already expresses, with VTK's meaning, so that swapping
  * vtkGPUVolumeRayCastMapper for this class is all a VTK user has to do:
  *
  * - the vtkVolumeProperty's colour and scalar-opacity functions, gradient opacity, its
  *   interpolation type, ScalarOpacityUnitDistance (opacity correction as VTK does it),
  *   shading with the renderer's lights (VTK's headlight, scene, camera and positional
- *   lights), UseClippedVoxelIntensity;
+ *   lights), UseClippedVoxelIntensity; IndependentComponents and ComponentWeight (2 to 4
+ *   components, composite blend, unshaded);
  * - SampleDistance, in the input's physical (model) units, AutoAdjustSampleDistances (on by
  *   default: the step follows the spacing and, under an interactor's frame rate, VTK's
  *   reduction factor), ImageSampleDistance, LockSampleDistanceToInputSpacing;
@@ -18,8 +19,9 @@
  *   isosurface), cropping, the clipping planes of vtkAbstractMapper, UseJittering (with VTK's
  *   noise by default);
  * - opaque geometry already drawn in the frame stops the rays, in multisampled windows too.
- * What it cannot render as VTK does (several components, cell scalars, 2D transfer functions,
- * the slice blend, dual depth peeling of volumes, ...) is refused with an error naming it.
+ * What it cannot render as VTK does (2D transfer functions, masks, the slice blend, several
+ * components shaded or with another blend, dual depth peeling of volumes, ...) is refused
+ * with an error naming it.
  *
  * Beyond VTK it offers what the lab's renderer has: grayscale classification (colour =
  * opacity = density, the density being the scalar normalized to [0, 1] by the scalar range)
