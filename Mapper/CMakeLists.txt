@@ -27,6 +27,7 @@ set(private_classes
   vtkRayMarchRaySetup
   vtkRayMarchReducedImage
   vtkRayMarchShaderComposer
+  vtkRayMarchTransferFunction2DTable
   vtkRayMarchTransferFunctionTable
   vtkRayMarchVolumeTexture)
 

@@ -13,6 +13,10 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   {
     this->ComponentTables.Bind(program);
   }
+  else if (features.TransferFunction2D)
+  {
+    this->Table2D.Bind(program);
+  }
   else if (features.TransferFunction && !features.PreIntegrated)
   {
     this->Table.Bind(program);
@@ -47,6 +51,10 @@ void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) 
   {
     this->ComponentTables.Unbind();
   }
+  else if (features.TransferFunction2D)
+  {
+    this->Table2D.Unbind();
+  }
   else if (features.TransferFunction && !features.PreIntegrated)
   {
     this->Table.Unbind();
@@ -79,6 +87,7 @@ void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
   this->Volume.ReleaseGraphicsResources(window);
   this->Table.ReleaseGraphicsResources(window);
   this->ComponentTables.ReleaseGraphicsResources(window);
+  this->Table2D.ReleaseGraphicsResources(window);
   this->GradientOpacity.ReleaseGraphicsResources(window);
   this->Noise.ReleaseGraphicsResources(window);
   this->Occupancy.ReleaseGraphicsResources(window);

@@ -23,6 +23,7 @@
 #include "vtkRayMarchProgressiveRefinement.h"
 #include "vtkRayMarchProxyQuad.h"
 #include "vtkRayMarchReducedImage.h"
+#include "vtkRayMarchTransferFunction2DTable.h"
 #include "vtkRayMarchTransferFunctionTable.h"
 #include "vtkRayMarchVolumeTexture.h"
 
@@ -35,6 +36,7 @@ public:
   vtkRayMarchVolumeTexture Volume;
   vtkRayMarchTransferFunctionTable Table;
   vtkRayMarchComponentTables ComponentTables; // 2 to 4 components
+  vtkRayMarchTransferFunction2DTable Table2D; // TF_2D
   vtkRayMarchGradientOpacityTable GradientOpacity;
   vtkRayMarchNoiseTexture Noise;
   vtkRayMarchOccupancyGrid Occupancy;

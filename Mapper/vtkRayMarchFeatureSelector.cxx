@@ -1,6 +1,7 @@
 #include "vtkRayMarchFeatureSelector.h"
 
 #include "vtkRayMarchGradientOpacityTable.h"
+#include "vtkRayMarchTransferFunction2DTable.h"
 #include "vtkRayMarchVolumeMapper.h"
 
 #include "vtkContourValues.h"
@@ -24,10 +25,8 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   int components)
 {
   selection = vtkRayMarchFeatureSelection();
-  if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+  if (!SelectTransferFunction2D(mapper, property, components, selection))
   {
-    selection.Error = "2D transfer functions (vtkVolumeProperty::SetTransferFunctionMode TF_2D) "
-                      "are not supported; use TF_1D (the default)";
     return false;
   }
   selection.Features.CoverageSamples = frameSamples > 1 ? std::min(frameSamples, 32) : 0;
@@ -86,7 +85,8 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   }
   // VTK 9.1 multiplies every sample's opacity by the gradient-opacity function; a function
   // that is 1 everywhere (DisableGradientOpacity's) changes nothing and costs nothing here.
-  const bool gradientOpacity = property->HasGradientOpacity(0) &&
+  // (Under TF_2D VTK reads no gradient-opacity function: its 2D table holds that opacity.)
+  const bool gradientOpacity = !features.TransferFunction2D && property->HasGradientOpacity(0) &&
     vtkRayMarchGradientOpacityTable::Matters(property->GetGradientOpacity(0));
   if (gradientOpacity && blendMode != vtkVolumeMapper::COMPOSITE_BLEND)
   {
@@ -116,12 +116,72 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   features.GradientOpacity = gradientOpacity;
   features.PreIntegrated = mapper->GetPreIntegration() && !features.Shading &&
     !features.GradientOpacity && features.OpacityCorrected;
-  // The occupancy grid classifies one component.
-  features.EmptySpaceSkipping =
-    mapper->GetEmptySpaceSkipping() && !features.PreIntegrated && features.ComponentCount == 1;
+  // The occupancy grid classifies one component with the 1D table.
+  features.EmptySpaceSkipping = mapper->GetEmptySpaceSkipping() && !features.PreIntegrated &&
+    features.ComponentCount == 1 && !features.TransferFunction2D;
   features.ClippedVoxelIntensity = ClippedVoxelIntensity(property, features);
   // Pre-integration, which VTK lacks, integrates the ray's ends instead.
   features.FirstSampleAlways = features.FirstSampleAlways && !features.PreIntegrated;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchFeatureSelector::SelectTransferFunction2D(vtkRayMarchVolumeMapper* mapper,
+  vtkVolumeProperty* property,
+  int components,
+  vtkRayMarchFeatureSelection& selection)
+{
+  const int mode = property->GetTransferFunctionMode();
+  if (mode == vtkVolumeProperty::TF_1D)
+  {
+    return true;
+  }
+  if (mode != vtkVolumeProperty::TF_2D)
+  {
+    selection.Error = "vtkVolumeProperty's TransferFunctionMode " + std::to_string(mode) +
+      " is not supported (TF_1D and TF_2D are)";
+    return false;
+  }
+  std::string why;
+  if (!vtkRayMarchTransferFunction2DTable::IsUsable(property->GetTransferFunction2D(), why))
+  {
+    selection.Error = why;
+    return false;
+  }
+  // What is rendered with it: one component, the composite blend, unshaded.
+  const char* unsupported = nullptr;
+  if (components != 1)
+  {
+    unsupported = "several components";
+  }
+  else if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    unsupported = "a blend mode other than composite (SetBlendMode)";
+  }
+  else if (mapper->GetClassification() != vtkRayMarchVolumeMapper::TRANSFER_FUNCTION)
+  {
+    unsupported = "GRAYSCALE or LOOKUP_TABLE classification";
+  }
+  else if (property->GetShade(0) != 0)
+  {
+    unsupported = "shading (vtkVolumeProperty::ShadeOn)";
+  }
+  else if (mapper->GetPreIntegration())
+  {
+    unsupported = "pre-integration (PreIntegration)";
+  }
+  else if (mapper->GetCompositing() != vtkRayMarchVolumeMapper::OPACITY_CORRECTED)
+  {
+    unsupported = "first-order compositing (Compositing FIRST_ORDER)";
+  }
+  if (unsupported)
+  {
+    selection.Error = std::string("2D transfer functions (vtkVolumeProperty TF_2D) are rendered "
+                                  "with one component and the composite blend, unshaded: ") +
+      unsupported + " is not supported with them";
+    return false;
+  }
+  selection.Features.TransferFunction2D = true;
   return true;
 }
 

@@ -62,6 +62,10 @@ public:
   static bool SceneHasOtherProps(vtkRenderer* ren, vtkVolume* vol);
 
 private:
+  static bool SelectTransferFunction2D(vtkRayMarchVolumeMapper* mapper,
+    vtkVolumeProperty* property,
+    int components,
+    vtkRayMarchFeatureSelection& selection);
   static bool SelectComponents(vtkRayMarchVolumeMapper* mapper,
     vtkVolumeProperty* property,
     int components,

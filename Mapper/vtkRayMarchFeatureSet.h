@@ -65,6 +65,9 @@ struct vtkRayMarchFeatureSet
   ComponentKind Components = ComponentKind::One;
   /// Number of components (1 to 4).
   int ComponentCount = 1;
+  /// Colour and opacity from the property's 2D transfer function at (density, gradient
+  /// magnitude): VTK 9.1's TF_2D (composite blend, unshaded, one component).
+  bool TransferFunction2D = false;
   /// Opacity correction exp(-tau ds) as VTK (false: the lab's first-order ds * alpha).
   bool OpacityCorrected = true;
   /// First sample offset by a noise texture instead of one whole step.
@@ -111,6 +114,7 @@ struct vtkRayMarchFeatureSet
     return std::tie(this->TransferFunction,
       this->Components,
       this->ComponentCount,
+      this->TransferFunction2D,
       this->OpacityCorrected,
       this->Jitter,
       this->Clip,

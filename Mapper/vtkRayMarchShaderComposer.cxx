@@ -3,6 +3,7 @@
 #include "raymarch_glsl_blend_additive.h"
 #include "raymarch_glsl_blend_average_intensity.h"
 #include "raymarch_glsl_blend_composite.h"
+#include "raymarch_glsl_blend_composite_2d.h"
 #include "raymarch_glsl_blend_composite_components.h"
 #include "raymarch_glsl_blend_composite_gradient_opacity.h"
 #include "raymarch_glsl_blend_composite_preintegrated.h"
@@ -14,6 +15,7 @@
 #include "raymarch_glsl_classify_components.h"
 #include "raymarch_glsl_classify_grayscale.h"
 #include "raymarch_glsl_classify_table.h"
+#include "raymarch_glsl_classify_table_2d.h"
 #include "raymarch_glsl_clip_cropping.h"
 #include "raymarch_glsl_clip_none.h"
 #include "raymarch_glsl_clip_planes.h"
@@ -150,7 +152,7 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
     }
     shading += raymarch_glsl_shading_sample;
   }
-  else if (features.GradientOpacity)
+  else if (features.GradientOpacity || features.TransferFunction2D)
   {
     shading = std::string(raymarch_glsl_gradient) + raymarch_glsl_shading_off;
   }
@@ -170,6 +172,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   if (components)
   {
     blend = raymarch_glsl_blend_composite_components; // composite only (the selector's rule)
+  }
+  if (features.TransferFunction2D)
+  {
+    blend = raymarch_glsl_blend_composite_2d; // composite only (the selector's rule)
   }
   if (features.Blend == Blend::IsoSurfaceVTK)
   {
@@ -218,9 +224,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
                                                     : raymarch_glsl_composite_first_order;
   ok &= ReplaceHook(fs,
     "Classify",
-    features.PreIntegrated ? ""
-      : components         ? raymarch_glsl_classify_components
-                           : classify);
+    features.PreIntegrated          ? ""
+      : components                  ? raymarch_glsl_classify_components
+      : features.TransferFunction2D ? raymarch_glsl_classify_table_2d
+                                    : classify);
   // The projections composite nothing; components composite premultiplied colour themselves.
   ok &= ReplaceHook(
     fs, "Composite", features.PreIntegrated || projection || components ? "" : composite);

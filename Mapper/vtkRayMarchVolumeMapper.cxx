@@ -662,10 +662,16 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   {
     vtkRayMarchLighting::SetSceneLightUniforms(program, ren, image, rays, features.LightComplexity);
   }
-  if (features.Shading || features.GradientOpacity)
+  if (features.Shading || features.GradientOpacity || features.TransferFunction2D)
   {
     vtkRayMarchLighting::SetGradientUniforms(
-      program, image, this->GradientStep, features.GradientOpacity);
+      program, image, this->GradientStep, features.GradientOpacity || features.TransferFunction2D);
+  }
+  if (features.TransferFunction2D && property->GetDisableGradientOpacity())
+  {
+    // VTK 9.1 computes no gradient magnitude then: its 2D table is read at m = 0.
+    const float none[3] = { 0.0f, 0.0f, 0.0f };
+    program->SetUniform3f("in_gradientMagnitudeScale", none);
   }
   int dims[3];
   image->GetDimensions(dims);
@@ -885,6 +891,12 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
       vtkErrorMacro(<< error);
       return false;
     }
+  }
+  else if (features.TransferFunction2D)
+  {
+    const int before = gpu.Table2D.GetBuildCount();
+    gpu.Table2D.Update(window, property);
+    in.TableBuilds += gpu.Table2D.GetBuildCount() - before;
   }
   else if (this->Classification == LOOKUP_TABLE)
   {

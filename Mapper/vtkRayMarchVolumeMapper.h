@@ -11,7 +11,7 @@
  *   interpolation type, ScalarOpacityUnitDistance (opacity correction as VTK does it),
  *   shading with the renderer's lights (VTK's headlight, scene, camera and positional
  *   lights), UseClippedVoxelIntensity; IndependentComponents and ComponentWeight (2 to 4
- *   components, composite blend, unshaded);
+ *   components, composite blend, unshaded); TF_2D (one component, composite, unshaded);
  * - SampleDistance, in the input's physical (model) units, AutoAdjustSampleDistances (on by
  *   default: the step follows the spacing and, under an interactor's frame rate, VTK's
  *   reduction factor), ImageSampleDistance, LockSampleDistanceToInputSpacing;
@@ -19,9 +19,9 @@
  *   isosurface), cropping, the clipping planes of vtkAbstractMapper, UseJittering (with VTK's
  *   noise by default);
  * - opaque geometry already drawn in the frame stops the rays, in multisampled windows too.
- * What it cannot render as VTK does (2D transfer functions, masks, the slice blend, several
- * components shaded or with another blend, dual depth peeling of volumes, ...) is refused
- * with an error naming it.
+ * What it cannot render as VTK does (masks, the slice blend, several components or a 2D
+ * transfer function shaded or with another blend, dual depth peeling of volumes, ...) is
+ * refused with an error naming it.
  *
  * Beyond VTK it offers what the lab's renderer has: grayscale classification (colour =
  * opacity = density, the density being the scalar normalized to [0, 1] by the scalar range)

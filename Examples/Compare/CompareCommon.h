@@ -109,6 +109,10 @@ struct Options
   // vtkVolumeProperty::SetGradientOpacity: (G, A) pairs, G in VTK's gradient-magnitude units
   // (scalar units per mean spacing, |grad s| s_mean; VTK's table covers 0..(max - min) / 4).
   std::vector<double> GradientOpacity;
+  // vtkVolumeProperty TF_2D: "ramp" sets a 128 x 64 RGBA float function of the normalized
+  // density d (x) and the gradient magnitude fraction g (y): colour (d, (d + g) / 2, 1 - d),
+  // opacity 0 below d = 0.15, 0.05 d (0.2 + 0.8 g) above; "none" (default): TF_1D.
+  std::string TransferFunction2D = "none";
 
   // Cropping (vtkVolumeMapper): planes in fractions of the volume's bounds, x0 x1 y0 y1 z0 z1.
   bool Cropping = false;

@@ -45,6 +45,8 @@ void PrintUsage(std::ostream& os)
         "  --phantom-type TYPE            uchar|short|ushort|int|float|double (default "
         "short)\n"
         "  --spacing SX,SY,SZ             phantom spacing, > 0 (default 1,1,1)\n"
+        "  --transfer-function-2d none|ramp  TF_2D with a 2D function of the density and the\n"
+        "                                 gradient magnitude (default none: TF_1D)\n"
         "  --scalars points|cells         cells: the values as cell scalars of an image one\n"
         "                                 point larger per axis (default points)\n"
         "  --components N                 1..4 components built from the volume: the volume,\n"

@@ -328,6 +328,10 @@ void AddClassificationKeys(KeyTable& t)
       std::copy(r.begin(), r.end(), o.AverageRange);
       o.AverageRangeGiven = true;
     } };
+  t["transfer-function-2d"] = { KeyKind::Value,
+    [](Options& o, const std::string& k, const std::string& v) {
+      o.TransferFunction2D = CheckChoice(k, v, { "none", "ramp" });
+    } };
   t["gradient-opacity"] = { KeyKind::Value,
     [](Options& o, const std::string& k, const std::string& v)
     { o.GradientOpacity = GradientOpacityPairs(k, v); } };

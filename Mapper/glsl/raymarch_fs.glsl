@@ -13,7 +13,8 @@
 //   Classify    vec4 classify(float density): colour and opacity of one step
 //               (classify_table, classify_grayscale; empty with pre-integration); for 2 to
 //               4 components instead vec4 sampleComponents(vec3 posTC) and the premultiplied
-//               vec4 classifyComponents(vec4 densities) (classify_components).
+//               vec4 classifyComponents(vec4 densities) (classify_components); for TF_2D
+//               vec4 classify2D(float density, vec3 gradient) (classify_table_2d).
 //   Composite   void composite(inout vec4 acc, vec4 src): front-to-back "over"
 //               (composite_corrected, composite_first_order; empty with pre-integration).
 //   Jitter      float rayStartOffset(): the first sample's offset in steps, in [0, 1].

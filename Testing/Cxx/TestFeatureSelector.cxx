@@ -6,6 +6,7 @@
 
 #include "vtkActor.h"
 #include "vtkContourValues.h"
+#include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -263,11 +264,36 @@ TEST(FeatureSelector, CroppingOnlyWhereItRemovesARegion)
   EXPECT_NE(scene.Select(false).Error.find("cropping"), std::string::npos);
 }
 
-TEST(FeatureSelector, TwoDimensionalTransferFunctionsAreRefused)
+TEST(FeatureSelector, TwoDimensionalTransferFunctions)
 {
+  // TF_2D (rendered as VTK since issue #17): its own feature, composite and unshaded, no
+  // 1D gradient opacity, no skipping; refused without a usable 2D function or with what it
+  // is not rendered with.
   Scene scene;
   scene.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
-  EXPECT_NE(scene.Select(false).Error.find("TF_2D"), std::string::npos);
+  EXPECT_NE(scene.Select(false).Error.find("SetTransferFunction2D"), std::string::npos)
+    << "no 2D function set";
+  // (vtkVolumeProperty itself takes only 2D images of 4 float components.)
+  vtkNew<vtkImageData> function;
+  function->SetDimensions(8, 4, 1);
+  function->AllocateScalars(VTK_FLOAT, 4);
+  scene.Property->SetTransferFunction2D(function);
+  scene.Mapper->EmptySpaceSkippingOn();
+  const vtkRayMarchFeatureSet f = scene.Select().Features;
+  EXPECT_TRUE(f.TransferFunction2D);
+  EXPECT_FALSE(f.GradientOpacity);
+  EXPECT_FALSE(f.EmptySpaceSkipping);
+  scene.Property->ShadeOn();
+  EXPECT_NE(scene.Select(false).Error.find("shading"), std::string::npos);
+  scene.Property->ShadeOff();
+  scene.Mapper->SetBlendModeToMaximumIntensity();
+  EXPECT_NE(scene.Select(false).Error.find("blend mode"), std::string::npos);
+  scene.Mapper->SetBlendModeToComposite();
+  scene.Components = 2;
+  EXPECT_NE(scene.Select(false).Error.find("several components"), std::string::npos);
+  scene.Components = 1;
+  scene.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+  EXPECT_FALSE(scene.Select().Features.TransferFunction2D);
 }
 
 TEST(FeatureSelector, LightComplexityAsVTKCountsIt)

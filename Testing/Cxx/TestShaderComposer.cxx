@@ -257,6 +257,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.CoverageSamples = 8; },
     [](vtkRayMarchFeatureSet& f) { f.Components = vtkRayMarchFeatureSet::ComponentKind::RGBA; },
     [](vtkRayMarchFeatureSet& f) { f.ComponentCount = 4; },
+    [](vtkRayMarchFeatureSet& f) { f.TransferFunction2D = !f.TransferFunction2D; },
   };
   for (size_t i = 0; i < changes.size(); ++i)
   {
@@ -315,5 +316,25 @@ TEST(ShaderComposer, ComponentsOnlyWhenAsked)
     EXPECT_FALSE(Has(fs, "void composite(inout vec4 acc, vec4 src)\n"))
       << "the blend composites premultiplied colour itself";
     EXPECT_TRUE(Has(fs, "uniform sampler1D in_componentTable0;"));
+  }
+}
+
+TEST(ShaderComposer, TransferFunction2DOnlyWhenAsked)
+{
+  // TF_2D: the 2D table, the gradient's magnitude and its blend; without it none of them.
+  vtkRayMarchFeatureSet features;
+  const std::string plain = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_FALSE(Has(plain, "in_transferFunction2D"));
+  EXPECT_FALSE(Has(plain, "classify2D"));
+  features.TransferFunction2D = true;
+  const std::string fs = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_TRUE(Has(fs, "uniform sampler2D in_transferFunction2D;"));
+  EXPECT_TRUE(Has(fs, "uniform vec3 in_gradientMagnitudeScale;"));
+  EXPECT_TRUE(Has(fs, "classify2D(density, computeGradientTextureAxes(posTC))"));
+  EXPECT_FALSE(Has(fs, "uniform sampler1D in_transferFunction;")) << "the 1D table";
+  EXPECT_FALSE(Has(fs, "in_gradientOpacity")) << "VTK reads no 1D gradient opacity under TF_2D";
+  for (const std::string& name : UniformNames(fs))
+  {
+    EXPECT_GE(Count(fs, name), 2u) << name << " is declared but never used";
   }
 }

@@ -294,8 +294,9 @@ enum class Second
   HalfBody  // the phantom where x < the centre, the minimum (air) elsewhere
 };
 
-// The phantom as the first component and `second` as the second, of `components` (2; or 4:
-// RGBA in unsigned char, r = d, g = 1 - d, b = d / 2, a = d of the density d).
+// The phantom as the first component and `second` as the second (and third), of
+// `components` (2 or 3; or 4: RGBA in unsigned char, r = d, g = 1 - d, b = d / 2, a = d of
+// the density d).
 vtkSmartPointer<vtkImageData> MultiComponent(vtkImageData* phantom,
   int components,
   Second second = Second::Mirrored)
@@ -306,7 +307,7 @@ vtkSmartPointer<vtkImageData> MultiComponent(vtkImageData* phantom,
   const double* range = scalars->GetRange();
   const vtkIdType n = scalars->GetNumberOfTuples();
   vtkSmartPointer<vtkDataArray> out;
-  if (components == 2)
+  if (components < 4)
   {
     out = vtkSmartPointer<vtkShortArray>::New();
   }
@@ -319,12 +320,15 @@ vtkSmartPointer<vtkImageData> MultiComponent(vtkImageData* phantom,
   for (vtkIdType i = 0; i < n; ++i)
   {
     const double v = scalars->GetTuple1(i);
-    if (components == 2)
+    if (components < 4)
     {
       out->SetComponent(i, 0, v);
       const bool half = i % PhantomSize < PhantomSize / 2;
-      out->SetComponent(
-        i, 1, second == Second::Mirrored ? range[0] + range[1] - v : (half ? v : range[0]));
+      for (int c = 1; c < components; ++c)
+      {
+        out->SetComponent(
+          i, c, second == Second::Mirrored ? range[0] + range[1] - v : (half ? v : range[0]));
+      }
     }
     else
     {
@@ -522,6 +526,37 @@ std::vector<SettingCase> Cases()
     {
       s.Property->SetTransferFunction2D(TransferFunction2D());
       s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+    });
+  add(
+    "TransferFunction2DDisableGradientOpacity",
+    "DisableGradientOpacity on with TF_2D (VTK reads the 2D function at gradient magnitude 0)",
+    "2D",
+    [](Scene& s)
+    {
+      s.Property->SetTransferFunction2D(TransferFunction2D());
+      s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+    },
+    [](Scene& s) { s.Property->DisableGradientOpacityOn(); });
+  add("IndependentComponents3",
+    "IndependentComponents on, 3 components (own functions)",
+    "component",
+    Nothing,
+    [](Scene& s)
+    {
+      // Components 1 and 2 are the mirrored phantom, with their own colours and opacities.
+      const double low = s.Range()[0], middle = s.Scalar(0.6), high = s.Range()[1];
+      s.Image = MultiComponent(s.Image, 3);
+      for (int c = 1; c < 3; ++c)
+      {
+        vtkNew<vtkColorTransferFunction> color;
+        color->AddRGBPoint(low, 0, 0, 0);
+        color->AddRGBPoint(high, c == 1 ? 0.2 : 0.9, 0.9, c == 1 ? 0.3 : 0.1);
+        vtkNew<vtkPiecewiseFunction> opacity;
+        opacity->AddPoint(middle, 0.0);
+        opacity->AddPoint(high, c == 1 ? 0.05 : 0.02);
+        s.Property->SetColor(c, color);
+        s.Property->SetScalarOpacity(c, opacity);
+      }
     });
   add("IndependentComponents2",
     "IndependentComponents on, 2 components (own functions)",
