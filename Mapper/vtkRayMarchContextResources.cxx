@@ -29,6 +29,10 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   {
     this->Noise.Bind(program, jitterRotation);
   }
+  if (features.BinaryMask)
+  {
+    this->Mask.BindAsMask(program);
+  }
   if (features.PreIntegrated)
   {
     this->PreIntegration.Bind(program);
@@ -67,6 +71,10 @@ void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) 
   {
     this->Noise.Unbind();
   }
+  if (features.BinaryMask)
+  {
+    this->Mask.Unbind();
+  }
   if (features.EmptySpaceSkipping)
   {
     this->Occupancy.Unbind();
@@ -88,6 +96,7 @@ void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
   this->Table.ReleaseGraphicsResources(window);
   this->ComponentTables.ReleaseGraphicsResources(window);
   this->Table2D.ReleaseGraphicsResources(window);
+  this->Mask.ReleaseGraphicsResources(window);
   this->GradientOpacity.ReleaseGraphicsResources(window);
   this->Noise.ReleaseGraphicsResources(window);
   this->Occupancy.ReleaseGraphicsResources(window);

@@ -37,6 +37,7 @@ public:
   vtkRayMarchTransferFunctionTable Table;
   vtkRayMarchComponentTables ComponentTables; // 2 to 4 components
   vtkRayMarchTransferFunction2DTable Table2D; // TF_2D
+  vtkRayMarchVolumeTexture Mask;              // SetMaskInput's binary mask
   vtkRayMarchGradientOpacityTable GradientOpacity;
   vtkRayMarchNoiseTexture Noise;
   vtkRayMarchOccupancyGrid Occupancy;

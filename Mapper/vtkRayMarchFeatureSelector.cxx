@@ -78,6 +78,18 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   // Cropping that keeps every one of the 27 regions removes nothing.
   features.Cropping =
     mapper->GetCropping() && (mapper->GetCroppingRegionFlags() & 0x7ffffff) != 0x7ffffff;
+  if (mapper->GetMaskInput())
+  {
+    if (mapper->GetMaskType() != vtkRayMarchVolumeMapper::BinaryMaskType)
+    {
+      selection.Error = "label-map masks (MaskType LabelMapMaskType, VTK's default, with "
+                        "MaskBlendFactor and the property's label functions) are not "
+                        "supported; SetMaskTypeToBinary for a binary mask, or remove the mask "
+                        "(SetMaskInput(nullptr))";
+      return false;
+    }
+    features.BinaryMask = true;
+  }
   if (features.Cropping && features.Clip == vtkRayMarchFeatureSet::ClipKind::Wedge)
   {
     selection.Error = "cropping and the wedge clip (CLIP_WEDGE) cannot be used together";

@@ -75,6 +75,8 @@ struct vtkRayMarchFeatureSet
   ClipKind Clip = ClipKind::None;
   /// vtkVolumeMapper's cropping: samples in the regions its flags leave out are skipped.
   bool Cropping = false;
+  /// vtkGPUVolumeRayCastMapper's binary mask (SetMaskInput): samples where it is 0 skipped.
+  bool BinaryMask = false;
   /// Number of VTK clipping planes (1 to 8) for Planes and PlanesVTK; 0 otherwise.
   int ClippingPlanes = 0;
   /// Rays stop at opaque geometry already in the depth buffer.
@@ -119,6 +121,7 @@ struct vtkRayMarchFeatureSet
       this->Jitter,
       this->Clip,
       this->Cropping,
+      this->BinaryMask,
       this->ClippingPlanes,
       this->OpaqueDepth,
       this->Blend,

@@ -17,6 +17,7 @@
 #include "raymarch_glsl_classify_table.h"
 #include "raymarch_glsl_classify_table_2d.h"
 #include "raymarch_glsl_clip_cropping.h"
+#include "raymarch_glsl_clip_mask.h"
 #include "raymarch_glsl_clip_none.h"
 #include "raymarch_glsl_clip_planes.h"
 #include "raymarch_glsl_clip_planes_vtk.h"
@@ -234,11 +235,16 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   ok &= ReplaceHook(
     fs, "Jitter", features.Jitter ? raymarch_glsl_jitter_noise : raymarch_glsl_jitter_none);
   ok &= ReplaceHook(fs, "Clip", clip);
-  ok &= ReplaceHook(fs,
-    "ClipSample",
-    features.Clip == Clip::Wedge ? raymarch_glsl_clip_wedge
-      : features.Cropping        ? raymarch_glsl_clip_cropping
-                                 : raymarch_glsl_clip_sample_none);
+  std::string clipSample = features.Clip == Clip::Wedge ? raymarch_glsl_clip_wedge
+    : features.Cropping                                 ? raymarch_glsl_clip_cropping
+                                                        : raymarch_glsl_clip_sample_none;
+  if (features.BinaryMask)
+  {
+    // The mask tests its texel, then what the other file removes, renamed.
+    clipSample = "#define sampleIsClipped sampleIsClippedUnmasked\n" + clipSample +
+      "#undef sampleIsClipped\n" + raymarch_glsl_clip_mask;
+  }
+  ok &= ReplaceHook(fs, "ClipSample", clipSample);
   ok &= ReplaceHook(
     fs, "Depth", features.OpaqueDepth ? raymarch_glsl_depth_opaque : raymarch_glsl_depth_none);
   ok &= ReplaceHook(fs, "Shading", shading);

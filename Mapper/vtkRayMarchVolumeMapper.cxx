@@ -100,6 +100,8 @@ public:
   vtkSmartPointer<vtkDataArray> LookupTable;
   vtkSmartPointer<vtkImageData> JitterNoiseImage;
   vtkRayMarchCellLattice CellLattice; // what cell scalars are rendered as
+  vtkSmartPointer<vtkImageData> MaskInput;
+  vtkRayMarchCellLattice MaskLattice; // a cell mask's
   vtkShaderProgram* LastProgram = nullptr;
   std::string FragmentShader;
   std::string VertexShader;
@@ -192,6 +194,22 @@ void vtkRayMarchVolumeMapper::SetJitterNoiseImage(vtkImageData* image)
 vtkImageData* vtkRayMarchVolumeMapper::GetJitterNoiseImage() const
 {
   return this->Internals->JitterNoiseImage;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::SetMaskInput(vtkImageData* mask)
+{
+  if (this->Internals->MaskInput != mask)
+  {
+    this->Internals->MaskInput = mask;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkRayMarchVolumeMapper::GetMaskInput() const
+{
+  return this->Internals->MaskInput;
 }
 
 //------------------------------------------------------------------------------
@@ -612,6 +630,10 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  if (features.BinaryMask && !this->UpdateMask(window, gpu, input, cellData))
+  {
+    return;
+  }
   const double cap = this->SampleCap(rays, features);
 
   // The depth of the opaque geometry drawn so far.
@@ -955,6 +977,42 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
 }
 
 //------------------------------------------------------------------------------
+bool vtkRayMarchVolumeMapper::UpdateMask(vtkOpenGLRenderWindow* window,
+  vtkRayMarchContextResources& gpu,
+  vtkImageData* input,
+  bool cellData)
+{
+  // VTK 9.1 (LoadMask): the mask's scalars by the input's ScalarMode and array, uploaded as
+  // a texture over the same texture coordinates, read nearest.
+  vtkImageData* mask = this->Internals->MaskInput;
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    mask, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  int dims[3], maskDims[3];
+  input->GetDimensions(dims);
+  mask->GetDimensions(maskDims);
+  const vtkIdType needed = cellData ? input->GetNumberOfCells() : input->GetNumberOfPoints();
+  if (!scalars || (cellFlag == 1) != cellData || scalars->GetNumberOfComponents() != 1 ||
+    scalars->GetNumberOfTuples() < needed || dims[0] != maskDims[0] || dims[1] != maskDims[1] ||
+    dims[2] != maskDims[2])
+  {
+    vtkErrorMacro("the mask (SetMaskInput) must be an image of the input's dimensions ("
+      << dims[0] << " x " << dims[1] << " x " << dims[2] << ") with one component of "
+      << (cellData ? "cell" : "point") << " scalars, found by the input's ScalarMode and array");
+    return false;
+  }
+  std::string error;
+  vtkImageData* image = cellData ? this->Internals->MaskLattice.Update(mask, scalars, error) : mask;
+  if (!image || !gpu.Mask.Update(window, image, scalars, error))
+  {
+    vtkErrorMacro("cannot use the mask (SetMaskInput): " << error);
+    return false;
+  }
+  gpu.Mask.SetLinearInterpolation(false);
+  return true;
+}
+
+//------------------------------------------------------------------------------
 double vtkRayMarchVolumeMapper::SampleCap(const vtkRayMarchRaySetup& rays,
   const vtkRayMarchFeatureSet& features)
 {
@@ -1229,4 +1287,7 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ProgressiveRefinement: " << this->ProgressiveRefinement << "\n";
   os << indent << "ProgressiveFrames: " << this->ProgressiveFrames << "\n";
   os << indent << "ProgressiveFirstStep: " << this->ProgressiveFirstStep << "\n";
+  os << indent << "MaskInput: " << this->Internals->MaskInput.Get() << "\n";
+  os << indent << "MaskType: " << this->MaskType << "\n";
+  os << indent << "MaskBlendFactor: " << this->MaskBlendFactor << "\n";
 }

@@ -19,9 +19,10 @@
  *   isosurface), cropping, the clipping planes of vtkAbstractMapper, UseJittering (with VTK's
  *   noise by default);
  * - opaque geometry already drawn in the frame stops the rays, in multisampled windows too.
- * What it cannot render as VTK does (masks, the slice blend, several components or a 2D
- * transfer function shaded or with another blend, dual depth peeling of volumes, ...) is
- * refused with an error naming it.
+ * - SetMaskInput with a binary mask (MaskType BinaryMaskType).
+ * What it cannot render as VTK does (label-map masks, the slice blend, several components
+ * or a 2D transfer function shaded or with another blend, dual depth peeling of volumes,
+ * ...) is refused with an error naming it.
  *
  * Beyond VTK it offers what the lab's renderer has: grayscale classification (colour =
  * opacity = density, the density being the scalar normalized to [0, 1] by the scalar range)
@@ -287,6 +288,32 @@ public:
   int GetProgressiveFrameCount() const;
   ///@}
 
+  ///@{
+  /**
+   * A mask, as vtkGPUVolumeRayCastMapper 9.1's SetMaskInput: an image of the input's
+   * dimensions (its scalars chosen by the same ScalarMode and array as the input's, point or
+   * cell data as the input's) that says which samples are drawn. MaskType BinaryMaskType: a
+   * sample is skipped, in every blend mode, where the mask's value read as VTK reads it
+   * (nearest; 8- and 16-bit integers GL-normalized, v / 255 for unsigned char, float values as
+   * they are, other types normalized by their range) is at most 0. LabelMapMaskType (VTK's
+   * default) is refused with an error. MaskBlendFactor (default 1, in [0, 1]) is the label
+   * map's (kept; VTK's binary masks ignore it). Null (default): no mask.
+   */
+  void SetMaskInput(vtkImageData* mask);
+  vtkImageData* GetMaskInput() const;
+  enum MaskTypes
+  {
+    BinaryMaskType = 0,
+    LabelMapMaskType = 1
+  };
+  vtkSetClampMacro(MaskType, int, BinaryMaskType, LabelMapMaskType);
+  vtkGetMacro(MaskType, int);
+  void SetMaskTypeToBinary() { this->SetMaskType(BinaryMaskType); }
+  void SetMaskTypeToLabelMap() { this->SetMaskType(LabelMapMaskType); }
+  vtkSetClampMacro(MaskBlendFactor, float, 0.0f, 1.0f);
+  vtkGetMacro(MaskBlendFactor, float);
+  ///@}
+
   /// The event fired when progressive refinement has accumulated ProgressiveFrames frames.
   enum ProgressiveEvents
   {
@@ -461,6 +488,8 @@ protected:
   vtkTypeBool ProgressiveRefinement = 0;
   int ProgressiveFrames = 16;
   double ProgressiveFirstStep = 0.0;
+  int MaskType = LabelMapMaskType; // VTK's default
+  float MaskBlendFactor = 1.0f;
 
 private:
   vtkRayMarchVolumeMapper(const vtkRayMarchVolumeMapper&) = delete;
@@ -485,6 +514,10 @@ private:
     vtkImageData* image,
     vtkDataArray* scalars,
     const vtkRayMarchFeatureSet& features);
+  bool UpdateMask(vtkOpenGLRenderWindow* window,
+    vtkRayMarchContextResources& gpu,
+    vtkImageData* input,
+    bool cellData);
   double SampleCap(const vtkRayMarchRaySetup& rays, const vtkRayMarchFeatureSet& features);
   void SetMapperUniforms(vtkShaderProgram* program,
     const vtkRayMarchRaySetup& rays,

@@ -579,6 +579,16 @@ void vtkRayMarchVolumeTexture::TexelReading(int component, float offsetScale[2])
 }
 
 //------------------------------------------------------------------------------
+void vtkRayMarchVolumeTexture::BindAsMask(vtkShaderProgram* program) const
+{
+  this->Texture->Activate();
+  program->SetUniformi("in_mask", this->Texture->GetTextureUnit());
+  float offsetScale[2];
+  this->TexelReading(0, offsetScale);
+  program->SetUniform2f("in_maskOffsetScale", offsetScale);
+}
+
+//------------------------------------------------------------------------------
 void vtkRayMarchVolumeTexture::Bind(vtkShaderProgram* program, bool texelReading) const
 {
   this->Texture->Activate();

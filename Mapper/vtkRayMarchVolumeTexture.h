@@ -185,6 +185,10 @@ public:
    */
   void Bind(vtkShaderProgram* program, bool texelReading = false) const;
 
+  /// Activate the texture as a mask: in_mask and in_maskOffsetScale, the first component
+  /// read as VTK reads it (TexelReading).
+  void BindAsMask(vtkShaderProgram* program) const;
+
   /**
    * A component's (offset, scale) such that (texel - offset) * scale is the value VTK 9.1
    * colours RGBA data with (its four dependent components, which it reads without their

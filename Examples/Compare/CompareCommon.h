@@ -92,6 +92,11 @@ struct Options
   int Components = 1;
   bool IndependentComponents = true; // vtkVolumeProperty's default
   double ComponentWeights[4] = { 1, 1, 1, 1 };
+  // vtkGPUVolumeRayCastMapper::SetMaskInput for both mappers: "sphere", an unsigned char mask
+  // of the scalars' points (cells), 1 inside the ball of radius 0.3 about the centre in
+  // fractions of each axis, 0 outside; MaskType binary or label-map (VTK's default).
+  std::string Mask = "none";
+  std::string MaskType = "binary";
 
   // Classification and lighting.
   std::string TransferFunction = "phantom";
@@ -218,6 +223,7 @@ struct Scene
   vtkSmartPointer<vtkVolumeProperty> Property;
   std::vector<vtkSmartPointer<vtkPlane>> Planes;
   double CroppingPlanes[6] = { 0, 0, 0, 0, 0, 0 }; // data coordinates (CroppingRegionPlanes)
+  vtkSmartPointer<vtkImageData> Mask;              // SetMaskInput's, or null
 };
 
 /// The volume, the sample distance, the property and the planes; throws RuntimeError (or

@@ -12,6 +12,9 @@
 #include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
 
 #include <array>
 
@@ -122,6 +125,46 @@ vtkSmartPointer<vtkColorTransferFunction> TurnedColours(vtkColorTransferFunction
   return turned;
 }
 
+/// An unsigned char mask on @p image's structure, of its points or (@p cells) its cells: 1
+/// inside the ball of radius 0.3 about the centre in fractions of each axis, 0 outside.
+vtkSmartPointer<vtkImageData> SphereMask(vtkImageData* image, bool cells)
+{
+  auto mask = vtkSmartPointer<vtkImageData>::New();
+  mask->CopyStructure(image);
+  int n[3];
+  image->GetDimensions(n);
+  for (int a = 0; a < 3 && cells; ++a)
+  {
+    n[a] = std::max(n[a] - 1, 1);
+  }
+  vtkNew<vtkUnsignedCharArray> values;
+  values->SetName("mask");
+  values->SetNumberOfTuples(static_cast<vtkIdType>(n[0]) * n[1] * n[2]);
+  vtkIdType id = 0;
+  for (int k = 0; k < n[2]; ++k)
+  {
+    for (int j = 0; j < n[1]; ++j)
+    {
+      for (int i = 0; i < n[0]; ++i, ++id)
+      {
+        const double u[3] = {
+          (i + 0.5) / n[0] - 0.5, (j + 0.5) / n[1] - 0.5, (k + 0.5) / n[2] - 0.5
+        };
+        values->SetValue(id, u[0] * u[0] + u[1] * u[1] + u[2] * u[2] < 0.09 ? 1 : 0);
+      }
+    }
+  }
+  if (cells)
+  {
+    mask->GetCellData()->SetScalars(values);
+  }
+  else
+  {
+    mask->GetPointData()->SetScalars(values);
+  }
+  return mask;
+}
+
 } // namespace
 
 void ShapeScalars(const Options& o, Scene& scene)
@@ -143,6 +186,11 @@ void ShapeScalars(const Options& o, Scene& scene)
     copy->CopyStructure(image);
     copy->GetPointData()->SetScalars(array);
     scene.Image = copy;
+  }
+  if (o.Mask == "sphere")
+  {
+    scene.Mask = SphereMask(scene.Image, o.Scalars == "cells");
+    scene.VolumeText += ", a " + o.MaskType + " sphere mask";
   }
   if (o.Components > 1)
   {

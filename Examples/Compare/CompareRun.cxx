@@ -182,6 +182,16 @@ Comparison Compare(const Options& o, const Scene& scene)
   SetUpOurs(o, scene, ours);
   vtkNew<vtkGPUVolumeRayCastMapper> theirs;
   SetUpTheirs(o, scene, theirs);
+  if (scene.Mask)
+  {
+    const bool binary = o.MaskType == "binary";
+    ours->SetMaskInput(scene.Mask);
+    ours->SetMaskType(
+      binary ? vtkRayMarchVolumeMapper::BinaryMaskType : vtkRayMarchVolumeMapper::LabelMapMaskType);
+    theirs->SetMaskInput(scene.Mask);
+    theirs->SetMaskType(binary ? vtkGPUVolumeRayCastMapper::BinaryMaskType
+                               : vtkGPUVolumeRayCastMapper::LabelMapMaskType);
+  }
   for (vtkVolumeMapper* mapper :
     { static_cast<vtkVolumeMapper*>(ours), static_cast<vtkVolumeMapper*>(theirs) })
   {

@@ -255,6 +255,12 @@ void AddVolumeKeys(KeyTable& t)
       }
       o.SpacingGiven = true;
     } };
+  t["mask"] = { KeyKind::Value, [](Options& o, const std::string& k, const std::string& v) {
+                 o.Mask = CheckChoice(k, v, { "none", "sphere" });
+               } };
+  t["mask-type"] = { KeyKind::Value, [](Options& o, const std::string& k, const std::string& v) {
+                      o.MaskType = CheckChoice(k, v, { "binary", "label-map" });
+                    } };
   t["scalars"] = { KeyKind::Value, [](Options& o, const std::string& k, const std::string& v) {
                     o.Scalars = CheckChoice(k, v, { "points", "cells" });
                   } };

@@ -394,3 +394,17 @@ TEST(FeatureSelector, WhatComponentsCannotBeRenderedWithIsRefused)
               .find("gradient opacity"),
     std::string::npos);
 }
+
+TEST(FeatureSelector, MasksAsVTKsTypes)
+{
+  // A binary mask is a feature; a label map (VTK's default type) is refused, named.
+  Scene scene;
+  EXPECT_FALSE(scene.Select().Features.BinaryMask);
+  vtkNew<vtkImageData> mask;
+  scene.Mapper->SetMaskInput(mask);
+  EXPECT_NE(scene.Select(false).Error.find("label-map masks"), std::string::npos);
+  scene.Mapper->SetMaskTypeToBinary();
+  EXPECT_TRUE(scene.Select().Features.BinaryMask);
+  scene.Mapper->SetMaskInput(nullptr);
+  EXPECT_FALSE(scene.Select().Features.BinaryMask);
+}

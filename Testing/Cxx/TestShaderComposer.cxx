@@ -258,6 +258,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.Components = vtkRayMarchFeatureSet::ComponentKind::RGBA; },
     [](vtkRayMarchFeatureSet& f) { f.ComponentCount = 4; },
     [](vtkRayMarchFeatureSet& f) { f.TransferFunction2D = !f.TransferFunction2D; },
+    [](vtkRayMarchFeatureSet& f) { f.BinaryMask = !f.BinaryMask; },
   };
   for (size_t i = 0; i < changes.size(); ++i)
   {
@@ -325,7 +326,7 @@ TEST(ShaderComposer, TransferFunction2DOnlyWhenAsked)
   vtkRayMarchFeatureSet features;
   const std::string plain = vtkRayMarchShaderComposer::FragmentShader(features);
   EXPECT_FALSE(Has(plain, "in_transferFunction2D"));
-  EXPECT_FALSE(Has(plain, "classify2D"));
+  EXPECT_FALSE(Has(plain, "vec4 classify2D(float density, vec3 gradientTextureAxes)"));
   features.TransferFunction2D = true;
   const std::string fs = vtkRayMarchShaderComposer::FragmentShader(features);
   EXPECT_TRUE(Has(fs, "uniform sampler2D in_transferFunction2D;"));
@@ -337,4 +338,21 @@ TEST(ShaderComposer, TransferFunction2DOnlyWhenAsked)
   {
     EXPECT_GE(Count(fs, name), 2u) << name << " is declared but never used";
   }
+}
+
+TEST(ShaderComposer, BinaryMaskOnlyWhenAsked)
+{
+  // The mask tests its texel before what the ClipSample file removes (cropping here), which
+  // keeps its own test under another name; without a mask neither the sampler nor the name.
+  vtkRayMarchFeatureSet features;
+  features.Cropping = true;
+  const std::string plain = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_FALSE(Has(plain, "in_mask"));
+  EXPECT_FALSE(Has(plain, "sampleIsClippedUnmasked"));
+  features.BinaryMask = true;
+  const std::string masked = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_TRUE(Has(masked, "uniform sampler3D in_mask;"));
+  EXPECT_TRUE(Has(masked, "#define sampleIsClipped sampleIsClippedUnmasked\n"));
+  EXPECT_TRUE(Has(masked, "return mask <= 0.0 || sampleIsClippedUnmasked(posTC);"));
+  EXPECT_TRUE(Has(masked, "in_cropFlags")) << "cropping kept";
 }

@@ -367,6 +367,24 @@ vtkSmartPointer<vtkImageData> CellImage(vtkImageData* phantom, bool keepPoints)
   return image;
 }
 
+// An unsigned char mask of the image's points: 1 inside the ball of radius 20 about the
+// centre, 0 outside.
+vtkSmartPointer<vtkImageData> BallMask(vtkImageData* image)
+{
+  auto mask = vtkSmartPointer<vtkImageData>::New();
+  mask->CopyStructure(image);
+  mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* m = static_cast<unsigned char*>(mask->GetScalarPointer());
+  for (vtkIdType id = 0; id < mask->GetNumberOfPoints(); ++id)
+  {
+    double p[3];
+    mask->GetPoint(id, p);
+    const double d[3] = { p[0] - Centre, p[1] - Centre, p[2] - Centre };
+    m[id] = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < 400.0 ? 1 : 0;
+  }
+  return mask;
+}
+
 // A 2D transfer function (scalar along x, gradient magnitude along y), RGBA float.
 vtkSmartPointer<vtkImageData> TransferFunction2D()
 {
@@ -608,6 +626,38 @@ std::vector<SettingCase> Cases()
       opacity->RemoveAllPoints();
       opacity->AddPoint(0, 0.0);
       opacity->AddPoint(255, 0.1);
+    });
+
+  // vtkGPUVolumeRayCastMapper's mask (ours has the same settings).
+  add("MaskBinary",
+    "SetMaskInput, MaskType binary (a ball about the centre)",
+    "mask",
+    Nothing,
+    [](Scene& s)
+    {
+      auto mask = BallMask(s.Image);
+      s.Ours->SetMaskInput(mask);
+      s.Ours->SetMaskTypeToBinary();
+      s.Theirs->SetMaskInput(mask);
+      s.Theirs->SetMaskTypeToBinary();
+    });
+  add("MaskLabelMap",
+    "SetMaskInput, MaskType label map (VTK's default; the ball as label 1, its own functions)",
+    "label-map",
+    Nothing,
+    [](Scene& s)
+    {
+      vtkNew<vtkColorTransferFunction> color;
+      color->AddRGBPoint(s.Range()[0], 1.0, 0.2, 0.1);
+      color->AddRGBPoint(s.Range()[1], 1.0, 0.9, 0.2);
+      vtkNew<vtkPiecewiseFunction> opacity;
+      opacity->AddPoint(s.Range()[0], 0.0);
+      opacity->AddPoint(s.Range()[1], 0.3);
+      s.Property->SetLabelColor(1, color);
+      s.Property->SetLabelScalarOpacity(1, opacity);
+      auto mask = BallMask(s.Image);
+      s.Ours->SetMaskInput(mask);
+      s.Theirs->SetMaskInput(mask);
     });
 
   // vtkVolumeMapper, vtkAbstractVolumeMapper, vtkAbstractMapper.

@@ -70,6 +70,8 @@ SETTINGS = [
     ("ProgressiveRefinement", 1, 1),
     ("ProgressiveFrames", 32, 32),
     ("ProgressiveFirstStep", 2.0, 2.0),
+    ("MaskType", vtkRayMarchVolumeMapper.BinaryMaskType, 0),
+    ("MaskBlendFactor", 0.25, 0.25),
 ]
 
 
@@ -108,6 +110,14 @@ def test_object_settings():
     noise.SetDimensions(4, 4, 1)
     mapper.SetJitterNoiseImage(noise)
     assert mapper.GetJitterNoiseImage() is noise
+    assert mapper.GetMaskType() == vtkRayMarchVolumeMapper.LabelMapMaskType  # VTK's default
+    mapper.SetMaskTypeToBinary()
+    assert mapper.GetMaskType() == vtkRayMarchVolumeMapper.BinaryMaskType
+    mask = vtkImageData()
+    mapper.SetMaskInput(mask)
+    assert mapper.GetMaskInput() is mask
+    mapper.SetMaskBlendFactor(2.0)  # clamped to [0, 1], as VTK's
+    assert mapper.GetMaskBlendFactor() == pytest.approx(1.0)
     plane = vtkPlane()
     mapper.AddClippingPlane(plane)
     assert mapper.GetNumberOfClippingPlanes() == 1
