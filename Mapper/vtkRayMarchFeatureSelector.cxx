@@ -138,6 +138,33 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
 }
 
 //------------------------------------------------------------------------------
+const char* vtkRayMarchFeatureSelector::UnlessCompositeUnshaded(vtkRayMarchVolumeMapper* mapper,
+  vtkVolumeProperty* property)
+{
+  if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    return "a blend mode other than composite (SetBlendMode)";
+  }
+  if (mapper->GetClassification() != vtkRayMarchVolumeMapper::TRANSFER_FUNCTION)
+  {
+    return "GRAYSCALE or LOOKUP_TABLE classification";
+  }
+  if (property->GetShade(0) != 0)
+  {
+    return "shading (vtkVolumeProperty::ShadeOn)";
+  }
+  if (mapper->GetPreIntegration())
+  {
+    return "pre-integration (PreIntegration)";
+  }
+  if (mapper->GetCompositing() != vtkRayMarchVolumeMapper::OPACITY_CORRECTED)
+  {
+    return "first-order compositing (Compositing FIRST_ORDER)";
+  }
+  return nullptr;
+}
+
+//------------------------------------------------------------------------------
 bool vtkRayMarchFeatureSelector::SelectTransferFunction2D(vtkRayMarchVolumeMapper* mapper,
   vtkVolumeProperty* property,
   int components,
@@ -161,31 +188,8 @@ bool vtkRayMarchFeatureSelector::SelectTransferFunction2D(vtkRayMarchVolumeMappe
     return false;
   }
   // What is rendered with it: one component, the composite blend, unshaded.
-  const char* unsupported = nullptr;
-  if (components != 1)
-  {
-    unsupported = "several components";
-  }
-  else if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
-  {
-    unsupported = "a blend mode other than composite (SetBlendMode)";
-  }
-  else if (mapper->GetClassification() != vtkRayMarchVolumeMapper::TRANSFER_FUNCTION)
-  {
-    unsupported = "GRAYSCALE or LOOKUP_TABLE classification";
-  }
-  else if (property->GetShade(0) != 0)
-  {
-    unsupported = "shading (vtkVolumeProperty::ShadeOn)";
-  }
-  else if (mapper->GetPreIntegration())
-  {
-    unsupported = "pre-integration (PreIntegration)";
-  }
-  else if (mapper->GetCompositing() != vtkRayMarchVolumeMapper::OPACITY_CORRECTED)
-  {
-    unsupported = "first-order compositing (Compositing FIRST_ORDER)";
-  }
+  const char* unsupported =
+    components != 1 ? "several components" : UnlessCompositeUnshaded(mapper, property);
   if (unsupported)
   {
     selection.Error = std::string("2D transfer functions (vtkVolumeProperty TF_2D) are rendered "
@@ -231,32 +235,11 @@ bool vtkRayMarchFeatureSelector::SelectComponents(vtkRayMarchVolumeMapper* mappe
   features.Components =
     independent ? Kind::Independent : (components == 2 ? Kind::ColorOpacity : Kind::RGBA);
   // What is rendered for them: the composite blend, unshaded, with VTK's transfer functions.
-  const char* unsupported = nullptr;
-  if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
-  {
-    unsupported = "a blend mode other than composite (SetBlendMode)";
-  }
-  else if (mapper->GetClassification() != vtkRayMarchVolumeMapper::TRANSFER_FUNCTION)
-  {
-    unsupported = "GRAYSCALE or LOOKUP_TABLE classification";
-  }
-  else if (property->GetShade(0) != 0)
-  {
-    unsupported = "shading (vtkVolumeProperty::ShadeOn)";
-  }
-  else if (property->HasGradientOpacity(0) &&
-    vtkRayMarchGradientOpacityTable::Matters(property->GetGradientOpacity(0)))
-  {
-    unsupported = "gradient opacity (vtkVolumeProperty::SetGradientOpacity)";
-  }
-  else if (mapper->GetPreIntegration())
-  {
-    unsupported = "pre-integration (PreIntegration)";
-  }
-  else if (mapper->GetCompositing() != vtkRayMarchVolumeMapper::OPACITY_CORRECTED)
-  {
-    unsupported = "first-order compositing (Compositing FIRST_ORDER)";
-  }
+  const bool gradientOpacity = property->HasGradientOpacity(0) &&
+    vtkRayMarchGradientOpacityTable::Matters(property->GetGradientOpacity(0));
+  const char* unsupported = gradientOpacity
+    ? "gradient opacity (vtkVolumeProperty::SetGradientOpacity)"
+    : UnlessCompositeUnshaded(mapper, property);
   if (unsupported)
   {
     message << " are rendered with the composite blend, unshaded, with transfer functions "

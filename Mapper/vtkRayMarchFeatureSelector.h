@@ -62,6 +62,10 @@ public:
   static bool SceneHasOtherProps(vtkRenderer* ren, vtkVolume* vol);
 
 private:
+  // The first setting that is not a composite, unshaded, opacity-corrected frame with VTK's
+  // transfer functions (what several components and TF_2D are rendered with), or null.
+  static const char* UnlessCompositeUnshaded(vtkRayMarchVolumeMapper* mapper,
+    vtkVolumeProperty* property);
   static bool SelectTransferFunction2D(vtkRayMarchVolumeMapper* mapper,
     vtkVolumeProperty* property,
     int components,

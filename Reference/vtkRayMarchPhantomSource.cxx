@@ -335,6 +335,32 @@ void vtkRayMarchPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 //------------------------------------------------------------------------------
+void vtkRayMarchPhantomSource::ApplyTransferFunction2D(vtkVolumeProperty* property)
+{
+  if (!property)
+  {
+    return;
+  }
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(128, 64, 1);
+  image->AllocateScalars(VTK_FLOAT, 4);
+  auto* p = static_cast<float*>(image->GetScalarPointer());
+  for (int y = 0; y < 64; ++y)
+  {
+    for (int x = 0; x < 128; ++x, p += 4)
+    {
+      const float d = x / 127.0f, g = y / 63.0f;
+      p[0] = d;
+      p[1] = 0.5f * (d + g);
+      p[2] = 1.0f - d;
+      p[3] = d < 0.15f ? 0.0f : 0.05f * d * (0.2f + 0.8f * g);
+    }
+  }
+  property->SetTransferFunction2D(image);
+  property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+}
+
+//------------------------------------------------------------------------------
 void vtkRayMarchPhantomSource::ApplyTransferFunction(vtkVolumeProperty* property,
   const double range[2],
   bool isoSurface)

@@ -122,6 +122,14 @@ public:
     const double range[2],
     bool isoSurface = false);
 
+  /**
+   * A 2D transfer function (vtkVolumeProperty TF_2D) for the parity tests and
+   * raymarch-compare: 128 x 64 RGBA float, x the normalized density d, y the gradient
+   * magnitude fraction g; colour (d, (d + g) / 2, 1 - d), opacity 0 below d = 0.15 and
+   * 0.05 d (0.2 + 0.8 g) above. Sets it on `property` and its mode to TF_2D.
+   */
+  static void ApplyTransferFunction2D(vtkVolumeProperty* property);
+
   ///@{
   /**
    * The model's constants (normalized coordinates and densities). The centre c of the body,

@@ -94,31 +94,6 @@ void FatLungTransferFunction(vtkVolumeProperty* property)
   property->SetScalarOpacity(opacity);
 }
 
-/**
- * A 128 x 64 RGBA float 2D transfer function of the normalized density d (x) and the gradient
- * magnitude fraction g (y): colour (d, (d + g) / 2, 1 - d), opacity 0 below d = 0.15 and
- * 0.05 d (0.2 + 0.8 g) above.
- */
-vtkSmartPointer<vtkImageData> RampTransferFunction2D()
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(128, 64, 1);
-  image->AllocateScalars(VTK_FLOAT, 4);
-  auto* p = static_cast<float*>(image->GetScalarPointer());
-  for (int y = 0; y < 64; ++y)
-  {
-    for (int x = 0; x < 128; ++x, p += 4)
-    {
-      const float d = x / 127.0f, g = y / 63.0f;
-      p[0] = d;
-      p[1] = 0.5f * (d + g);
-      p[2] = 1.0f - d;
-      p[3] = d < 0.15f ? 0.0f : 0.05f * d * (0.2f + 0.8f * g);
-    }
-  }
-  return image;
-}
-
 /** The phantom or the volume file, and its description for the report. */
 void LoadVolume(const Options& o, Scene& scene)
 {
@@ -237,8 +212,7 @@ vtkSmartPointer<vtkVolumeProperty> MakeProperty(const Options& o, const double r
   }
   if (o.TransferFunction2D == "ramp")
   {
-    property->SetTransferFunction2D(RampTransferFunction2D());
-    property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+    vtkRayMarchPhantomSource::ApplyTransferFunction2D(property);
   }
   for (size_t i = 0; i < o.IsoValues.size(); ++i)
   {

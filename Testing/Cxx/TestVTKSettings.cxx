@@ -367,6 +367,26 @@ vtkSmartPointer<vtkImageData> CellImage(vtkImageData* phantom, bool keepPoints)
   return image;
 }
 
+// The phantom in `components` components (MultiComponent), each after the first with its own
+// functions: colour black to (0.2, 0.9, 0.3) (component 1) or (0.9, 0.9, 0.1) (component 2)
+// over the range, opacity 0 up to 60 % of it, then rising to 0.05 (0.02) at the top.
+void OwnFunctions(Scene& s, int components)
+{
+  const double low = s.Range()[0], middle = s.Scalar(0.6), high = s.Range()[1];
+  s.Image = MultiComponent(s.Image, components);
+  for (int c = 1; c < components; ++c)
+  {
+    vtkNew<vtkColorTransferFunction> color;
+    color->AddRGBPoint(low, 0, 0, 0);
+    color->AddRGBPoint(high, c == 1 ? 0.2 : 0.9, 0.9, c == 1 ? 0.3 : 0.1);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(middle, 0.0);
+    opacity->AddPoint(high, c == 1 ? 0.05 : 0.02);
+    s.Property->SetColor(c, color);
+    s.Property->SetScalarOpacity(c, opacity);
+  }
+}
+
 // An unsigned char mask of the image's points: 1 inside the ball of radius 20 about the
 // centre, 0 outside.
 vtkSmartPointer<vtkImageData> BallMask(vtkImageData* image)
@@ -383,27 +403,6 @@ vtkSmartPointer<vtkImageData> BallMask(vtkImageData* image)
     m[id] = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < 400.0 ? 1 : 0;
   }
   return mask;
-}
-
-// A 2D transfer function (scalar along x, gradient magnitude along y), RGBA float.
-vtkSmartPointer<vtkImageData> TransferFunction2D()
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(128, 64, 1);
-  image->AllocateScalars(VTK_FLOAT, 4);
-  auto* p = static_cast<float*>(image->GetScalarPointer());
-  for (int y = 0; y < 64; ++y)
-  {
-    for (int x = 0; x < 128; ++x, p += 4)
-    {
-      const float d = x / 127.0f, g = y / 63.0f;
-      p[0] = d;
-      p[1] = 0.5f * d + 0.5f * g;
-      p[2] = 1.0f - d;
-      p[3] = d < 0.15f ? 0.0f : 0.05f * d * (0.2f + 0.8f * g);
-    }
-  }
-  return image;
 }
 
 std::vector<SettingCase> Cases()
@@ -540,20 +539,12 @@ std::vector<SettingCase> Cases()
     "TransferFunctionMode TF_2D with a 2D function",
     "2D",
     Nothing,
-    [](Scene& s)
-    {
-      s.Property->SetTransferFunction2D(TransferFunction2D());
-      s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
-    });
+    [](Scene& s) { vtkRayMarchPhantomSource::ApplyTransferFunction2D(s.Property); });
   add(
     "TransferFunction2DDisableGradientOpacity",
     "DisableGradientOpacity on with TF_2D (VTK reads the 2D function at gradient magnitude 0)",
     "2D",
-    [](Scene& s)
-    {
-      s.Property->SetTransferFunction2D(TransferFunction2D());
-      s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
-    },
+    [](Scene& s) { vtkRayMarchPhantomSource::ApplyTransferFunction2D(s.Property); },
     [](Scene& s) { s.Property->DisableGradientOpacityOn(); });
   add("IndependentComponents3",
     "IndependentComponents on, 3 components (own functions)",
@@ -562,19 +553,7 @@ std::vector<SettingCase> Cases()
     [](Scene& s)
     {
       // Components 1 and 2 are the mirrored phantom, with their own colours and opacities.
-      const double low = s.Range()[0], middle = s.Scalar(0.6), high = s.Range()[1];
-      s.Image = MultiComponent(s.Image, 3);
-      for (int c = 1; c < 3; ++c)
-      {
-        vtkNew<vtkColorTransferFunction> color;
-        color->AddRGBPoint(low, 0, 0, 0);
-        color->AddRGBPoint(high, c == 1 ? 0.2 : 0.9, 0.9, c == 1 ? 0.3 : 0.1);
-        vtkNew<vtkPiecewiseFunction> opacity;
-        opacity->AddPoint(middle, 0.0);
-        opacity->AddPoint(high, c == 1 ? 0.05 : 0.02);
-        s.Property->SetColor(c, color);
-        s.Property->SetScalarOpacity(c, opacity);
-      }
+      OwnFunctions(s, 3);
     });
   add("IndependentComponents2",
     "IndependentComponents on, 2 components (own functions)",
@@ -583,16 +562,7 @@ std::vector<SettingCase> Cases()
     [](Scene& s)
     {
       // Component 1 is the mirrored phantom, over the same range.
-      const double low = s.Range()[0], middle = s.Scalar(0.6), high = s.Range()[1];
-      s.Image = MultiComponent(s.Image, 2);
-      vtkNew<vtkColorTransferFunction> color;
-      color->AddRGBPoint(low, 0, 0, 0);
-      color->AddRGBPoint(high, 0.2, 0.9, 0.3);
-      vtkNew<vtkPiecewiseFunction> opacity;
-      opacity->AddPoint(middle, 0.0);
-      opacity->AddPoint(high, 0.05);
-      s.Property->SetColor(1, color);
-      s.Property->SetScalarOpacity(1, opacity);
+      OwnFunctions(s, 2);
     });
   add(
     "ComponentWeight",
