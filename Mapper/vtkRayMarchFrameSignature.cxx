@@ -37,7 +37,8 @@ vtkRayMarchFrameSignature vtkRayMarchFrameSignature::Of(vtkRenderer* renderer,
   vtkImageData* image,
   vtkDataArray* scalars,
   const int viewport[4],
-  double step)
+  double step,
+  vtkImageData* mask)
 {
   vtkRayMarchFrameSignature signature;
   std::vector<double>& s = signature.Times;
@@ -56,6 +57,7 @@ vtkRayMarchFrameSignature vtkRayMarchFrameSignature::Of(vtkRenderer* renderer,
   AddObject(s, volume->GetProperty());
   AddObject(s, image);
   AddObject(s, scalars);
+  AddObject(s, mask);
   vtkCamera* camera = renderer->GetActiveCamera();
   vtkMatrix4x4* projection =
     camera->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0);

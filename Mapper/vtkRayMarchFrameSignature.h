@@ -6,10 +6,11 @@
  * Times holds modification times (MTime) and identities (addresses), compared exactly: the
  * mapper (every setting, its clipping-plane collection) and each clipping plane, the
  * vtkVolume and its matrix, the vtkVolumeProperty (its time includes its transfer
- * functions'), the input image and its scalars, the renderer's lights and its lighting
- * switches, every other 3D prop of the renderer (its visibility and VTK's redraw time, which
- * includes an actor's mapper and input: opaque geometry stops the rays), the viewport's size
- * and origin and the frame's step. 2D props are drawn over the frame after the volumes (VTK's
+ * functions'), the input image and its scalars, the mask image (its time includes its
+ * scalars'), the renderer's lights and its lighting switches, every other 3D prop of the
+ * renderer (its visibility and VTK's redraw time, which includes an actor's mapper and
+ * input: opaque geometry stops the rays), the viewport's size and origin and the frame's
+ * step. 2D props are drawn over the frame after the volumes (VTK's
  * overlay) and are left out.
  *
  * View holds the active camera's composite projection matrix (world to NDC) by value,
@@ -35,14 +36,16 @@ struct VTKRAYMARCHMAPPER_EXPORT vtkRayMarchFrameSignature
   std::vector<double> Times;
   std::vector<double> View;
 
-  /// The signature of `volume`'s frame in `renderer`; `viewport` is (x, y, width, height).
+  /// The signature of `volume`'s frame in `renderer`; `viewport` is (x, y, width, height);
+  /// `mask` the mapper's mask input (SetMaskInput), if any.
   static vtkRayMarchFrameSignature Of(vtkRenderer* renderer,
     vtkVolume* volume,
     vtkAbstractVolumeMapper* mapper,
     vtkImageData* image,
     vtkDataArray* scalars,
     const int viewport[4],
-    double step);
+    double step,
+    vtkImageData* mask = nullptr);
 
   /// Times equal, View within 1e-6 relative, entry by entry.
   bool Matches(const vtkRayMarchFrameSignature& other) const;

@@ -536,8 +536,8 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     const int viewport[4] = { originX, originY, width, height };
     progressive.Schedule = &gpu.Progressive;
     progressive.Committed = &gpu.ProgressiveSignature;
-    progressive.Signature =
-      vtkRayMarchFrameSignature::Of(ren, vol, this, image, scalars, viewport, in.Step);
+    progressive.Signature = vtkRayMarchFrameSignature::Of(
+      ren, vol, this, image, scalars, viewport, in.Step, in.MaskInput);
     progressive.Plan =
       gpu.Progressive.Next(!progressive.Signature.Matches(gpu.ProgressiveSignature),
         this->ProgressiveFrames,
