@@ -345,9 +345,11 @@ bool vtkRayMarchFeatureSelector::SelectIsoSurface(vtkRayMarchVolumeMapper* mappe
 bool vtkRayMarchFeatureSelector::ClippedVoxelIntensity(vtkVolumeProperty* property,
   const vtkRayMarchFeatureSet& features)
 {
-  // VTK 9.1 uses it in the gradient only, with its clipping planes (not the lab's wedge).
+  // VTK 9.1 uses it in the gradient only, with its clipping planes (not the lab's wedge),
+  // wherever it computes one: for shading, gradient opacity and TF_2D's magnitude.
   using Clip = vtkRayMarchFeatureSet::ClipKind;
-  return property->GetUseClippedVoxelIntensity() != 0 && features.Shading &&
+  const bool gradient = features.Shading || features.GradientOpacity || features.TransferFunction2D;
+  return property->GetUseClippedVoxelIntensity() != 0 && gradient &&
     (features.Clip == Clip::Planes || features.Clip == Clip::PlanesVTK);
 }
 

@@ -546,6 +546,34 @@ std::vector<SettingCase> Cases()
     "2D",
     [](Scene& s) { vtkRayMarchPhantomSource::ApplyTransferFunction2D(s.Property); },
     [](Scene& s) { s.Property->DisableGradientOpacityOn(); });
+  add(
+    "GradientOpacityClippedVoxelIntensity",
+    "UseClippedVoxelIntensity with gradient opacity, unshaded (one plane)",
+    "ClippedVoxelIntensity",
+    [](Scene& s)
+    {
+      GradientOpacity(s);
+      s.Both([](M* m) { m->AddClippingPlane(ObliquePlane()); });
+    },
+    [](Scene& s)
+    {
+      s.Property->UseClippedVoxelIntensityOn();
+      s.Property->SetClippedVoxelIntensity(s.Scalar(0.6));
+    });
+  add(
+    "TransferFunction2DClippedVoxelIntensity",
+    "UseClippedVoxelIntensity with TF_2D (one plane; its gradient magnitude)",
+    "ClippedVoxelIntensity",
+    [](Scene& s)
+    {
+      vtkRayMarchPhantomSource::ApplyTransferFunction2D(s.Property);
+      s.Both([](M* m) { m->AddClippingPlane(ObliquePlane()); });
+    },
+    [](Scene& s)
+    {
+      s.Property->UseClippedVoxelIntensityOn();
+      s.Property->SetClippedVoxelIntensity(s.Scalar(0.6));
+    });
   add("IndependentComponents3",
     "IndependentComponents on, 3 components (own functions)",
     "component",
