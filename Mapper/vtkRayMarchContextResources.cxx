@@ -6,8 +6,18 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   const int dims[3],
   double jitterRotation) const
 {
-  this->Volume.Bind(program);
-  if (features.TransferFunction && !features.PreIntegrated)
+  // RGBA data are coloured with their texels as VTK 9.1 reads them, not their ranges.
+  this->Volume.Bind(program, features.Components == vtkRayMarchFeatureSet::ComponentKind::RGBA);
+  const bool components = features.ComponentCount > 1;
+  if (components)
+  {
+    this->ComponentTables.Bind(program);
+  }
+  else if (features.TransferFunction2D)
+  {
+    this->Table2D.Bind(program);
+  }
+  else if (features.TransferFunction && !features.PreIntegrated)
   {
     this->Table.Bind(program);
   }
@@ -22,6 +32,10 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   if (features.Jitter)
   {
     this->Noise.Bind(program, jitterRotation);
+  }
+  if (features.BinaryMask)
+  {
+    this->Mask.BindAsMask(program);
   }
   if (features.PreIntegrated)
   {
@@ -41,7 +55,15 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
 void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) const
 {
   this->Volume.Unbind();
-  if (features.TransferFunction && !features.PreIntegrated)
+  if (features.ComponentCount > 1)
+  {
+    this->ComponentTables.Unbind();
+  }
+  else if (features.TransferFunction2D)
+  {
+    this->Table2D.Unbind();
+  }
+  else if (features.TransferFunction && !features.PreIntegrated)
   {
     this->Table.Unbind();
   }
@@ -56,6 +78,10 @@ void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) 
   if (features.Jitter)
   {
     this->Noise.Unbind();
+  }
+  if (features.BinaryMask)
+  {
+    this->Mask.Unbind();
   }
   if (features.EmptySpaceSkipping)
   {
@@ -76,6 +102,9 @@ void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Volume.ReleaseGraphicsResources(window);
   this->Table.ReleaseGraphicsResources(window);
+  this->ComponentTables.ReleaseGraphicsResources(window);
+  this->Table2D.ReleaseGraphicsResources(window);
+  this->Mask.ReleaseGraphicsResources(window);
   this->GradientOpacity.ReleaseGraphicsResources(window);
   this->Gradients.ReleaseGraphicsResources(window);
   this->Noise.ReleaseGraphicsResources(window);

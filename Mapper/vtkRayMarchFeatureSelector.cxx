@@ -1,6 +1,7 @@
 #include "vtkRayMarchFeatureSelector.h"
 
 #include "vtkRayMarchGradientOpacityTable.h"
+#include "vtkRayMarchTransferFunction2DTable.h"
 #include "vtkRayMarchVolumeMapper.h"
 
 #include "vtkContourValues.h"
@@ -20,13 +21,12 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   const double scalarRange[2],
   vtkRayMarchFeatureSelection& selection,
   int frameSamples,
-  int lightComplexity)
+  int lightComplexity,
+  int components)
 {
   selection = vtkRayMarchFeatureSelection();
-  if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+  if (!SelectTransferFunction2D(mapper, property, components, selection))
   {
-    selection.Error = "2D transfer functions (vtkVolumeProperty::SetTransferFunctionMode TF_2D) "
-                      "are not supported; use TF_1D (the default)";
     return false;
   }
   selection.Features.CoverageSamples = frameSamples > 1 ? std::min(frameSamples, 32) : 0;
@@ -61,6 +61,10 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
       return false;
     }
   }
+  if (!SelectComponents(mapper, property, components, selection))
+  {
+    return false;
+  }
   features.TransferFunction = mapper->GetClassification() != vtkRayMarchVolumeMapper::GRAYSCALE;
   features.OpacityCorrected =
     mapper->GetCompositing() == vtkRayMarchVolumeMapper::OPACITY_CORRECTED;
@@ -74,6 +78,18 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   // Cropping that keeps every one of the 27 regions removes nothing.
   features.Cropping =
     mapper->GetCropping() && (mapper->GetCroppingRegionFlags() & 0x7ffffff) != 0x7ffffff;
+  if (mapper->GetMaskInput())
+  {
+    if (mapper->GetMaskType() != vtkRayMarchVolumeMapper::BinaryMaskType)
+    {
+      selection.Error = "label-map masks (MaskType LabelMapMaskType, VTK's default, with "
+                        "MaskBlendFactor and the property's label functions) are not "
+                        "supported; SetMaskTypeToBinary for a binary mask, or remove the mask "
+                        "(SetMaskInput(nullptr))";
+      return false;
+    }
+    features.BinaryMask = true;
+  }
   if (features.Cropping && features.Clip == vtkRayMarchFeatureSet::ClipKind::Wedge)
   {
     selection.Error = "cropping and the wedge clip (CLIP_WEDGE) cannot be used together";
@@ -81,7 +97,8 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   }
   // VTK 9.1 multiplies every sample's opacity by the gradient-opacity function; a function
   // that is 1 everywhere (DisableGradientOpacity's) changes nothing and costs nothing here.
-  const bool gradientOpacity = property->HasGradientOpacity(0) &&
+  // (Under TF_2D VTK reads no gradient-opacity function: its 2D table holds that opacity.)
+  const bool gradientOpacity = !features.TransferFunction2D && property->HasGradientOpacity(0) &&
     vtkRayMarchGradientOpacityTable::Matters(property->GetGradientOpacity(0));
   if (gradientOpacity && blendMode != vtkVolumeMapper::COMPOSITE_BLEND)
   {
@@ -112,11 +129,127 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   features.GradientOpacity = gradientOpacity;
   features.PreIntegrated = mapper->GetPreIntegration() && !features.Shading &&
     !features.GradientOpacity && features.OpacityCorrected;
-  features.EmptySpaceSkipping = mapper->GetEmptySpaceSkipping() && !features.PreIntegrated;
+  // The occupancy grid classifies one component with the 1D table.
+  features.EmptySpaceSkipping = mapper->GetEmptySpaceSkipping() && !features.PreIntegrated &&
+    features.ComponentCount == 1 && !features.TransferFunction2D;
   features.ClippedVoxelIntensity = ClippedVoxelIntensity(property, features);
   features.PrecomputedGradients = PrecomputedGradients(mapper, features);
   // Pre-integration, which VTK lacks, integrates the ray's ends instead.
   features.FirstSampleAlways = features.FirstSampleAlways && !features.PreIntegrated;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkRayMarchFeatureSelector::UnlessCompositeUnshaded(vtkRayMarchVolumeMapper* mapper,
+  vtkVolumeProperty* property)
+{
+  if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    return "a blend mode other than composite (SetBlendMode)";
+  }
+  if (mapper->GetClassification() != vtkRayMarchVolumeMapper::TRANSFER_FUNCTION)
+  {
+    return "GRAYSCALE or LOOKUP_TABLE classification";
+  }
+  if (property->GetShade(0) != 0)
+  {
+    return "shading (vtkVolumeProperty::ShadeOn)";
+  }
+  if (mapper->GetPreIntegration())
+  {
+    return "pre-integration (PreIntegration)";
+  }
+  if (mapper->GetCompositing() != vtkRayMarchVolumeMapper::OPACITY_CORRECTED)
+  {
+    return "first-order compositing (Compositing FIRST_ORDER)";
+  }
+  return nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchFeatureSelector::SelectTransferFunction2D(vtkRayMarchVolumeMapper* mapper,
+  vtkVolumeProperty* property,
+  int components,
+  vtkRayMarchFeatureSelection& selection)
+{
+  const int mode = property->GetTransferFunctionMode();
+  if (mode == vtkVolumeProperty::TF_1D)
+  {
+    return true;
+  }
+  if (mode != vtkVolumeProperty::TF_2D)
+  {
+    selection.Error = "vtkVolumeProperty's TransferFunctionMode " + std::to_string(mode) +
+      " is not supported (TF_1D and TF_2D are)";
+    return false;
+  }
+  std::string why;
+  if (!vtkRayMarchTransferFunction2DTable::IsUsable(property->GetTransferFunction2D(), why))
+  {
+    selection.Error = why;
+    return false;
+  }
+  // What is rendered with it: one component, the composite blend, unshaded.
+  const char* unsupported =
+    components != 1 ? "several components" : UnlessCompositeUnshaded(mapper, property);
+  if (unsupported)
+  {
+    selection.Error = std::string("2D transfer functions (vtkVolumeProperty TF_2D) are rendered "
+                                  "with one component and the composite blend, unshaded: ") +
+      unsupported + " is not supported with them";
+    return false;
+  }
+  selection.Features.TransferFunction2D = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchFeatureSelector::SelectComponents(vtkRayMarchVolumeMapper* mapper,
+  vtkVolumeProperty* property,
+  int components,
+  vtkRayMarchFeatureSelection& selection)
+{
+  using Kind = vtkRayMarchFeatureSet::ComponentKind;
+  vtkRayMarchFeatureSet& features = selection.Features;
+  if (components == 1)
+  {
+    return true;
+  }
+  std::ostringstream message;
+  message << "scalars of " << components << " components";
+  const bool independent = property->GetIndependentComponents() != 0;
+  if (components < 1 || components > 4)
+  {
+    message << " cannot be rendered: VTK 9.1 renders 1 to 4 components";
+    selection.Error = message.str();
+    return false;
+  }
+  // VTK 9.1's modes (vtkOpenGLGPUVolumeRayCastMapper GetComponentMode): independent, or two
+  // dependent components (LA) or four (RGBA); three dependent ones it does not render.
+  if (!independent && components == 3)
+  {
+    message << " with IndependentComponents off are not supported (as in VTK 9.1: 2 dependent "
+               "components are colour and opacity, 4 are RGBA); turn IndependentComponents on";
+    selection.Error = message.str();
+    return false;
+  }
+  features.ComponentCount = components;
+  features.Components =
+    independent ? Kind::Independent : (components == 2 ? Kind::ColorOpacity : Kind::RGBA);
+  // What is rendered for them: the composite blend, unshaded, with VTK's transfer functions.
+  const bool gradientOpacity = property->HasGradientOpacity(0) &&
+    vtkRayMarchGradientOpacityTable::Matters(property->GetGradientOpacity(0));
+  const char* unsupported = gradientOpacity
+    ? "gradient opacity (vtkVolumeProperty::SetGradientOpacity)"
+    : UnlessCompositeUnshaded(mapper, property);
+  if (unsupported)
+  {
+    message << " are rendered with the composite blend, unshaded, with transfer functions "
+               "only: "
+            << unsupported << " is not supported with them";
+    selection.Error = message.str();
+    return false;
+  }
   return true;
 }
 
@@ -214,9 +347,11 @@ bool vtkRayMarchFeatureSelector::SelectIsoSurface(vtkRayMarchVolumeMapper* mappe
 bool vtkRayMarchFeatureSelector::ClippedVoxelIntensity(vtkVolumeProperty* property,
   const vtkRayMarchFeatureSet& features)
 {
-  // VTK 9.1 uses it in the gradient only, with its clipping planes (not the lab's wedge).
+  // VTK 9.1 uses it in the gradient only, with its clipping planes (not the lab's wedge),
+  // wherever it computes one: for shading, gradient opacity and TF_2D's magnitude.
   using Clip = vtkRayMarchFeatureSet::ClipKind;
-  return property->GetUseClippedVoxelIntensity() != 0 && features.Shading &&
+  const bool gradient = features.Shading || features.GradientOpacity || features.TransferFunction2D;
+  return property->GetUseClippedVoxelIntensity() != 0 && gradient &&
     (features.Clip == Clip::Planes || features.Clip == Clip::PlanesVTK);
 }
 

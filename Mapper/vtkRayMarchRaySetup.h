@@ -8,6 +8,8 @@
  *
  * Point data sit at texel centres: index i of N maps to TC (i + 0.5) / N, so the box that
  * holds the data is [0.5 / N, 1 - 0.5 / N] on each axis, as in vtkGPUVolumeRayCastMapper.
+ * For cell data the image is the lattice of the cell centres (vtkRayMarchCellLattice) and
+ * the box is the points' box, [0, 1]: VTK 9.1 stretches a cell texture over it.
  * Composing NDC -> TC in double keeps float ray positions exact to about 1e-7 of the box even
  * when the volume sits far from the world origin.
  */
@@ -78,7 +80,8 @@ public:
    * extent of the whole of which the image is a piece (it holds the image's extent);
    * `ownedExtent`, when not null, the part of the image that is this piece's (within the
    * image's extent; the layers around it are ghosts, read for interpolation and gradients
-   * but not marched). Returns false when the image has no points.
+   * but not marched). `cellLattice`: `image` is the lattice of an input's cell centres, whose
+   * box reaches half a texel further. Returns false when the image has no points.
    */
   bool Compute(vtkImageData* image,
     vtkMatrix4x4* modelToWorld,
@@ -86,7 +89,8 @@ public:
     double aspect,
     vtkPlaneCollection* planes,
     const int* wholeExtent = nullptr,
-    const int* ownedExtent = nullptr);
+    const int* ownedExtent = nullptr,
+    bool cellLattice = false);
 
   /// Row-major product a * b.
   static Matrix4 Multiply(const Matrix4& a, const Matrix4& b);
@@ -96,7 +100,10 @@ public:
 private:
   // The phases of Compute, in its order.
   /// BoxMinTC, BoxMaxTC, MCToTC and TCToMC from index -> MC; returns TC -> MC.
-  Matrix4 ComputeTextureToModel(const Matrix4& indexToMC, const int dims[3], const int extent[6]);
+  Matrix4 ComputeTextureToModel(const Matrix4& indexToMC,
+    const int dims[3],
+    const int extent[6],
+    bool cellLattice);
   /// Piece, WholeBoxMinTC, WholeBoxMaxTC and the piece's shifted faces.
   void ComputePieceBoxes(const int dims[3],
     const int extent[6],
@@ -113,7 +120,8 @@ private:
     const Matrix4& mcToWorld,
     const Matrix4& tcToWorld,
     const int dims[3],
-    const int extent[6]);
+    const int extent[6],
+    bool cellLattice);
   /// ClippingPlanesTC and ClippingPlanesWorld from the world planes.
   void ComputeClippingPlanes(vtkPlaneCollection* planes, const Matrix4& tcToWorld);
 };

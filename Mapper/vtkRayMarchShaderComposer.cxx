@@ -3,6 +3,8 @@
 #include "raymarch_glsl_blend_additive.h"
 #include "raymarch_glsl_blend_average_intensity.h"
 #include "raymarch_glsl_blend_composite.h"
+#include "raymarch_glsl_blend_composite_2d.h"
+#include "raymarch_glsl_blend_composite_components.h"
 #include "raymarch_glsl_blend_composite_gradient_opacity.h"
 #include "raymarch_glsl_blend_composite_preintegrated.h"
 #include "raymarch_glsl_blend_composite_shaded.h"
@@ -10,9 +12,12 @@
 #include "raymarch_glsl_blend_extreme_intensity.h"
 #include "raymarch_glsl_blend_isosurface_lab.h"
 #include "raymarch_glsl_blend_isosurface_vtk.h"
+#include "raymarch_glsl_classify_components.h"
 #include "raymarch_glsl_classify_grayscale.h"
 #include "raymarch_glsl_classify_table.h"
+#include "raymarch_glsl_classify_table_2d.h"
 #include "raymarch_glsl_clip_cropping.h"
+#include "raymarch_glsl_clip_mask.h"
 #include "raymarch_glsl_clip_none.h"
 #include "raymarch_glsl_clip_planes.h"
 #include "raymarch_glsl_clip_planes_vtk.h"
@@ -114,6 +119,16 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   {
     defines += "#define RAYMARCH_PIECE\n";
   }
+  using Components = vtkRayMarchFeatureSet::ComponentKind;
+  const bool components = features.Components != Components::One;
+  if (components)
+  {
+    defines += "#define RAYMARCH_COMPONENTS " + std::to_string(features.ComponentCount) + "\n" +
+      (features.Components == Components::Independent ? "#define RAYMARCH_COMPONENTS_INDEPENDENT\n"
+          : features.Components == Components::ColorOpacity
+          ? "#define RAYMARCH_COMPONENTS_COLOR_OPACITY\n"
+          : "#define RAYMARCH_COMPONENTS_RGBA\n");
+  }
   if (isoSurface)
   {
     defines += "#define RAYMARCH_NUMBER_OF_ISO_VALUES " + std::to_string(features.IsoValues) + "\n";
@@ -146,7 +161,7 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
     }
     shading += raymarch_glsl_shading_sample;
   }
-  else if (features.GradientOpacity)
+  else if (features.GradientOpacity || features.TransferFunction2D)
   {
     shading = std::string(raymarch_glsl_gradient) + raymarch_glsl_shading_off;
   }
@@ -162,6 +177,14 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   if (features.PreIntegrated)
   {
     blend = raymarch_glsl_blend_composite_preintegrated;
+  }
+  if (components)
+  {
+    blend = raymarch_glsl_blend_composite_components; // composite only (the selector's rule)
+  }
+  if (features.TransferFunction2D)
+  {
+    blend = raymarch_glsl_blend_composite_2d; // composite only (the selector's rule)
   }
   if (features.Blend == Blend::IsoSurfaceVTK)
   {
@@ -208,17 +231,28 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
     features.TransferFunction ? raymarch_glsl_classify_table : raymarch_glsl_classify_grayscale;
   const char* composite = features.OpacityCorrected ? raymarch_glsl_composite_corrected
                                                     : raymarch_glsl_composite_first_order;
-  ok &= ReplaceHook(fs, "Classify", features.PreIntegrated ? "" : classify);
-  // The projections composite nothing.
-  ok &= ReplaceHook(fs, "Composite", features.PreIntegrated || projection ? "" : composite);
+  ok &= ReplaceHook(fs,
+    "Classify",
+    features.PreIntegrated          ? ""
+      : components                  ? raymarch_glsl_classify_components
+      : features.TransferFunction2D ? raymarch_glsl_classify_table_2d
+                                    : classify);
+  // The projections composite nothing; components composite premultiplied colour themselves.
+  ok &= ReplaceHook(
+    fs, "Composite", features.PreIntegrated || projection || components ? "" : composite);
   ok &= ReplaceHook(
     fs, "Jitter", features.Jitter ? raymarch_glsl_jitter_noise : raymarch_glsl_jitter_none);
   ok &= ReplaceHook(fs, "Clip", clip);
-  ok &= ReplaceHook(fs,
-    "ClipSample",
-    features.Clip == Clip::Wedge ? raymarch_glsl_clip_wedge
-      : features.Cropping        ? raymarch_glsl_clip_cropping
-                                 : raymarch_glsl_clip_sample_none);
+  std::string clipSample = features.Clip == Clip::Wedge ? raymarch_glsl_clip_wedge
+    : features.Cropping                                 ? raymarch_glsl_clip_cropping
+                                                        : raymarch_glsl_clip_sample_none;
+  if (features.BinaryMask)
+  {
+    // The mask tests its texel, then what the other file removes, renamed.
+    clipSample = "#define sampleIsClipped sampleIsClippedUnmasked\n" + clipSample +
+      "#undef sampleIsClipped\n" + raymarch_glsl_clip_mask;
+  }
+  ok &= ReplaceHook(fs, "ClipSample", clipSample);
   ok &= ReplaceHook(
     fs, "Depth", features.OpaqueDepth ? raymarch_glsl_depth_opaque : raymarch_glsl_depth_none);
   ok &= ReplaceHook(fs, "Shading", shading);

@@ -1,5 +1,6 @@
 #include "vtkRayMarchVolumeMapper.h"
 
+#include "vtkRayMarchCellLattice.h"
 #include "vtkRayMarchColumnMajor.h"
 #include "vtkRayMarchContextResources.h"
 #include "vtkRayMarchFeatureSelector.h"
@@ -146,6 +147,9 @@ public:
   vtkRayMarchContextResources* Last = nullptr; // the resources of the last frame drawn
   vtkSmartPointer<vtkDataArray> LookupTable;
   vtkSmartPointer<vtkImageData> JitterNoiseImage;
+  vtkRayMarchCellLattice CellLattice; // what cell scalars are rendered as
+  vtkSmartPointer<vtkImageData> MaskInput;
+  vtkRayMarchCellLattice MaskLattice; // a cell mask's
   vtkShaderProgram* LastProgram = nullptr;
   std::string FragmentShader;
   std::string VertexShader;
@@ -238,6 +242,22 @@ void vtkRayMarchVolumeMapper::SetJitterNoiseImage(vtkImageData* image)
 vtkImageData* vtkRayMarchVolumeMapper::GetJitterNoiseImage() const
 {
   return this->Internals->JitterNoiseImage;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::SetMaskInput(vtkImageData* mask)
+{
+  if (this->Internals->MaskInput != mask)
+  {
+    this->Internals->MaskInput = mask;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkRayMarchVolumeMapper::GetMaskInput() const
+{
+  return this->Internals->MaskInput;
 }
 
 //------------------------------------------------------------------------------
@@ -505,9 +525,23 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   in.Converged = false;
   vtkImageData* image = nullptr;
   vtkDataArray* scalars = nullptr;
-  if (!this->ValidateInput(image, scalars))
+  bool cellData = false;
+  if (!this->ValidateInput(image, scalars, cellData))
   {
     return;
+  }
+  // Cell scalars are drawn as the point scalars of the cell centres' lattice (VTK 9.1's
+  // texture of the cell dimensions), over the input's box.
+  vtkImageData* input = image;
+  if (cellData)
+  {
+    std::string latticeError;
+    image = in.CellLattice.Update(input, scalars, latticeError);
+    if (!image)
+    {
+      vtkErrorMacro(<< latticeError);
+      return;
+    }
   }
   vtkVolumeProperty* property = vol->GetProperty();
   if (this->BlendMode == ISOSURFACE_BLEND &&
@@ -530,7 +564,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
                   "after the translucent geometry) or use vtkGPUVolumeRayCastMapper");
     return;
   }
-  in.Step = this->StepFor(image, vol);
+  in.Step = this->StepFor(input, vol);
   vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!window)
   {
@@ -546,6 +580,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   const int uploads = gpu.Volume.GetUploadCount();
   gpu.Volume.SetMemoryLimit(static_cast<long long>(this->VolumeMemoryLimit));
   gpu.Volume.SetVTKValueScale(this->VTKCompatible != 0);
+  gpu.Volume.SetVTKComponentStorage(this->VTKCompatible != 0);
   // A large conversion is reported as VTK's filters report theirs: ProgressEvent, GetProgress.
   auto progress = [this](double fraction, const std::string& what)
   {
@@ -575,8 +610,8 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     const int viewport[4] = { originX, originY, width, height };
     progressive.Schedule = &gpu.Progressive;
     progressive.Committed = &gpu.ProgressiveSignature;
-    progressive.Signature =
-      vtkRayMarchFrameSignature::Of(ren, vol, this, image, scalars, viewport, in.Step);
+    progressive.Signature = vtkRayMarchFrameSignature::Of(
+      ren, vol, this, image, scalars, viewport, in.Step, in.MaskInput);
     progressive.Plan =
       gpu.Progressive.Next(!progressive.Signature.Matches(gpu.ProgressiveSignature),
         this->ProgressiveFrames,
@@ -605,9 +640,22 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   // (without its ghost layers).
   int wholeExtent[6];
   int ownedExtent[6];
-  if (!this->PieceWholeExtent(image, wholeExtent))
+  if (!this->PieceWholeExtent(input, wholeExtent))
   {
     return;
+  }
+  if (cellData)
+  {
+    // Pieces are point lattices here (ParaView's volume representation's): cell scalars of a
+    // piece of a larger whole would need the cell lattice's own whole extent.
+    int extent[6];
+    input->GetExtent(extent);
+    if (!std::equal(extent, extent + 6, wholeExtent))
+    {
+      vtkErrorMacro("cell scalars of a piece of a larger whole (WholeExtent or the pipeline's "
+                    "WHOLE_EXTENT beyond the input's extent) are not supported");
+      return;
+    }
   }
   if (!NonGhostExtent(image, ownedExtent))
   {
@@ -620,8 +668,9 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
         ren->GetActiveCamera(),
         ren->GetTiledAspectRatio(),
         this->ClippingPlanes,
-        wholeExtent,
-        ownedExtent))
+        cellData ? nullptr : wholeExtent,
+        cellData ? nullptr : ownedExtent,
+        cellData))
   {
     vtkErrorMacro("the input image has no points");
     return;
@@ -658,7 +707,8 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
         gpu.Volume.GetScalarRange(),
         selection,
         this->ImageSampleDistance != 1.0 || progressive.Schedule ? 0 : FrameSamples(),
-        lightComplexity))
+        lightComplexity,
+        scalars->GetNumberOfComponents()))
   {
     vtkErrorMacro(<< selection.Error);
     return;
@@ -685,6 +735,10 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
 
   // Classification, noise and occupancy, rebuilt only when what they hold changed.
   if (!this->UpdateClassification(window, gpu, property, image, scalars, features))
+  {
+    return;
+  }
+  if (features.BinaryMask && !this->UpdateMask(window, gpu, input, cellData))
   {
     return;
   }
@@ -720,7 +774,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   this->SetMapperUniforms(program, rays, selection, gpu.Volume.GetScalarRange(), cap, property);
   if (features.Cropping)
   {
-    this->SetCroppingUniforms(program, image);
+    this->SetCroppingUniforms(program, input, cellData);
   }
   if (features.ClippedVoxelIntensity)
   {
@@ -738,13 +792,19 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   {
     vtkRayMarchLighting::SetSceneLightUniforms(program, ren, image, rays, features.LightComplexity);
   }
-  if (features.Shading || features.GradientOpacity)
+  if (features.Shading || features.GradientOpacity || features.TransferFunction2D)
   {
     vtkRayMarchLighting::SetGradientUniforms(program,
       image,
       this->GradientStep,
-      features.GradientOpacity,
+      features.GradientOpacity || features.TransferFunction2D,
       features.Piece ? wholeExtent : nullptr);
+  }
+  if (features.TransferFunction2D && property->GetDisableGradientOpacity())
+  {
+    // VTK 9.1 computes no gradient magnitude then: its 2D table is read at m = 0.
+    const float none[3] = { 0.0f, 0.0f, 0.0f };
+    program->SetUniform3f("in_gradientMagnitudeScale", none);
   }
   int dims[3];
   image->GetDimensions(dims);
@@ -837,9 +897,11 @@ void vtkRayMarchVolumeMapper::SetCoverageUniforms(vtkShaderProgram* program,
 }
 
 //------------------------------------------------------------------------------
-bool vtkRayMarchVolumeMapper::ValidateInput(vtkImageData*& image, vtkDataArray*& scalars)
+bool vtkRayMarchVolumeMapper::ValidateInput(vtkImageData*& image,
+  vtkDataArray*& scalars,
+  bool& cellData)
 {
-  // What to draw: a vtkImageData with one component of point scalars.
+  // What to draw: a vtkImageData with one component of point or cell scalars.
   image = vtkImageData::SafeDownCast(this->GetInput());
   if (!image)
   {
@@ -859,23 +921,15 @@ bool vtkRayMarchVolumeMapper::ValidateInput(vtkImageData*& image, vtkDataArray*&
     vtkErrorMacro("the input has no scalars to render");
     return false;
   }
-  if (cellFlag)
+  cellData = cellFlag == 1;
+  // Before anything reads the array: it must hold a value for every point (cell).
+  const vtkIdType needed = cellData ? image->GetNumberOfCells() : image->GetNumberOfPoints();
+  if (scalars->GetNumberOfTuples() < needed)
   {
-    vtkErrorMacro("cell scalars are not supported; use point scalars");
-    return false;
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("the scalars have " << scalars->GetNumberOfComponents()
-                                      << " components; this mapper renders 1-component data");
-    return false;
-  }
-  // Before anything reads the array: it must hold a value for every point.
-  if (scalars->GetNumberOfTuples() < image->GetNumberOfPoints())
-  {
-    vtkErrorMacro("the scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' hold "
-                                  << scalars->GetNumberOfTuples() << " values but the image has "
-                                  << image->GetNumberOfPoints() << " points");
+    vtkErrorMacro("the " << (cellData ? "cell" : "point") << " scalars '"
+                         << (scalars->GetName() ? scalars->GetName() : "") << "' hold "
+                         << scalars->GetNumberOfTuples() << " values but the image has " << needed
+                         << (cellData ? " cells" : " points"));
     return false;
   }
   const double* spacing = image->GetSpacing();
@@ -986,8 +1040,31 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
   const bool corrected =
     features.OpacityCorrected && features.Blend != vtkRayMarchFeatureSet::BlendKind::IsoSurfaceVTK;
   const double tableExponent = corrected ? opacityExponent : 0.0;
-  const int builds = gpu.Table.GetBuildCount();
-  if (this->Classification == LOOKUP_TABLE)
+  const int builds = gpu.Table.GetBuildCount() + gpu.ComponentTables.GetBuildCount();
+  std::string error;
+  if (features.ComponentCount > 1)
+  {
+    // 2 to 4 components: the tables VTK 9.1 gives them (composite blend, corrected).
+    if (!gpu.ComponentTables.Update(window,
+          property,
+          features.Components,
+          features.ComponentCount,
+          gpu.Volume,
+          in.Step,
+          this->VTKCompatible != 0,
+          error))
+    {
+      vtkErrorMacro(<< error);
+      return false;
+    }
+  }
+  else if (features.TransferFunction2D)
+  {
+    const int before = gpu.Table2D.GetBuildCount();
+    gpu.Table2D.Update(window, property);
+    in.TableBuilds += gpu.Table2D.GetBuildCount() - before;
+  }
+  else if (this->Classification == LOOKUP_TABLE)
   {
     if (!in.LookupTable ||
       !gpu.Table.UpdateRaw(window,
@@ -1010,7 +1087,7 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
     }
     gpu.Table.Update(window, property, range, tableExponent, this->VTKCompatible != 0);
   }
-  in.TableBuilds += gpu.Table.GetBuildCount() - builds;
+  in.TableBuilds += gpu.Table.GetBuildCount() + gpu.ComponentTables.GetBuildCount() - builds;
   if (features.GradientOpacity)
   {
     gpu.GradientOpacity.Update(window, property, range);
@@ -1048,12 +1125,47 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
     gpu.Occupancy.Update(
       window, grayscale ? nullptr : &gpu.Table.GetData(), gpu.Table.GetLinear(), version);
   }
-  std::string error;
   if (features.Jitter && !gpu.Noise.Update(window, this->JitterNoise, in.JitterNoiseImage, error))
   {
     vtkErrorMacro("cannot jitter: " << error);
     return false;
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeMapper::UpdateMask(vtkOpenGLRenderWindow* window,
+  vtkRayMarchContextResources& gpu,
+  vtkImageData* input,
+  bool cellData)
+{
+  // VTK 9.1 (LoadMask): the mask's scalars by the input's ScalarMode and array, uploaded as
+  // a texture over the same texture coordinates, read nearest.
+  vtkImageData* mask = this->Internals->MaskInput;
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    mask, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  int dims[3], maskDims[3];
+  input->GetDimensions(dims);
+  mask->GetDimensions(maskDims);
+  const vtkIdType needed = cellData ? input->GetNumberOfCells() : input->GetNumberOfPoints();
+  if (!scalars || (cellFlag == 1) != cellData || scalars->GetNumberOfComponents() != 1 ||
+    scalars->GetNumberOfTuples() < needed || dims[0] != maskDims[0] || dims[1] != maskDims[1] ||
+    dims[2] != maskDims[2])
+  {
+    vtkErrorMacro("the mask (SetMaskInput) must be an image of the input's dimensions ("
+      << dims[0] << " x " << dims[1] << " x " << dims[2] << ") with one component of "
+      << (cellData ? "cell" : "point") << " scalars, found by the input's ScalarMode and array");
+    return false;
+  }
+  std::string error;
+  vtkImageData* image = cellData ? this->Internals->MaskLattice.Update(mask, scalars, error) : mask;
+  if (!image || !gpu.Mask.Update(window, image, scalars, error))
+  {
+    vtkErrorMacro("cannot use the mask (SetMaskInput): " << error);
+    return false;
+  }
+  gpu.Mask.SetLinearInterpolation(false);
   return true;
 }
 
@@ -1230,17 +1342,20 @@ void vtkRayMarchVolumeMapper::SetClippedIntensityUniform(vtkShaderProgram* progr
 }
 
 //------------------------------------------------------------------------------
-void vtkRayMarchVolumeMapper::SetCroppingUniforms(vtkShaderProgram* program, vtkImageData* image)
+void vtkRayMarchVolumeMapper::SetCroppingUniforms(vtkShaderProgram* program,
+  vtkImageData* input,
+  bool cellData)
 {
   // VTK 9.1 (SetCroppingRegions): the planes, in the input's coordinates, clamped to the
   // points' bounds, then as fractions f of those bounds per axis. VTK takes f itself as the
   // texture coordinate (its unadjusted dataset -> texture matrix), which moves a plane
   // towards the middle of the texture by up to half a voxel; the exact coordinate of the
-  // plane is (0.5 + f (N - 1)) / N, points lying at texel centres.
+  // plane is (0.5 + f (N - 1)) / N, points lying at texel centres; cell data's texture
+  // spans the points' bounds, so there f is exact.
   int dims[3];
-  image->GetDimensions(dims);
-  const double* origin = image->GetOrigin();
-  const double* spacing = image->GetSpacing();
+  input->GetDimensions(dims);
+  const double* origin = input->GetOrigin();
+  const double* spacing = input->GetSpacing();
   const double* planes = this->CroppingRegionPlanes;
   float low[3], high[3];
   for (int a = 0; a < 3; ++a)
@@ -1251,7 +1366,7 @@ void vtkRayMarchVolumeMapper::SetCroppingUniforms(vtkShaderProgram* program, vtk
     {
       double f = length != 0.0 ? (planes[2 * a + side] - origin[a]) / length : 0.5;
       f = std::min(std::max(f, 0.0), 1.0);
-      const double tc = this->VTKCompatible ? f : (0.5 + f * (dims[a] - 1)) / dims[a];
+      const double tc = this->VTKCompatible || cellData ? f : (0.5 + f * (dims[a] - 1)) / dims[a];
       *out[side] = static_cast<float>(tc);
     }
   }
@@ -1337,4 +1452,7 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ProgressiveFrames: " << this->ProgressiveFrames << "\n";
   os << indent << "ProgressiveFirstStep: " << this->ProgressiveFirstStep << "\n";
   os << indent << "ProgressiveHalvings: " << this->ProgressiveHalvings << "\n";
+  os << indent << "MaskInput: " << this->Internals->MaskInput.Get() << "\n";
+  os << indent << "MaskType: " << this->MaskType << "\n";
+  os << indent << "MaskBlendFactor: " << this->MaskBlendFactor << "\n";
 }

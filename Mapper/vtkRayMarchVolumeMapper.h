@@ -2,15 +2,16 @@
  * @class   vtkRayMarchVolumeMapper
  * @brief   A GPU volume mapper with its own GLSL ray marcher.
  *
- * vtkRayMarchVolumeMapper renders a 1-component vtkImageData (point scalars) by marching one
- * ray per pixel through the volume's box, in the volume's texture coordinates. It reads the
- * settings VTK already expresses, with VTK's meaning, so that swapping
+ * vtkRayMarchVolumeMapper renders a vtkImageData (1 to 4 components of point or cell scalars)
+ * by marching one ray per pixel through the volume's box, in the volume's texture coordinates. It
+ * reads the settings VTK already expresses, with VTK's meaning, so that swapping
  * vtkGPUVolumeRayCastMapper for this class is all a VTK user has to do:
  *
  * - the vtkVolumeProperty's colour and scalar-opacity functions, gradient opacity, its
  *   interpolation type, ScalarOpacityUnitDistance (opacity correction as VTK does it),
  *   shading with the renderer's lights (VTK's headlight, scene, camera and positional
- *   lights), UseClippedVoxelIntensity;
+ *   lights), UseClippedVoxelIntensity; IndependentComponents and ComponentWeight (2 to 4
+ *   components, composite blend, unshaded); TF_2D (one component, composite, unshaded);
  * - SampleDistance, in the input's physical (model) units, AutoAdjustSampleDistances (on by
  *   default: the step follows the spacing and, under an interactor's frame rate, VTK's
  *   reduction factor), ImageSampleDistance, LockSampleDistanceToInputSpacing;
@@ -18,8 +19,10 @@
  *   isosurface), cropping, the clipping planes of vtkAbstractMapper, UseJittering (with VTK's
  *   noise by default);
  * - opaque geometry already drawn in the frame stops the rays, in multisampled windows too.
- * What it cannot render as VTK does (several components, cell scalars, 2D transfer functions,
- * the slice blend, dual depth peeling of volumes, ...) is refused with an error naming it.
+ * - SetMaskInput with a binary mask (MaskType BinaryMaskType).
+ * What it cannot render as VTK does (label-map masks, the slice blend, several components
+ * or a 2D transfer function shaded or with another blend, dual depth peeling of volumes,
+ * ...) is refused with an error naming it.
  *
  * Beyond VTK it offers what the lab's renderer has: grayscale classification (colour =
  * opacity = density, the density being the scalar normalized to [0, 1] by the scalar range)
@@ -305,6 +308,32 @@ public:
   bool GetProgressiveRefinementConverged() const;
   ///@}
 
+  ///@{
+  /**
+   * A mask, as vtkGPUVolumeRayCastMapper 9.1's SetMaskInput: an image of the input's
+   * dimensions (its scalars chosen by the same ScalarMode and array as the input's, point or
+   * cell data as the input's) that says which samples are drawn. MaskType BinaryMaskType: a
+   * sample is skipped, in every blend mode, where the mask's value read as VTK reads it
+   * (nearest; 8- and 16-bit integers GL-normalized, v / 255 for unsigned char, float values as
+   * they are, other types normalized by their range) is at most 0. LabelMapMaskType (VTK's
+   * default) is refused with an error. MaskBlendFactor (default 1, in [0, 1]) is the label
+   * map's (kept; VTK's binary masks ignore it). Null (default): no mask.
+   */
+  void SetMaskInput(vtkImageData* mask);
+  vtkImageData* GetMaskInput() const;
+  enum MaskTypes
+  {
+    BinaryMaskType = 0,
+    LabelMapMaskType = 1
+  };
+  vtkSetClampMacro(MaskType, int, BinaryMaskType, LabelMapMaskType);
+  vtkGetMacro(MaskType, int);
+  void SetMaskTypeToBinary() { this->SetMaskType(BinaryMaskType); }
+  void SetMaskTypeToLabelMap() { this->SetMaskType(LabelMapMaskType); }
+  vtkSetClampMacro(MaskBlendFactor, float, 0.0f, 1.0f);
+  vtkGetMacro(MaskBlendFactor, float);
+  ///@}
+
   /// The event fired when progressive refinement has accumulated ProgressiveFrames frames.
   enum ProgressiveEvents
   {
@@ -514,13 +543,15 @@ protected:
   double ProgressiveFirstStep = 0.0;
   int ProgressiveHalvings = 0;
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  int MaskType = LabelMapMaskType; // VTK's default
+  float MaskBlendFactor = 1.0f;
 
 private:
   vtkRayMarchVolumeMapper(const vtkRayMarchVolumeMapper&) = delete;
   void operator=(const vtkRayMarchVolumeMapper&) = delete;
 
   // The steps of Render, in order (docs/architecture.md).
-  bool ValidateInput(vtkImageData*& image, vtkDataArray*& scalars);
+  bool ValidateInput(vtkImageData*& image, vtkDataArray*& scalars, bool& cellData);
   bool PieceWholeExtent(vtkImageData* image, int whole[6]);
   static bool InsideDepthPeeling(vtkVolume* vol);
   int FrameSamples();
@@ -539,6 +570,10 @@ private:
     vtkImageData* image,
     vtkDataArray* scalars,
     const vtkRayMarchFeatureSet& features);
+  bool UpdateMask(vtkOpenGLRenderWindow* window,
+    vtkRayMarchContextResources& gpu,
+    vtkImageData* input,
+    bool cellData);
   double SampleCap(const vtkRayMarchRaySetup& rays, const vtkRayMarchFeatureSet& features);
   void SetMapperUniforms(vtkShaderProgram* program,
     const vtkRayMarchRaySetup& rays,
@@ -546,7 +581,7 @@ private:
     const double range[2],
     double cap,
     vtkVolumeProperty* property);
-  void SetCroppingUniforms(vtkShaderProgram* program, vtkImageData* image);
+  void SetCroppingUniforms(vtkShaderProgram* program, vtkImageData* input, bool cellData);
   void SetClippedIntensityUniform(vtkShaderProgram* program,
     vtkVolumeProperty* property,
     const vtkRayMarchVolumeTexture& volume);

@@ -84,6 +84,19 @@ struct Options
   std::string PhantomType = "short";
   double Spacing[3] = { 1, 1, 1 };
   bool SpacingGiven = false;
+  // The scalars as the mappers get them (CompareComponents.cxx): "cells" makes the volume's
+  // values the cell scalars of an image one point larger along each axis (cell centres on the
+  // volume's points); `Components` > 1 builds that many components from the volume (component
+  // 0 the volume itself), independent (each with its own functions and weight) or not.
+  std::string Scalars = "points";
+  int Components = 1;
+  bool IndependentComponents = true; // vtkVolumeProperty's default
+  double ComponentWeights[4] = { 1, 1, 1, 1 };
+  // vtkGPUVolumeRayCastMapper::SetMaskInput for both mappers: "sphere", an unsigned char mask
+  // of the scalars' points (cells), 1 inside the ball of radius 0.3 about the centre in
+  // fractions of each axis, 0 outside; MaskType binary or label-map (VTK's default).
+  std::string Mask = "none";
+  std::string MaskType = "binary";
 
   // Classification and lighting.
   std::string TransferFunction = "phantom";
@@ -101,6 +114,10 @@ struct Options
   // vtkVolumeProperty::SetGradientOpacity: (G, A) pairs, G in VTK's gradient-magnitude units
   // (scalar units per mean spacing, |grad s| s_mean; VTK's table covers 0..(max - min) / 4).
   std::vector<double> GradientOpacity;
+  // vtkVolumeProperty TF_2D: "ramp" sets a 128 x 64 RGBA float function of the normalized
+  // density d (x) and the gradient magnitude fraction g (y): colour (d, (d + g) / 2, 1 - d),
+  // opacity 0 below d = 0.15, 0.05 d (0.2 + 0.8 g) above; "none" (default): TF_1D.
+  std::string TransferFunction2D = "none";
 
   // Cropping (vtkVolumeMapper): planes in fractions of the volume's bounds, x0 x1 y0 y1 z0 z1.
   bool Cropping = false;
@@ -206,11 +223,20 @@ struct Scene
   vtkSmartPointer<vtkVolumeProperty> Property;
   std::vector<vtkSmartPointer<vtkPlane>> Planes;
   double CroppingPlanes[6] = { 0, 0, 0, 0, 0, 0 }; // data coordinates (CroppingRegionPlanes)
+  vtkSmartPointer<vtkImageData> Mask;              // SetMaskInput's, or null
 };
 
 /// The volume, the sample distance, the property and the planes; throws RuntimeError (or
 /// Skipped).
 Scene MakeScene(const Options& o);
+
+/// The volume's scalars made into what o.Scalars and o.Components ask for
+/// (CompareComponents.cxx); `range` is component 0's. Throws RuntimeError.
+void ShapeScalars(const Options& o, Scene& scene);
+
+/// Each component's colour and opacity functions and weight (independent components), or
+/// IndependentComponents off, on @p property whose component 0 the scene's preset set.
+void ApplyComponentFunctions(const Options& o, const Scene& scene, vtkVolumeProperty* property);
 
 /// A point given in fractions of @p bounds (@p relative), or as it is.
 void Place(const double in[3], bool relative, const double bounds[6], double out[3]);

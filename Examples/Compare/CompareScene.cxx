@@ -210,6 +210,10 @@ vtkSmartPointer<vtkVolumeProperty> MakeProperty(const Options& o, const double r
     }
     property->SetGradientOpacity(gradientOpacity);
   }
+  if (o.TransferFunction2D == "ramp")
+  {
+    vtkRayMarchPhantomSource::ApplyTransferFunction2D(property);
+  }
   for (size_t i = 0; i < o.IsoValues.size(); ++i)
   {
     const IsoValue& iso = o.IsoValues[i];
@@ -239,10 +243,12 @@ Scene MakeScene(const Options& o)
     throw RuntimeError("the volume has no point scalars");
   }
   scalars->GetFiniteRange(scene.Range, 0);
+  ShapeScalars(o, scene);
   double bounds[6];
   scene.Image->GetBounds(bounds);
   ChooseSampleDistance(o, scene, bounds);
   scene.Property = MakeProperty(o, scene.Range);
+  ApplyComponentFunctions(o, scene, scene.Property);
 
   // Clipping planes in world coordinates (the volume is not transformed).
   for (const Plane& p : o.Planes)

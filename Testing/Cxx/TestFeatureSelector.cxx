@@ -6,6 +6,7 @@
 
 #include "vtkActor.h"
 #include "vtkContourValues.h"
+#include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -15,10 +16,13 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 namespace
 {
 using Blend = vtkRayMarchFeatureSet::BlendKind;
 using Clip = vtkRayMarchFeatureSet::ClipKind;
+using Components = vtkRayMarchFeatureSet::ComponentKind;
 const double Range[2] = { 0.0, 100.0 };
 
 struct Scene
@@ -27,12 +31,20 @@ struct Scene
   vtkNew<vtkVolumeProperty> Property;
   bool OtherProps = false;
   int Planes = 0;
+  int Components = 1;
 
   vtkRayMarchFeatureSelection Select(bool expectOk = true)
   {
     vtkRayMarchFeatureSelection selection;
-    const bool ok = vtkRayMarchFeatureSelector::Select(
-      this->Mapper, this->Property, this->OtherProps, this->Planes, Range, selection);
+    const bool ok = vtkRayMarchFeatureSelector::Select(this->Mapper,
+      this->Property,
+      this->OtherProps,
+      this->Planes,
+      Range,
+      selection,
+      0,
+      1,
+      this->Components);
     EXPECT_EQ(ok, expectOk) << selection.Error;
     EXPECT_EQ(ok, selection.Error.empty());
     return selection;
@@ -54,6 +66,8 @@ TEST(FeatureSelector, DefaultsAreVTKsCompositeBlend)
   EXPECT_FALSE(f.Shading);
   EXPECT_FALSE(f.PreIntegrated);
   EXPECT_FALSE(f.EmptySpaceSkipping);
+  EXPECT_EQ(f.Components, Components::One);
+  EXPECT_EQ(f.ComponentCount, 1);
 }
 
 TEST(FeatureSelector, MapperSettingsTurnFeaturesOn)
@@ -250,11 +264,36 @@ TEST(FeatureSelector, CroppingOnlyWhereItRemovesARegion)
   EXPECT_NE(scene.Select(false).Error.find("cropping"), std::string::npos);
 }
 
-TEST(FeatureSelector, TwoDimensionalTransferFunctionsAreRefused)
+TEST(FeatureSelector, TwoDimensionalTransferFunctions)
 {
+  // TF_2D (rendered as VTK since issue #17): its own feature, composite and unshaded, no
+  // 1D gradient opacity, no skipping; refused without a usable 2D function or with what it
+  // is not rendered with.
   Scene scene;
   scene.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
-  EXPECT_NE(scene.Select(false).Error.find("TF_2D"), std::string::npos);
+  EXPECT_NE(scene.Select(false).Error.find("SetTransferFunction2D"), std::string::npos)
+    << "no 2D function set";
+  // (vtkVolumeProperty itself takes only 2D images of 4 float components.)
+  vtkNew<vtkImageData> function;
+  function->SetDimensions(8, 4, 1);
+  function->AllocateScalars(VTK_FLOAT, 4);
+  scene.Property->SetTransferFunction2D(function);
+  scene.Mapper->EmptySpaceSkippingOn();
+  const vtkRayMarchFeatureSet f = scene.Select().Features;
+  EXPECT_TRUE(f.TransferFunction2D);
+  EXPECT_FALSE(f.GradientOpacity);
+  EXPECT_FALSE(f.EmptySpaceSkipping);
+  scene.Property->ShadeOn();
+  EXPECT_NE(scene.Select(false).Error.find("shading"), std::string::npos);
+  scene.Property->ShadeOff();
+  scene.Mapper->SetBlendModeToMaximumIntensity();
+  EXPECT_NE(scene.Select(false).Error.find("blend mode"), std::string::npos);
+  scene.Mapper->SetBlendModeToComposite();
+  scene.Components = 2;
+  EXPECT_NE(scene.Select(false).Error.find("several components"), std::string::npos);
+  scene.Components = 1;
+  scene.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+  EXPECT_FALSE(scene.Select().Features.TransferFunction2D);
 }
 
 TEST(FeatureSelector, LightComplexityAsVTKCountsIt)
@@ -313,4 +352,85 @@ TEST(FeatureSelector, PrecomputedGradientsOnlyWhereAGradientIsTakenFromTheData)
   scene.Property->SetUseClippedVoxelIntensity(0);
   scene.Mapper->PrecomputedGradientsOff();
   EXPECT_FALSE(scene.Select().Features.PrecomputedGradients);
+}
+
+TEST(FeatureSelector, ComponentModesAsVTK)
+{
+  // VTK 9.1's modes: independent (its default) for 2 to 4, dependent 2 (colour, opacity)
+  // and 4 (RGBA); the feature set keys on the mode and the count.
+  Scene scene;
+  for (int n : { 2, 3, 4 })
+  {
+    scene.Components = n;
+    const vtkRayMarchFeatureSet f = scene.Select().Features;
+    EXPECT_EQ(f.Components, Components::Independent) << n;
+    EXPECT_EQ(f.ComponentCount, n);
+  }
+  scene.Property->IndependentComponentsOff();
+  scene.Components = 2;
+  EXPECT_EQ(scene.Select().Features.Components, Components::ColorOpacity);
+  scene.Components = 4;
+  const vtkRayMarchFeatureSet rgba = scene.Select().Features;
+  EXPECT_EQ(rgba.Components, Components::RGBA);
+  scene.Property->IndependentComponentsOn();
+  EXPECT_NE(scene.Select().Features, rgba);
+  // Skipping classifies one component: off for several (the same image, only slower).
+  scene.Mapper->EmptySpaceSkippingOn();
+  EXPECT_FALSE(scene.Select().Features.EmptySpaceSkipping);
+  scene.Components = 1;
+  EXPECT_TRUE(scene.Select().Features.EmptySpaceSkipping);
+}
+
+TEST(FeatureSelector, WhatComponentsCannotBeRenderedWithIsRefused)
+{
+  auto refusal = [](const std::function<void(Scene&)>& set, int components)
+  {
+    Scene scene;
+    scene.Components = components;
+    set(scene);
+    return scene.Select(false).Error;
+  };
+  const auto none = [](Scene&) {};
+  EXPECT_NE(refusal(none, 5).find("1 to 4 components"), std::string::npos);
+  EXPECT_NE(refusal([](Scene& s) { s.Property->IndependentComponentsOff(); }, 3)
+              .find("IndependentComponents off"),
+    std::string::npos);
+  EXPECT_NE(
+    refusal([](Scene& s) { s.Mapper->SetBlendModeToMaximumIntensity(); }, 2).find("blend mode"),
+    std::string::npos);
+  EXPECT_NE(refusal([](Scene& s) { s.Property->ShadeOn(); }, 2).find("shading"), std::string::npos);
+  EXPECT_NE(
+    refusal([](Scene& s) { s.Mapper->SetClassificationToGrayscale(); }, 4).find("GRAYSCALE"),
+    std::string::npos);
+  EXPECT_NE(refusal([](Scene& s) { s.Mapper->PreIntegrationOn(); }, 2).find("pre-integration"),
+    std::string::npos);
+  EXPECT_NE(
+    refusal([](Scene& s) { s.Mapper->SetCompositing(vtkRayMarchVolumeMapper::FIRST_ORDER); }, 2)
+      .find("first-order"),
+    std::string::npos);
+  EXPECT_NE(refusal(
+              [](Scene& s)
+              {
+                vtkNew<vtkPiecewiseFunction> gradient;
+                gradient->AddPoint(0.0, 0.0);
+                gradient->AddPoint(10.0, 1.0);
+                s.Property->SetGradientOpacity(gradient);
+              },
+              2)
+              .find("gradient opacity"),
+    std::string::npos);
+}
+
+TEST(FeatureSelector, MasksAsVTKsTypes)
+{
+  // A binary mask is a feature; a label map (VTK's default type) is refused, named.
+  Scene scene;
+  EXPECT_FALSE(scene.Select().Features.BinaryMask);
+  vtkNew<vtkImageData> mask;
+  scene.Mapper->SetMaskInput(mask);
+  EXPECT_NE(scene.Select(false).Error.find("label-map masks"), std::string::npos);
+  scene.Mapper->SetMaskTypeToBinary();
+  EXPECT_TRUE(scene.Select().Features.BinaryMask);
+  scene.Mapper->SetMaskInput(nullptr);
+  EXPECT_FALSE(scene.Select().Features.BinaryMask);
 }

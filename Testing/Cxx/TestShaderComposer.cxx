@@ -257,6 +257,10 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.CoverageSamples = 8; },
     [](vtkRayMarchFeatureSet& f) { f.PrecomputedGradients = !f.PrecomputedGradients; },
     [](vtkRayMarchFeatureSet& f) { f.Piece = !f.Piece; },
+    [](vtkRayMarchFeatureSet& f) { f.Components = vtkRayMarchFeatureSet::ComponentKind::RGBA; },
+    [](vtkRayMarchFeatureSet& f) { f.ComponentCount = 4; },
+    [](vtkRayMarchFeatureSet& f) { f.TransferFunction2D = !f.TransferFunction2D; },
+    [](vtkRayMarchFeatureSet& f) { f.BinaryMask = !f.BinaryMask; },
   };
   for (size_t i = 0; i < changes.size(); ++i)
   {
@@ -294,4 +298,75 @@ TEST(ShaderComposer, SkippingAndPreIntegrationOnlyWhenAsked)
   const std::string pre = vtkRayMarchShaderComposer::FragmentShader(features);
   EXPECT_TRUE(Has(pre, "uniform sampler2D in_preIntegrated;"));
   EXPECT_FALSE(Has(pre, "in_transferFunction"));
+}
+
+TEST(ShaderComposer, ComponentsOnlyWhenAsked)
+{
+  // One component: no component code at all (the bare source as before). 2 to 4: their
+  // classification and blend, each mode declaring only the tables it reads, none unused.
+  using Kind = vtkRayMarchFeatureSet::ComponentKind;
+  vtkRayMarchFeatureSet features;
+  const std::string plain = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_FALSE(Has(plain, "in_component"));
+  EXPECT_FALSE(Has(plain, "RAYMARCH_COMPONENTS"));
+  struct Mode
+  {
+    Kind Mode;
+    int Count;
+    const char* Define;
+  };
+  for (const Mode& mode : { Mode{ Kind::Independent, 2, "RAYMARCH_COMPONENTS_INDEPENDENT" },
+         Mode{ Kind::Independent, 3, "RAYMARCH_COMPONENTS_INDEPENDENT" },
+         Mode{ Kind::Independent, 4, "RAYMARCH_COMPONENTS_INDEPENDENT" },
+         Mode{ Kind::ColorOpacity, 2, "RAYMARCH_COMPONENTS_COLOR_OPACITY" },
+         Mode{ Kind::RGBA, 4, "RAYMARCH_COMPONENTS_RGBA" } })
+  {
+    features.Components = mode.Mode;
+    features.ComponentCount = mode.Count;
+    const std::string fs = vtkRayMarchShaderComposer::FragmentShader(features);
+    EXPECT_TRUE(Has(fs, "#define RAYMARCH_COMPONENTS " + std::to_string(mode.Count) + "\n"));
+    EXPECT_TRUE(Has(fs, std::string("#define ") + mode.Define + "\n"));
+    EXPECT_TRUE(Has(fs, "classifyComponents(sampleComponents(posTC))"));
+    EXPECT_FALSE(Has(fs, "in_transferFunction")) << "the one-component table";
+    EXPECT_FALSE(Has(fs, "void composite(inout vec4 acc, vec4 src)\n"))
+      << "the blend composites premultiplied colour itself";
+    EXPECT_TRUE(Has(fs, "uniform sampler1D in_componentTable0;"));
+  }
+}
+
+TEST(ShaderComposer, TransferFunction2DOnlyWhenAsked)
+{
+  // TF_2D: the 2D table, the gradient's magnitude and its blend; without it none of them.
+  vtkRayMarchFeatureSet features;
+  const std::string plain = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_FALSE(Has(plain, "in_transferFunction2D"));
+  EXPECT_FALSE(Has(plain, "vec4 classify2D(float density, vec3 gradientTextureAxes)"));
+  features.TransferFunction2D = true;
+  const std::string fs = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_TRUE(Has(fs, "uniform sampler2D in_transferFunction2D;"));
+  EXPECT_TRUE(Has(fs, "uniform vec3 in_gradientMagnitudeScale;"));
+  EXPECT_TRUE(Has(fs, "classify2D(density, computeGradientTextureAxes(posTC))"));
+  EXPECT_FALSE(Has(fs, "uniform sampler1D in_transferFunction;")) << "the 1D table";
+  EXPECT_FALSE(Has(fs, "in_gradientOpacity")) << "VTK reads no 1D gradient opacity under TF_2D";
+  for (const std::string& name : UniformNames(fs))
+  {
+    EXPECT_GE(Count(fs, name), 2u) << name << " is declared but never used";
+  }
+}
+
+TEST(ShaderComposer, BinaryMaskOnlyWhenAsked)
+{
+  // The mask tests its texel before what the ClipSample file removes (cropping here), which
+  // keeps its own test under another name; without a mask neither the sampler nor the name.
+  vtkRayMarchFeatureSet features;
+  features.Cropping = true;
+  const std::string plain = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_FALSE(Has(plain, "in_mask"));
+  EXPECT_FALSE(Has(plain, "sampleIsClippedUnmasked"));
+  features.BinaryMask = true;
+  const std::string masked = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_TRUE(Has(masked, "uniform sampler3D in_mask;"));
+  EXPECT_TRUE(Has(masked, "#define sampleIsClipped sampleIsClippedUnmasked\n"));
+  EXPECT_TRUE(Has(masked, "return mask <= 0.0 || sampleIsClippedUnmasked(posTC);"));
+  EXPECT_TRUE(Has(masked, "in_cropFlags")) << "cropping kept";
 }

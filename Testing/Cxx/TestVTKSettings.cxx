@@ -294,8 +294,9 @@ enum class Second
   HalfBody  // the phantom where x < the centre, the minimum (air) elsewhere
 };
 
-// The phantom as the first component and `second` as the second, of `components` (2; or 4:
-// RGBA in unsigned char, r = d, g = 1 - d, b = d / 2, a = d of the density d).
+// The phantom as the first component and `second` as the second (and third), of
+// `components` (2 or 3; or 4: RGBA in unsigned char, r = d, g = 1 - d, b = d / 2, a = d of
+// the density d).
 vtkSmartPointer<vtkImageData> MultiComponent(vtkImageData* phantom,
   int components,
   Second second = Second::Mirrored)
@@ -306,7 +307,7 @@ vtkSmartPointer<vtkImageData> MultiComponent(vtkImageData* phantom,
   const double* range = scalars->GetRange();
   const vtkIdType n = scalars->GetNumberOfTuples();
   vtkSmartPointer<vtkDataArray> out;
-  if (components == 2)
+  if (components < 4)
   {
     out = vtkSmartPointer<vtkShortArray>::New();
   }
@@ -319,12 +320,15 @@ vtkSmartPointer<vtkImageData> MultiComponent(vtkImageData* phantom,
   for (vtkIdType i = 0; i < n; ++i)
   {
     const double v = scalars->GetTuple1(i);
-    if (components == 2)
+    if (components < 4)
     {
       out->SetComponent(i, 0, v);
       const bool half = i % PhantomSize < PhantomSize / 2;
-      out->SetComponent(
-        i, 1, second == Second::Mirrored ? range[0] + range[1] - v : (half ? v : range[0]));
+      for (int c = 1; c < components; ++c)
+      {
+        out->SetComponent(
+          i, c, second == Second::Mirrored ? range[0] + range[1] - v : (half ? v : range[0]));
+      }
     }
     else
     {
@@ -363,25 +367,42 @@ vtkSmartPointer<vtkImageData> CellImage(vtkImageData* phantom, bool keepPoints)
   return image;
 }
 
-// A 2D transfer function (scalar along x, gradient magnitude along y), RGBA float.
-vtkSmartPointer<vtkImageData> TransferFunction2D()
+// The phantom in `components` components (MultiComponent), each after the first with its own
+// functions: colour black to (0.2, 0.9, 0.3) (component 1) or (0.9, 0.9, 0.1) (component 2)
+// over the range, opacity 0 up to 60 % of it, then rising to 0.05 (0.02) at the top.
+void OwnFunctions(Scene& s, int components)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(128, 64, 1);
-  image->AllocateScalars(VTK_FLOAT, 4);
-  auto* p = static_cast<float*>(image->GetScalarPointer());
-  for (int y = 0; y < 64; ++y)
+  const double low = s.Range()[0], middle = s.Scalar(0.6), high = s.Range()[1];
+  s.Image = MultiComponent(s.Image, components);
+  for (int c = 1; c < components; ++c)
   {
-    for (int x = 0; x < 128; ++x, p += 4)
-    {
-      const float d = x / 127.0f, g = y / 63.0f;
-      p[0] = d;
-      p[1] = 0.5f * d + 0.5f * g;
-      p[2] = 1.0f - d;
-      p[3] = d < 0.15f ? 0.0f : 0.05f * d * (0.2f + 0.8f * g);
-    }
+    vtkNew<vtkColorTransferFunction> color;
+    color->AddRGBPoint(low, 0, 0, 0);
+    color->AddRGBPoint(high, c == 1 ? 0.2 : 0.9, 0.9, c == 1 ? 0.3 : 0.1);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(middle, 0.0);
+    opacity->AddPoint(high, c == 1 ? 0.05 : 0.02);
+    s.Property->SetColor(c, color);
+    s.Property->SetScalarOpacity(c, opacity);
   }
-  return image;
+}
+
+// An unsigned char mask of the image's points: 1 inside the ball of radius 20 about the
+// centre, 0 outside.
+vtkSmartPointer<vtkImageData> BallMask(vtkImageData* image)
+{
+  auto mask = vtkSmartPointer<vtkImageData>::New();
+  mask->CopyStructure(image);
+  mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* m = static_cast<unsigned char*>(mask->GetScalarPointer());
+  for (vtkIdType id = 0; id < mask->GetNumberOfPoints(); ++id)
+  {
+    double p[3];
+    mask->GetPoint(id, p);
+    const double d[3] = { p[0] - Centre, p[1] - Centre, p[2] - Centre };
+    m[id] = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < 400.0 ? 1 : 0;
+  }
+  return mask;
 }
 
 std::vector<SettingCase> Cases()
@@ -518,10 +539,49 @@ std::vector<SettingCase> Cases()
     "TransferFunctionMode TF_2D with a 2D function",
     "2D",
     Nothing,
+    [](Scene& s) { vtkRayMarchPhantomSource::ApplyTransferFunction2D(s.Property); });
+  add(
+    "TransferFunction2DDisableGradientOpacity",
+    "DisableGradientOpacity on with TF_2D (VTK reads the 2D function at gradient magnitude 0)",
+    "2D",
+    [](Scene& s) { vtkRayMarchPhantomSource::ApplyTransferFunction2D(s.Property); },
+    [](Scene& s) { s.Property->DisableGradientOpacityOn(); });
+  add(
+    "GradientOpacityClippedVoxelIntensity",
+    "UseClippedVoxelIntensity with gradient opacity, unshaded (one plane)",
+    "ClippedVoxelIntensity",
     [](Scene& s)
     {
-      s.Property->SetTransferFunction2D(TransferFunction2D());
-      s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+      GradientOpacity(s);
+      s.Both([](M* m) { m->AddClippingPlane(ObliquePlane()); });
+    },
+    [](Scene& s)
+    {
+      s.Property->UseClippedVoxelIntensityOn();
+      s.Property->SetClippedVoxelIntensity(s.Scalar(0.6));
+    });
+  add(
+    "TransferFunction2DClippedVoxelIntensity",
+    "UseClippedVoxelIntensity with TF_2D (one plane; its gradient magnitude)",
+    "ClippedVoxelIntensity",
+    [](Scene& s)
+    {
+      vtkRayMarchPhantomSource::ApplyTransferFunction2D(s.Property);
+      s.Both([](M* m) { m->AddClippingPlane(ObliquePlane()); });
+    },
+    [](Scene& s)
+    {
+      s.Property->UseClippedVoxelIntensityOn();
+      s.Property->SetClippedVoxelIntensity(s.Scalar(0.6));
+    });
+  add("IndependentComponents3",
+    "IndependentComponents on, 3 components (own functions)",
+    "component",
+    Nothing,
+    [](Scene& s)
+    {
+      // Components 1 and 2 are the mirrored phantom, with their own colours and opacities.
+      OwnFunctions(s, 3);
     });
   add("IndependentComponents2",
     "IndependentComponents on, 2 components (own functions)",
@@ -530,16 +590,7 @@ std::vector<SettingCase> Cases()
     [](Scene& s)
     {
       // Component 1 is the mirrored phantom, over the same range.
-      const double low = s.Range()[0], middle = s.Scalar(0.6), high = s.Range()[1];
-      s.Image = MultiComponent(s.Image, 2);
-      vtkNew<vtkColorTransferFunction> color;
-      color->AddRGBPoint(low, 0, 0, 0);
-      color->AddRGBPoint(high, 0.2, 0.9, 0.3);
-      vtkNew<vtkPiecewiseFunction> opacity;
-      opacity->AddPoint(middle, 0.0);
-      opacity->AddPoint(high, 0.05);
-      s.Property->SetColor(1, color);
-      s.Property->SetScalarOpacity(1, opacity);
+      OwnFunctions(s, 2);
     });
   add(
     "ComponentWeight",
@@ -573,6 +624,38 @@ std::vector<SettingCase> Cases()
       opacity->RemoveAllPoints();
       opacity->AddPoint(0, 0.0);
       opacity->AddPoint(255, 0.1);
+    });
+
+  // vtkGPUVolumeRayCastMapper's mask (ours has the same settings).
+  add("MaskBinary",
+    "SetMaskInput, MaskType binary (a ball about the centre)",
+    "mask",
+    Nothing,
+    [](Scene& s)
+    {
+      auto mask = BallMask(s.Image);
+      s.Ours->SetMaskInput(mask);
+      s.Ours->SetMaskTypeToBinary();
+      s.Theirs->SetMaskInput(mask);
+      s.Theirs->SetMaskTypeToBinary();
+    });
+  add("MaskLabelMap",
+    "SetMaskInput, MaskType label map (VTK's default; the ball as label 1, its own functions)",
+    "label-map",
+    Nothing,
+    [](Scene& s)
+    {
+      vtkNew<vtkColorTransferFunction> color;
+      color->AddRGBPoint(s.Range()[0], 1.0, 0.2, 0.1);
+      color->AddRGBPoint(s.Range()[1], 1.0, 0.9, 0.2);
+      vtkNew<vtkPiecewiseFunction> opacity;
+      opacity->AddPoint(s.Range()[0], 0.0);
+      opacity->AddPoint(s.Range()[1], 0.3);
+      s.Property->SetLabelColor(1, color);
+      s.Property->SetLabelScalarOpacity(1, opacity);
+      auto mask = BallMask(s.Image);
+      s.Ours->SetMaskInput(mask);
+      s.Theirs->SetMaskInput(mask);
     });
 
   // vtkVolumeMapper, vtkAbstractVolumeMapper, vtkAbstractMapper.
