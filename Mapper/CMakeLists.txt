@@ -31,7 +31,8 @@ set(private_classes
 
 set(private_headers
   vtkRayMarchColumnMajor.h
-  vtkRayMarchFeatureSet.h)
+  vtkRayMarchFeatureSet.h
+  vtkRayMarchTexture3D.h)
 
 # Every GLSL file under glsl/ becomes a C string (raymarch_<name>.h / .cxx) at build time.
 file(GLOB glsl_files RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" CONFIGURE_DEPENDS glsl/*.glsl)

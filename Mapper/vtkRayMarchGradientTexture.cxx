@@ -1,13 +1,10 @@
 #include "vtkRayMarchGradientTexture.h"
 
 #include "vtkDataArray.h"
-#include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLState.h"
+#include "vtkRayMarchTexture3D.h"
 #include "vtkRayMarchVolumeTexture.h"
 #include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
-#include "vtkTextureObject.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>
@@ -91,23 +88,15 @@ void vtkRayMarchGradientTexture::Update(vtkOpenGLRenderWindow* window,
     return;
   }
   const std::vector<float> gradient = Compute(scalars, dims, spacing, range, gradientStep);
-  if (!this->Texture)
-  {
-    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
-  }
-  this->Texture->SetContext(window);
-  this->Texture->SetInternalFormat(GL_RGB16F);
-  this->Texture->SetFormat(GL_RGB);
-  this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
-  this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
-  vtkOpenGLState* state = window->GetState();
-  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  this->Texture->Create3DFromRaw(
-    dims[0], dims[1], dims[2], 3, VTK_FLOAT, const_cast<float*>(gradient.data()));
-  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  vtkRayMarchUploadTexture3D(window,
+    this->Texture,
+    GL_RGB16F,
+    GL_RGB,
+    vtkTextureObject::Linear,
+    dims,
+    3,
+    VTK_FLOAT,
+    const_cast<float*>(gradient.data()));
   this->BuiltVolumeUpload = volumeUpload;
   this->BuiltGradientStep = gradientStep;
   ++this->BuildCount;

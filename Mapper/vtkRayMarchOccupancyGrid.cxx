@@ -2,7 +2,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLState.h"
+#include "vtkRayMarchTexture3D.h"
 #include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -190,23 +190,15 @@ void vtkRayMarchOccupancyGrid::Update(vtkOpenGLRenderWindow* window,
   }
   this->EmptyShare = static_cast<double>(empty) / occupied.size();
   std::vector<unsigned char> distances = ChebyshevDistances(occupied, this->Blocks);
-  if (!this->Texture)
-  {
-    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
-  }
-  this->Texture->SetContext(window);
-  this->Texture->SetInternalFormat(GL_R8);
-  this->Texture->SetFormat(GL_RED);
-  this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
-  this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
-  vtkOpenGLState* state = window->GetState();
-  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  this->Texture->Create3DFromRaw(
-    this->Blocks[0], this->Blocks[1], this->Blocks[2], 1, VTK_UNSIGNED_CHAR, distances.data());
-  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  vtkRayMarchUploadTexture3D(window,
+    this->Texture,
+    GL_R8,
+    GL_RED,
+    vtkTextureObject::Nearest,
+    this->Blocks.data(),
+    1,
+    VTK_UNSIGNED_CHAR,
+    distances.data());
   this->BuiltVersion = version;
   this->VolumeChanged = false;
   ++this->BuildCount;
