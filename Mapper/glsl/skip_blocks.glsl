@@ -5,7 +5,7 @@
 // occupied), so the cube of blocks within d - 1 of an empty block along every axis is
 // empty: the ray leaps to where it leaves that cube, one lookup per leap (Cohen and
 // Sheffer 1994, proximity clouds, with the chessboard metric). In occupied blocks the loop
-// marches about one block's worth of samples per pass (lookupPeriod) before it looks up
+// marches a block's worth of samples, 16 at least, per pass (lookupPeriod) before it looks up
 // again; the lookups are outside the per-sample loop (raymarch_fs.glsl). Samples stay on the
 // lattice tFirst + i * step and each leap stops short of the cube's face, so no sample that
 // counts is lost or moved and the image is unchanged.
