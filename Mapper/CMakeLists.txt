@@ -35,6 +35,7 @@ set(private_classes
 set(private_headers
   vtkRayMarchColumnMajor.h
   vtkRayMarchFeatureSet.h
+  vtkRayMarchTableTexture.h
   vtkRayMarchTexture3D.h)
 
 # Every GLSL file under glsl/ becomes a C string (raymarch_<name>.h / .cxx) at build time.

@@ -1,5 +1,7 @@
 #include "vtkRayMarchGradientOpacityTable.h"
 
+#include "vtkRayMarchTableTexture.h"
+
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -109,18 +111,13 @@ void vtkRayMarchGradientOpacityTable::Update(vtkOpenGLRenderWindow* window,
     this->BuildTime.Modified();
     ++this->BuildCount;
   }
-  const int filter = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION
-    ? vtkTextureObject::Linear
-    : vtkTextureObject::Nearest;
-  this->Texture->SetMinificationFilter(filter);
-  this->Texture->SetMagnificationFilter(filter);
+  vtkRayMarchFilterAsProperty(this->Texture, property);
 }
 
 //------------------------------------------------------------------------------
 void vtkRayMarchGradientOpacityTable::Bind(vtkShaderProgram* program) const
 {
-  this->Texture->Activate();
-  program->SetUniformi("in_gradientOpacity", this->Texture->GetTextureUnit());
+  vtkRayMarchBindTable(this->Texture, program, "in_gradientOpacity");
 }
 
 //------------------------------------------------------------------------------
@@ -132,9 +129,6 @@ void vtkRayMarchGradientOpacityTable::Unbind() const
 //------------------------------------------------------------------------------
 void vtkRayMarchGradientOpacityTable::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (this->Texture)
-  {
-    this->Texture->ReleaseGraphicsResources(window);
-  }
+  vtkRayMarchReleaseTable(this->Texture, window);
   this->BuiltFunction = nullptr;
 }

@@ -1,5 +1,7 @@
 #include "vtkRayMarchTransferFunction2DTable.h"
 
+#include "vtkRayMarchTableTexture.h"
+
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkImageResize.h"
@@ -88,18 +90,13 @@ void vtkRayMarchTransferFunction2DTable::Update(vtkOpenGLRenderWindow* window,
     this->BuildTime.Modified();
     ++this->BuildCount;
   }
-  const int filter = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION
-    ? vtkTextureObject::Linear
-    : vtkTextureObject::Nearest;
-  this->Texture->SetMinificationFilter(filter);
-  this->Texture->SetMagnificationFilter(filter);
+  vtkRayMarchFilterAsProperty(this->Texture, property);
 }
 
 //------------------------------------------------------------------------------
 void vtkRayMarchTransferFunction2DTable::Bind(vtkShaderProgram* program) const
 {
-  this->Texture->Activate();
-  program->SetUniformi("in_transferFunction2D", this->Texture->GetTextureUnit());
+  vtkRayMarchBindTable(this->Texture, program, "in_transferFunction2D");
 }
 
 //------------------------------------------------------------------------------
@@ -111,9 +108,6 @@ void vtkRayMarchTransferFunction2DTable::Unbind() const
 //------------------------------------------------------------------------------
 void vtkRayMarchTransferFunction2DTable::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (this->Texture)
-  {
-    this->Texture->ReleaseGraphicsResources(window);
-  }
+  vtkRayMarchReleaseTable(this->Texture, window);
   this->BuiltFunction = nullptr;
 }
