@@ -1,14 +1,17 @@
 // raymarch-benchmark's per-feature cost (--features): our mapper alone, each feature
 // (classification, compositing, jitter, clipping, shading, isosurfaces, geometry, skipping,
 // pre-integration; issue #17's projections, gradient opacity, cropping, the renderer's lights,
-// ImageSampleDistance, VTKCompatible) by itself over the bare composite shader, on the phantom,
-// the trunk CT and the head CT.
+// ImageSampleDistance, VTKCompatible; cell scalars, two components, TF_2D, a binary mask) by
+// itself over the bare composite shader, on the phantom, the trunk CT and the head CT.
 
 #include "BenchmarkBench.h"
+
+#include "vtkRayMarchPhantomSource.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkContourValues.h>
 #include <vtkFloatArray.h>
@@ -18,10 +21,12 @@
 #include <vtkPiecewiseFunction.h>
 #include <vtkPlane.h>
 #include <vtkPlaneCollection.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkVolumeProperty.h>
 
 #include <cmath>
@@ -71,6 +76,16 @@ struct Feature
   double ImageSampleDistance = 1.0;
   bool VTKCompatible = true;
   bool PrecomputedGradients = false;
+  // The data as it comes (issue #17's inputs): the scene's point scalars, the same values as
+  // cell scalars, or two independent components; a 2D transfer function; a binary mask.
+  enum class Data
+  {
+    Points,
+    Cells,
+    TwoComponents
+  } Input = Data::Points;
+  bool TransferFunction2D = false;
+  bool BinaryMask = false;
 };
 
 const char* const BareName = "bare (transfer function, opacity-corrected)";
@@ -142,6 +157,13 @@ std::vector<Feature> Features(bool bareOnly)
       [](Feature& x) { x.Shade = true, x.Light = LightSetting::SceneLight; });
     add("shading, a positional light (cone, attenuation)",
       [](Feature& x) { x.Shade = true, x.Light = LightSetting::Positional; });
+    add("cell scalars (the same values on the cells)",
+      [](Feature& x) { x.Input = Feature::Data::Cells; });
+    add("two independent components (the same values twice)",
+      [](Feature& x) { x.Input = Feature::Data::TwoComponents; });
+    add("2D transfer function (TF_2D, scalar x gradient magnitude)",
+      [](Feature& x) { x.TransferFunction2D = true; });
+    add("binary mask (half the volume kept)", [](Feature& x) { x.BinaryMask = true; });
     add("ImageSampleDistance 2 (a quarter of the rays)",
       [](Feature& x) { x.ImageSampleDistance = 2.0; });
   }
@@ -320,6 +342,63 @@ struct FeatureLights
   }
 };
 
+/// @p image's point scalars as the cell scalars of an image one point larger on each axis,
+/// its cells centred on @p image's points.
+vtkSmartPointer<vtkImageData> CellScalarsOf(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  double origin[3], spacing[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  auto cells = vtkSmartPointer<vtkImageData>::New();
+  cells->SetDimensions(dims[0] + 1, dims[1] + 1, dims[2] + 1);
+  cells->SetSpacing(spacing);
+  cells->SetOrigin(
+    origin[0] - 0.5 * spacing[0], origin[1] - 0.5 * spacing[1], origin[2] - 0.5 * spacing[2]);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(scalars->NewInstance());
+  copy->DeepCopy(scalars);
+  cells->GetCellData()->SetScalars(copy);
+  return cells;
+}
+
+/// @p image with its scalars twice, as two components of one array.
+vtkSmartPointer<vtkImageData> TwoComponentsOf(vtkImageData* image)
+{
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  vtkSmartPointer<vtkDataArray> two = vtk::TakeSmartPointer(scalars->NewInstance());
+  two->SetNumberOfComponents(2);
+  two->SetNumberOfTuples(scalars->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+  {
+    const double v = scalars->GetComponent(i, 0);
+    two->SetComponent(i, 0, v);
+    two->SetComponent(i, 1, v);
+  }
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->CopyStructure(image);
+  out->GetPointData()->SetScalars(two);
+  return out;
+}
+
+/// A binary mask of @p image's points: 1 on the half of smaller x, 0 elsewhere.
+vtkSmartPointer<vtkImageData> HalfMaskOf(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkNew<vtkUnsignedCharArray> values;
+  values->SetNumberOfTuples(image->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    values->SetValue(i, (i % dims[0]) < dims[0] / 2 ? 1 : 0);
+  }
+  auto mask = vtkSmartPointer<vtkImageData>::New();
+  mask->CopyStructure(image);
+  mask->GetPointData()->SetScalars(values);
+  return mask;
+}
+
 /// The features on one scene: the scene's image, transfer function and camera, the iso
 /// scene's surface (d = 0.45 of the range) and lighting for the isosurface and shaded rows.
 void RunFeaturesOn(Bench& bench, Scene scene, const Options& o, std::vector<Record>& records)
@@ -356,10 +435,29 @@ void RunFeaturesOn(Bench& bench, Scene scene, const Options& o, std::vector<Reco
   }
   const double sampleDistanceInVoxels = 0.5;
   const double spacing = SmallestSpacing(scene.Image);
+  const vtkSmartPointer<vtkImageData> cells = CellScalarsOf(scene.Image);
+  const vtkSmartPointer<vtkImageData> twoComponents = TwoComponentsOf(scene.Image);
+  const vtkSmartPointer<vtkImageData> mask = HalfMaskOf(scene.Image);
+  // The second component's functions: the first's (a cost, not a picture).
+  scene.Property->SetColor(1, scene.Property->GetRGBTransferFunction(0));
+  scene.Property->SetScalarOpacity(1, scene.Property->GetScalarOpacity(0));
+  vtkRayMarchPhantomSource::ApplyTransferFunction2D(scene.Property); // TF_2D's table
+  scene.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+  bench.Ours->SetMaskTypeToBinary();
   auto apply = [&](size_t i)
   {
     const Feature& f = features[i];
     vtkRayMarchVolumeMapper* m = bench.Ours;
+    vtkImageData* input = f.Input == Feature::Data::Cells
+      ? cells.Get()
+      : (f.Input == Feature::Data::TwoComponents ? twoComponents.Get() : scene.Image.Get());
+    if (m->GetInput() != input)
+    {
+      m->SetInputData(input);
+    }
+    scene.Property->SetTransferFunctionMode(
+      f.TransferFunction2D ? vtkVolumeProperty::TF_2D : vtkVolumeProperty::TF_1D);
+    m->SetMaskInput(f.BinaryMask ? mask.Get() : nullptr);
     m->SetSampleDistance(sampleDistanceInVoxels * spacing); // AutoAdjustSampleDistances off
     m->SetClassification(f.Classification);
     m->SetCompositing(f.FirstOrder ? vtkRayMarchVolumeMapper::FIRST_ORDER
@@ -460,8 +558,7 @@ void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records)
     }
     Scene scene;
     std::string message;
-    if (name == "head-ct" ? HeadScene(name, o, scene, message)
-                          : TrunkScene(name, o, scene, message))
+    if (CTScene(name, o, scene, message))
     {
       RunFeaturesOn(bench, scene, o, records);
     }
