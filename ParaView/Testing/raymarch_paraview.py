@@ -62,6 +62,14 @@ available = display.GetProperty("Representation").Available
 if args.representation not in available:
     sys.exit("FAIL: no representation '%s' among %s" % (args.representation, available))
 display.SetRepresentationType(args.representation)
+if args.representation == "Ray March Volume":
+    # The mapper's settings as the representation's properties (the README lists them).
+    for name in ("RayMarchSampleDistance", "RayMarchAutoAdjustSampleDistances",
+                 "RayMarchJittering", "RayMarchJitterNoise", "RayMarchPreIntegration",
+                 "RayMarchEmptySpaceSkipping", "RayMarchProgressiveRefinement",
+                 "RayMarchProgressiveFrames", "RayMarchProgressiveHalvings"):
+        if display.GetProperty(name) is None:
+            sys.exit("FAIL: the representation has no property %s" % name)
 ColorBy(display, ("POINTS", array))
 display.RescaleTransferFunctionToDataRange(False, True)
 if args.ct:

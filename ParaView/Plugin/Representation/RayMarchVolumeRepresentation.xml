@@ -74,6 +74,15 @@
         <IntRangeDomain name="range" min="1" />
         <Documentation>Frames that progressive refinement accumulates.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RayMarchProgressiveHalvings"
+                         command="SetProgressiveHalvings"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" max="8" />
+        <Documentation>Times the step halves, a new mean each time, after each level's
+        frames: the mean of jittered frames keeps its step's bias, a finer step goes below
+        it.</Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
 
     <!-- "Ray March Volume" beside "Volume" for image data. -->
@@ -97,6 +106,7 @@
             <Property name="RayMarchEmptySpaceSkipping" />
             <Property name="RayMarchProgressiveRefinement" />
             <Property name="RayMarchProgressiveFrames" />
+            <Property name="RayMarchProgressiveHalvings" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

@@ -83,6 +83,7 @@ vtkRayMarchForwardToMapper(PreIntegration, int);
 vtkRayMarchForwardToMapper(EmptySpaceSkipping, int);
 vtkRayMarchForwardToMapper(ProgressiveRefinement, int);
 vtkRayMarchForwardToMapper(ProgressiveFrames, int);
+vtkRayMarchForwardToMapper(ProgressiveHalvings, int);
 #undef vtkRayMarchForwardToMapper
 
 //------------------------------------------------------------------------------

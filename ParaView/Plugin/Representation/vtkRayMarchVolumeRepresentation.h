@@ -43,6 +43,7 @@ public:
   void SetEmptySpaceSkipping(int on);
   void SetProgressiveRefinement(int on);
   void SetProgressiveFrames(int frames);
+  void SetProgressiveHalvings(int halvings);
   ///@}
 
 protected:
