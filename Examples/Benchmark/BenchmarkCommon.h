@@ -14,6 +14,7 @@
 #ifndef BenchmarkCommon_h
 #define BenchmarkCommon_h
 
+#include "raymarchStatistics.h" // Median
 #include "vtkRayMarchImageMetrics.h"
 
 #include <chrono>
@@ -92,9 +93,6 @@ struct Record
   double Samples = NaN; // per frame, ceiling only
   double MSamplesPerSecond = NaN;
 };
-
-/// The median of @p v (NaN when empty).
-double Median(std::vector<double> v);
 
 /// @p v with @p digits decimals; "-" for NaN, "inf" for an infinity.
 std::string Fixed(double v, int digits);

@@ -1,4 +1,4 @@
-// raymarch-benchmark's records: number formatting (Median, Fixed, VoxelsLabel), results.csv
+// raymarch-benchmark's records: number formatting (Fixed, VoxelsLabel), results.csv
 // and results.json written, and results.csv read back for --replot.
 
 #include "BenchmarkCommon.h"
@@ -69,17 +69,6 @@ std::vector<std::string> CsvFields(const std::string& line)
   return fields;
 }
 } // namespace
-
-double Median(std::vector<double> v)
-{
-  if (v.empty())
-  {
-    return NaN;
-  }
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 std::string Fixed(double v, int digits)
 {

@@ -9,6 +9,7 @@
 // and releases the mapper's GL resources. Trials alternate which mapper goes first. Both
 // mappers march at the same explicit step (AutoAdjustSampleDistances off).
 #include "raymarchCommandLine.h"
+#include "raymarchStatistics.h"
 
 #include "vtkRayMarchVolumeMapper.h"
 
@@ -190,13 +191,6 @@ double TimedFrame(vtkRenderWindow* window)
   window->Render();
   glFinish();
   return Seconds(start);
-}
-
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  const size_t h = v.size() / 2;
-  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
 }
 
 struct Trial

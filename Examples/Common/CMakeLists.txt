@@ -9,6 +9,7 @@
 #                       VTK error collector, image read-back and PNG writing.
 #   raymarchJson.h      JSON strings and numbers (NaN: null, infinity: 1e999), for
 #                       raymarch-compare and raymarch-benchmark.
+#   raymarchStatistics.h Median, for the benchmarks' and the viewer's frame times.
 add_library(raymarch_examples_common STATIC
   raymarchCommandLine.cxx
   raymarchCommandLine.h
@@ -18,6 +19,7 @@ add_library(raymarch_examples_common STATIC
   raymarchNiftiHeader.h
   raymarchPresets.cxx
   raymarchPresets.h
+  raymarchStatistics.h
   raymarchVolumeIO.cxx
   raymarchVolumeIO.h)
 target_include_directories(raymarch_examples_common

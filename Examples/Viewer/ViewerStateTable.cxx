@@ -3,6 +3,7 @@
 #include "ViewerApp.h"
 
 #include "raymarchCommandLine.h"
+#include "raymarchStatistics.h"
 
 #include <vtkCamera.h>
 #include <vtkPlaneCollection.h>
@@ -94,18 +95,6 @@ const char* EntityName(ViewerEntity entity)
 }
 
 /** Whether our mapper's last fragment shader holds @p declaration (a feature's code). */
-/// The median of @p values (NaN when empty).
-double Median(std::vector<double> values)
-{
-  if (values.empty())
-  {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 /// The smallest of @p values (NaN when empty).
 double Smallest(const std::vector<double>& values)
 {
