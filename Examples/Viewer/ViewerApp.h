@@ -91,12 +91,12 @@ public:
   /// Whether ours still has frames to add to its mean (not converged).
   bool IsRefinementPending();
   int GetRefineTimerId() const { return this->RefineTimerId; }
-  /// Forget the scene frames' times (GetFrameStats().SceneFrameMs), e.g. before a rotation.
+  /// Forget the recorded scene frames (GetFrameStats().SceneFrames), e.g. before a rotation,
+  /// and record from now on.
   void ResetFrameTimes()
   {
-    this->Stats.SceneFrameMs.clear();
-    this->Stats.AllocatedMsOurs.clear();
-    this->Stats.ReductionOurs.clear();
+    this->Stats.SceneFrames.clear();
+    this->Stats.RecordSceneFrames = true;
   }
   static constexpr unsigned long RefineTimerMs = 20;
   /// How many events ImGui took from the interactor.

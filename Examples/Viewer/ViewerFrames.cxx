@@ -70,10 +70,12 @@ void ViewerApp::DrawWindow(bool scene, double start)
   {
     this->Stats.FrameMs = 1000.0 * (ViewerSeconds() - start);
     this->Stats.FullFrames++;
-    this->Stats.SceneFrameMs.push_back(this->Stats.FrameMs);
-    this->Stats.AllocatedMsOurs.push_back(
-      1000.0 * this->Scene.GetOurVolume()->GetAllocatedRenderTime());
-    this->Stats.ReductionOurs.push_back(this->Scene.GetOurMapper()->GetReductionFactor());
+    if (this->Stats.RecordSceneFrames)
+    {
+      this->Stats.SceneFrames.push_back({ this->Stats.FrameMs,
+        1000.0 * this->Scene.GetOurVolume()->GetAllocatedRenderTime(),
+        this->Scene.GetOurMapper()->GetReductionFactor() });
+    }
   }
   else
   {

@@ -25,7 +25,7 @@
  * | `x11 on\|off` | send the events through the X server (XSendEvent) and VTK's X interactor, or not |
  * | `render` | a frame (the scene only when it changed) |
  * | `idle SECONDS` | the still window: the refinement timer's ticks (as the event loop fires them) for SECONDS at most, until ours has nothing left to refine |
- * | `frame-times reset` | forget the scene frames' times (`frame-times.median` then counts from here) |
+ * | `frame-times reset` | forget the scene frames' times and keep them from here (`frame-times.*` count from here) |
  * | `print KEY...` | write KEY = value of each state key to stdout (figures from a scripted run) |
  * | `resize W H` | the window's size (64 or more each), then a frame |
  * | `capture NAME` | keep the window's image under NAME |

@@ -59,6 +59,14 @@ struct ViewerStatus
   }
 };
 
+/** One recorded scene frame: its time, and what ours was given and did. */
+struct ViewerSceneFrame
+{
+  double Ms = 0.0;              ///< the frame (GPU work included)
+  double AllocatedMsOurs = 0.0; ///< vtkProp::GetAllocatedRenderTime of our volume
+  double ReductionOurs = 1.0;   ///< vtkRayMarchVolumeMapper::GetReductionFactor
+};
+
 /** What the frames measured. */
 struct ViewerFrameStats
 {
@@ -68,11 +76,10 @@ struct ViewerFrameStats
   double VtkMs = 0.0;   ///< difference mode: VTK's mapper's render
   int FullFrames = 0;
   int PanelFrames = 0;
-  // Each scene frame since the last ResetFrameTimes: its time, and what ours was given and did
-  // (vtkProp::GetAllocatedRenderTime, vtkRayMarchVolumeMapper::GetReductionFactor).
-  std::vector<double> SceneFrameMs;
-  std::vector<double> AllocatedMsOurs;
-  std::vector<double> ReductionOurs;
+  /// Scene frames are kept in SceneFrames from the first ViewerApp::ResetFrameTimes on (a
+  /// script's `frame-times reset`), not in a plain session, where they would only pile up.
+  bool RecordSceneFrames = false;
+  std::vector<ViewerSceneFrame> SceneFrames;
   vtkRayMarchImageMetrics::Result Difference; ///< difference mode: ours against VTK's
 };
 

@@ -94,7 +94,19 @@ const char* EntityName(ViewerEntity entity)
   return names[static_cast<int>(entity)];
 }
 
-/** Whether our mapper's last fragment shader holds @p declaration (a feature's code). */
+/// One field of each recorded scene frame.
+std::vector<double> Column(const std::vector<ViewerSceneFrame>& frames,
+  double ViewerSceneFrame::*field)
+{
+  std::vector<double> values;
+  values.reserve(frames.size());
+  for (const ViewerSceneFrame& frame : frames)
+  {
+    values.push_back(frame.*field);
+  }
+  return values;
+}
+
 /// The smallest of @p values (NaN when empty).
 double Smallest(const std::vector<double>& values)
 {
@@ -102,6 +114,7 @@ double Smallest(const std::vector<double>& values)
                         : *std::min_element(values.begin(), values.end());
 }
 
+/** Whether our mapper's last fragment shader holds @p declaration (a feature's code). */
 bool ShaderHas(ViewerApp& app, const char* declaration)
 {
   const char* source = app.GetScene().GetOurMapper()->GetLastFragmentShaderSource();
@@ -286,10 +299,14 @@ void ViewerStateTable::AddFrames(ViewerApp& app)
   g["frames.full"] = [&stats] { return Text(stats.FullFrames); };
   g["frames.panel"] = [&stats] { return Text(stats.PanelFrames); };
   g["frame.ms"] = [&stats] { return Text(stats.FrameMs); };
-  g["frame-times.count"] = [&stats] { return Text(stats.SceneFrameMs.size()); };
-  g["frame-times.median"] = [&stats] { return Text(Median(stats.SceneFrameMs)); };
-  g["frame-times.min-allocated-ms"] = [&stats] { return Text(Smallest(stats.AllocatedMsOurs)); };
-  g["frame-times.min-reduction"] = [&stats] { return Text(Smallest(stats.ReductionOurs)); };
+  const std::vector<ViewerSceneFrame>& frames = stats.SceneFrames;
+  g["frame-times.count"] = [&frames] { return Text(frames.size()); };
+  g["frame-times.median"] = [&frames]
+  { return Text(Median(Column(frames, &ViewerSceneFrame::Ms))); };
+  g["frame-times.min-allocated-ms"] = [&frames]
+  { return Text(Smallest(Column(frames, &ViewerSceneFrame::AllocatedMsOurs))); };
+  g["frame-times.min-reduction"] = [&frames]
+  { return Text(Smallest(Column(frames, &ViewerSceneFrame::ReductionOurs))); };
   g["panel.ms"] = [&stats] { return Text(stats.PanelMs); };
   g["difference.psnr"] = [&stats] { return Text(stats.Difference.PSNR); };
   g["difference.max"] = [&stats] { return Text(stats.Difference.MaxDifference); };

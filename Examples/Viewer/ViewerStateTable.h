@@ -30,7 +30,7 @@
  * | `volume.loaded`, `volume.label`, `volume.path`, `volume.dims` | the volume |
  * | `status`, `status.error`, `progress.events`, `progress.reported` | the status line, whether it is an error, the last read's progress events, whether its reader reports progress |
  * | `frames.full`, `frames.panel`, `frame.ms`, `panel.ms`, `window.size` | frames drawn with the scene and panel-only, their last times, the window's size |
- * | `frame-times.count`, `frame-times.median`, `frame-times.min-allocated-ms`, `frame-times.min-reduction` | the scene frames since `frame-times reset`: how many, the median of their times (ms), the least time VTK's renderer gave ours (ms), ours' least reduction factor |
+ * | `frame-times.count`, `frame-times.median`, `frame-times.min-allocated-ms`, `frame-times.min-reduction` | the scene frames since `frame-times reset` (none are kept before the first): how many, the median of their times (ms), the least time VTK's renderer gave ours (ms), ours' least reduction factor |
  * | `imgui.captured`, `entity` | events ImGui took; the selected entity (volume, camera, plane1, plane2) |
  * | `difference.psnr`, `difference.max`, `difference.within2` | difference mode: the metrics of ours against VTK's |
  * | `uploaded.ours`, `uploaded.vtk` | whether each mapper has drawn the current volume (0/1) |
