@@ -1,6 +1,7 @@
 #include "RayMarchTestUtilities.h"
 
 #include "vtkRayMarchPhantomSource.h"
+#include "vtkRayMarchReferenceRenderer.h"
 
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkCommand.h"
@@ -10,6 +11,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
 #include "vtkWindowToImageFilter.h"
@@ -191,4 +193,21 @@ std::string SharedTrunkCT()
   std::string path = dir + "/ct-trunk-totalsegmentator.nii.gz";
   return vtksys::SystemTools::FileExists(path, true) ? path : std::string();
 }
+
+//------------------------------------------------------------------------------
+std::vector<float> ReferenceRGBA(vtkRayMarchReferenceRenderer* reference,
+  vtkImageData* image,
+  vtkVolumeProperty* property,
+  vtkRenderer* renderer,
+  vtkVolume* volume,
+  int size)
+{
+  reference->SetInputData(image);
+  reference->SetProperty(property);
+  reference->SetCamera(renderer->GetActiveCamera());
+  reference->SetVolumeMatrix(volume->GetMatrix());
+  reference->SetImageSize(size, size);
+  reference->SetAspect(1.0);
+  return reference->Render() ? reference->GetRGBA() : std::vector<float>();
 }
+} // namespace raymarch_test

@@ -11,9 +11,11 @@
 #include <string>
 #include <vector>
 
+class vtkRayMarchReferenceRenderer;
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkVolume;
+class vtkVolumeProperty;
 
 namespace raymarch_test
 {
@@ -54,6 +56,18 @@ std::vector<float> RenderVolumeToFloat(vtkRenderWindow* window,
   vtkVolume* volume,
   std::vector<float>* depth = nullptr,
   unsigned int* glError = nullptr);
+
+/**
+ * `reference`'s premultiplied RGBA (rows bottom to top, 4 floats a pixel) of `image` with
+ * `property`, `volume`'s matrix and `renderer`'s camera, in a `size` x `size` image (aspect
+ * 1), after whatever else the caller gave it (its step, planes, ...); empty when it fails.
+ */
+std::vector<float> ReferenceRGBA(vtkRayMarchReferenceRenderer* reference,
+  vtkImageData* image,
+  vtkVolumeProperty* property,
+  vtkRenderer* renderer,
+  vtkVolume* volume,
+  int size);
 
 /// Drain every OpenGL error flag; returns the first one (GL_NO_ERROR when none).
 unsigned int DrainGLErrors();

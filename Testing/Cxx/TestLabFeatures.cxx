@@ -81,20 +81,15 @@ struct Stage
   std::vector<float> Reference(vtkImageData* image, double linearScalarStep = 0.0)
   {
     vtkNew<vtkRayMarchReferenceRenderer> reference;
-    reference->SetInputData(image);
-    reference->SetProperty(this->Property);
-    reference->SetCamera(this->Renderer->GetActiveCamera());
-    reference->SetVolumeMatrix(this->Volume->GetMatrix());
     reference->SetClippingPlanes(this->Mapper->GetClippingPlanes());
-    reference->SetImageSize(ImageSize, ImageSize);
-    reference->SetAspect(1.0);
     reference->SetLinearScalarStepInVoxels(linearScalarStep);
-    if (!reference->Render())
+    std::vector<float> rgba = raymarch_test::ReferenceRGBA(
+      reference, image, this->Property, this->Renderer, this->Volume, ImageSize);
+    if (rgba.empty())
     {
       ADD_FAILURE() << "the reference renderer failed";
-      return {};
     }
-    return reference->GetRGBA();
+    return rgba;
   }
 };
 

@@ -127,19 +127,14 @@ struct Stage
   std::vector<float> Reference()
   {
     vtkNew<vtkRayMarchReferenceRenderer> reference;
-    reference->SetInputData(this->Image);
-    reference->SetProperty(this->Property);
-    reference->SetCamera(this->Renderer->GetActiveCamera());
-    reference->SetVolumeMatrix(this->Volume->GetMatrix());
-    reference->SetImageSize(ImageSize, ImageSize);
-    reference->SetAspect(1.0);
     reference->SetSampleDistanceInVoxels(1.0 / 16.0);
-    if (!reference->Render())
+    std::vector<float> rgba = raymarch_test::ReferenceRGBA(
+      reference, this->Image, this->Property, this->Renderer, this->Volume, ImageSize);
+    if (rgba.empty())
     {
       ADD_FAILURE() << "the reference renderer failed";
-      return {};
     }
-    return reference->GetRGBA();
+    return rgba;
   }
 };
 
