@@ -18,6 +18,7 @@ set(private_classes
   vtkRayMarchFrameSignature
   vtkRayMarchGradientOpacityTable
   vtkRayMarchGradientTexture
+  vtkRayMarchLabelMapTables
   vtkRayMarchLighting
   vtkRayMarchNoiseTexture
   vtkRayMarchOccupancyGrid

@@ -35,7 +35,12 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   }
   if (features.BinaryMask)
   {
-    this->Mask.BindAsMask(program);
+    this->Mask.BindAsMask(program, false);
+  }
+  if (features.LabelMap)
+  {
+    this->Mask.BindAsMask(program, true);
+    this->LabelMap.Bind(program, features.LabelGradientOpacity);
   }
   if (features.PreIntegrated)
   {
@@ -79,9 +84,13 @@ void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) 
   {
     this->Noise.Unbind();
   }
-  if (features.BinaryMask)
+  if (features.BinaryMask || features.LabelMap)
   {
     this->Mask.Unbind();
+  }
+  if (features.LabelMap)
+  {
+    this->LabelMap.Unbind(features.LabelGradientOpacity);
   }
   if (features.EmptySpaceSkipping)
   {
@@ -105,6 +114,7 @@ void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
   this->ComponentTables.ReleaseGraphicsResources(window);
   this->Table2D.ReleaseGraphicsResources(window);
   this->Mask.ReleaseGraphicsResources(window);
+  this->LabelMap.ReleaseGraphicsResources(window);
   this->GradientOpacity.ReleaseGraphicsResources(window);
   this->Gradients.ReleaseGraphicsResources(window);
   this->Noise.ReleaseGraphicsResources(window);

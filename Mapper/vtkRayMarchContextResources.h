@@ -17,6 +17,7 @@
 #include "vtkRayMarchFrameSignature.h"
 #include "vtkRayMarchGradientOpacityTable.h"
 #include "vtkRayMarchGradientTexture.h"
+#include "vtkRayMarchLabelMapTables.h"
 #include "vtkRayMarchNoiseTexture.h"
 #include "vtkRayMarchOccupancyGrid.h"
 #include "vtkRayMarchOpaqueDepth.h"
@@ -38,7 +39,8 @@ public:
   vtkRayMarchTransferFunctionTable Table;
   vtkRayMarchComponentTables ComponentTables; // 2 to 4 components
   vtkRayMarchTransferFunction2DTable Table2D; // TF_2D
-  vtkRayMarchVolumeTexture Mask;              // SetMaskInput's binary mask
+  vtkRayMarchVolumeTexture Mask;              // SetMaskInput's binary or label-map mask
+  vtkRayMarchLabelMapTables LabelMap;         // the label map's colour, opacity tables
   vtkRayMarchGradientOpacityTable GradientOpacity;
   vtkRayMarchGradientTexture Gradients;
   vtkRayMarchNoiseTexture Noise;

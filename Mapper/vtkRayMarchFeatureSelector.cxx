@@ -1,6 +1,7 @@
 #include "vtkRayMarchFeatureSelector.h"
 
 #include "vtkRayMarchGradientOpacityTable.h"
+#include "vtkRayMarchLabelMapTables.h"
 #include "vtkRayMarchTransferFunction2DTable.h"
 #include "vtkRayMarchVolumeMapper.h"
 
@@ -78,18 +79,9 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   // Cropping that keeps every one of the 27 regions removes nothing.
   features.Cropping =
     mapper->GetCropping() && (mapper->GetCroppingRegionFlags() & 0x7ffffff) != 0x7ffffff;
-  if (mapper->GetMaskInput())
-  {
-    if (mapper->GetMaskType() != vtkRayMarchVolumeMapper::BinaryMaskType)
-    {
-      selection.Error = "label-map masks (MaskType LabelMapMaskType, VTK's default, with "
-                        "MaskBlendFactor and the property's label functions) are not "
-                        "supported; SetMaskTypeToBinary for a binary mask, or remove the mask "
-                        "(SetMaskInput(nullptr))";
-      return false;
-    }
-    features.BinaryMask = true;
-  }
+  // A label-map mask is the composite blend's (SelectLabelMap).
+  features.BinaryMask =
+    mapper->GetMaskInput() && mapper->GetMaskType() == vtkRayMarchVolumeMapper::BinaryMaskType;
   if (features.Cropping && features.Clip == vtkRayMarchFeatureSet::ClipKind::Wedge)
   {
     selection.Error = "cropping and the wedge clip (CLIP_WEDGE) cannot be used together";
@@ -127,11 +119,15 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   features.Shading = property->GetShade(0) != 0;
   features.LightComplexity = features.Shading ? lightComplexity : 0;
   features.GradientOpacity = gradientOpacity;
+  if (!SelectLabelMap(mapper, property, selection))
+  {
+    return false;
+  }
   features.PreIntegrated = mapper->GetPreIntegration() && !features.Shading &&
-    !features.GradientOpacity && features.OpacityCorrected;
-  // The occupancy grid classifies one component with the 1D table.
+    !features.GradientOpacity && features.OpacityCorrected && !features.LabelMap;
+  // The occupancy grid classifies one component with the 1D table (not the label map's).
   features.EmptySpaceSkipping = mapper->GetEmptySpaceSkipping() && !features.PreIntegrated &&
-    features.ComponentCount == 1 && !features.TransferFunction2D;
+    features.ComponentCount == 1 && !features.TransferFunction2D && !features.LabelMap;
   features.ClippedVoxelIntensity = ClippedVoxelIntensity(property, features);
   features.PrecomputedGradients = PrecomputedGradients(mapper, features);
   // Pre-integration, which VTK lacks, integrates the ray's ends instead.
@@ -254,6 +250,40 @@ bool vtkRayMarchFeatureSelector::SelectComponents(vtkRayMarchVolumeMapper* mappe
 }
 
 //------------------------------------------------------------------------------
+bool vtkRayMarchFeatureSelector::SelectLabelMap(vtkRayMarchVolumeMapper* mapper,
+  vtkVolumeProperty* property,
+  vtkRayMarchFeatureSelection& selection)
+{
+  // VTK 9.1 reads a label-map mask in its composite blend only (CompositeMaskImplementation;
+  // its other blends draw every sample unmasked), and there not at all with MaskBlendFactor
+  // 0 or without a label that has a function (in_labelMapNumLabels 0).
+  vtkRayMarchFeatureSet& features = selection.Features;
+  if (!mapper->GetMaskInput() ||
+    mapper->GetMaskType() != vtkRayMarchVolumeMapper::LabelMapMaskType ||
+    mapper->GetMaskBlendFactor() <= 0.0f || vtkRayMarchLabelMapTables::LargestLabel(property) == 0)
+  {
+    return true;
+  }
+  const char* unsupported = features.ComponentCount > 1 ? "several components"
+    : features.TransferFunction2D                       ? "2D transfer functions (TF_2D)"
+    : mapper->GetClassification() != vtkRayMarchVolumeMapper::TRANSFER_FUNCTION
+    ? "GRAYSCALE or LOOKUP_TABLE classification"
+    : !features.OpacityCorrected ? "first-order compositing (Compositing FIRST_ORDER)"
+                                 : nullptr;
+  if (unsupported)
+  {
+    selection.Error = std::string("label-map masks (MaskType LabelMapMaskType) are rendered "
+                                  "with one component and the property's 1D transfer "
+                                  "functions, as VTK 9.1 renders them: ") +
+      unsupported + " is not supported with them";
+    return false;
+  }
+  features.LabelMap = true;
+  features.LabelGradientOpacity = vtkRayMarchLabelMapTables::HasGradientOpacity(property);
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkRayMarchFeatureSelector::SelectClipping(vtkRayMarchVolumeMapper* mapper,
   int planeCount,
   vtkRayMarchFeatureSelection& selection)
@@ -350,7 +380,8 @@ bool vtkRayMarchFeatureSelector::ClippedVoxelIntensity(vtkVolumeProperty* proper
   // VTK 9.1 uses it in the gradient only, with its clipping planes (not the lab's wedge),
   // wherever it computes one: for shading, gradient opacity and TF_2D's magnitude.
   using Clip = vtkRayMarchFeatureSet::ClipKind;
-  const bool gradient = features.Shading || features.GradientOpacity || features.TransferFunction2D;
+  const bool gradient = features.Shading || features.GradientOpacity ||
+    features.TransferFunction2D || features.LabelGradientOpacity;
   return property->GetUseClippedVoxelIntensity() != 0 && gradient &&
     (features.Clip == Clip::Planes || features.Clip == Clip::PlanesVTK);
 }
@@ -359,7 +390,8 @@ bool vtkRayMarchFeatureSelector::ClippedVoxelIntensity(vtkVolumeProperty* proper
 bool vtkRayMarchFeatureSelector::PrecomputedGradients(vtkRayMarchVolumeMapper* mapper,
   const vtkRayMarchFeatureSet& features)
 {
-  return mapper->GetPrecomputedGradients() && (features.Shading || features.GradientOpacity) &&
+  return mapper->GetPrecomputedGradients() &&
+    (features.Shading || features.GradientOpacity || features.LabelGradientOpacity) &&
     !features.ClippedVoxelIntensity;
 }
 

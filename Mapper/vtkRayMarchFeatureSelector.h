@@ -74,6 +74,9 @@ private:
     vtkVolumeProperty* property,
     int components,
     vtkRayMarchFeatureSelection& selection);
+  static bool SelectLabelMap(vtkRayMarchVolumeMapper* mapper,
+    vtkVolumeProperty* property,
+    vtkRayMarchFeatureSelection& selection);
   static bool SelectClipping(vtkRayMarchVolumeMapper* mapper,
     int planeCount,
     vtkRayMarchFeatureSelection& selection);

@@ -77,6 +77,11 @@ struct vtkRayMarchFeatureSet
   bool Cropping = false;
   /// vtkGPUVolumeRayCastMapper's binary mask (SetMaskInput): samples where it is 0 skipped.
   bool BinaryMask = false;
+  /// vtkGPUVolumeRayCastMapper's label-map mask (SetMaskInput, LabelMapMaskType, composite
+  /// blend): labelled samples coloured by their label's functions, mixed by MaskBlendFactor.
+  bool LabelMap = false;
+  /// The label map's gradient-opacity functions (vtkVolumeProperty::SetLabelGradientOpacity).
+  bool LabelGradientOpacity = false;
   /// Number of VTK clipping planes (1 to 8) for Planes and PlanesVTK; 0 otherwise.
   int ClippingPlanes = 0;
   /// Rays stop at opaque geometry already in the depth buffer.
@@ -127,6 +132,8 @@ struct vtkRayMarchFeatureSet
       this->Clip,
       this->Cropping,
       this->BinaryMask,
+      this->LabelMap,
+      this->LabelGradientOpacity,
       this->ClippingPlanes,
       this->OpaqueDepth,
       this->Blend,

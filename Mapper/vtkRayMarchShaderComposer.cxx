@@ -6,6 +6,7 @@
 #include "raymarch_glsl_blend_composite_2d.h"
 #include "raymarch_glsl_blend_composite_components.h"
 #include "raymarch_glsl_blend_composite_gradient_opacity.h"
+#include "raymarch_glsl_blend_composite_label_map.h"
 #include "raymarch_glsl_blend_composite_preintegrated.h"
 #include "raymarch_glsl_blend_composite_shaded.h"
 #include "raymarch_glsl_blend_defaults.h"
@@ -160,14 +161,22 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
       shading += raymarch_glsl_shade_vtk_lights;
     }
     shading += raymarch_glsl_shading_sample;
+    defines += "#define RAYMARCH_SHADING\n";
   }
-  else if (features.GradientOpacity || features.TransferFunction2D)
+  else if (features.GradientOpacity || features.TransferFunction2D || features.LabelGradientOpacity)
   {
     shading = std::string(raymarch_glsl_gradient) + raymarch_glsl_shading_off;
   }
   if (features.GradientOpacity)
   {
     defines += "#define RAYMARCH_GRADIENT_OPACITY\n";
+  }
+  if (features.LabelGradientOpacity)
+  {
+    defines += "#define RAYMARCH_LABEL_GRADIENT_OPACITY\n";
+  }
+  if (features.GradientOpacity || features.LabelGradientOpacity)
+  {
     shading += raymarch_glsl_gradient_opacity;
   }
 
@@ -177,6 +186,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   if (features.PreIntegrated)
   {
     blend = raymarch_glsl_blend_composite_preintegrated;
+  }
+  if (features.LabelMap)
+  {
+    blend = raymarch_glsl_blend_composite_label_map; // composite only (the selector's rule)
   }
   if (components)
   {

@@ -738,7 +738,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
-  if (features.BinaryMask && !this->UpdateMask(window, gpu, input, cellData))
+  if ((features.BinaryMask || features.LabelMap) && !this->UpdateMask(window, gpu, input, cellData))
   {
     return;
   }
@@ -792,12 +792,14 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   {
     vtkRayMarchLighting::SetSceneLightUniforms(program, ren, image, rays, features.LightComplexity);
   }
-  if (features.Shading || features.GradientOpacity || features.TransferFunction2D)
+  const bool gradientMagnitude =
+    features.GradientOpacity || features.TransferFunction2D || features.LabelGradientOpacity;
+  if (features.Shading || gradientMagnitude)
   {
     vtkRayMarchLighting::SetGradientUniforms(program,
       image,
       this->GradientStep,
-      features.GradientOpacity || features.TransferFunction2D,
+      gradientMagnitude,
       features.Piece ? wholeExtent : nullptr);
   }
   if (features.TransferFunction2D && property->GetDisableGradientOpacity())
@@ -1092,6 +1094,10 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
   {
     gpu.GradientOpacity.Update(window, property, range);
   }
+  if (features.LabelMap)
+  {
+    gpu.LabelMap.Update(window, property, range, features.LabelGradientOpacity);
+  }
   if (features.PreIntegrated)
   {
     // The 1D classification (colour, opacity per unit distance) at densities i / 1023.
@@ -1160,6 +1166,7 @@ bool vtkRayMarchVolumeMapper::UpdateMask(vtkOpenGLRenderWindow* window,
   }
   std::string error;
   vtkImageData* image = cellData ? this->Internals->MaskLattice.Update(mask, scalars, error) : mask;
+  gpu.Mask.SetVTKValueScale(true); // a label map's values as VTK normalizes them
   if (!image || !gpu.Mask.Update(window, image, scalars, error))
   {
     vtkErrorMacro("cannot use the mask (SetMaskInput): " << error);
@@ -1257,6 +1264,10 @@ void vtkRayMarchVolumeMapper::SetMapperUniforms(vtkShaderProgram* program,
     const float bounds[2] = { UnclampedDensity(this->AverageIPScalarRange[0], range, -1e30f),
       UnclampedDensity(this->AverageIPScalarRange[1], range, 1e30f) };
     program->SetUniform2f("in_averageRange", bounds);
+  }
+  if (features.LabelMap)
+  {
+    program->SetUniformf("in_maskBlendFactor", this->MaskBlendFactor);
   }
   SetClippingUniforms(program, rays, features);
   if (!selection.IsoValues.empty())

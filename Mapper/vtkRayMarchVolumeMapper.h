@@ -19,8 +19,9 @@
  *   isosurface), cropping, the clipping planes of vtkAbstractMapper, UseJittering (with VTK's
  *   noise by default);
  * - opaque geometry already drawn in the frame stops the rays, in multisampled windows too.
- * - SetMaskInput with a binary mask (MaskType BinaryMaskType).
- * What it cannot render as VTK does (label-map masks, the slice blend, several components
+ * - SetMaskInput with a binary mask or a label map (the property's label functions,
+ *   MaskBlendFactor).
+ * What it cannot render as VTK does (the slice blend, several components
  * or a 2D transfer function shaded or with another blend, dual depth peeling of volumes,
  * ...) is refused with an error naming it.
  *
@@ -316,8 +317,15 @@ public:
    * sample is skipped, in every blend mode, where the mask's value read as VTK reads it
    * (nearest; 8- and 16-bit integers GL-normalized, v / 255 for unsigned char, float values as
    * they are, other types normalized by their range) is at most 0. LabelMapMaskType (VTK's
-   * default) is refused with an error. MaskBlendFactor (default 1, in [0, 1]) is the label
-   * map's (kept; VTK's binary masks ignore it). Null (default): no mask.
+   * default), as VTK 9.1 in its composite blend (its other blends ignore the mask): the mask
+   * value normalized by its range as VTK does, quantized to the N + 1 labels 0 to N (N the
+   * largest label given a function by vtkVolumeProperty::SetLabelColor,
+   * SetLabelScalarOpacity or SetLabelGradientOpacity), colours a labelled sample from its
+   * label's functions (the property's where the label has none; its opacity not corrected
+   * for the step, as VTK's), shaded and times its label's gradient opacity, then mixed with
+   * the unmasked sample by MaskBlendFactor (default 1, in [0, 1]: 1 the label's alone, 0 no
+   * mask); label 0 samples are drawn unmasked. One component, the 1D transfer functions and
+   * opacity-corrected compositing only (others are refused). Null (default): no mask.
    */
   void SetMaskInput(vtkImageData* mask);
   vtkImageData* GetMaskInput() const;

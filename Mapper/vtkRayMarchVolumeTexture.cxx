@@ -579,12 +579,19 @@ void vtkRayMarchVolumeTexture::TexelReading(int component, float offsetScale[2])
 }
 
 //------------------------------------------------------------------------------
-void vtkRayMarchVolumeTexture::BindAsMask(vtkShaderProgram* program) const
+void vtkRayMarchVolumeTexture::BindAsMask(vtkShaderProgram* program, bool rangeNormalized) const
 {
   this->Texture->Activate();
   program->SetUniformi("in_mask", this->Texture->GetTextureUnit());
   float offsetScale[2];
-  this->TexelReading(0, offsetScale);
+  if (rangeNormalized)
+  {
+    this->OffsetScale(0, offsetScale);
+  }
+  else
+  {
+    this->TexelReading(0, offsetScale);
+  }
   program->SetUniform2f("in_maskOffsetScale", offsetScale);
 }
 

@@ -186,8 +186,10 @@ public:
   void Bind(vtkShaderProgram* program, bool texelReading = false) const;
 
   /// Activate the texture as a mask: in_mask and in_maskOffsetScale, the first component
-  /// read as VTK reads it (TexelReading).
-  void BindAsMask(vtkShaderProgram* program) const;
+  /// read as VTK reads a binary mask (TexelReading) or, `rangeNormalized`, a label map
+  /// (OffsetScale: normalized by the range, as VTK's in_mask_scale and in_mask_bias when
+  /// VTKValueScale is on).
+  void BindAsMask(vtkShaderProgram* program, bool rangeNormalized) const;
 
   /**
    * A component's (offset, scale) such that (texel - offset) * scale is the value VTK 9.1

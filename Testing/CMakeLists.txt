@@ -42,6 +42,7 @@ add_executable(RayMarchUnitTests
   Cxx/TestFeatureSelector.cxx
   Cxx/TestGradientTexture.cxx
   Cxx/TestImageMetrics.cxx
+  Cxx/TestLabelMapTables.cxx
   Cxx/TestNoiseTexture.cxx
   Cxx/TestOccupancyGrid.cxx
   Cxx/TestPhantomSource.cxx

@@ -1,8 +1,8 @@
 // raymarch-benchmark's per-feature cost (--features): our mapper alone, each feature
 // (classification, compositing, jitter, clipping, shading, isosurfaces, geometry, skipping,
 // pre-integration; issue #17's projections, gradient opacity, cropping, the renderer's lights,
-// ImageSampleDistance, VTKCompatible; cell scalars, two components, TF_2D, a binary mask) by
-// itself over the bare composite shader, on the phantom, the trunk CT and the head CT.
+// ImageSampleDistance, VTKCompatible; cell scalars, two components, TF_2D, a binary mask, a label
+// map) by itself over the bare composite shader, on the phantom, the trunk CT and the head CT.
 
 #include "BenchmarkBench.h"
 
@@ -29,6 +29,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolumeProperty.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iomanip>
@@ -86,6 +87,7 @@ struct Feature
   } Input = Data::Points;
   bool TransferFunction2D = false;
   bool BinaryMask = false;
+  bool LabelMap = false; // the same mask as a label map: label 1 with its own colours
 };
 
 const char* const BareName = "bare (transfer function, opacity-corrected)";
@@ -164,6 +166,8 @@ std::vector<Feature> Features(bool bareOnly)
     add("2D transfer function (TF_2D, scalar x gradient magnitude)",
       [](Feature& x) { x.TransferFunction2D = true; });
     add("binary mask (half the volume kept)", [](Feature& x) { x.BinaryMask = true; });
+    add("label-map mask (half the volume label 1, its own colours)",
+      [](Feature& x) { x.LabelMap = true; });
     add("ImageSampleDistance 2 (a quarter of the rays)",
       [](Feature& x) { x.ImageSampleDistance = 2.0; });
   }
@@ -443,7 +447,17 @@ void RunFeaturesOn(Bench& bench, Scene scene, const Options& o, std::vector<Reco
   scene.Property->SetScalarOpacity(1, scene.Property->GetScalarOpacity(0));
   vtkRayMarchPhantomSource::ApplyTransferFunction2D(scene.Property); // TF_2D's table
   scene.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
-  bench.Ours->SetMaskTypeToBinary();
+  // Label 1's colours: the first's, reversed in red and blue (a cost, not a picture).
+  vtkNew<vtkColorTransferFunction> labelColours;
+  labelColours->DeepCopy(scene.Property->GetRGBTransferFunction(0));
+  for (int n = 0; n < labelColours->GetSize(); ++n)
+  {
+    double node[6];
+    labelColours->GetNodeValue(n, node);
+    std::swap(node[1], node[3]);
+    labelColours->SetNodeValue(n, node);
+  }
+  scene.Property->SetLabelColor(1, labelColours);
   auto apply = [&](size_t i)
   {
     const Feature& f = features[i];
@@ -457,7 +471,9 @@ void RunFeaturesOn(Bench& bench, Scene scene, const Options& o, std::vector<Reco
     }
     scene.Property->SetTransferFunctionMode(
       f.TransferFunction2D ? vtkVolumeProperty::TF_2D : vtkVolumeProperty::TF_1D);
-    m->SetMaskInput(f.BinaryMask ? mask.Get() : nullptr);
+    m->SetMaskInput(f.BinaryMask || f.LabelMap ? mask.Get() : nullptr);
+    m->SetMaskType(f.LabelMap ? vtkRayMarchVolumeMapper::LabelMapMaskType
+                              : vtkRayMarchVolumeMapper::BinaryMaskType);
     m->SetSampleDistance(sampleDistanceInVoxels * spacing); // AutoAdjustSampleDistances off
     m->SetClassification(f.Classification);
     m->SetCompositing(f.FirstOrder ? vtkRayMarchVolumeMapper::FIRST_ORDER

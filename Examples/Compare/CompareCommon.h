@@ -95,8 +95,16 @@ struct Options
   // vtkGPUVolumeRayCastMapper::SetMaskInput for both mappers: "sphere", an unsigned char mask
   // of the scalars' points (cells), 1 inside the ball of radius 0.3 about the centre in
   // fractions of each axis, 0 outside; MaskType binary or label-map (VTK's default).
+  // "labels": the labels 1 (that ball), 2 (outside it, x fraction > 0.2) and 3 (the rest
+  // with y fraction < -0.25), 0 elsewhere.
   std::string Mask = "none";
   std::string MaskType = "binary";
+  double MaskBlendFactor = 1.0; // both mappers' (VTK's default 1)
+  // The property's label functions (vtkVolumeProperty::SetLabelColor, ...), CompareComponents:
+  // "none"; "colours": label 1 its colours turned once and 0.6 of the opacity, label 2 its
+  // colours turned twice (the property's opacity), label 3 none; "gradient": also a
+  // gradient-opacity ramp for label 1.
+  std::string LabelFunctions = "none";
 
   // Classification and lighting.
   std::string TransferFunction = "phantom";
@@ -237,6 +245,9 @@ void ShapeScalars(const Options& o, Scene& scene);
 /// Each component's colour and opacity functions and weight (independent components), or
 /// IndependentComponents off, on @p property whose component 0 the scene's preset set.
 void ApplyComponentFunctions(const Options& o, const Scene& scene, vtkVolumeProperty* property);
+
+/// The label map's functions o.LabelFunctions asks for, on @p property.
+void ApplyLabelFunctions(const Options& o, const Scene& scene, vtkVolumeProperty* property);
 
 /// A point given in fractions of @p bounds (@p relative), or as it is.
 void Place(const double in[3], bool relative, const double bounds[6], double out[3]);

@@ -11,8 +11,10 @@
 #include <vtkDataArray.h>
 #include <vtkMatrix3x3.h>
 #include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkVolumeProperty.h>
 
 #include <algorithm>
 
@@ -126,8 +128,10 @@ vtkSmartPointer<vtkColorTransferFunction> TurnedColours(vtkColorTransferFunction
 }
 
 /// An unsigned char mask on @p image's structure, of its points or (@p cells) its cells: 1
-/// inside the ball of radius 0.3 about the centre in fractions of each axis, 0 outside.
-vtkSmartPointer<vtkImageData> SphereMask(vtkImageData* image, bool cells)
+/// inside the ball of radius 0.3 about the centre in fractions of each axis, 0 outside;
+/// with @p labels also 2 outside it where the x fraction is > 0.2, and 3 at the other points
+/// where the y fraction is < -0.25.
+vtkSmartPointer<vtkImageData> SphereMask(vtkImageData* image, bool cells, bool labels)
 {
   auto mask = vtkSmartPointer<vtkImageData>::New();
   mask->CopyStructure(image);
@@ -150,7 +154,12 @@ vtkSmartPointer<vtkImageData> SphereMask(vtkImageData* image, bool cells)
         const double u[3] = {
           (i + 0.5) / n[0] - 0.5, (j + 0.5) / n[1] - 0.5, (k + 0.5) / n[2] - 0.5
         };
-        values->SetValue(id, u[0] * u[0] + u[1] * u[1] + u[2] * u[2] < 0.09 ? 1 : 0);
+        unsigned char label = u[0] * u[0] + u[1] * u[1] + u[2] * u[2] < 0.09 ? 1 : 0;
+        if (labels && label == 0)
+        {
+          label = u[0] > 0.2 ? 2 : (u[1] < -0.25 ? 3 : 0);
+        }
+        values->SetValue(id, label);
       }
     }
   }
@@ -187,10 +196,10 @@ void ShapeScalars(const Options& o, Scene& scene)
     copy->GetPointData()->SetScalars(array);
     scene.Image = copy;
   }
-  if (o.Mask == "sphere")
+  if (o.Mask != "none")
   {
-    scene.Mask = SphereMask(scene.Image, o.Scalars == "cells");
-    scene.VolumeText += ", a " + o.MaskType + " sphere mask";
+    scene.Mask = SphereMask(scene.Image, o.Scalars == "cells", o.Mask == "labels");
+    scene.VolumeText += ", a " + o.MaskType + " " + o.Mask + " mask";
   }
   if (o.Components > 1)
   {
@@ -219,6 +228,35 @@ void ApplyComponentFunctions(const Options& o, const Scene&, vtkVolumeProperty* 
       property->SetScalarOpacity(c, property->GetScalarOpacity(0));
     }
     property->SetComponentWeight(c, o.ComponentWeights[c]);
+  }
+}
+
+void ApplyLabelFunctions(const Options& o, const Scene& scene, vtkVolumeProperty* property)
+{
+  if (o.LabelFunctions == "none")
+  {
+    return;
+  }
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  vtkNew<vtkPiecewiseFunction> fainter;
+  for (int n = 0; n < opacity->GetSize(); ++n)
+  {
+    double node[4];
+    opacity->GetNodeValue(n, node);
+    fainter->AddPoint(node[0], 0.6 * node[1], node[2], node[3]);
+  }
+  property->SetLabelColor(1, TurnedColours(property->GetRGBTransferFunction(0), 1));
+  property->SetLabelScalarOpacity(1, fainter);
+  property->SetLabelColor(2, TurnedColours(property->GetRGBTransferFunction(0), 2));
+  if (o.LabelFunctions == "gradient")
+  {
+    // 0 where the scalar is flat, 1 from half of VTK's gradient-magnitude range
+    // ((max - min) / 4) on: label 1's surfaces kept, its interior faint.
+    const double top = 0.25 * (scene.Range[1] - scene.Range[0]);
+    vtkNew<vtkPiecewiseFunction> gradient;
+    gradient->AddPoint(0.0, 0.0);
+    gradient->AddPoint(0.5 * top, 1.0);
+    property->SetLabelGradientOpacity(1, gradient);
   }
 }
 

@@ -191,6 +191,8 @@ Comparison Compare(const Options& o, const Scene& scene)
     theirs->SetMaskInput(scene.Mask);
     theirs->SetMaskType(binary ? vtkGPUVolumeRayCastMapper::BinaryMaskType
                                : vtkGPUVolumeRayCastMapper::LabelMapMaskType);
+    ours->SetMaskBlendFactor(static_cast<float>(o.MaskBlendFactor));
+    theirs->SetMaskBlendFactor(static_cast<float>(o.MaskBlendFactor));
   }
   for (vtkVolumeMapper* mapper :
     { static_cast<vtkVolumeMapper*>(ours), static_cast<vtkVolumeMapper*>(theirs) })

@@ -249,6 +249,7 @@ Scene MakeScene(const Options& o)
   ChooseSampleDistance(o, scene, bounds);
   scene.Property = MakeProperty(o, scene.Range);
   ApplyComponentFunctions(o, scene, scene.Property);
+  ApplyLabelFunctions(o, scene, scene.Property);
 
   // Clipping planes in world coordinates (the volume is not transformed).
   for (const Plane& p : o.Planes)

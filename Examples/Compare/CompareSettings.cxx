@@ -256,11 +256,18 @@ void AddVolumeKeys(KeyTable& t)
       o.SpacingGiven = true;
     } };
   t["mask"] = { KeyKind::Value, [](Options& o, const std::string& k, const std::string& v) {
-                 o.Mask = CheckChoice(k, v, { "none", "sphere" });
+                 o.Mask = CheckChoice(k, v, { "none", "sphere", "labels" });
                } };
   t["mask-type"] = { KeyKind::Value, [](Options& o, const std::string& k, const std::string& v) {
                       o.MaskType = CheckChoice(k, v, { "binary", "label-map" });
                     } };
+  t["mask-blend-factor"] = { KeyKind::Value,
+    [](Options& o, const std::string& k, const std::string& v)
+    { o.MaskBlendFactor = NumberIn(k, v, 0.0, 1.0); } };
+  t["label-functions"] = { KeyKind::Value,
+    [](Options& o, const std::string& k, const std::string& v) {
+      o.LabelFunctions = CheckChoice(k, v, { "none", "colours", "gradient" });
+    } };
   t["scalars"] = { KeyKind::Value, [](Options& o, const std::string& k, const std::string& v) {
                     o.Scalars = CheckChoice(k, v, { "points", "cells" });
                   } };

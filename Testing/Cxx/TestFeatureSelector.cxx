@@ -423,14 +423,88 @@ TEST(FeatureSelector, WhatComponentsCannotBeRenderedWithIsRefused)
 
 TEST(FeatureSelector, MasksAsVTKsTypes)
 {
-  // A binary mask is a feature; a label map (VTK's default type) is refused, named.
+  // A binary mask is a feature of every blend.
   Scene scene;
   EXPECT_FALSE(scene.Select().Features.BinaryMask);
   vtkNew<vtkImageData> mask;
   scene.Mapper->SetMaskInput(mask);
-  EXPECT_NE(scene.Select(false).Error.find("label-map masks"), std::string::npos);
   scene.Mapper->SetMaskTypeToBinary();
+  EXPECT_TRUE(scene.Select().Features.BinaryMask);
+  EXPECT_FALSE(scene.Select().Features.LabelMap);
+  scene.Mapper->SetBlendModeToMaximumIntensity();
   EXPECT_TRUE(scene.Select().Features.BinaryMask);
   scene.Mapper->SetMaskInput(nullptr);
   EXPECT_FALSE(scene.Select().Features.BinaryMask);
+}
+
+TEST(FeatureSelector, LabelMapsWhereVTKReadsThem)
+{
+  // A label map (VTK's default mask type) changes a sample only in the composite blend, with
+  // a label that has a function and MaskBlendFactor > 0 (VTK 9.1 draws every sample unmasked
+  // otherwise): only then is it a feature, and skipping (whose occupancy knows only the 1D
+  // table) and pre-integration are off.
+  Scene scene;
+  scene.Mapper->EmptySpaceSkippingOn();
+  vtkNew<vtkImageData> mask;
+  scene.Mapper->SetMaskInput(mask);
+  EXPECT_FALSE(scene.Select().Features.LabelMap); // no label functions yet
+  EXPECT_TRUE(scene.Select().Features.EmptySpaceSkipping);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(100.0, 0.5);
+  scene.Property->SetLabelScalarOpacity(2, opacity);
+  vtkRayMarchFeatureSet f = scene.Select().Features;
+  EXPECT_TRUE(f.LabelMap);
+  EXPECT_FALSE(f.BinaryMask);
+  EXPECT_FALSE(f.LabelGradientOpacity);
+  EXPECT_FALSE(f.EmptySpaceSkipping);
+  scene.Mapper->PreIntegrationOn();
+  EXPECT_FALSE(scene.Select().Features.PreIntegrated);
+  scene.Mapper->SetMaskBlendFactor(0.0f);
+  EXPECT_FALSE(scene.Select().Features.LabelMap);
+  scene.Mapper->SetMaskBlendFactor(0.5f);
+  EXPECT_TRUE(scene.Select().Features.LabelMap);
+
+  // A label's gradient opacity needs a gradient: precomputed when asked.
+  vtkNew<vtkPiecewiseFunction> gradient;
+  gradient->AddPoint(0.0, 0.0);
+  gradient->AddPoint(10.0, 1.0);
+  scene.Property->SetLabelGradientOpacity(1, gradient);
+  scene.Mapper->PrecomputedGradientsOn();
+  f = scene.Select().Features;
+  EXPECT_TRUE(f.LabelGradientOpacity);
+  EXPECT_TRUE(f.PrecomputedGradients);
+  EXPECT_FALSE(f.Shading);
+
+  // VTK's projections and isosurfaces ignore it; so do ours.
+  scene.Mapper->SetBlendModeToMaximumIntensity();
+  f = scene.Select().Features;
+  EXPECT_FALSE(f.LabelMap);
+  EXPECT_FALSE(f.BinaryMask);
+}
+
+TEST(FeatureSelector, WhatLabelMapsCannotBeRenderedWithIsRefused)
+{
+  auto refusal = [](const std::function<void(Scene&)>& set, int components)
+  {
+    Scene scene;
+    scene.Components = components;
+    vtkNew<vtkImageData> mask;
+    scene.Mapper->SetMaskInput(mask);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(0.0, 0.3);
+    scene.Property->SetLabelScalarOpacity(1, opacity);
+    set(scene);
+    return scene.Select(false).Error;
+  };
+  const auto none = [](Scene&) {};
+  EXPECT_NE(refusal(none, 2).find("label-map masks"), std::string::npos);
+  EXPECT_NE(refusal(none, 2).find("several components"), std::string::npos);
+  EXPECT_NE(refusal([](Scene& s) { s.Mapper->SetClassificationToGrayscale(); }, 1)
+              .find("GRAYSCALE or LOOKUP_TABLE"),
+    std::string::npos);
+  EXPECT_NE(
+    refusal([](Scene& s) { s.Mapper->SetCompositing(vtkRayMarchVolumeMapper::FIRST_ORDER); }, 1)
+      .find("first-order"),
+    std::string::npos);
 }

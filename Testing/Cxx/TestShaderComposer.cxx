@@ -135,6 +135,16 @@ std::vector<vtkRayMarchFeatureSet> AllFeatureSets()
       }
     }
   }
+  // The label map (composite blend), with each of the gradient's users.
+  for (int bits = 0; bits < 8; ++bits)
+  {
+    vtkRayMarchFeatureSet f;
+    f.LabelMap = true;
+    f.Shading = bits & 1;
+    f.GradientOpacity = bits & 2;
+    f.LabelGradientOpacity = bits & 4;
+    all.push_back(f);
+  }
   return all;
 }
 
@@ -261,6 +271,8 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.ComponentCount = 4; },
     [](vtkRayMarchFeatureSet& f) { f.TransferFunction2D = !f.TransferFunction2D; },
     [](vtkRayMarchFeatureSet& f) { f.BinaryMask = !f.BinaryMask; },
+    [](vtkRayMarchFeatureSet& f) { f.LabelMap = !f.LabelMap; },
+    [](vtkRayMarchFeatureSet& f) { f.LabelGradientOpacity = !f.LabelGradientOpacity; },
   };
   for (size_t i = 0; i < changes.size(); ++i)
   {
@@ -369,4 +381,26 @@ TEST(ShaderComposer, BinaryMaskOnlyWhenAsked)
   EXPECT_TRUE(Has(masked, "#define sampleIsClipped sampleIsClippedUnmasked\n"));
   EXPECT_TRUE(Has(masked, "return mask <= 0.0 || sampleIsClippedUnmasked(posTC);"));
   EXPECT_TRUE(Has(masked, "in_cropFlags")) << "cropping kept";
+}
+
+TEST(ShaderComposer, LabelMapOnlyWhenAsked)
+{
+  // The label map's blend reads the mask, its table and (only with a label's gradient
+  // opacity) the gradient-opacity table; a plain composite blend has none of them.
+  vtkRayMarchFeatureSet features;
+  const std::string plain = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_FALSE(Has(plain, "in_mask"));
+  EXPECT_FALSE(Has(plain, "in_labelMapTable"));
+  features.LabelMap = true;
+  const std::string labels = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_TRUE(Has(labels, "uniform sampler3D in_mask;"));
+  EXPECT_TRUE(Has(labels, "uniform sampler2D in_labelMapTable;"));
+  EXPECT_FALSE(Has(labels, "in_labelMapGradientOpacity"));
+  EXPECT_FALSE(Has(labels, "vec3 computeGradientTextureAxes(vec3 posTC)"))
+    << "no gradient without its users";
+  features.LabelGradientOpacity = true;
+  const std::string gradient = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_TRUE(Has(gradient, "uniform sampler2D in_labelMapGradientOpacity;"));
+  EXPECT_TRUE(Has(gradient, "vec3 computeGradientTextureAxes(vec3 posTC)"));
+  EXPECT_FALSE(Has(gradient, "#define RAYMARCH_GRADIENT_OPACITY")) << "not the property's table";
 }
