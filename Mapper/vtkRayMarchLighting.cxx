@@ -194,16 +194,21 @@ void vtkRayMarchLighting::SetSceneLightUniforms(vtkShaderProgram* program,
     program->SetUniform1fv("in_lightExponent", count, exponent.data());
   }
 
-  // VTK's texture -> eye matrix (its unadjusted texture matrix), and what it makes of a
-  // gradient: N = M_linear (Delta_a / spacing_a), our texture-axes gradient being
-  // Delta_a (N_a - 1) / (2 spacing_a N_a) per axis (gradient.glsl, h = 1): the columns of
-  // M_linear scaled by N_a / (N_a - 1) (a common factor does not change the direction).
+  // VTK's texture -> eye matrix (its unadjusted texture matrix) for the sample's position.
   vtkMatrix4x4* worldToEye = ren->GetActiveCamera()->GetModelViewTransformMatrix();
   vtkRayMarchRaySetup::Matrix4 worldToEyeRows{};
   std::copy(&worldToEye->Element[0][0], &worldToEye->Element[0][0] + 16, worldToEyeRows.begin());
   const auto tcToEye = vtkRayMarchRaySetup::Multiply(worldToEyeRows, rays.VTKClipTCToWorld);
   const auto tcToEyeColumns = vtkRayMarchColumnMajor<4>(tcToEye.data());
   program->SetUniformMatrix4x4("in_vtkTCToEC", const_cast<float*>(tcToEyeColumns.data()));
+  // What VTK 9.1 makes of a gradient g (vtkOpenGLGPUVolumeRayCastMapper BindTransformations):
+  // its in_textureToEye is the camera's transposed key matrix (WCVC) times the texture ->
+  // world matrix A, uploaded untransposed, so the shader holds (WCVC^T A)^T and its normal is
+  //   N = normalize(A_linear^T E_linear g),   E the world -> eye matrix,
+  // g = Delta_a / spacing_a (taps 1 / (N_a - 1) apart); the same direction as a rotated
+  // normal only where A_linear is a multiple of a rotation (a cube of isotropic voxels).
+  // Our texture-axes gradient is Delta_a (N_a - 1) / (2 spacing_a N_a) per axis (gradient.glsl,
+  // h = 1): the columns of A_linear^T E_linear scaled by N_a / (N_a - 1).
   int dims[3];
   image->GetDimensions(dims);
   double gradientToEye[9];
@@ -212,7 +217,12 @@ void vtkRayMarchLighting::SetSceneLightUniforms(vtkShaderProgram* program,
     for (int c = 0; c < 3; ++c)
     {
       const double scale = dims[c] > 1 ? static_cast<double>(dims[c]) / (dims[c] - 1) : 1.0;
-      gradientToEye[3 * r + c] = tcToEye[4 * r + c] * scale;
+      double sum = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        sum += rays.VTKClipTCToWorld[4 * k + r] * worldToEyeRows[4 * k + c];
+      }
+      gradientToEye[3 * r + c] = sum * scale;
     }
   }
   const auto gradientColumns = vtkRayMarchColumnMajor<3>(gradientToEye);

@@ -1,12 +1,14 @@
 // raymarch-compare's other object beside the volume (--actor), the same for both mappers: the
 // volume's outline, an opaque plane through it, or a translucent sphere inside it. Each lies
 // within the volume's bounds, so the camera the scene places on the volume also frames it.
+// And the renderer's lights (--lights).
 
 #include "CompareCommon.h"
 
 #include "raymarchCommandLine.h"
 
 #include <vtkActor.h>
+#include <vtkLight.h>
 #include <vtkNew.h>
 #include <vtkOutlineSource.h>
 #include <vtkPlaneSource.h>
@@ -18,6 +20,7 @@
 #include <vtkSphereSource.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace raymarchCompare
 {
@@ -109,6 +112,52 @@ void AddSceneActor(const Options& o, vtkRenderer* renderer, const double bounds[
   mapper->SetInputConnection(source->GetOutputPort());
   actor->SetMapper(mapper);
   renderer->AddActor(actor);
+}
+
+void AddSceneLights(const Options& o, vtkRenderer* renderer, const double bounds[6])
+{
+  if (o.Lights == "headlight")
+  {
+    return;
+  }
+  const double centre[3] = {
+    0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
+  };
+  const double r = 0.5 *
+    std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+      (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  // Each light at centre + r * offset, aimed at the centre.
+  auto place = [&](vtkLight* light, double x, double y, double z)
+  {
+    light->SetLightTypeToSceneLight();
+    light->SetPosition(centre[0] + r * x, centre[1] + r * y, centre[2] + r * z);
+    light->SetFocalPoint(centre);
+  };
+  vtkNew<vtkLight> warm; // a spot light from the front right, linear attenuation
+  place(warm, 1.4, 1.0, 1.6);
+  warm->PositionalOn();
+  warm->SetConeAngle(30);
+  warm->SetExponent(2);
+  warm->SetAttenuationValues(1.0, 0.3 / r, 0.0);
+  warm->SetColor(1.0, 0.9, 0.75);
+  warm->SetIntensity(0.9);
+  vtkNew<vtkLight> cool; // a wider spot from behind left, quadratic attenuation
+  place(cool, -1.5, 0.4, -1.2);
+  cool->PositionalOn();
+  cool->SetConeAngle(45);
+  cool->SetExponent(1);
+  cool->SetAttenuationValues(1.0, 0.0, 0.2 / (r * r));
+  cool->SetColor(0.5, 0.6, 1.0);
+  cool->SetIntensity(0.8);
+  vtkNew<vtkLight> fill; // a directional fill light from above
+  place(fill, 0.0, 2.0, 0.3);
+  fill->SetColor(0.9, 0.9, 0.9);
+  fill->SetIntensity(0.4);
+  for (vtkLight* light : { warm.Get(), cool.Get(), fill.Get() })
+  {
+    renderer->AddLight(light);
+  }
 }
 
 } // namespace raymarchCompare

@@ -165,6 +165,10 @@ struct Options
 
   // Beside the volume, in the same renderer and window (CompareActors.cxx).
   std::string Actor = "none"; // none|outline|plane|translucent
+  // The renderer's lights (CompareActors.cxx): "headlight" (VTK's automatic one) or
+  // "positional" (two positional spot lights with cone angles and attenuation, and a
+  // directional scene light: VTK's LightComplexity 3).
+  std::string Lights = "headlight";
   bool ActorGiven = false;
   int MultiSamples = 0; // the window's; VTK's default window has 8
   bool MultiSamplesGiven = false;
@@ -261,6 +265,9 @@ void ArrangeCamera(const Options& o, vtkRenderer* renderer, const double bounds[
 /// The actor o.Actor names (none adds nothing), placed in the volume's @p bounds, added to
 /// @p renderer.
 void AddSceneActor(const Options& o, vtkRenderer* renderer, const double bounds[6]);
+
+/// The lights o.Lights names (headlight adds none), placed about the volume's @p bounds.
+void AddSceneLights(const Options& o, vtkRenderer* renderer, const double bounds[6]);
 
 //------------------------------------------------------------------------------
 // The comparison (CompareRun.cxx).

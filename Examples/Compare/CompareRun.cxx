@@ -221,6 +221,7 @@ Comparison Compare(const Options& o, const Scene& scene)
   double bounds[6];
   volume->GetBounds(bounds);
   AddSceneActor(o, renderer, bounds);
+  AddSceneLights(o, renderer, bounds);
   ArrangeCamera(o, renderer, bounds);
 
   Comparison c;
