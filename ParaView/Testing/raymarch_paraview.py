@@ -57,6 +57,11 @@ view.ViewSize = [args.size, args.size]
 view.OrientationAxesVisibility = 0
 view.UseColorPaletteForBackground = 0
 view.Background = [0.0, 0.0, 0.0]
+# FXAA (on in ParaView's default settings) is applied to volumes only across ranks: in one
+# process VTK 9.2's vtkOpenGLRenderer runs it before the volumes, across ranks
+# vtkSynchronizedRenderers::PushImageToScreen runs it on the composited image, so it would
+# blur the volume's silhouette at 2 ranks and not at 1 (52.1 dB instead of 63.9, README).
+view.UseFXAA = 0
 display = Show(source, view)
 available = display.GetProperty("Representation").Available
 if args.representation not in available:

@@ -6,10 +6,9 @@
 #               and with ParaView's own "Volume" (vtkSmartVolumeMapper, same transfer
 #               functions): not black (coverage >= 0.1), and >= LOAD_MIN_DB against "Volume".
 #   pvbatch-2   mpiexec -n 2 pvbatch, the wavelet split across the two ranks, against pvbatch on
-#               one rank (no jitter, and with jittering on), at a fixed step: >= 60 dB (the
-#               issue's bar), or, where ParaView's own compositing misses that, no more than
-#               1 dB below ParaView's "Volume" 2 ranks against 1 in the same run (52.1 against
-#               51.0 dB here: the bar of 60 is missed, README "ParaView").
+#               one rank (no jitter, and with jittering on), at a fixed step and with the
+#               view's FXAA off (raymarch_paraview.py: ParaView applies it to volumes only
+#               across ranks): >= 60 dB, the issue's bar (63.9 dB here).
 #   pvserver-2  pvpython driving a 2-rank pvserver (mpiexec -n 2 pvserver), in a network
 #               namespace of its own (unshare -n: loopback only; 5.11's pvserver cannot bind to
 #               127.0.0.1 alone) against pvbatch on one rank: the same bar.
@@ -17,7 +16,6 @@
 set -euo pipefail
 readonly LOAD_MIN_DB=30
 readonly DISTRIBUTED_MIN_DB=60 # the issue's bar
-readonly VOLUME_MARGIN_DB=1   # below ParaView's own Volume, 2 ranks against 1
 test_name="$1"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 script="${here}/raymarch_paraview.py"
@@ -44,31 +42,6 @@ compare()
   "${RAYMARCH_IMAGE_COMPARE}" "$@"
 }
 
-# The PSNR (dB) of two images, as raymarch-image-compare prints it.
-psnr()
-{
-  "${RAYMARCH_IMAGE_COMPARE}" "$1" "$2" 0 | sed -n 's/.*PSNR \([0-9.inf]*\) dB.*/\1/p' | head -1
-}
-
-# The distributed bar: DISTRIBUTED_MIN_DB, or ParaView's own "Volume" 2 ranks against 1 less
-# VOLUME_MARGIN_DB when that is lower (ParaView's compositing, not the mapper's: README).
-distributed_bar()
-{
-  pvbatch "${script}" "${common[@]}" --representation Volume --check-ranks 1 \
-    --output "${out}/volume-one.png" >/dev/null
-  mpiexec -n 2 pvbatch "${script}" "${common[@]}" --representation Volume --check-ranks 2 \
-    --output "${out}/volume-two.png" >/dev/null
-  local volume
-  volume="$(psnr "${out}/volume-two.png" "${out}/volume-one.png")"
-  echo "ParaView's Volume, 2 ranks against 1: ${volume} dB" >&2
-  [[ "${volume}" =~ ^[0-9]+(\.[0-9]+)?$ ]] || {
-    echo "${DISTRIBUTED_MIN_DB}" # no finite figure from ParaView: the issue's bar alone
-    return
-  }
-  awk -v v="${volume}" -v bar="${DISTRIBUTED_MIN_DB}" -v margin="${VOLUME_MARGIN_DB}" \
-    'BEGIN { b = v - margin; print (b < bar ? b : bar) }'
-}
-
 case "${test_name}" in
   load)
     "${unpacked}/usr/bin/pvpython" --force-offscreen-rendering "${script}" "${common[@]}" \
@@ -79,12 +52,12 @@ case "${test_name}" in
     ;;
   pvbatch-2)
     status=0
-    bar="$(distributed_bar)"
     for jitter in "" --jitter; do
       pvbatch "${script}" "${common[@]}" ${jitter} --step 0.5 --check-ranks 1 --output "${out}/one${jitter}.png"
       mpiexec -n 2 pvbatch "${script}" "${common[@]}" ${jitter} --step 0.5 --check-ranks 2 \
         --output "${out}/two${jitter}.png"
-      compare "${out}/two${jitter}.png" "${out}/one${jitter}.png" "${bar}" 0.1 || status=1
+      compare "${out}/two${jitter}.png" "${out}/one${jitter}.png" "${DISTRIBUTED_MIN_DB}" 0.1 \
+        || status=1
     done
     exit "${status}"
     ;;
@@ -101,7 +74,6 @@ case "${test_name}" in
         exit 0
       }
     fi
-    bar="$(distributed_bar)"
     pvbatch "${script}" "${common[@]}" --step 0.5 --check-ranks 1 --output "${out}/one.png"
     # In the namespace: loopback up, a 2-rank pvserver, pvpython connected to it.
     "${namespace[@]}" bash -c '
@@ -120,7 +92,7 @@ case "${test_name}" in
       wait "${server}"
     ' _ "${out}" "${unpacked}/usr/bin/pvpython" "${script}" "${common[@]}" \
       --server localhost:11111 --step 0.5 --check-ranks 2 --output "${out}/server.png"
-    compare "${out}/server.png" "${out}/one.png" "${bar}" 0.1
+    compare "${out}/server.png" "${out}/one.png" "${DISTRIBUTED_MIN_DB}" 0.1
     ;;
   *)
     echo "FAIL: unknown test '${test_name}'"
