@@ -92,7 +92,8 @@ struct vtkRayMarchFeatureSet
   /// Gradient shading (the property's Shade, or the lab's isosurface).
   bool Shading = false;
   /// VTK's LightComplexity when shading with VTK's model: 1 its headlight (one light, a
-  /// headlight of intensity 1), 2 directional lights, 3 positional lights; 0 unshaded.
+  /// headlight of intensity 1), 2 directional lights, 3 positional lights; 0 unshaded, or
+  /// shaded with no light on (black, as VTK 9.1 draws it).
   int LightComplexity = 0;
   /// Each sample's opacity times the property's gradient-opacity function of the gradient
   /// magnitude (composite blend; only when the function is not 1 everywhere).

@@ -151,6 +151,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   {
     shading = std::string(raymarch_glsl_gradient) + raymarch_glsl_shading_on +
       (features.Blend == Blend::IsoSurfaceLab ? raymarch_glsl_shade_lab : raymarch_glsl_shade_vtk);
+    if (features.LightComplexity == 0 && features.Blend != Blend::IsoSurfaceLab)
+    {
+      defines += "#define RAYMARCH_NO_LIGHTS\n"; // VTK's model with no light on
+    }
     if (features.LightComplexity >= 2)
     {
       defines += "#define RAYMARCH_SCENE_LIGHTS\n";

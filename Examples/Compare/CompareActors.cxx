@@ -120,6 +120,11 @@ void AddSceneLights(const Options& o, vtkRenderer* renderer, const double bounds
   {
     return;
   }
+  if (o.Lights == "none")
+  {
+    renderer->AutomaticLightCreationOff(); // and no light of its own: nothing lit
+    return;
+  }
   const double centre[3] = {
     0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
   };

@@ -167,7 +167,8 @@ struct Options
   std::string Actor = "none"; // none|outline|plane|translucent
   // The renderer's lights (CompareActors.cxx): "headlight" (VTK's automatic one) or
   // "positional" (two positional spot lights with cone angles and attenuation, and a
-  // directional scene light: VTK's LightComplexity 3).
+  // directional scene light: VTK's LightComplexity 3), or "none" (AutomaticLightCreation off:
+  // no light, VTK's LightComplexity 0).
   std::string Lights = "headlight";
   bool ActorGiven = false;
   int MultiSamples = 0; // the window's; VTK's default window has 8

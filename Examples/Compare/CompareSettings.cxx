@@ -505,7 +505,7 @@ void AddCameraKeys(KeyTable& t)
 void AddSurroundingKeys(KeyTable& t)
 {
   t["lights"] = { KeyKind::Value, [](Options& o, const std::string& k, const std::string& v) {
-                   o.Lights = CheckChoice(k, v, { "headlight", "positional" });
+                   o.Lights = CheckChoice(k, v, { "headlight", "positional", "none" });
                  } };
   t["actor"] = { KeyKind::Value,
     [](Options& o, const std::string& k, const std::string& v)

@@ -1,8 +1,12 @@
 // A sample's colour, shaded with its gradient along the texture axes (gradient.glsl): the
-// headlight model (shade) or, with RAYMARCH_SCENE_LIGHTS, the renderer's lights.
+// headlight model (shade) or, with RAYMARCH_SCENE_LIGHTS, the renderer's lights; with
+// RAYMARCH_NO_LIGHTS (no light on in the renderer) black, as VTK 9.1's LightComplexity 0,
+// whose computeLighting adds no term at all (not even the ambient one).
 vec3 shadeWithGradient(vec3 color, vec3 gradientTextureAxes, vec3 posTC)
 {
-#ifdef RAYMARCH_SCENE_LIGHTS
+#if defined(RAYMARCH_NO_LIGHTS)
+  return vec3(0.0);
+#elif defined(RAYMARCH_SCENE_LIGHTS)
   return shadeSceneLights(color, gradientTextureAxes, posTC);
 #else
   return shade(color, surfaceNormal(in_textureAxesToMC * gradientTextureAxes));

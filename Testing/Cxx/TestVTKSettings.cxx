@@ -855,6 +855,16 @@ std::vector<SettingCase> Cases()
       scene->SetIntensity(0.5);
       s.Renderer->AddLight(scene);
     });
+  add(
+    "NoLights",
+    "no light in the renderer (AutomaticLightCreation off; shaded, on a blue background)",
+    "light",
+    [](Scene& s)
+    {
+      Shaded(s);
+      s.Renderer->SetBackground(0.2, 0.3, 0.6); // so that a black volume shows
+    },
+    [](Scene& s) { s.Renderer->AutomaticLightCreationOff(); });
   add("PositionalLight",
     "a positional scene light, cone angle 25, attenuation (shaded)",
     "light",
