@@ -452,22 +452,30 @@ void vtkRayMarchVolumeMapper::SetProgressiveFirstStep(double step)
 //------------------------------------------------------------------------------
 int vtkRayMarchVolumeMapper::GetProgressiveFrameCount() const
 {
-  const vtkRayMarchContextResources* last = this->Internals->Last;
-  return this->ProgressiveRefinement && last ? last->Progressive.GetFrameCount() : 0;
+  const vtkRayMarchProgressiveRefinement* p = this->ActiveProgressiveSchedule();
+  return p ? p->GetFrameCount() : 0;
 }
 
 //------------------------------------------------------------------------------
 int vtkRayMarchVolumeMapper::GetProgressiveLevel() const
 {
-  const vtkRayMarchContextResources* last = this->Internals->Last;
-  return this->ProgressiveRefinement && last ? last->Progressive.GetLevel() : 0;
+  const vtkRayMarchProgressiveRefinement* p = this->ActiveProgressiveSchedule();
+  return p ? p->GetLevel() : 0;
 }
 
 //------------------------------------------------------------------------------
 bool vtkRayMarchVolumeMapper::GetProgressiveRefinementConverged() const
 {
+  const vtkRayMarchProgressiveRefinement* p = this->ActiveProgressiveSchedule();
+  return p && p->IsConverged();
+}
+
+//------------------------------------------------------------------------------
+const vtkRayMarchProgressiveRefinement* vtkRayMarchVolumeMapper::ActiveProgressiveSchedule() const
+{
+  // The schedule of the window drawn last, while progressive refinement is on.
   const vtkRayMarchContextResources* last = this->Internals->Last;
-  return this->ProgressiveRefinement && last && last->Progressive.IsConverged();
+  return this->ProgressiveRefinement && last ? &last->Progressive : nullptr;
 }
 
 //------------------------------------------------------------------------------

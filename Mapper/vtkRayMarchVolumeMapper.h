@@ -54,6 +54,7 @@ class vtkDataArray;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkRayMarchContextResources;
+class vtkRayMarchProgressiveRefinement;
 class vtkRayMarchRaySetup;
 class vtkRayMarchVolumeTexture;
 struct vtkRayMarchFeatureSelection;
@@ -578,6 +579,8 @@ private:
     vtkImageData* image,
     vtkDataArray* scalars,
     const vtkRayMarchFeatureSet& features);
+  // The last window's progressive schedule while ProgressiveRefinement is on, else null.
+  const vtkRayMarchProgressiveRefinement* ActiveProgressiveSchedule() const;
   bool UpdateMask(vtkOpenGLRenderWindow* window,
     vtkRayMarchContextResources& gpu,
     vtkImageData* input,
