@@ -129,6 +129,12 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   features.EmptySpaceSkipping = mapper->GetEmptySpaceSkipping() && !features.PreIntegrated &&
     features.ComponentCount == 1 && !features.TransferFunction2D && !features.LabelMap;
   features.ClippedVoxelIntensity = ClippedVoxelIntensity(property, features);
+  if (features.ClippedVoxelIntensity && features.ComponentCount > 1)
+  {
+    selection.Error = "UseClippedVoxelIntensity with several components is not supported; turn "
+                      "it off (vtkVolumeProperty::UseClippedVoxelIntensityOff)";
+    return false;
+  }
   features.PrecomputedGradients = PrecomputedGradients(mapper, features);
   // Pre-integration, which VTK lacks, integrates the ray's ends instead.
   features.FirstSampleAlways = features.FirstSampleAlways && !features.PreIntegrated;
@@ -137,7 +143,8 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
 
 //------------------------------------------------------------------------------
 const char* vtkRayMarchFeatureSelector::UnlessCompositeUnshaded(vtkRayMarchVolumeMapper* mapper,
-  vtkVolumeProperty* property)
+  vtkVolumeProperty* property,
+  bool shadingAllowed)
 {
   if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
   {
@@ -147,7 +154,7 @@ const char* vtkRayMarchFeatureSelector::UnlessCompositeUnshaded(vtkRayMarchVolum
   {
     return "GRAYSCALE or LOOKUP_TABLE classification";
   }
-  if (property->GetShade(0) != 0)
+  if (property->GetShade(0) != 0 && !shadingAllowed)
   {
     return "shading (vtkVolumeProperty::ShadeOn)";
   }
@@ -232,19 +239,44 @@ bool vtkRayMarchFeatureSelector::SelectComponents(vtkRayMarchVolumeMapper* mappe
   features.ComponentCount = components;
   features.Components =
     independent ? Kind::Independent : (components == 2 ? Kind::ColorOpacity : Kind::RGBA);
-  // What is rendered for them: the composite blend, unshaded, with VTK's transfer functions.
+  // What is rendered for them: the composite blend with VTK's transfer functions, shaded
+  // with component 0's lighting coefficients (VTK lights each independent component with
+  // its own: they must be the same).
   const bool gradientOpacity = property->HasGradientOpacity(0) &&
     vtkRayMarchGradientOpacityTable::Matters(property->GetGradientOpacity(0));
   const char* unsupported = gradientOpacity
     ? "gradient opacity (vtkVolumeProperty::SetGradientOpacity)"
-    : UnlessCompositeUnshaded(mapper, property);
+    : UnlessCompositeUnshaded(mapper, property, true);
+  if (!unsupported && independent && property->GetShade(0) &&
+    !SameLightingCoefficients(property, components))
+  {
+    unsupported = "lighting coefficients (SetAmbient, SetDiffuse, SetSpecular, "
+                  "SetSpecularPower) of a component that differ from component 0's";
+  }
   if (unsupported)
   {
-    message << " are rendered with the composite blend, unshaded, with transfer functions "
-               "only: "
+    message << " are rendered with the composite blend and transfer functions only, shaded "
+               "with one set of lighting coefficients: "
             << unsupported << " is not supported with them";
     selection.Error = message.str();
     return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchFeatureSelector::SameLightingCoefficients(vtkVolumeProperty* property,
+  int components)
+{
+  for (int c = 1; c < components; ++c)
+  {
+    if (property->GetAmbient(c) != property->GetAmbient(0) ||
+      property->GetDiffuse(c) != property->GetDiffuse(0) ||
+      property->GetSpecular(c) != property->GetSpecular(0) ||
+      property->GetSpecularPower(c) != property->GetSpecularPower(0))
+    {
+      return false;
+    }
   }
   return true;
 }
@@ -390,9 +422,10 @@ bool vtkRayMarchFeatureSelector::ClippedVoxelIntensity(vtkVolumeProperty* proper
 bool vtkRayMarchFeatureSelector::PrecomputedGradients(vtkRayMarchVolumeMapper* mapper,
   const vtkRayMarchFeatureSet& features)
 {
+  // One component's: several components read their gradients from the volume's channels.
   return mapper->GetPrecomputedGradients() &&
     (features.Shading || features.GradientOpacity || features.LabelGradientOpacity) &&
-    !features.ClippedVoxelIntensity;
+    !features.ClippedVoxelIntensity && features.ComponentCount == 1;
 }
 
 //------------------------------------------------------------------------------

@@ -62,10 +62,13 @@ public:
   static bool SceneHasOtherProps(vtkRenderer* ren, vtkVolume* vol);
 
 private:
-  // The first setting that is not a composite, unshaded, opacity-corrected frame with VTK's
-  // transfer functions (what several components and TF_2D are rendered with), or null.
+  // The first setting that is not a composite, opacity-corrected frame with VTK's transfer
+  // functions, unshaded unless `shadingAllowed` (what several components and TF_2D are
+  // rendered with), or null.
   static const char* UnlessCompositeUnshaded(vtkRayMarchVolumeMapper* mapper,
-    vtkVolumeProperty* property);
+    vtkVolumeProperty* property,
+    bool shadingAllowed = false);
+  static bool SameLightingCoefficients(vtkVolumeProperty* property, int components);
   static bool SelectTransferFunction2D(vtkRayMarchVolumeMapper* mapper,
     vtkVolumeProperty* property,
     int components,

@@ -27,23 +27,38 @@ vec4 sampleComponents(vec3 posTC)
   return (textureLod(in_volume, posTC, 0.0) - in_componentOffsets) * in_componentScales;
 }
 
-// The premultiplied colour and the opacity of one step.
-vec4 classifyComponents(vec4 d)
+// Each component's colour and opacity of one step, not premultiplied: independent, c_i from
+// table i (unused ones 0); colour + opacity, c_0 = (table 0's colour at the first density,
+// table 1's opacity at the second); RGBA, c_0 = (the first three densities, table 0's
+// opacity at the fourth).
+void classifyEachComponent(vec4 d, out vec4 c[4])
 {
-#ifdef RAYMARCH_COMPONENTS_INDEPENDENT
-  // Component i: c_i, a_i from its own table, weight w_i. With A = sum a_i w_i > 0:
-  //   rgb = sum (w_i > 0) c_i a_i w_i,  alpha = sum (w_i > 0) a_i^2 / A;  nothing when A = 0.
-  vec4 c[4];
-  c[0] = textureLod(in_componentTable0, d.x, 0.0);
-  c[1] = textureLod(in_componentTable1, d.y, 0.0);
+  c[1] = vec4(0.0);
   c[2] = vec4(0.0);
   c[3] = vec4(0.0);
+#ifdef RAYMARCH_COMPONENTS_INDEPENDENT
+  c[0] = textureLod(in_componentTable0, d.x, 0.0);
+  c[1] = textureLod(in_componentTable1, d.y, 0.0);
 #if RAYMARCH_COMPONENTS > 2
   c[2] = textureLod(in_componentTable2, d.z, 0.0);
 #endif
 #if RAYMARCH_COMPONENTS > 3
   c[3] = textureLod(in_componentTable3, d.w, 0.0);
 #endif
+#elif defined(RAYMARCH_COMPONENTS_COLOR_OPACITY)
+  c[0] = vec4(textureLod(in_componentTable0, d.x, 0.0).rgb,
+    textureLod(in_componentTable1, d.y, 0.0).a);
+#else
+  c[0] = vec4(clamp(d.rgb, 0.0, 1.0), textureLod(in_componentTable0, d.w, 0.0).a);
+#endif
+}
+
+// The premultiplied colour and the opacity of one step from the components' own.
+vec4 combineComponents(vec4 c[4])
+{
+#ifdef RAYMARCH_COMPONENTS_INDEPENDENT
+  // Component i: c_i, a_i from its own table, weight w_i. With A = sum a_i w_i > 0:
+  //   rgb = sum (w_i > 0) c_i a_i w_i,  alpha = sum (w_i > 0) a_i^2 / A;  nothing when A = 0.
   float total = 0.0;
   for (int i = 0; i < RAYMARCH_COMPONENTS; ++i)
   {
@@ -62,13 +77,15 @@ vec4 classifyComponents(vec4 d)
     }
   }
   return src;
-#elif defined(RAYMARCH_COMPONENTS_COLOR_OPACITY)
-  // Colour from the first component's table, opacity from the second's.
-  float a = textureLod(in_componentTable1, d.y, 0.0).a;
-  return vec4(textureLod(in_componentTable0, d.x, 0.0).rgb * a, a);
 #else
-  // RGBA: the first three components are the colour, the fourth's table the opacity.
-  float a = textureLod(in_componentTable0, d.w, 0.0).a;
-  return vec4(clamp(d.rgb, 0.0, 1.0) * a, a);
+  return vec4(c[0].rgb * c[0].a, c[0].a);
 #endif
+}
+
+// The premultiplied colour and the opacity of one step.
+vec4 classifyComponents(vec4 d)
+{
+  vec4 c[4];
+  classifyEachComponent(d, c);
+  return combineComponents(c);
 }

@@ -381,6 +381,26 @@ TEST(FeatureSelector, ComponentModesAsVTK)
   EXPECT_TRUE(scene.Select().Features.EmptySpaceSkipping);
 }
 
+TEST(FeatureSelector, ComponentsAreShadedAsVTKShadesThem)
+{
+  // Shading is a feature of several components (each lit with its own gradient), with the
+  // renderer's lights; its precomputed gradients are one component's, so not for them.
+  Scene scene;
+  scene.Components = 2;
+  scene.Property->ShadeOn();
+  scene.Mapper->PrecomputedGradientsOn();
+  vtkRayMarchFeatureSet f = scene.Select().Features;
+  EXPECT_TRUE(f.Shading);
+  EXPECT_EQ(f.Components, Components::Independent);
+  EXPECT_EQ(f.LightComplexity, 1);
+  EXPECT_FALSE(f.PrecomputedGradients);
+  scene.Property->IndependentComponentsOff();
+  EXPECT_TRUE(scene.Select().Features.Shading);
+  // Dependent components are lit with component 0's coefficients only, as VTK's.
+  scene.Property->SetAmbient(1, 0.5);
+  EXPECT_TRUE(scene.Select().Features.Shading);
+}
+
 TEST(FeatureSelector, WhatComponentsCannotBeRenderedWithIsRefused)
 {
   auto refusal = [](const std::function<void(Scene&)>& set, int components)
@@ -398,7 +418,15 @@ TEST(FeatureSelector, WhatComponentsCannotBeRenderedWithIsRefused)
   EXPECT_NE(
     refusal([](Scene& s) { s.Mapper->SetBlendModeToMaximumIntensity(); }, 2).find("blend mode"),
     std::string::npos);
-  EXPECT_NE(refusal([](Scene& s) { s.Property->ShadeOn(); }, 2).find("shading"), std::string::npos);
+  EXPECT_NE(refusal(
+              [](Scene& s)
+              {
+                s.Property->ShadeOn();
+                s.Property->SetAmbient(1, 0.5); // VTK lights component 1 with its own
+              },
+              2)
+              .find("lighting coefficients"),
+    std::string::npos);
   EXPECT_NE(
     refusal([](Scene& s) { s.Mapper->SetClassificationToGrayscale(); }, 4).find("GRAYSCALE"),
     std::string::npos);

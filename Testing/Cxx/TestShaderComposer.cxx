@@ -338,11 +338,19 @@ TEST(ShaderComposer, ComponentsOnlyWhenAsked)
     const std::string fs = vtkRayMarchShaderComposer::FragmentShader(features);
     EXPECT_TRUE(Has(fs, "#define RAYMARCH_COMPONENTS " + std::to_string(mode.Count) + "\n"));
     EXPECT_TRUE(Has(fs, std::string("#define ") + mode.Define + "\n"));
-    EXPECT_TRUE(Has(fs, "classifyComponents(sampleComponents(posTC))"));
+    EXPECT_TRUE(Has(fs, "classifyComponents(d)"));
     EXPECT_FALSE(Has(fs, "in_transferFunction")) << "the one-component table";
     EXPECT_FALSE(Has(fs, "void composite(inout vec4 acc, vec4 src)\n"))
       << "the blend composites premultiplied colour itself";
     EXPECT_TRUE(Has(fs, "uniform sampler1D in_componentTable0;"));
+    // Shaded, each colour is lit before the components combine.
+    features.Shading = true;
+    features.LightComplexity = 1;
+    const std::string shaded = vtkRayMarchShaderComposer::FragmentShader(features);
+    EXPECT_TRUE(Has(shaded, "#define RAYMARCH_SHADING\n"));
+    EXPECT_TRUE(Has(shaded, "componentGradients(posTC, g);"));
+    features.Shading = false;
+    features.LightComplexity = 0;
   }
 }
 
