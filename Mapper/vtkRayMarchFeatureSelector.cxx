@@ -192,13 +192,13 @@ bool vtkRayMarchFeatureSelector::SelectTransferFunction2D(vtkRayMarchVolumeMappe
     selection.Error = why;
     return false;
   }
-  // What is rendered with it: one component, the composite blend, unshaded.
+  // What is rendered with it: one component, the composite blend, shaded or not.
   const char* unsupported =
-    components != 1 ? "several components" : UnlessCompositeUnshaded(mapper, property);
+    components != 1 ? "several components" : UnlessCompositeUnshaded(mapper, property, true);
   if (unsupported)
   {
     selection.Error = std::string("2D transfer functions (vtkVolumeProperty TF_2D) are rendered "
-                                  "with one component and the composite blend, unshaded: ") +
+                                  "with one component and the composite blend: ") +
       unsupported + " is not supported with them";
     return false;
   }

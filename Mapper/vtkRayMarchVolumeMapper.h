@@ -22,8 +22,8 @@
  * - SetMaskInput with a binary mask or a label map (the property's label functions,
  *   MaskBlendFactor).
  * What it cannot render as VTK does (the slice blend, several components with gradient
- * opacity or another blend, a 2D transfer function shaded or with another blend, dual depth
- * peeling of volumes, ...) is refused with an error naming it.
+ * opacity or another blend, a 2D transfer function with another blend, dual depth peeling
+ * of volumes, ...) is refused with an error naming it.
  *
  * Beyond VTK it offers what the lab's renderer has: grayscale classification (colour =
  * opacity = density, the density being the scalar normalized to [0, 1] by the scalar range)

@@ -266,7 +266,7 @@ TEST(FeatureSelector, CroppingOnlyWhereItRemovesARegion)
 
 TEST(FeatureSelector, TwoDimensionalTransferFunctions)
 {
-  // TF_2D (rendered as VTK since issue #17): its own feature, composite and unshaded, no
+  // TF_2D (rendered as VTK since issue #17): its own feature, composite, shaded or not, no
   // 1D gradient opacity, no skipping; refused without a usable 2D function or with what it
   // is not rendered with.
   Scene scene;
@@ -284,7 +284,8 @@ TEST(FeatureSelector, TwoDimensionalTransferFunctions)
   EXPECT_FALSE(f.GradientOpacity);
   EXPECT_FALSE(f.EmptySpaceSkipping);
   scene.Property->ShadeOn();
-  EXPECT_NE(scene.Select(false).Error.find("shading"), std::string::npos);
+  EXPECT_TRUE(scene.Select().Features.Shading);
+  EXPECT_TRUE(scene.Select().Features.TransferFunction2D);
   scene.Property->ShadeOff();
   scene.Mapper->SetBlendModeToMaximumIntensity();
   EXPECT_NE(scene.Select(false).Error.find("blend mode"), std::string::npos);

@@ -365,7 +365,7 @@ TEST(ShaderComposer, TransferFunction2DOnlyWhenAsked)
   const std::string fs = vtkRayMarchShaderComposer::FragmentShader(features);
   EXPECT_TRUE(Has(fs, "uniform sampler2D in_transferFunction2D;"));
   EXPECT_TRUE(Has(fs, "uniform vec3 in_gradientMagnitudeScale;"));
-  EXPECT_TRUE(Has(fs, "classify2D(density, computeGradientTextureAxes(posTC))"));
+  EXPECT_TRUE(Has(fs, "classify2D(density, gradient)"));
   EXPECT_FALSE(Has(fs, "uniform sampler1D in_transferFunction;")) << "the 1D table";
   EXPECT_FALSE(Has(fs, "in_gradientOpacity")) << "VTK reads no 1D gradient opacity under TF_2D";
   for (const std::string& name : UniformNames(fs))
