@@ -11,6 +11,8 @@ set(classes
 # from the module's library (each keeps VTKRAYMARCHMAPPER_EXPORT). No second compilation
 # of them, no object library: the tests check the very code the mapper runs.
 set(private_classes
+  vtkRayMarchBrickImages
+  vtkRayMarchBrickLayout
   vtkRayMarchCellLattice
   vtkRayMarchComponentTables
   vtkRayMarchContextResources

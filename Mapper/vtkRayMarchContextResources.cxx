@@ -4,10 +4,12 @@
 void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   const vtkRayMarchFeatureSet& features,
   const int dims[3],
-  double jitterRotation) const
+  double jitterRotation,
+  const vtkRayMarchContextResources* volume) const
 {
+  const vtkRayMarchContextResources& own = volume ? *volume : *this;
   // RGBA data are coloured with their texels as VTK 9.1 reads them, not their ranges.
-  this->Volume.Bind(program, features.Components == vtkRayMarchFeatureSet::ComponentKind::RGBA);
+  own.Volume.Bind(program, features.Components == vtkRayMarchFeatureSet::ComponentKind::RGBA);
   const bool components = features.ComponentCount > 1;
   if (components)
   {
@@ -27,7 +29,7 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   }
   if (features.PrecomputedGradients)
   {
-    this->Gradients.Bind(program);
+    own.Gradients.Bind(program);
   }
   if (features.Jitter)
   {
@@ -35,7 +37,7 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   }
   if (features.BinaryMask)
   {
-    this->Mask.BindAsMask(program);
+    own.Mask.BindAsMask(program);
   }
   if (features.PreIntegrated)
   {
@@ -43,7 +45,7 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   }
   if (features.EmptySpaceSkipping)
   {
-    this->Occupancy.Bind(program, dims);
+    own.Occupancy.Bind(program, dims);
   }
   if (features.OpaqueDepth)
   {
@@ -52,9 +54,11 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
 }
 
 //------------------------------------------------------------------------------
-void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) const
+void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features,
+  const vtkRayMarchContextResources* volume) const
 {
-  this->Volume.Unbind();
+  const vtkRayMarchContextResources& own = volume ? *volume : *this;
+  own.Volume.Unbind();
   if (features.ComponentCount > 1)
   {
     this->ComponentTables.Unbind();
@@ -73,7 +77,7 @@ void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) 
   }
   if (features.PrecomputedGradients)
   {
-    this->Gradients.Unbind();
+    own.Gradients.Unbind();
   }
   if (features.Jitter)
   {
@@ -81,11 +85,11 @@ void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) 
   }
   if (features.BinaryMask)
   {
-    this->Mask.Unbind();
+    own.Mask.Unbind();
   }
   if (features.EmptySpaceSkipping)
   {
-    this->Occupancy.Unbind();
+    own.Occupancy.Unbind();
   }
   if (features.PreIntegrated)
   {
@@ -114,6 +118,12 @@ void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
   this->Quad.ReleaseGraphicsResources();
   this->Reduced.ReleaseGraphicsResources(window);
   this->Accumulation.ReleaseGraphicsResources(window);
+  this->BrickTarget.ReleaseGraphicsResources(window);
   this->Progressive.Reset();
   this->OccupancyVolumeUpload = -1;
+  for (auto& brick : this->Bricks)
+  {
+    brick->ReleaseGraphicsResources(window);
+  }
+  this->Bricks.clear();
 }

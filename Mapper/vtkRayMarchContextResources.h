@@ -28,6 +28,9 @@
 #include "vtkRayMarchTransferFunctionTable.h"
 #include "vtkRayMarchVolumeTexture.h"
 
+#include <memory> // for std::unique_ptr
+#include <vector> // for std::vector
+
 class vtkShaderProgram;
 class vtkWindow;
 
@@ -52,13 +55,22 @@ public:
   vtkRayMarchReducedImage Accumulation{ VTK_FLOAT };
   vtkRayMarchProgressiveRefinement Progressive;
   vtkRayMarchFrameSignature ProgressiveSignature;
+  // A bricked volume's: each brick's own volume side (texture, gradients, occupancy; the rest
+  // of its set unused), and the float target the bricks are drawn into, back to front.
+  std::vector<std::unique_ptr<vtkRayMarchContextResources>> Bricks;
+  vtkRayMarchReducedImage BrickTarget{ VTK_FLOAT };
 
-  /// Activate the textures `features` needs and set their uniforms.
+  /**
+   * Activate the textures `features` needs and set their uniforms; those of the volume (its
+   * texture, mask, gradients, occupancy) from `volume` when given (a brick's), else this.
+   */
   void Bind(vtkShaderProgram* program,
     const vtkRayMarchFeatureSet& features,
     const int dims[3],
-    double jitterRotation) const;
-  void Unbind(const vtkRayMarchFeatureSet& features) const;
+    double jitterRotation,
+    const vtkRayMarchContextResources* volume = nullptr) const;
+  void Unbind(const vtkRayMarchFeatureSet& features,
+    const vtkRayMarchContextResources* volume = nullptr) const;
 
   /// Free every object, `window`'s context being current.
   void ReleaseGraphicsResources(vtkWindow* window);

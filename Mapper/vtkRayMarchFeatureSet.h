@@ -114,6 +114,10 @@ struct vtkRayMarchFeatureSet
   int CoverageSamples = 0;
   /// The input is a piece of a larger whole: its samples lie on the whole's lattice.
   bool Piece = false;
+  /// The piece is a brick of this mapper's own volume (vtkRayMarchBrickLayout): its lattice
+  /// starts where the whole ray starts once clipped, each brick primes its blend with the
+  /// sample before its first, and only the brick with the ray's last sample ends the blend.
+  bool Brick = false;
 
   /// Every member, once: what equality (and so the shader cache) keys on.
   auto Tie() const
@@ -142,7 +146,8 @@ struct vtkRayMarchFeatureSet
       this->ClippedVoxelIntensity,
       this->CoverageSamples,
       this->PrecomputedGradients,
-      this->Piece);
+      this->Piece,
+      this->Brick);
   }
   bool operator==(const vtkRayMarchFeatureSet& o) const { return this->Tie() == o.Tie(); }
   bool operator!=(const vtkRayMarchFeatureSet& o) const { return !(*this == o); }

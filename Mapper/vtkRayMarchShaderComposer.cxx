@@ -119,6 +119,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   {
     defines += "#define RAYMARCH_PIECE\n";
   }
+  if (features.Brick)
+  {
+    defines += "#define RAYMARCH_BRICK\n";
+  }
   using Components = vtkRayMarchFeatureSet::ComponentKind;
   const bool components = features.Components != Components::One;
   if (components)

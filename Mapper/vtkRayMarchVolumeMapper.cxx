@@ -1,5 +1,7 @@
 #include "vtkRayMarchVolumeMapper.h"
 
+#include "vtkRayMarchBrickImages.h"
+#include "vtkRayMarchBrickLayout.h"
 #include "vtkRayMarchCellLattice.h"
 #include "vtkRayMarchColumnMajor.h"
 #include "vtkRayMarchContextResources.h"
@@ -10,6 +12,7 @@
 #include "vtkRayMarchShaderComposer.h"
 
 #include "vtkAutoInit.h"
+#include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
@@ -30,6 +33,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredData.h"
+#include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
@@ -172,6 +176,14 @@ public:
   double BigTimeToDraw = 0.0;
   bool OnlyDrewMean = false; // the last frame drew the converged mean, marching nothing
   bool Converged = false;    // the last frame completed progressive refinement
+  // Bricking (RenderBricks): the layout, the bricks' images, the brick RenderFrame draws
+  // (-1: the whole volume) and the whole's scalars meanwhile, whether it drew.
+  vtkRayMarchBrickLayout BrickLayout;
+  vtkRayMarchBrickImages BrickImages;
+  int CurrentBrick = -1;
+  vtkDataArray* WholeScalars = nullptr;
+  bool FrameDrawn = false;
+  int BrickCount = 1; // of the last frame
 
   vtkRayMarchContextResources& ContextOf(vtkOpenGLRenderWindow* window)
   {
@@ -265,6 +277,12 @@ double vtkRayMarchVolumeMapper::GetEmptyBlockShare() const
 {
   const vtkRayMarchContextResources* last = this->Internals->Last;
   return this->EmptySpaceSkipping && last ? last->Occupancy.GetEmptyShare() : 0.0;
+}
+
+//------------------------------------------------------------------------------
+int vtkRayMarchVolumeMapper::GetNumberOfBricks() const
+{
+  return this->Internals->BrickCount;
 }
 
 //------------------------------------------------------------------------------
@@ -523,6 +541,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   vtkInternals& in = *this->Internals;
   in.OnlyDrewMean = false;
   in.Converged = false;
+  in.FrameDrawn = false;
   vtkImageData* image = nullptr;
   vtkDataArray* scalars = nullptr;
   bool cellData = false;
@@ -571,9 +590,25 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro("no OpenGL render window: this mapper needs an OpenGL 3.2 context");
     return;
   }
-  vtkRayMarchContextResources& gpu = in.ContextOf(window);
-  in.Last = &gpu;
-  vtkOpenGLClearErrorMacro();
+  vtkRayMarchContextResources& frameResources = in.ContextOf(window);
+  if (in.CurrentBrick < 0)
+  {
+    in.Last = &frameResources;
+    vtkOpenGLClearErrorMacro();
+    if (this->RenderBricks(ren, vol, window, frameResources, image, scalars, cellData))
+    {
+      return;
+    }
+  }
+  // A brick (RenderBricks) is drawn as a piece of the input, with its own resources.
+  const bool brick = in.CurrentBrick >= 0;
+  vtkRayMarchContextResources& gpu =
+    brick ? *frameResources.Bricks[in.CurrentBrick] : frameResources;
+  if (brick)
+  {
+    image = in.BrickImages.GetImage(in.CurrentBrick);
+    scalars = in.BrickImages.GetScalars(in.CurrentBrick);
+  }
 
   // The 3D texture, uploaded only when the input changed.
   std::string error;
@@ -581,6 +616,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   gpu.Volume.SetMemoryLimit(static_cast<long long>(this->VolumeMemoryLimit));
   gpu.Volume.SetVTKValueScale(this->VTKCompatible != 0);
   gpu.Volume.SetVTKComponentStorage(this->VTKCompatible != 0);
+  gpu.Volume.SetRangeSource(brick ? in.WholeScalars : nullptr);
   // A large conversion is reported as VTK's filters report theirs: ProgressEvent, GetProgress.
   auto progress = [this](double fraction, const std::string& what)
   {
@@ -657,10 +693,25 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
       return;
     }
   }
-  if (!NonGhostExtent(image, ownedExtent))
+  if (!NonGhostExtent(brick ? input : image, ownedExtent))
   {
     vtkErrorMacro("every cell of the input is a ghost cell (vtkGhostType): nothing to draw");
     return;
+  }
+  if (brick)
+  {
+    // The brick's own cells, of those the input owns.
+    const auto& owned = in.BrickLayout.GetBricks()[in.CurrentBrick].Owned;
+    for (int a = 0; a < 3; ++a)
+    {
+      ownedExtent[2 * a] = std::max(ownedExtent[2 * a], owned[2 * a]);
+      ownedExtent[2 * a + 1] = std::min(ownedExtent[2 * a + 1], owned[2 * a + 1]);
+      if (ownedExtent[2 * a] > ownedExtent[2 * a + 1])
+      {
+        in.FrameDrawn = true; // nothing of this brick is the input's own: nothing to draw
+        return;
+      }
+    }
   }
   vtkRayMarchRaySetup rays;
   if (!rays.Compute(image,
@@ -718,6 +769,14 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     selection.Features.Jitter = true; // each frame of the mean its own rotation
   }
   selection.Features.Piece = rays.Piece;
+  selection.Features.Brick = brick;
+  const std::string brickRefusal = brick ? this->BrickRefusal(selection.Features) : "";
+  if (!brickRefusal.empty())
+  {
+    vtkErrorMacro("a volume drawn in bricks (MaximumBrickSize "
+      << this->MaximumBrickSize << ", or past one texture) cannot render " << brickRefusal);
+    return;
+  }
   if (selection.Features.Cropping && !image->GetDirectionMatrix()->IsIdentity())
   {
     vtkErrorMacro("cropping an image with a direction matrix is not supported: its cropping "
@@ -734,7 +793,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // Classification, noise and occupancy, rebuilt only when what they hold changed.
-  if (!this->UpdateClassification(window, gpu, property, image, scalars, features))
+  if (!this->UpdateClassification(window, gpu, frameResources, property, image, scalars, features))
   {
     return;
   }
@@ -745,7 +804,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   const double cap = this->SampleCap(rays, features);
 
   // The depth of the opaque geometry drawn so far.
-  if (features.OpaqueDepth)
+  if (features.OpaqueDepth && !brick) // RenderBricks took it before binding its target
   {
     gpu.Depth.Capture(window, originX, originY, width, height);
   }
@@ -753,13 +812,18 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   // Rays for a reduced viewport (ImageSampleDistance) drawn into an offscreen target, or
   // added to progressive refinement's sum.
   int rayViewport[4] = { originX, originY, width, height };
-  vtkRayMarchReducedImage* offscreen = progressive.Schedule ? &gpu.Accumulation
-    : this->ImageSampleDistance != 1.0                      ? &gpu.Reduced
-                                                            : nullptr;
-  if (offscreen)
+  // A brick draws into RenderBricks' target, already bound.
+  vtkRayMarchReducedImage* offscreen = brick ? nullptr
+    : progressive.Schedule                   ? &gpu.Accumulation
+    : this->ImageSampleDistance != 1.0       ? &gpu.Reduced
+                                             : nullptr;
+  if (offscreen || brick)
   {
     vtkRayMarchReducedImage::ReducedSize(width, height, this->ImageSampleDistance, rayViewport + 2);
     rayViewport[0] = rayViewport[1] = 0;
+  }
+  if (offscreen)
+  {
     if (!offscreen->Begin(window, rayViewport + 2, !progressive.Schedule || progressive.Plan.Clear))
     {
       vtkErrorMacro("cannot make the offscreen target of "
@@ -767,14 +831,14 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
       return;
     }
   }
-  gpu.Depth.SetFragmentViewport(rayViewport);
+  frameResources.Depth.SetFragmentViewport(rayViewport);
 
   // Uniforms, grouped by owner: the mapper's (rays, samples, planes, iso values), the
   // lighting's, then each resource binds its own texture.
   this->SetMapperUniforms(program, rays, selection, gpu.Volume.GetScalarRange(), cap, property);
   if (features.Cropping)
   {
-    this->SetCroppingUniforms(program, input, cellData);
+    this->SetCroppingUniforms(program, input, cellData, brick ? image : nullptr);
   }
   if (features.ClippedVoxelIntensity)
   {
@@ -808,12 +872,13 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   int dims[3];
   image->GetDimensions(dims);
-  gpu.Bind(program,
+  frameResources.Bind(program,
     features,
     dims,
-    progressive.Schedule ? progressive.Plan.Rotation : this->JitterRotation);
+    progressive.Schedule ? progressive.Plan.Rotation : this->JitterRotation,
+    &gpu);
   using DepthMode = vtkRayMarchProxyQuad::DepthMode;
-  gpu.Quad.Draw(window,
+  frameResources.Quad.Draw(window,
     program,
     rays.ScreenRectNDC,
     rayViewport[2],
@@ -823,14 +888,221 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
                                                              : DepthMode::None,
     progressive.Schedule ? vtkRayMarchProxyQuad::BlendMode::Add
                          : vtkRayMarchProxyQuad::BlendMode::Over);
-  gpu.Unbind(features);
+  frameResources.Unbind(features, &gpu);
   if (offscreen)
   {
     offscreen->End(window, originX, originY, width, height, 1.0 / progressive.Plan.Divisor);
   }
   progressive.Drawn = true;
+  in.FrameDrawn = true;
   in.Converged = progressive.Schedule && progressive.Plan.Converges;
   vtkOpenGLCheckErrorMacro("failed after rendering the volume");
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
+  vtkVolume* vol,
+  vtkOpenGLRenderWindow* window,
+  vtkRayMarchContextResources& gpu,
+  vtkImageData* image,
+  vtkDataArray* scalars,
+  bool cellData)
+{
+  vtkInternals& in = *this->Internals;
+  in.BrickCount = 1;
+  int dims[3];
+  image->GetDimensions(dims);
+  // The overlap: the gradient's taps (h N / (N - 1) voxels, vtkRayMarchLighting) and, for the
+  // blends that start from the sample before a brick's first (isosurface crossings,
+  // pre-integrated segments), one step (step / spacing voxels at most along an axis).
+  const double* spacing = image->GetSpacing();
+  const bool primed = this->BlendMode == ISOSURFACE_BLEND || this->PreIntegration;
+  double gradientVoxels = 0.0;
+  double stepVoxels = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    gradientVoxels =
+      std::max(gradientVoxels, this->GradientStep * dims[a] / std::max(dims[a] - 1.0, 1.0));
+    stepVoxels = primed ? std::max(stepVoxels, in.Step / std::abs(spacing[a])) : 0.0;
+  }
+  const int overlap = vtkRayMarchBrickLayout::OverlapFor(gradientVoxels, stepVoxels);
+  int size = this->MaximumBrickSize;
+  if (size == 0)
+  {
+    gpu.Volume.SetMemoryLimit(static_cast<long long>(this->VolumeMemoryLimit));
+    gpu.Volume.SetVTKComponentStorage(this->VTKCompatible != 0);
+    if (cellData || gpu.Volume.Fits(window, scalars, dims))
+    {
+      return false; // one texture (cell data: its own checks refuse it)
+    }
+    size = this->AutomaticBrickSize(window, gpu, image, scalars, overlap);
+    if (size == 0)
+    {
+      vtkErrorMacro("the volume fits neither one texture nor bricks of "
+        << 2 * overlap + 2 << " points a side (the least that holds a cell and its overlap of "
+        << overlap << "): raise VolumeMemoryLimit");
+      return true;
+    }
+  }
+  else if (dims[0] <= size && dims[1] <= size && dims[2] <= size)
+  {
+    return false; // one brick: the volume as it is
+  }
+  const char* setting = this->ProgressiveRefinement ? "progressive refinement"
+    : cellData                                      ? "cell scalars"
+                                                    : nullptr;
+  if (setting)
+  {
+    vtkErrorMacro("a volume drawn in bricks (MaximumBrickSize " << this->MaximumBrickSize
+                                                                << ", or past one texture) cannot "
+                                                                   "render "
+                                                                << setting);
+    return true;
+  }
+  std::string error;
+  if (!in.BrickLayout.Split(image->GetExtent(), size, overlap, error))
+  {
+    vtkErrorMacro("cannot split the volume into bricks: " << error);
+    return true;
+  }
+  in.BrickImages.Update(image, scalars, in.BrickLayout);
+  const size_t count = in.BrickLayout.GetBricks().size();
+  while (gpu.Bricks.size() > count)
+  {
+    gpu.Bricks.back()->ReleaseGraphicsResources(window);
+    gpu.Bricks.pop_back();
+  }
+  while (gpu.Bricks.size() < count)
+  {
+    gpu.Bricks.emplace_back(new vtkRayMarchContextResources);
+  }
+
+  // Back to front, for the camera in the volume's continuous point indices (world -> model
+  // by the inverse of the volume's matrix, model -> index by the image's).
+  vtkCamera* camera = ren->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> worldToModel;
+  vtkMatrix4x4::Invert(vol->GetMatrix(), worldToModel);
+  auto toIndex = [&](const double world[3], double index[3])
+  {
+    const double point[4] = { world[0], world[1], world[2], 1.0 };
+    double model[4];
+    worldToModel->MultiplyPoint(point, model);
+    image->TransformPhysicalPointToContinuousIndex(model, index);
+  };
+  const bool parallel = camera->GetParallelProjection() != 0;
+  double eye[3];
+  toIndex(camera->GetPosition(), eye);
+  if (parallel)
+  {
+    double focal[3];
+    toIndex(camera->GetFocalPoint(), focal);
+    for (int a = 0; a < 3; ++a)
+    {
+      eye[a] = focal[a] - eye[a]; // the direction of projection
+    }
+  }
+
+  // Each brick blended over the ones behind it in a float target (an 8-bit frame would round
+  // at every brick), which is then drawn over the frame as one volume is: premultiplied
+  // over, at ImageSampleDistance's size. The opaque geometry's depth is taken from the frame
+  // before the target is bound.
+  int width, height, originX, originY;
+  ren->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
+  if (width < 1 || height < 1)
+  {
+    return true;
+  }
+  if (vtkRayMarchFeatureSelector::SceneHasOtherProps(ren, vol))
+  {
+    gpu.Depth.Capture(window, originX, originY, width, height);
+  }
+  int targetSize[2];
+  vtkRayMarchReducedImage::ReducedSize(width, height, this->ImageSampleDistance, targetSize);
+  if (!gpu.BrickTarget.Begin(window, targetSize))
+  {
+    vtkErrorMacro("cannot make the float target the bricks are drawn into");
+    return true;
+  }
+  in.WholeScalars = scalars;
+  in.BrickCount = static_cast<int>(count);
+  for (int b : in.BrickLayout.BackToFront(eye, parallel))
+  {
+    in.CurrentBrick = b;
+    this->RenderFrame(ren, vol);
+    if (!in.FrameDrawn)
+    {
+      break; // an error, said once
+    }
+  }
+  in.CurrentBrick = -1;
+  in.WholeScalars = nullptr;
+  gpu.BrickTarget.End(window, originX, originY, width, height);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkRayMarchVolumeMapper::AutomaticBrickSize(vtkOpenGLRenderWindow* window,
+  vtkRayMarchContextResources& gpu,
+  vtkImageData* image,
+  vtkDataArray* scalars,
+  int overlap)
+{
+  // Halving from the context's largest 3D texture (or the volume's longest side).
+  int dims[3];
+  image->GetDimensions(dims);
+  const int largest = vtkTextureObject::GetMaximumTextureSize3D(window);
+  int size = std::max(dims[0], std::max(dims[1], dims[2]));
+  if (largest > 0)
+  {
+    size = std::min(size, largest);
+  }
+  for (; size >= 2 * overlap + 2; size /= 2)
+  {
+    const int brick[3] = {
+      std::min(dims[0], size), std::min(dims[1], size), std::min(dims[2], size)
+    };
+    if (gpu.Volume.Fits(window, scalars, brick))
+    {
+      return size;
+    }
+  }
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkRayMarchVolumeMapper::BrickRefusal(const vtkRayMarchFeatureSet& features) const
+{
+  using Blend = vtkRayMarchFeatureSet::BlendKind;
+  if (features.Blend != Blend::Composite && features.Blend != Blend::IsoSurfaceVTK)
+  {
+    return features.Blend == Blend::IsoSurfaceLab
+      ? "the lab's isosurface (LAB_ISOSURFACE: its hit ends the ray, which a brick behind it "
+        "cannot know)"
+      : "the maximum, minimum, average-intensity and additive projections (each brick would "
+        "classify its own extreme, mean or sum)";
+  }
+  if (features.Clip == vtkRayMarchFeatureSet::ClipKind::PlanesVTK)
+  {
+    return "VTK 9.1's placement of clipping planes (it moves the ray's entry off the ray, per "
+           "texture): turn VTKCompatible off for exact planes";
+  }
+  if (features.ComponentCount > 1)
+  {
+    return "2 to 4 components";
+  }
+  if (features.TransferFunction2D)
+  {
+    return "a 2D transfer function (TF_2D)";
+  }
+  if (features.BinaryMask)
+  {
+    return "a mask (SetMaskInput)";
+  }
+  if (features.IsoSurfaceDepth)
+  {
+    return "RenderIsoSurfaceDepth";
+  }
+  return std::string();
 }
 
 //------------------------------------------------------------------------------
@@ -1027,6 +1299,7 @@ double vtkRayMarchVolumeMapper::OpacityExponent(vtkVolumeProperty* property) con
 //------------------------------------------------------------------------------
 bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window,
   vtkRayMarchContextResources& gpu,
+  vtkRayMarchContextResources& tables,
   vtkVolumeProperty* property,
   vtkImageData* image,
   vtkDataArray* scalars,
@@ -1040,12 +1313,12 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
   const bool corrected =
     features.OpacityCorrected && features.Blend != vtkRayMarchFeatureSet::BlendKind::IsoSurfaceVTK;
   const double tableExponent = corrected ? opacityExponent : 0.0;
-  const int builds = gpu.Table.GetBuildCount() + gpu.ComponentTables.GetBuildCount();
+  const int builds = tables.Table.GetBuildCount() + tables.ComponentTables.GetBuildCount();
   std::string error;
   if (features.ComponentCount > 1)
   {
     // 2 to 4 components: the tables VTK 9.1 gives them (composite blend, corrected).
-    if (!gpu.ComponentTables.Update(window,
+    if (!tables.ComponentTables.Update(window,
           property,
           features.Components,
           features.ComponentCount,
@@ -1060,14 +1333,14 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
   }
   else if (features.TransferFunction2D)
   {
-    const int before = gpu.Table2D.GetBuildCount();
-    gpu.Table2D.Update(window, property);
-    in.TableBuilds += gpu.Table2D.GetBuildCount() - before;
+    const int before = tables.Table2D.GetBuildCount();
+    tables.Table2D.Update(window, property);
+    in.TableBuilds += tables.Table2D.GetBuildCount() - before;
   }
   else if (this->Classification == LOOKUP_TABLE)
   {
     if (!in.LookupTable ||
-      !gpu.Table.UpdateRaw(window,
+      !tables.Table.UpdateRaw(window,
         in.LookupTable,
         tableExponent,
         this->LookupTableInterpolation == VTK_LINEAR_INTERPOLATION))
@@ -1085,17 +1358,17 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
                     "sample would be transparent. Add points (AddPoint) to it");
       return false;
     }
-    gpu.Table.Update(window, property, range, tableExponent, this->VTKCompatible != 0);
+    tables.Table.Update(window, property, range, tableExponent, this->VTKCompatible != 0);
   }
-  in.TableBuilds += gpu.Table.GetBuildCount() + gpu.ComponentTables.GetBuildCount() - builds;
+  in.TableBuilds += tables.Table.GetBuildCount() + tables.ComponentTables.GetBuildCount() - builds;
   if (features.GradientOpacity)
   {
-    gpu.GradientOpacity.Update(window, property, range);
+    tables.GradientOpacity.Update(window, property, range);
   }
   if (features.PreIntegrated)
   {
     // The 1D classification (colour, opacity per unit distance) at densities i / 1023.
-    gpu.PreIntegration.Update(window, this->RawClassification(property, range), opacityExponent);
+    tables.PreIntegration.Update(window, this->RawClassification(property, range), opacityExponent);
   }
   if (features.PrecomputedGradients)
   {
@@ -1121,11 +1394,13 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
       gpu.OccupancyVolumeUpload = gpu.Volume.GetUploadCount();
     }
     const bool grayscale = !features.TransferFunction;
-    const long version = grayscale ? -2 : 2L * gpu.Table.GetBuildCount() + gpu.Table.GetLinear();
+    const long version =
+      grayscale ? -2 : 2L * tables.Table.GetBuildCount() + tables.Table.GetLinear();
     gpu.Occupancy.Update(
-      window, grayscale ? nullptr : &gpu.Table.GetData(), gpu.Table.GetLinear(), version);
+      window, grayscale ? nullptr : &tables.Table.GetData(), tables.Table.GetLinear(), version);
   }
-  if (features.Jitter && !gpu.Noise.Update(window, this->JitterNoise, in.JitterNoiseImage, error))
+  if (features.Jitter &&
+    !tables.Noise.Update(window, this->JitterNoise, in.JitterNoiseImage, error))
   {
     vtkErrorMacro("cannot jitter: " << error);
     return false;
@@ -1175,15 +1450,27 @@ double vtkRayMarchVolumeMapper::SampleCap(const vtkRayMarchRaySetup& rays,
 {
   vtkInternals& in = *this->Internals;
   const double step = in.Step;
+  // A brick's rays are the whole's: the whole box's diagonal (|TC -> MC of its two corners|).
+  double diagonal = rays.BoxDiagonalMC;
+  if (features.Brick)
+  {
+    double span[3], spanMC[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      span[a] = rays.WholeBoxMaxTC[a] - rays.WholeBoxMinTC[a];
+    }
+    vtkMatrix3x3::MultiplyPoint(rays.TCToMC.data(), span, spanMC);
+    diagonal = vtkMath::Norm(spanMC);
+  }
   // A step longer than every ray through the box: no ray takes a sample inside (the first
   // lies one whole step in); VTK's rule takes that one outside, pre-integration each ray as
   // one segment between its two ends. Say so rather than draw next to nothing in silence.
-  if (step >= rays.BoxDiagonalMC && in.WarnedLongStep != step)
+  if (step >= diagonal && in.WarnedLongStep != step)
   {
     vtkWarningMacro("the step "
       << step
       << (this->AutoAdjustSampleDistances ? " (AutoAdjustSampleDistances)" : " (SampleDistance)")
-      << " is not shorter than the longest ray through the volume (" << rays.BoxDiagonalMC << "): "
+      << " is not shorter than the longest ray through the volume (" << diagonal << "): "
       << (features.PreIntegrated          ? "each ray is one pre-integrated segment, from where it "
                                             "enters to where it leaves"
              : features.FirstSampleAlways ? "each ray takes one sample, one step past where it "
@@ -1193,7 +1480,7 @@ double vtkRayMarchVolumeMapper::SampleCap(const vtkRayMarchRaySetup& rays,
   }
 
   // The sample cap: as many samples as the longest ray needs, or the user's cap.
-  const double needed = std::ceil(rays.BoxDiagonalMC / step) + 1.0;
+  const double needed = std::ceil(diagonal / step) + 1.0;
   double cap = this->MaximumNumberOfSamples > 0 ? this->MaximumNumberOfSamples : needed;
   cap = std::min(cap, static_cast<double>(HardSampleLimit));
   if (cap < needed && (in.WarnedTruncation[0] != cap || in.WarnedTruncation[1] != step))
@@ -1344,7 +1631,8 @@ void vtkRayMarchVolumeMapper::SetClippedIntensityUniform(vtkShaderProgram* progr
 //------------------------------------------------------------------------------
 void vtkRayMarchVolumeMapper::SetCroppingUniforms(vtkShaderProgram* program,
   vtkImageData* input,
-  bool cellData)
+  bool cellData,
+  vtkImageData* brick)
 {
   // VTK 9.1 (SetCroppingRegions): the planes, in the input's coordinates, clamped to the
   // points' bounds, then as fractions f of those bounds per axis. VTK takes f itself as the
@@ -1368,6 +1656,21 @@ void vtkRayMarchVolumeMapper::SetCroppingUniforms(vtkShaderProgram* program,
       f = std::min(std::max(f, 0.0), 1.0);
       const double tc = this->VTKCompatible || cellData ? f : (0.5 + f * (dims[a] - 1)) / dims[a];
       *out[side] = static_cast<float>(tc);
+    }
+  }
+  if (brick)
+  {
+    // Input TC t lies at t N - 0.5 points past the input's first; in the brick's TC that is
+    // (t N - s) / N_b, s the brick's first point less the input's.
+    int brickDims[3];
+    brick->GetDimensions(brickDims);
+    const int* brickExtent = brick->GetExtent();
+    const int* inputExtent = input->GetExtent();
+    for (int a = 0; a < 3; ++a)
+    {
+      const double shift = brickExtent[2 * a] - inputExtent[2 * a];
+      low[a] = static_cast<float>((low[a] * dims[a] - shift) / brickDims[a]);
+      high[a] = static_cast<float>((high[a] * dims[a] - shift) / brickDims[a]);
     }
   }
   program->SetUniform3f("in_cropLowTC", low);
@@ -1448,6 +1751,7 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
   os << indent << "ContinuousReductionFactor: " << this->ContinuousReductionFactor << "\n";
   os << indent << "VolumeMemoryLimit: " << this->VolumeMemoryLimit << "\n";
+  os << indent << "MaximumBrickSize: " << this->MaximumBrickSize << "\n";
   os << indent << "ProgressiveRefinement: " << this->ProgressiveRefinement << "\n";
   os << indent << "ProgressiveFrames: " << this->ProgressiveFrames << "\n";
   os << indent << "ProgressiveFirstStep: " << this->ProgressiveFirstStep << "\n";

@@ -47,6 +47,7 @@
 #include "vtkVolumeProperty.h" // for VTK_LINEAR_INTERPOLATION
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
 #include <vector> // for std::vector
 
 class vtkDataArray;
@@ -465,6 +466,33 @@ public:
 
   ///@{
   /**
+   * Bricking (beyond VTK). A volume is split into bricks of at most MaximumBrickSize points
+   * along each axis, the overlap included (vtkRayMarchBrickLayout: each brick stores its own
+   * cells and the points beyond its shared faces that trilinear reads, GradientStep's
+   * gradients and the sample before its first need, max(h N / (N - 1), the step in voxels)
+   * rounded up, plus one). Each brick is its own texture (8- and 16-bit data stay 8/16-bit),
+   * marched as a piece of the whole (see WholeExtent): on the whole's sample lattice, from
+   * the whole ray's clipped entry, each sample taken by exactly one brick; the bricks are drawn
+   * back to front, each blended over the frame, so that the image is the unbricked one.
+   * 0 (default): automatic, one texture while the volume fits the context's 3D textures and
+   * VolumeMemoryLimit, else the largest bricks that fit (halving from the context's largest
+   * 3D texture). Bricks take the composite and VTK isosurface blends, jitter, cropping,
+   * exact clipping planes (VTKCompatible off) and the wedge, skipping, pre-integration,
+   * shading and opaque geometry; what they cannot render as one texture (the projections,
+   * the lab's isosurface, VTK's clipping-plane placement, progressive refinement,
+   * masks, cell scalars, 2 to 4 components, TF_2D, RenderIsoSurfaceDepth) is refused with an
+   * error naming it; ImageSampleDistance and MaximumNumberOfSamples (counted along the whole
+   * ray) work as for one texture.
+   * Clamped to >= 0; a size that cannot hold one cell and its two overlaps is refused.
+   */
+  vtkSetClampMacro(MaximumBrickSize, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaximumBrickSize, int);
+  /// Bricks the last frame drew the volume in (1: one texture).
+  int GetNumberOfBricks() const;
+  ///@}
+
+  ///@{
+  /**
    * The extent of the whole data set of which the input is a piece (one process's share of
    * a distributed image, as ParaView's ranks hold). When it is larger than the input's
    * extent, the piece's samples lie where the whole's would (each ray's samples through the
@@ -538,6 +566,7 @@ protected:
   double MaximumImageSampleDistance = 10.0;
   vtkTypeBool LockSampleDistanceToInputSpacing = 0;
   vtkIdType VolumeMemoryLimit = 0;
+  int MaximumBrickSize = 0;
   vtkTypeBool ProgressiveRefinement = 0;
   int ProgressiveFrames = 16;
   double ProgressiveFirstStep = 0.0;
@@ -564,8 +593,11 @@ private:
   void WarnAboutIsoValues(const vtkRayMarchFeatureSelection& selection, const double range[2]);
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window,
     const vtkRayMarchFeatureSet& features);
+  // `gpu`: the volume's (or the brick's) texture, gradients and occupancy; `tables`: the
+  // frame's classification tables and noise, which every brick shares.
   bool UpdateClassification(vtkOpenGLRenderWindow* window,
     vtkRayMarchContextResources& gpu,
+    vtkRayMarchContextResources& tables,
     vtkVolumeProperty* property,
     vtkImageData* image,
     vtkDataArray* scalars,
@@ -581,13 +613,35 @@ private:
     const double range[2],
     double cap,
     vtkVolumeProperty* property);
-  void SetCroppingUniforms(vtkShaderProgram* program, vtkImageData* input, bool cellData);
+  // `brick`: the image of the brick being drawn, whose TC the planes are taken to.
+  void SetCroppingUniforms(vtkShaderProgram* program,
+    vtkImageData* input,
+    bool cellData,
+    vtkImageData* brick = nullptr);
   void SetClippedIntensityUniform(vtkShaderProgram* program,
     vtkVolumeProperty* property,
     const vtkRayMarchVolumeTexture& volume);
   static void SetClippingUniforms(vtkShaderProgram* program,
     const vtkRayMarchRaySetup& rays,
     const vtkRayMarchFeatureSet& features);
+
+  // Draw the frame in bricks when MaximumBrickSize asks for them or the volume does not fit
+  // one texture (each brick one RenderFrame, back to front); false: draw it whole.
+  bool RenderBricks(vtkRenderer* ren,
+    vtkVolume* vol,
+    vtkOpenGLRenderWindow* window,
+    vtkRayMarchContextResources& gpu,
+    vtkImageData* image,
+    vtkDataArray* scalars,
+    bool cellData);
+  // What bricks cannot draw as one texture would (a frame's features), or an empty string.
+  std::string BrickRefusal(const vtkRayMarchFeatureSet& features) const;
+  // The largest brick side (points) that fits the context and VolumeMemoryLimit.
+  int AutomaticBrickSize(vtkOpenGLRenderWindow* window,
+    vtkRayMarchContextResources& gpu,
+    vtkImageData* image,
+    vtkDataArray* scalars,
+    int overlap);
 
   // The step of this frame: SampleDistance, or VTK's automatic one.
   double StepFor(vtkImageData* image, vtkVolume* vol);

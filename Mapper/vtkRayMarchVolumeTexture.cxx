@@ -368,47 +368,19 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
 
   int dims[3];
   image->GetDimensions(dims);
-  const int maxSize = vtkTextureObject::GetMaximumTextureSize3D(window);
-  if (maxSize > 0 && (dims[0] > maxSize || dims[1] > maxSize || dims[2] > maxSize))
+  Storage storage{};
+  if (!this->Admits(window, scalars, dims, storage, error))
   {
-    error = "the volume (" + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
-      std::to_string(dims[2]) + ") exceeds the largest 3D texture of this context (" +
-      std::to_string(maxSize) + " per side)";
     return false;
   }
-
   const int components = scalars->GetNumberOfComponents();
-  if (components < 1 || components > MaximumComponents)
-  {
-    error = "the scalars have " + std::to_string(components) + " components; at most " +
-      std::to_string(MaximumComponents) + " can be rendered (as VTK 9.1)";
-    return false;
-  }
-  Storage storage = ChooseStorage(scalars->GetDataType());
-  if (components > 1 && this->VTKComponentStorage && storage.VTKType == VTK_FLOAT &&
-    scalars->GetDataType() != VTK_FLOAT)
-  {
-    storage = { VTK_UNSIGNED_CHAR, GL_R8, 1.0, 0.0, true };
-  }
   const double bytes = static_cast<double>(dims[0]) * dims[1] * dims[2] * components *
     static_cast<double>(StoredBytes(storage.VTKType));
-  if (this->MemoryLimit > 0 && bytes > static_cast<double>(this->MemoryLimit))
-  {
-    error = "the volume needs " + MiB(bytes) + " of texture memory, more than the limit of " +
-      MiB(static_cast<double>(this->MemoryLimit));
-    return false;
-  }
-  if (!CanAllocate(storage, components, dims))
-  {
-    error = "this OpenGL context cannot hold a 3D texture of " + std::to_string(dims[0]) + " x " +
-      std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " voxels (" + MiB(bytes) + ")";
-    return false;
-  }
 
   for (int c = 0; c < components; ++c)
   {
     double* range = this->ComponentRanges[c];
-    scalars->GetFiniteRange(range, c);
+    (this->RangeSource ? this->RangeSource : scalars)->GetFiniteRange(range, c);
     if (!(range[0] <= range[1]))
     {
       // No finite value at all.
@@ -478,6 +450,63 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
   this->UploadedVTKComponentStorage = this->VTKComponentStorage;
   this->UploadTime.Modified();
   ++this->UploadCount;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeTexture::Fits(vtkOpenGLRenderWindow* window,
+  vtkDataArray* scalars,
+  const int dims[3]) const
+{
+  Storage storage{};
+  std::string error;
+  return this->Admits(window, scalars, dims, storage, error);
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeTexture::Admits(vtkOpenGLRenderWindow* window,
+  vtkDataArray* scalars,
+  const int dims[3],
+  Storage& storage,
+  std::string& error) const
+{
+  const int maxSize = vtkTextureObject::GetMaximumTextureSize3D(window);
+  if (maxSize > 0 && (dims[0] > maxSize || dims[1] > maxSize || dims[2] > maxSize))
+  {
+    error = "the volume (" + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
+      std::to_string(dims[2]) + ") exceeds the largest 3D texture of this context (" +
+      std::to_string(maxSize) + " per side)";
+    return false;
+  }
+
+  const int components = scalars->GetNumberOfComponents();
+  if (components < 1 || components > MaximumComponents)
+  {
+    error = "the scalars have " + std::to_string(components) + " components; at most " +
+      std::to_string(MaximumComponents) + " can be rendered (as VTK 9.1)";
+    return false;
+  }
+  storage = ChooseStorage(scalars->GetDataType());
+  if (components > 1 && this->VTKComponentStorage && storage.VTKType == VTK_FLOAT &&
+    scalars->GetDataType() != VTK_FLOAT)
+  {
+    storage = { VTK_UNSIGNED_CHAR, GL_R8, 1.0, 0.0, true };
+  }
+  const double bytes = static_cast<double>(dims[0]) * dims[1] * dims[2] * components *
+    static_cast<double>(StoredBytes(storage.VTKType));
+  if (this->MemoryLimit > 0 && bytes > static_cast<double>(this->MemoryLimit))
+  {
+    error = "the volume needs " + MiB(bytes) + " of texture memory, more than the limit of " +
+      MiB(static_cast<double>(this->MemoryLimit));
+    return false;
+  }
+  if (!CanAllocate(storage, components, dims))
+  {
+    error = "this OpenGL context cannot hold a 3D texture of " + std::to_string(dims[0]) + " x " +
+      std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " voxels (" + MiB(bytes) + ")";
+    return false;
+  }
+
   return true;
 }
 

@@ -173,6 +173,19 @@ public:
    */
   void SetMemoryLimit(long long bytes) { this->MemoryLimit = bytes; }
 
+  /**
+   * The scalars whose finite ranges normalize the densities: a brick's texture
+   * (vtkRayMarchBrickImages) takes the whole volume's, so that every brick maps a value to the
+   * same density. Null (default): the uploaded scalars' own. Takes effect at the next upload.
+   */
+  void SetRangeSource(vtkDataArray* whole) { this->RangeSource = whole; }
+
+  /**
+   * Whether the volume of `dims` points of `scalars` would pass Update's checks: the memory
+   * limit and the context's 3D texture size (a proxy texture).
+   */
+  bool Fits(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3]) const;
+
   vtkTextureObject* GetTexture() const;
 
   /**
@@ -221,7 +234,15 @@ private:
   bool UploadedVTKComponentStorage = false;
   int UploadCount = 0;
   long long MemoryLimit = 0;
+  vtkDataArray* RangeSource = nullptr; // not owned: the whole's scalars, set each frame
 
+  // Update's checks before anything is converted: the components, the context's 3D texture
+  // size, the memory limit and a proxy texture; `storage` the one chosen.
+  bool Admits(vtkOpenGLRenderWindow* window,
+    vtkDataArray* scalars,
+    const int dims[3],
+    Storage& storage,
+    std::string& error) const;
   // Whether the context can hold a texture of `dims` in `storage` (a proxy texture).
   static bool CanAllocate(const Storage& storage, int components, const int dims[3]);
 };

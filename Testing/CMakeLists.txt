@@ -39,6 +39,7 @@ set_property(TEST Parity.trunk-ct APPEND PROPERTY LABELS realdata)
 include(GoogleTest)
 include(DiscoverTests.cmake)
 add_executable(RayMarchUnitTests
+  Cxx/TestBrickLayout.cxx
   Cxx/TestFeatureSelector.cxx
   Cxx/TestGradientTexture.cxx
   Cxx/TestImageMetrics.cxx
@@ -58,8 +59,8 @@ target_link_libraries(RayMarchUnitTests PRIVATE RayMarch::Mapper RayMarch::Refer
 raymarch_discover_tests(RayMarchUnitTests unit PROPERTIES TIMEOUT 60)
 
 # The mapper's behaviour in a real window (needs a display: ctest runs under xvfb-run).
-add_executable(RayMarchRenderTests Cxx/TestMapperBehaviour.cxx Cxx/TestMapperFaults.cxx
-  Cxx/TestPieces.cxx Cxx/TestProgressiveRefinement.cxx)
+add_executable(RayMarchRenderTests Cxx/TestBricks.cxx Cxx/TestMapperBehaviour.cxx
+  Cxx/TestMapperFaults.cxx Cxx/TestPieces.cxx Cxx/TestProgressiveRefinement.cxx)
 target_link_libraries(RayMarchRenderTests PRIVATE RayMarch::Mapper RayMarch::Reference
   raymarch_test_utilities
   GTest::gtest GTest::gtest_main VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2

@@ -12,6 +12,7 @@
 // density, as after any clipped sample: what lies between was clipped away. (With the
 // wedge, part of an end segment may lie in the removed region; it is taken whole.)
 // Table texels sit at densities i / (W - 1): coordinate = d (W - 1) / W + 0.5 / W.
+#define RAYMARCH_BLEND_READS_PREVIOUS // a segment spans two samples
 uniform sampler2D in_preIntegrated;      // premultiplied colour and opacity of a step
 uniform sampler2D in_preIntegratedTransmittance; // its exp(-T) (0 where it meets opacity 1)
 uniform float in_preIntegratedSize;

@@ -10,6 +10,7 @@
 // at a time (the loop pauses when the buffer is full, raymarch_fs.glsl): with the gradient's
 // taps inside the loop, llvmpipe ran the loop 3 x slower even where no ray hit (measured on
 // the isosurface benchmark scene).
+#define RAYMARCH_BLEND_READS_PREVIOUS // a crossing spans two samples
 #define RAYMARCH_LOOP_PAUSES // the marching loop pauses when blendIsFull()
 #define RAYMARCH_DEFERRED_HITS 8
 uniform float in_isoValues[RAYMARCH_NUMBER_OF_ISO_VALUES + 2];

@@ -35,7 +35,9 @@
 //               the ray; optional beginBlend, flushBlend, endBlend, each announced by
 //               RAYMARCH_BLEND_DEFINES_BEGIN/_FLUSH/_END (blend_defaults.glsl, placed after
 //               the blend, supplies the rest); a blend that defines RAYMARCH_LOOP_PAUSES
-//               must define bool blendIsFull(), and the loop pauses to flush when it is.
+//               must define bool blendIsFull(), and the loop pauses to flush when it is;
+//               one whose sample depends on the one before defines
+//               RAYMARCH_BLEND_READS_PREVIOUS (a brick then primes it with that sample).
 //
 // Parametrisation: a ray is p(t) = g_rayOriginTC + t * g_rayDirTC, where g_rayOriginTC lies
 // on the near plane and t is the distance from it in model coordinates (MC, the input's
@@ -62,6 +64,13 @@ uniform vec3 in_wholeBoxMinTC; // the box of the whole data set this input is a 
 uniform vec3 in_wholeBoxMaxTC; // in this piece's TC
 bool g_holdsWholeFirst; // this piece takes the whole ray's sample 0 past the whole's exit
 vec3 g_wholeEntryTC;    // where the ray enters the whole box (its light vector's origin)
+#endif
+#ifdef RAYMARCH_BRICK
+float g_wholeEnterT;    // where the whole ray starts, clipped, and ends (box, far plane)
+float g_wholeExitT;
+float g_latticeStartT;  // the whole ray's sample 0
+int g_brickFirstIndex;  // the whole ray's index of this brick's first sample
+bool g_rayEnded = false; // the blend or early termination ended the ray in this brick
 #endif
 
 vec3 g_rayOriginTC;
@@ -130,6 +139,15 @@ float pieceFirstSample(float tEnter, float offset)
   float tWholeExit;
   intersectSlabs(in_wholeBoxMinTC, in_wholeBoxMaxTC, tWholeEnter, tWholeExit);
   tWholeEnter = max(tWholeEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
+#ifdef RAYMARCH_BRICK
+  // A brick of one volume: its lattice starts where the unbricked ray's does, at the whole
+  // box's entry moved by the clipping planes (the same planes, in this brick's TC).
+  float tUnusedStop = 1e30;
+  clipRayInterval(tWholeEnter, tWholeExit, tUnusedStop);
+  tWholeExit = min(tWholeExit, g_segmentLengthMC);
+  g_wholeEnterT = tWholeEnter;
+  g_wholeExitT = tWholeExit;
+#endif
   g_wholeEntryTC = g_rayOriginTC + tWholeEnter * g_rayDirTC;
   float tLattice = tWholeEnter + offset * in_sampleDistance;
   float k = max(0.0, ceil((tEnter - tLattice) / in_sampleDistance));
@@ -139,6 +157,10 @@ float pieceFirstSample(float tEnter, float offset)
     clamp(g_rayOriginTC + tLattice * g_rayDirTC, in_wholeBoxMinTC, in_wholeBoxMaxTC);
   g_holdsWholeFirst = tLattice > tWholeExit && all(greaterThanEqual(clampedTC, in_boxMinTC)) &&
     all(lessThanEqual(clampedTC, in_boxMaxTC));
+#ifdef RAYMARCH_BRICK
+  g_latticeStartT = tLattice;
+  g_brickFirstIndex = int(k);
+#endif
   return tLattice + k * in_sampleDistance;
 }
 #endif
@@ -198,7 +220,33 @@ void main()
   vec4 color = vec4(0.0);
   bool firstSample = true;
   int i = 0;
+#ifdef RAYMARCH_BRICK
+  // The blend sees the whole ray: its sample 0 and, in the brick that holds it, its entry.
+  g_tFirst = g_latticeStartT;
+  if (g_brickFirstIndex == 0)
+  {
+    g_tEnter = g_wholeEnterT;
+    g_entryTC = g_rayOriginTC + g_wholeEnterT * g_rayDirTC;
+  }
+#endif
   beginBlend(tFirst);
+#if defined(RAYMARCH_BRICK) && defined(RAYMARCH_BLEND_READS_PREVIOUS)
+  // The whole ray's sample before this brick's first (in the brick's overlap) primes a blend
+  // that reads the sample before (RAYMARCH_BLEND_READS_PREVIOUS) as it left it there: the
+  // density an isosurface crossing or a pre-integrated segment starts from. Its colour is the
+  // brick in front's, not this one's.
+  if (g_brickFirstIndex > 0)
+  {
+    float tPrime = tFirst - in_sampleDistance;
+    vec3 primeTC = g_rayOriginTC + tPrime * g_rayDirTC;
+    if (!sampleIsClipped(primeTC))
+    {
+      vec4 frontColour = vec4(0.0);
+      blendSample(tPrime, primeTC, sampleDensity(primeTC), true, frontColour);
+      firstSample = false;
+    }
+  }
+#endif
 #ifdef RAYMARCH_SKIP_EMPTY
   float tLeapEnd = min(tExit, tStop + in_sampleDistance); // no sample is taken beyond
 #endif
@@ -210,6 +258,12 @@ void main()
   // stays outside the per-sample loop (llvmpipe runs both sides of a branch, so inside it
   // every sample paid for it). Other blends march in one pass, without the outer loop (on
   // llvmpipe it cost 0.2 ms a frame at 256 x 256, marching or not).
+#ifdef RAYMARCH_BRICK
+  // The cap counts the whole ray's samples, the first g_brickFirstIndex taken in front.
+  int sampleCap = in_maximumNumberOfSamples - g_brickFirstIndex;
+#else
+  int sampleCap = in_maximumNumberOfSamples;
+#endif
 #if defined(RAYMARCH_LOOP_PAUSES) || defined(RAYMARCH_SKIP_EMPTY)
   bool paused = true;
   while (paused)
@@ -219,10 +273,10 @@ void main()
 #ifdef RAYMARCH_SKIP_EMPTY
     // The pass ends at the next lookup (the loop's own bound) unless the ray ends first.
     i = leapEmptyBlocks(i, tFirst, tLeapEnd);
-    int passEnd = min(in_maximumNumberOfSamples, g_nextBlockLookup);
-    paused = passEnd < in_maximumNumberOfSamples;
+    int passEnd = min(sampleCap, g_nextBlockLookup);
+    paused = passEnd < sampleCap;
 #else
-    int passEnd = in_maximumNumberOfSamples;
+    int passEnd = sampleCap;
 #endif
     for (; i < passEnd; ++i)
     {
@@ -250,6 +304,9 @@ void main()
       if (!blendSample(t, posTC, sampleDensity(posTC), firstSample, color) ||
         color.a > in_opacityThreshold)
       {
+#ifdef RAYMARCH_BRICK
+        g_rayEnded = true;
+#endif
 #ifdef RAYMARCH_SKIP_EMPTY
         paused = false;
 #endif
@@ -269,7 +326,19 @@ void main()
 #if defined(RAYMARCH_LOOP_PAUSES) || defined(RAYMARCH_SKIP_EMPTY)
   }
 #endif
+#ifdef RAYMARCH_BRICK
+  // Only the brick that took the whole ray's last sample ends it, at the whole's end: the
+  // next sample lies past the whole's exit or the stop, or the blend ended the ray here.
+  float tNext = tFirst + float(i) * in_sampleDistance;
+  if ((i > 0 || g_rayEnded) &&
+    (g_rayEnded || i >= sampleCap || tNext > g_wholeExitT ||
+      tNext - in_sampleDistance >= tStop))
+  {
+    endBlend(min(g_wholeExitT, tStop), color);
+  }
+#else
   endBlend(tEnd, color);
+#endif
   finishRay();
   // Premultiplied colour, blended with (ONE, ONE_MINUS_SRC_ALPHA).
   gl_FragData[0] = color;

@@ -131,9 +131,11 @@ TEST(MapperBehaviour, UnsupportedBlendModeIsAnError)
   EXPECT_NE(messages.Errors.find("blend mode"), std::string::npos) << messages.Errors;
 }
 
-TEST(MapperBehaviour, VolumeLargerThanTheContextAllowsIsAnError)
+TEST(MapperBehaviour, VolumeLargerThanTheContextAllowsIsDrawnInBricks)
 {
-  // One voxel beyond GL_MAX_3D_TEXTURE_SIZE along x (2048 on llvmpipe, 16384 at most anywhere).
+  // One voxel beyond GL_MAX_3D_TEXTURE_SIZE along x (2048 on llvmpipe, 16384 at most anywhere):
+  // two bricks along x (issue #20), no error; under a memory limit that not even the
+  // smallest brick fits (8 x 1 x 2 bytes), an error says so.
   Stage probe(Phantom(8));
   raymarch_test::Capture(probe.Window);
   int maxSize = 0;
@@ -146,7 +148,11 @@ TEST(MapperBehaviour, VolumeLargerThanTheContextAllowsIsAnError)
   Stage stage(image);
   Messages messages(stage.Mapper);
   raymarch_test::Capture(stage.Window);
-  EXPECT_NE(messages.Errors.find("exceeds the largest 3D texture"), std::string::npos)
+  EXPECT_EQ(messages.Errors, "");
+  EXPECT_EQ(stage.Mapper->GetNumberOfBricks(), 2);
+  stage.Mapper->SetVolumeMemoryLimit(8);
+  raymarch_test::Capture(stage.Window);
+  EXPECT_NE(messages.Errors.find("fits neither one texture nor bricks"), std::string::npos)
     << messages.Errors;
 }
 

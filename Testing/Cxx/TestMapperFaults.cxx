@@ -89,13 +89,21 @@ TEST(MapperFaults, AVolumeOverTheMemoryLimitIsRefusedBeforeConversion)
 {
   auto image = Phantom(32); // 32^3 shorts: 64 KiB as 16-bit texels
   Stage stage(image, 64);
+  // Over the limit it is drawn in bricks that fit it (issue #20: 16^3 shorts, 8 KiB each)...
   stage.Mapper->SetVolumeMemoryLimit(16 * 1024);
   Messages messages(stage.Mapper);
-  raymarch_test::Capture(stage.Window);
-  EXPECT_NE(messages.Errors.find("needs 64 KiB of texture memory, more than the limit of 16 KiB"),
+  EXPECT_GT(LitShare(raymarch_test::Capture(stage.Window)), 0.1);
+  EXPECT_EQ(messages.Errors, "");
+  EXPECT_GT(stage.Mapper->GetNumberOfBricks(), 1);
+  // ... and where not even the smallest brick fits, refused before anything is converted.
+  Stage tight(image, 64);
+  tight.Mapper->SetVolumeMemoryLimit(512);
+  Messages refused(tight.Mapper);
+  raymarch_test::Capture(tight.Window);
+  EXPECT_NE(refused.Errors.find("fits neither one texture nor bricks of 8 points a side"),
     std::string::npos)
-    << messages.Errors;
-  EXPECT_EQ(stage.Mapper->GetVolumeUploadCount(), 0);
+    << refused.Errors;
+  EXPECT_EQ(tight.Mapper->GetVolumeUploadCount(), 0);
   EXPECT_EQ(raymarch_test::DrainGLErrors(), 0u) << "no GL error left behind";
   // Within the limit it renders.
   messages.Clear();

@@ -257,6 +257,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.CoverageSamples = 8; },
     [](vtkRayMarchFeatureSet& f) { f.PrecomputedGradients = !f.PrecomputedGradients; },
     [](vtkRayMarchFeatureSet& f) { f.Piece = !f.Piece; },
+    [](vtkRayMarchFeatureSet& f) { f.Brick = !f.Brick; },
     [](vtkRayMarchFeatureSet& f) { f.Components = vtkRayMarchFeatureSet::ComponentKind::RGBA; },
     [](vtkRayMarchFeatureSet& f) { f.ComponentCount = 4; },
     [](vtkRayMarchFeatureSet& f) { f.TransferFunction2D = !f.TransferFunction2D; },
@@ -270,6 +271,18 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
   }
   // ... and it must be all of them: the struct holds no member these changes miss.
   EXPECT_EQ(std::tuple_size<decltype(base.Tie())>::value, changes.size());
+}
+
+TEST(ShaderComposer, BricksMarchTheWholeRay)
+{
+  vtkRayMarchFeatureSet features;
+  features.Piece = true;
+  const std::string piece = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_FALSE(Has(piece, "#define RAYMARCH_BRICK"));
+  features.Brick = true;
+  const std::string brick = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_TRUE(Has(brick, "#define RAYMARCH_BRICK"));
+  EXPECT_TRUE(Has(brick, "#define RAYMARCH_PIECE"));
 }
 
 TEST(ShaderComposer, PrecomputedGradientsReplaceTheTaps)

@@ -173,8 +173,8 @@ TEST(Volumes, TwoByTwoByTwoAndNonPowerOfTwo)
 
 TEST(Volumes, LargestTextureAndOneBeyond)
 {
-  // N x 1 x 2 with N = GL_MAX_3D_TEXTURE_SIZE renders; N + 1 is refused with an error naming
-  // the limit, without an OpenGL error and without drawing.
+  // N x 1 x 2 with N = GL_MAX_3D_TEXTURE_SIZE renders as one texture; N + 1 renders too, in
+  // two bricks along x (issue #20), without an OpenGL error.
   Scene probe(Phantom(4), 16);
   const int maxSize = Max3DTextureSize(probe);
   ASSERT_GT(maxSize, 0);
@@ -200,20 +200,10 @@ TEST(Volumes, LargestTextureAndOneBeyond)
     const std::string label =
       "N = " + std::to_string(n) + " (limit " + std::to_string(maxSize) + ")";
     Frame frame = Checked(scene, label);
-    if (n <= maxSize)
-    {
-      EXPECT_EQ(scene.Log->Errors, "") << label;
-      EXPECT_GT(Coverage(frame), 0.2) << label;
-      EXPECT_TRUE(AlphaNonDecreasing(scene, 8)) << label;
-    }
-    else
-    {
-      EXPECT_NE(scene.Log->Errors.find("exceeds the largest 3D texture of this context (" +
-                  std::to_string(maxSize) + " per side)"),
-        std::string::npos)
-        << scene.Log->Errors;
-      EXPECT_EQ(Coverage(frame), 0.0);
-    }
+    EXPECT_EQ(scene.Log->Errors, "") << label;
+    EXPECT_GT(Coverage(frame), 0.2) << label;
+    EXPECT_TRUE(AlphaNonDecreasing(scene, 8)) << label;
+    EXPECT_EQ(scene.Mapper->GetNumberOfBricks(), n <= maxSize ? 1 : 2) << label;
     Report(label + ": coverage " + Fmt(Coverage(frame), 3) + ", errors '" +
       scene.Log->Errors.substr(0, scene.Log->Errors.find('\n')) + "'");
   }

@@ -72,6 +72,7 @@ SETTINGS = [
     ("ProgressiveFirstStep", 2.0, 2.0),
     ("MaskType", vtkRayMarchVolumeMapper.BinaryMaskType, 0),
     ("MaskBlendFactor", 0.25, 0.25),
+    ("MaximumBrickSize", 256, 256),
 ]
 
 

@@ -1,0 +1,299 @@
+// A volume that fits one texture renders the same drawn in bricks (MaximumBrickSize): each
+// brick on the whole's sample lattice, drawn back to front over the frame. Both images are
+// the mapper's own float output (RenderVolumeToFloat), compared in RGB on 0..255 (>= 60 dB,
+// issue #20); each case checks that the volume was bricked, so none passes by drawing it
+// whole.
+#include "RayMarchTestUtilities.h"
+
+#include "vtkRayMarchImageMetrics.h"
+#include "vtkRayMarchVolumeMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr int ImageSize = 128;
+constexpr int PhantomSize = 40;
+constexpr double MinimumPSNR = 60.0;
+
+// PSNR (RGB, on 0..255) between two premultiplied float images.
+double FloatPSNR(const std::vector<float>& a, const std::vector<float>& b)
+{
+  double squared = 0.0;
+  size_t count = 0;
+  for (size_t p = 0; p + 3 < a.size() && p + 3 < b.size(); p += 4)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = 255.0 * (static_cast<double>(a[p + c]) - b[p + c]);
+      squared += d * d;
+      ++count;
+    }
+  }
+  const double rmse = count ? std::sqrt(squared / count) : 255.0;
+  return rmse > 0.0 ? 20.0 * std::log10(255.0 / rmse) : 1000.0;
+}
+
+// The share of pixels with some colour (that the scene draws something to compare).
+double LitShare(const std::vector<float>& image)
+{
+  size_t lit = 0;
+  for (size_t p = 0; p + 3 < image.size(); p += 4)
+  {
+    lit += image[p] + image[p + 1] + image[p + 2] > 1e-3f ? 1 : 0;
+  }
+  return static_cast<double>(lit) / (image.size() / 4);
+}
+
+struct BrickStage
+{
+  vtkSmartPointer<vtkImageData> Image = raymarch_test::Phantom(PhantomSize);
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkColorTransferFunction> Color;
+  vtkNew<vtkPiecewiseFunction> Opacity;
+  vtkNew<vtkRayMarchVolumeMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+
+  BrickStage()
+  {
+    this->Window->SetSize(ImageSize, ImageSize);
+    this->Window->SetMultiSamples(0);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->AddRenderer(this->Renderer);
+    const double* range = this->Image->GetScalarRange();
+    const double lo = range[0], span = range[1] - range[0];
+    this->Color->AddRGBPoint(lo, 0.2, 0.1, 0.1);
+    this->Color->AddRGBPoint(lo + 0.3 * span, 0.3, 0.8, 0.4);
+    this->Color->AddRGBPoint(lo + span, 1.0, 1.0, 1.0);
+    this->Opacity->AddPoint(lo, 0.0);
+    this->Opacity->AddPoint(lo + 0.15 * span, 0.1);
+    this->Opacity->AddPoint(lo + span, 0.6);
+    this->Property->SetColor(this->Color);
+    this->Property->SetScalarOpacity(this->Opacity);
+    this->Property->SetInterpolationTypeToLinear();
+    this->Mapper->SetInputData(this->Image);
+    this->Mapper->SetAutoAdjustSampleDistances(0);
+    this->Mapper->SetSampleDistance(0.7);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    double bounds[6];
+    this->Image->GetBounds(bounds);
+    this->Renderer->ResetCamera(bounds);
+    this->Renderer->GetActiveCamera()->Azimuth(30.0);
+    this->Renderer->GetActiveCamera()->Elevation(20.0);
+    this->Renderer->ResetCamera(bounds);
+  }
+
+  std::vector<float> Render(int brickSize)
+  {
+    this->Mapper->SetMaximumBrickSize(brickSize);
+    return raymarch_test::RenderVolumeToFloat(this->Window, this->Renderer, this->Volume);
+  }
+
+  // The PSNR of the volume in bricks of `brickSize` points against one texture, after
+  // checking that it was drawn in more than one brick without an error or a warning.
+  double BrickedPSNR(int brickSize, const std::string& what)
+  {
+    raymarch_test::Messages messages(this->Mapper);
+    const auto whole = this->Render(0);
+    EXPECT_EQ(this->Mapper->GetNumberOfBricks(), 1) << what;
+    const auto bricked = this->Render(brickSize);
+    EXPECT_GT(this->Mapper->GetNumberOfBricks(), 1) << what;
+    EXPECT_TRUE(messages.Errors.empty()) << what << ": " << messages.Errors;
+    EXPECT_TRUE(messages.Warnings.empty()) << what << ": " << messages.Warnings;
+    EXPECT_GT(LitShare(whole), 0.05) << what << ": the scene draws next to nothing";
+    const double psnr = FloatPSNR(whole, bricked);
+    std::cout << what << ", " << this->Mapper->GetNumberOfBricks() << " bricks of " << brickSize
+              << " points: " << psnr << " dB\n";
+    return psnr;
+  }
+};
+}
+
+TEST(Bricks, CompositeMatchesOneTexture)
+{
+  BrickStage stage;
+  EXPECT_GE(stage.BrickedPSNR(32, "composite"), MinimumPSNR);
+  EXPECT_GE(stage.BrickedPSNR(16, "composite"), MinimumPSNR);
+}
+
+TEST(Bricks, JitterMatchesOneTexture)
+{
+  BrickStage stage;
+  stage.Mapper->SetUseJittering(1);
+  EXPECT_GE(stage.BrickedPSNR(24, "jittered composite"), MinimumPSNR);
+}
+
+TEST(Bricks, ShadingHasItsGradientsAcrossSeams)
+{
+  BrickStage stage;
+  stage.Property->ShadeOn();
+  EXPECT_GE(stage.BrickedPSNR(24, "shaded composite"), MinimumPSNR);
+  stage.Mapper->SetGradientStep(2.0);
+  EXPECT_GE(stage.BrickedPSNR(24, "shaded composite, GradientStep 2"), MinimumPSNR);
+}
+
+TEST(Bricks, IsoSurfaceCrossingsAtSeamsAreKept)
+{
+  BrickStage stage;
+  stage.Mapper->SetBlendModeToIsoSurface();
+  const double* range = stage.Image->GetScalarRange();
+  stage.Property->GetIsoSurfaceValues()->SetValue(0, range[0] + 0.3 * (range[1] - range[0]));
+  stage.Property->GetIsoSurfaceValues()->SetValue(1, range[0] + 0.6 * (range[1] - range[0]));
+  stage.Property->ShadeOn();
+  EXPECT_GE(stage.BrickedPSNR(24, "shaded isosurface"), MinimumPSNR);
+}
+
+TEST(Bricks, ClippingPlanesStartTheWholeLattice)
+{
+  BrickStage stage;
+  stage.Mapper->SetVTKCompatible(0); // exact planes: VTK's placement is refused in bricks
+  double centre[3];
+  stage.Image->GetCenter(centre);
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(centre[0] + 1.3, centre[1], centre[2]);
+  plane->SetNormal(0.8, 0.5, 0.3);
+  stage.Mapper->AddClippingPlane(plane);
+  EXPECT_GE(stage.BrickedPSNR(24, "clipped"), MinimumPSNR);
+}
+
+TEST(Bricks, CroppingMatchesOneTexture)
+{
+  BrickStage stage;
+  double bounds[6];
+  stage.Image->GetBounds(bounds);
+  stage.Mapper->CroppingOn();
+  stage.Mapper->SetCroppingRegionPlanes(bounds[0] + 0.3 * (bounds[1] - bounds[0]),
+    bounds[0] + 0.75 * (bounds[1] - bounds[0]),
+    bounds[2] + 0.2 * (bounds[3] - bounds[2]),
+    bounds[2] + 0.65 * (bounds[3] - bounds[2]),
+    bounds[4] + 0.4 * (bounds[5] - bounds[4]),
+    bounds[5]);
+  stage.Mapper->SetCroppingRegionFlagsToSubVolume();
+  EXPECT_GE(stage.BrickedPSNR(24, "cropped (VTKCompatible)"), MinimumPSNR);
+  stage.Mapper->SetVTKCompatible(0);
+  EXPECT_GE(stage.BrickedPSNR(24, "cropped (exact)"), MinimumPSNR);
+}
+
+TEST(Bricks, SkippingAndPreIntegrationMatchOneTexture)
+{
+  BrickStage stage;
+  stage.Mapper->SetEmptySpaceSkipping(1);
+  EXPECT_GE(stage.BrickedPSNR(24, "skipping"), MinimumPSNR);
+  stage.Mapper->SetEmptySpaceSkipping(0);
+  stage.Mapper->SetPreIntegration(1);
+  stage.Mapper->SetSampleDistance(2.0);
+  EXPECT_GE(stage.BrickedPSNR(24, "pre-integrated, step 2"), MinimumPSNR);
+}
+
+TEST(Bricks, ImageSampleDistanceMatchesOneTexture)
+{
+  BrickStage stage;
+  stage.Mapper->SetImageSampleDistance(2.0);
+  EXPECT_GE(stage.BrickedPSNR(24, "ImageSampleDistance 2"), MinimumPSNR);
+}
+
+// The cap counts the whole ray's samples: rays cut at 40 samples (28 voxels) end where one
+// texture's end, in whichever brick that is.
+TEST(Bricks, TheSampleCapCountsTheWholeRay)
+{
+  BrickStage stage;
+  stage.Mapper->SetMaximumNumberOfSamples(40);
+  raymarch_test::Messages messages(stage.Mapper);
+  stage.Render(0); // the truncation warning, once per setting
+  EXPECT_NE(messages.Warnings.find("rays are cut at 40 samples"), std::string::npos)
+    << messages.Warnings;
+  EXPECT_GE(stage.BrickedPSNR(24, "rays cut at 40 samples"), MinimumPSNR);
+}
+
+TEST(Bricks, EightBitDataStayEightBit)
+{
+  BrickStage stage;
+  stage.Image = raymarch_test::Phantom(PhantomSize, VTK_UNSIGNED_CHAR);
+  stage.Mapper->SetInputData(stage.Image);
+  EXPECT_GE(stage.BrickedPSNR(24, "8-bit composite"), MinimumPSNR);
+}
+
+// Opaque geometry inside the volume stops every brick's rays at its depth: the window's
+// 8-bit images, bricked and not, against each other.
+TEST(Bricks, OpaqueGeometryStopsEveryBrick)
+{
+  BrickStage stage;
+  double centre[3];
+  stage.Image->GetCenter(centre);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(centre[0] + 5.0, centre[1], centre[2]);
+  sphere->SetRadius(8.0);
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(sphereMapper);
+  stage.Renderer->AddActor(actor);
+  raymarch_test::Messages messages(stage.Mapper);
+  stage.Mapper->SetMaximumBrickSize(0);
+  auto whole = raymarch_test::Capture(stage.Window);
+  stage.Mapper->SetMaximumBrickSize(24);
+  auto bricked = raymarch_test::Capture(stage.Window);
+  EXPECT_GT(stage.Mapper->GetNumberOfBricks(), 1);
+  EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+  const auto result = vtkRayMarchImageMetrics::Compare(whole, bricked);
+  std::cout << "opaque geometry: " << vtkRayMarchImageMetrics::Format(result) << "\n";
+  ASSERT_TRUE(result.Valid) << result.Error;
+  EXPECT_GE(result.PSNR, MinimumPSNR);
+}
+
+// What bricks cannot render as one texture is refused with an error naming it, once a
+// frame, and nothing is drawn.
+TEST(Bricks, WhatBricksCannotRenderIsRefused)
+{
+  const std::vector<std::pair<std::string, std::function<void(BrickStage&)>>> cases = {
+    { "projections", [](BrickStage& s) { s.Mapper->SetBlendModeToMaximumIntensity(); } },
+    { "VTK 9.1's placement of clipping planes",
+      [](BrickStage& s)
+      {
+        vtkNew<vtkPlane> plane;
+        plane->SetOrigin(s.Image->GetCenter());
+        plane->SetNormal(1.0, 0.0, 0.0);
+        s.Mapper->AddClippingPlane(plane);
+      } },
+    { "progressive refinement", [](BrickStage& s) { s.Mapper->SetProgressiveRefinement(1); } },
+    { "cannot hold one cell", [](BrickStage& s) { s.Mapper->SetMaximumBrickSize(5); } },
+  };
+  for (const auto& c : cases)
+  {
+    BrickStage stage;
+    stage.Mapper->SetMaximumBrickSize(24);
+    c.second(stage);
+    raymarch_test::Messages messages(stage.Mapper);
+    const auto pixels =
+      raymarch_test::RenderVolumeToFloat(stage.Window, stage.Renderer, stage.Volume);
+    EXPECT_EQ(raymarch_test::Messages::Count(messages.Errors, c.first), 2u)
+      << c.first << ": " << messages.Errors; // the window's frame and the float one
+    EXPECT_EQ(LitShare(pixels), 0.0) << c.first;
+  }
+}
