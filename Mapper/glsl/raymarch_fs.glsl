@@ -194,7 +194,12 @@ void main()
   // Opaque geometry and the clipping planes end the ray at tStop.
   float tStop = opaqueGeometryDistance(ndcXY);
   clipRayInterval(tEnter, tExit, tStop);
+#ifdef RAYMARCH_BRICK
+  // The whole ray's one sample past its stop (below) may lie in a brick behind the stop.
+  if (tStop + in_sampleDistance < tEnter)
+#else
   if (tStop < tEnter)
+#endif
   {
     discard;
   }
@@ -211,6 +216,12 @@ void main()
   float tEnd = min(tExit, tStop); // the ray's end, before skipping moves tExit
 #ifdef RAYMARCH_PIECE
   float tFirst = pieceFirstSample(tEnter, rayStartOffset()); // and g_wholeEntryTC
+#ifdef RAYMARCH_BRICK
+  if (tStop < g_wholeEnterT)
+  {
+    discard; // the whole ray ends before it starts, as one texture's would
+  }
+#endif
   initShading();
 #else
   initShading();
