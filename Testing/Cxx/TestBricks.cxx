@@ -297,3 +297,49 @@ TEST(Bricks, WhatBricksCannotRenderIsRefused)
     EXPECT_EQ(LitShare(pixels), 0.0) << c.first;
   }
 }
+
+// Past one texture on llvmpipe (GL_MAX_3D_TEXTURE_SIZE 2048): 2304 x 256 x 256 8-bit points
+// (144 MiB) render in two bricks without an error, and the image has the volume in it (a
+// tube along x whose radius changes with x). Under a 130 MiB VolumeMemoryLimit a brick of
+// 2048 x 256 x 256 fits only as 8-bit texels (128 MiB; 16-bit would halve the bricks).
+TEST(Bricks, AVolumePastOneTextureRenders)
+{
+  const int nx = 2304, ny = 256, nz = 256;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(nx, ny, nz);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* p = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int k = 0; k < nz; ++k)
+  {
+    for (int j = 0; j < ny; ++j)
+    {
+      const double y = 2.0 * j / (ny - 1) - 1.0, z = 2.0 * k / (nz - 1) - 1.0;
+      for (int i = 0; i < nx; ++i, ++p)
+      {
+        const double radius = 0.5 + 0.3 * std::cos(8.0 * i / (nx - 1));
+        *p = static_cast<unsigned char>(y * y + z * z < radius * radius ? 200 : 10);
+      }
+    }
+  }
+  BrickStage stage;
+  stage.Image = image;
+  stage.Mapper->SetInputData(image);
+  stage.Mapper->SetAutoAdjustSampleDistances(1);
+  stage.Mapper->SetVolumeMemoryLimit(130LL * 1024 * 1024);
+  stage.Opacity->RemoveAllPoints();
+  stage.Opacity->AddPoint(0.0, 0.0);
+  stage.Opacity->AddPoint(100.0, 0.0);
+  stage.Opacity->AddPoint(200.0, 0.02);
+  stage.Color->RemoveAllPoints();
+  stage.Color->AddRGBPoint(0.0, 1.0, 0.9, 0.8);
+  stage.Color->AddRGBPoint(255.0, 1.0, 0.9, 0.8);
+  double bounds[6];
+  image->GetBounds(bounds);
+  stage.Renderer->ResetCamera(bounds);
+  raymarch_test::Messages messages(stage.Mapper);
+  const auto pixels =
+    raymarch_test::RenderVolumeToFloat(stage.Window, stage.Renderer, stage.Volume);
+  EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+  EXPECT_EQ(stage.Mapper->GetNumberOfBricks(), 2);
+  EXPECT_GT(LitShare(pixels), 0.05);
+}
