@@ -8,6 +8,7 @@
 #include "vtkRayMarchFeatureSelector.h"
 #include "vtkRayMarchFrameSignature.h"
 #include "vtkRayMarchLighting.h"
+#include "vtkRayMarchOccupancyGrid.h"
 #include "vtkRayMarchRaySetup.h"
 #include "vtkRayMarchShaderComposer.h"
 
@@ -183,7 +184,8 @@ public:
   int CurrentBrick = -1;
   vtkDataArray* WholeScalars = nullptr;
   bool FrameDrawn = false;
-  int BrickCount = 1; // of the last frame
+  int BrickCount = 1;      // of the last frame
+  int EmptyBrickCount = 0; // of them, those neither uploaded nor marched
 
   vtkRayMarchContextResources& ContextOf(vtkOpenGLRenderWindow* window)
   {
@@ -283,6 +285,12 @@ double vtkRayMarchVolumeMapper::GetEmptyBlockShare() const
 int vtkRayMarchVolumeMapper::GetNumberOfBricks() const
 {
   return this->Internals->BrickCount;
+}
+
+//------------------------------------------------------------------------------
+int vtkRayMarchVolumeMapper::GetNumberOfEmptyBricks() const
+{
+  return this->Internals->EmptyBrickCount;
 }
 
 //------------------------------------------------------------------------------
@@ -1025,19 +1033,67 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   }
   in.WholeScalars = scalars;
   in.BrickCount = static_cast<int>(count);
+  in.EmptyBrickCount = 0;
+  int drawn = -1; // the first brick drawn, whose frame brought the shared tables up to date
   for (int b : in.BrickLayout.BackToFront(eye, parallel))
   {
+    if (drawn >= 0 && this->BrickIsEmpty(gpu, b, drawn, vol->GetProperty()))
+    {
+      ++in.EmptyBrickCount; // neither uploaded nor marched
+      continue;
+    }
     in.CurrentBrick = b;
     this->RenderFrame(ren, vol);
     if (!in.FrameDrawn)
     {
       break; // an error, said once
     }
+    drawn = drawn < 0 ? b : drawn;
   }
   in.CurrentBrick = -1;
   in.WholeScalars = nullptr;
   gpu.BrickTarget.End(window, originX, originY, width, height);
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeMapper::BrickIsEmpty(vtkRayMarchContextResources& gpu,
+  int brick,
+  int drawn,
+  vtkVolumeProperty* property)
+{
+  // Composite blend of one component with a 1D classification: a brick whose densities (its
+  // stored points', which bound every trilinear read in it) the table maps to zero opacity
+  // adds nothing, shaded or not. The test is the occupancy grid's (one block: the brick) on
+  // the table brick `drawn` just updated. Pre-integration integrates another table: not
+  // skipped.
+  vtkInternals& in = *this->Internals;
+  if (this->BlendMode != COMPOSITE_BLEND || this->PreIntegration ||
+    in.WholeScalars->GetNumberOfComponents() != 1 ||
+    property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+  {
+    return false;
+  }
+  vtkDataArray* scalars = in.BrickImages.GetScalars(brick);
+  double values[2];
+  scalars->GetRange(values, 0);
+  double normalization[2];
+  gpu.Bricks[drawn]->Volume.GetNormalizationRange(normalization, 0);
+  const double width = normalization[1] - normalization[0];
+  if (!(width > 0.0) || !std::isfinite(values[0]) || !std::isfinite(values[1]))
+  {
+    return false;
+  }
+  // Density as the shader reads it; float data may hold NaN, which it reads as density 0.
+  std::vector<float> minMax = { static_cast<float>((values[0] - normalization[0]) / width),
+    static_cast<float>((values[1] - normalization[0]) / width) };
+  if (scalars->GetDataType() == VTK_FLOAT || scalars->GetDataType() == VTK_DOUBLE)
+  {
+    minMax[0] = std::min(minMax[0], 0.0f);
+  }
+  const bool grayscale = this->Classification == GRAYSCALE;
+  return vtkRayMarchOccupancyGrid::Classify(
+           minMax, grayscale ? nullptr : &gpu.Table.GetData(), gpu.Table.GetLinear())[0] == 0;
 }
 
 //------------------------------------------------------------------------------

@@ -458,7 +458,8 @@ public:
   /**
    * The most bytes the volume's 3D texture may take in one context; 0 (default): as much as
    * the context allows (a proxy texture asks it before anything is converted). A volume that
-   * needs more is refused with an error naming both sizes.
+   * needs more is drawn in bricks that each fit (MaximumBrickSize), refused with an error only
+   * where no brick fits.
    */
   vtkSetClampMacro(VolumeMemoryLimit, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(VolumeMemoryLimit, vtkIdType);
@@ -482,13 +483,23 @@ public:
    * the lab's isosurface, VTK's clipping-plane placement, progressive refinement,
    * masks, cell scalars, 2 to 4 components, TF_2D, RenderIsoSurfaceDepth) is refused with an
    * error naming it; ImageSampleDistance and MaximumNumberOfSamples (counted along the whole
-   * ray) work as for one texture.
+   * ray) work as for one texture. Each brick ends its rays on its own opacity (early
+   * termination at 1 - 1/255), so where one texture ends a ray, the bricks behind still add
+   * what is left, at most 1/255 (Render.Bricks.*: 73 dB for composite against one texture).
+   * The bricks' copies of the scalars are kept in host memory until the input changes.
    * Clamped to >= 0; a size that cannot hold one cell and its two overlaps is refused.
    */
   vtkSetClampMacro(MaximumBrickSize, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaximumBrickSize, int);
   /// Bricks the last frame drew the volume in (1: one texture).
   int GetNumberOfBricks() const;
+  /**
+   * Of them, those the classification leaves empty (composite blend, one component, a 1D
+   * classification, without pre-integration: zero opacity over the brick's whole density
+   * range, the occupancy grid's test), neither uploaded nor marched. The first brick of a
+   * frame, which brings the classification up to date, is always drawn.
+   */
+  int GetNumberOfEmptyBricks() const;
   ///@}
 
   ///@{
@@ -636,6 +647,11 @@ private:
     bool cellData);
   // What bricks cannot draw as one texture would (a frame's features), or an empty string.
   std::string BrickRefusal(const vtkRayMarchFeatureSet& features) const;
+  // Whether `brick` adds nothing by the classification (tables as brick `drawn` left them).
+  bool BrickIsEmpty(vtkRayMarchContextResources& gpu,
+    int brick,
+    int drawn,
+    vtkVolumeProperty* property);
   // The largest brick side (points) that fits the context and VolumeMemoryLimit.
   int AutomaticBrickSize(vtkOpenGLRenderWindow* window,
     vtkRayMarchContextResources& gpu,

@@ -134,6 +134,9 @@ void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records);
 /// Error against the reference versus wall time since the view stopped: ours refining
 /// progressively, VTK's single frames at each step (BenchmarkRefinement.cxx).
 void RunRefinement(Bench& bench, const Options& o, std::vector<Record>& records);
+/// Bricked volumes, ours (MaximumBrickSize) against VTK's SetPartitions at the same brick
+/// count: first frame, resident memory, frame time (BenchmarkBricks.cxx).
+void RunBricks(Bench& bench, const Options& o, std::vector<Record>& records);
 } // namespace raymarchBenchmark
 
 #endif

@@ -30,7 +30,8 @@ const char* const AllScenes[] = { "phantom",
   "scaling",
   "ceiling",
   "features",
-  "refinement" };
+  "refinement",
+  "bricks" };
 
 std::vector<std::string> SplitList(const std::string& text)
 {
@@ -126,10 +127,13 @@ void PrintUsage(std::ostream& os)
         "  --quick               a short run (under 2 minutes on 2 cores with llvmpipe)\n"
         "  --scenes LIST         comma-separated, from: phantom, phantom-lab, trunk-lab,\n"
         "                        trunk-ct, trunk-ct-shaded, head-ct, head-ct-shaded, iso,\n"
-        "                        scaling, ceiling, features, refinement (default: all;\n"
+        "                        scaling, ceiling, features, refinement, bricks (default:\n"
+        "                        all but bricks;\n"
         "                        refinement: error versus wall time since the view\n"
         "                        stopped, ours progressive against VTK's single frames,\n"
-        "                        on trunk-ct and head-ct; use --image 512)\n"
+        "                        on trunk-ct and head-ct; use --image 512; bricks:\n"
+        "                        512^3 and 1024^3 8-bit in 2 x 2 x 2 bricks against VTK's\n"
+        "                        SetPartitions, only when named)\n"
         "  --features            only the per-feature cost (1/2 voxel, ours alone: each\n"
         "                        feature over the bare composite shader); with --scenes,\n"
         "                        added to them\n"
@@ -240,6 +244,7 @@ Options ParseOptions(int argc, char* argv[], bool& help)
   else
   {
     o.Scenes.assign(std::begin(AllScenes), std::end(AllScenes));
+    o.Scenes.pop_back(); // "bricks" only when asked: minutes at 1024^3
   }
   if (given.count("--features") &&
     std::find(o.Scenes.begin(), o.Scenes.end(), "features") == o.Scenes.end())

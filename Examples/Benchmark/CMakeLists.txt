@@ -13,6 +13,7 @@ add_executable(raymarch-benchmark
   raymarch-benchmark.cxx
   BenchmarkBench.cxx
   BenchmarkBench.h
+  BenchmarkBricks.cxx
   BenchmarkCeiling.cxx
   BenchmarkCommon.h
   BenchmarkFeatures.cxx

@@ -159,6 +159,10 @@ int Run(const Options& o)
   {
     RunRefinement(bench, o, records);
   }
+  if (wanted("bricks"))
+  {
+    RunBricks(bench, o, records);
+  }
 
   const fs::path dir(o.Output);
   PlotAll(dir, records, notes);

@@ -343,3 +343,31 @@ TEST(Bricks, AVolumePastOneTextureRenders)
   EXPECT_EQ(stage.Mapper->GetNumberOfBricks(), 2);
   EXPECT_GT(LitShare(pixels), 0.05);
 }
+
+// Bricks the classification leaves empty (the phantom's air at the corners, under an opacity
+// that is zero below 40 % of the range) are neither uploaded nor marched, and the image is
+// still one texture's; once the opacity reaches the air, every brick is drawn again.
+TEST(Bricks, EmptyBricksAreNeitherUploadedNorMarched)
+{
+  BrickStage stage;
+  const double* range = stage.Image->GetScalarRange();
+  const double lo = range[0], span = range[1] - range[0];
+  stage.Opacity->RemoveAllPoints();
+  stage.Opacity->AddPoint(lo, 0.0);
+  stage.Opacity->AddPoint(lo + 0.4 * span, 0.0);
+  stage.Opacity->AddPoint(lo + span, 0.6);
+  stage.Mapper->SetMaximumBrickSize(16);
+  stage.Render(16);
+  const int bricks = stage.Mapper->GetNumberOfBricks();
+  const int empty = stage.Mapper->GetNumberOfEmptyBricks();
+  std::cout << empty << " of " << bricks << " bricks empty, "
+            << stage.Mapper->GetVolumeUploadCount() << " uploads\n";
+  EXPECT_GT(empty, 0);
+  EXPECT_EQ(stage.Mapper->GetVolumeUploadCount(), bricks - empty);
+  EXPECT_GE(stage.BrickedPSNR(16, "composite, empty bricks skipped"), MinimumPSNR);
+  stage.Property->ShadeOn();
+  EXPECT_GE(stage.BrickedPSNR(16, "shaded, empty bricks skipped"), MinimumPSNR);
+  stage.Opacity->AddPoint(lo, 0.05);
+  EXPECT_GE(stage.BrickedPSNR(16, "the air made visible"), MinimumPSNR);
+  EXPECT_EQ(stage.Mapper->GetNumberOfEmptyBricks(), 0);
+}
