@@ -184,8 +184,12 @@ public:
   int CurrentBrick = -1;
   vtkDataArray* WholeScalars = nullptr;
   bool FrameDrawn = false;
-  int BrickCount = 1;      // of the last frame
-  int EmptyBrickCount = 0; // of them, those neither uploaded nor marched
+  int BrickCount = 1;                    // of the last frame
+  int EmptyBrickCount = 0;               // of them, those neither uploaded nor marched
+  int StreamedBrickCount = 0;            // bricks freed to make room under GPUMemoryBudget
+  std::vector<long long> BrickLastDrawn; // per brick, when it was last drawn (BrickClock)
+  long long BrickClock = 0;
+  std::array<double, 2> WarnedBudget{ { -1.0, -1.0 } }; // (budget, need) last warned of
 
   vtkRayMarchContextResources& ContextOf(vtkOpenGLRenderWindow* window)
   {
@@ -285,6 +289,12 @@ double vtkRayMarchVolumeMapper::GetEmptyBlockShare() const
 int vtkRayMarchVolumeMapper::GetNumberOfBricks() const
 {
   return this->Internals->BrickCount;
+}
+
+//------------------------------------------------------------------------------
+int vtkRayMarchVolumeMapper::GetNumberOfStreamedBricks() const
+{
+  return this->Internals->StreamedBrickCount;
 }
 
 //------------------------------------------------------------------------------
@@ -1034,6 +1044,9 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   in.WholeScalars = scalars;
   in.BrickCount = static_cast<int>(count);
   in.EmptyBrickCount = 0;
+  in.StreamedBrickCount = 0;
+  in.BrickLastDrawn.resize(count, -1);
+  double frameBytes = 0.0; // what this frame's bricks take
   int drawn = -1; // the first brick drawn, whose frame brought the shared tables up to date
   for (int b : in.BrickLayout.BackToFront(eye, parallel))
   {
@@ -1042,18 +1055,77 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
       ++in.EmptyBrickCount; // neither uploaded nor marched
       continue;
     }
+    int brickDims[3];
+    in.BrickImages.GetImage(b)->GetDimensions(brickDims);
+    const double bytes =
+      vtkRayMarchVolumeTexture::TextureBytes(in.BrickImages.GetScalars(b), brickDims);
+    frameBytes += bytes;
+    if (this->GPUMemoryBudget > 0 && gpu.Bricks[b]->Volume.GetTextureBytes() == 0.0)
+    {
+      in.StreamedBrickCount += this->MakeRoomForBrick(window, gpu, b, bytes);
+    }
     in.CurrentBrick = b;
     this->RenderFrame(ren, vol);
+    in.BrickLastDrawn[b] = ++in.BrickClock;
     if (!in.FrameDrawn)
     {
       break; // an error, said once
     }
     drawn = drawn < 0 ? b : drawn;
   }
+  const double budget = static_cast<double>(this->GPUMemoryBudget);
+  if (budget > 0.0 && frameBytes > budget &&
+    (in.WarnedBudget[0] != budget || in.WarnedBudget[1] != frameBytes))
+  {
+    vtkWarningMacro("this frame's bricks need " << frameBytes / 1048576.0
+                                                << " MiB of textures, more than GPUMemoryBudget ("
+                                                << budget / 1048576.0
+                                                << " MiB): they are streamed, each frame "
+                                                   "uploading again those it freed ("
+                                                << in.StreamedBrickCount
+                                                << " this frame). Raise the budget to keep "
+                                                   "them resident");
+    in.WarnedBudget = { { budget, frameBytes } };
+  }
   in.CurrentBrick = -1;
   in.WholeScalars = nullptr;
   gpu.BrickTarget.End(window, originX, originY, width, height);
   return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkRayMarchVolumeMapper::MakeRoomForBrick(vtkOpenGLRenderWindow* window,
+  vtkRayMarchContextResources& gpu,
+  int brick,
+  double need)
+{
+  vtkInternals& in = *this->Internals;
+  double resident = 0.0;
+  for (const auto& b : gpu.Bricks)
+  {
+    resident += b->Volume.GetTextureBytes();
+  }
+  int freed = 0;
+  while (resident + need > static_cast<double>(this->GPUMemoryBudget))
+  {
+    int victim = -1; // the resident brick drawn longest ago
+    for (size_t b = 0; b < gpu.Bricks.size(); ++b)
+    {
+      if (static_cast<int>(b) != brick && gpu.Bricks[b]->Volume.GetTextureBytes() > 0.0 &&
+        (victim < 0 || in.BrickLastDrawn[b] < in.BrickLastDrawn[victim]))
+      {
+        victim = static_cast<int>(b);
+      }
+    }
+    if (victim < 0)
+    {
+      break; // nothing left to free: the brick alone is over the budget
+    }
+    resident -= gpu.Bricks[victim]->Volume.GetTextureBytes();
+    gpu.Bricks[victim]->ReleaseGraphicsResources(window);
+    ++freed;
+  }
+  return freed;
 }
 
 //------------------------------------------------------------------------------
@@ -1808,6 +1880,7 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ContinuousReductionFactor: " << this->ContinuousReductionFactor << "\n";
   os << indent << "VolumeMemoryLimit: " << this->VolumeMemoryLimit << "\n";
   os << indent << "MaximumBrickSize: " << this->MaximumBrickSize << "\n";
+  os << indent << "GPUMemoryBudget: " << this->GPUMemoryBudget << "\n";
   os << indent << "ProgressiveRefinement: " << this->ProgressiveRefinement << "\n";
   os << indent << "ProgressiveFrames: " << this->ProgressiveFrames << "\n";
   os << indent << "ProgressiveFirstStep: " << this->ProgressiveFirstStep << "\n";

@@ -500,6 +500,19 @@ public:
    * frame, which brings the classification up to date, is always drawn.
    */
   int GetNumberOfEmptyBricks() const;
+
+  /**
+   * The most bytes the bricks' textures may take together in one context; 0 (default): no
+   * budget, every brick a frame draws stays resident. Under a budget, a brick that does not
+   * fit beside those resident is uploaded after the least recently drawn ones are freed
+   * (drawn back to front, the front bricks, the most visible, are the ones left resident at
+   * the end of a frame); a frame whose bricks need more than the budget streams them, each
+   * uploaded again in every frame (slower), with a warning saying so, once per budget and
+   * need. GetNumberOfStreamedBricks: bricks freed to make room in the last frame.
+   */
+  vtkSetClampMacro(GPUMemoryBudget, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(GPUMemoryBudget, vtkIdType);
+  int GetNumberOfStreamedBricks() const;
   ///@}
 
   ///@{
@@ -578,6 +591,7 @@ protected:
   vtkTypeBool LockSampleDistanceToInputSpacing = 0;
   vtkIdType VolumeMemoryLimit = 0;
   int MaximumBrickSize = 0;
+  vtkIdType GPUMemoryBudget = 0;
   vtkTypeBool ProgressiveRefinement = 0;
   int ProgressiveFrames = 16;
   double ProgressiveFirstStep = 0.0;
@@ -647,6 +661,12 @@ private:
     bool cellData);
   // What bricks cannot draw as one texture would (a frame's features), or an empty string.
   std::string BrickRefusal(const vtkRayMarchFeatureSet& features) const;
+  // Free the least recently drawn resident bricks but `brick` until `need` more bytes fit
+  // GPUMemoryBudget; returns the bricks freed.
+  int MakeRoomForBrick(vtkOpenGLRenderWindow* window,
+    vtkRayMarchContextResources& gpu,
+    int brick,
+    double need);
   // Whether `brick` adds nothing by the classification (tables as brick `drawn` left them).
   bool BrickIsEmpty(vtkRayMarchContextResources& gpu,
     int brick,

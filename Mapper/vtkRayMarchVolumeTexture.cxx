@@ -449,6 +449,7 @@ bool vtkRayMarchVolumeTexture::Update(vtkOpenGLRenderWindow* window,
   this->UploadedComponents = components;
   this->UploadedVTKComponentStorage = this->VTKComponentStorage;
   this->UploadTime.Modified();
+  this->UploadedBytes = bytes;
   ++this->UploadCount;
   return true;
 }
@@ -567,6 +568,14 @@ void vtkRayMarchVolumeTexture::ReleaseGraphicsResources(vtkWindow* window)
     this->Texture->ReleaseGraphicsResources(window);
   }
   this->UploadedArray = nullptr;
+  this->UploadedBytes = 0.0;
+}
+
+//------------------------------------------------------------------------------
+double vtkRayMarchVolumeTexture::TextureBytes(vtkDataArray* scalars, const int dims[3])
+{
+  return static_cast<double>(dims[0]) * dims[1] * dims[2] *
+    static_cast<double>(StoredBytes(ChooseStorage(scalars->GetDataType()).VTKType));
 }
 
 //------------------------------------------------------------------------------

@@ -186,6 +186,12 @@ public:
    */
   bool Fits(vtkOpenGLRenderWindow* window, vtkDataArray* scalars, const int dims[3]) const;
 
+  /// The bytes a texture of `dims` points of one-component `scalars` takes (its storage's).
+  static double TextureBytes(vtkDataArray* scalars, const int dims[3]);
+
+  /// The bytes the uploaded texture takes (0 when none is).
+  double GetTextureBytes() const { return this->UploadedBytes; }
+
   vtkTextureObject* GetTexture() const;
 
   /**
@@ -234,6 +240,7 @@ private:
   bool UploadedVTKComponentStorage = false;
   int UploadCount = 0;
   long long MemoryLimit = 0;
+  double UploadedBytes = 0.0;
   vtkDataArray* RangeSource = nullptr; // not owned: the whole's scalars, set each frame
 
   // Update's checks before anything is converted: the components, the context's 3D texture

@@ -371,3 +371,33 @@ TEST(Bricks, EmptyBricksAreNeitherUploadedNorMarched)
   EXPECT_GE(stage.BrickedPSNR(16, "the air made visible"), MinimumPSNR);
   EXPECT_EQ(stage.Mapper->GetNumberOfEmptyBricks(), 0);
 }
+
+// Under a GPU-memory budget that holds a few of 27 bricks (16-bit, 24^3 points, 27 KiB
+// each), the frame streams them, says so once, and the image is still one texture's; with
+// room for all of them, the second frame uploads nothing.
+TEST(Bricks, ABudgetStreamsTheBricksAndSaysSo)
+{
+  BrickStage stage;
+  stage.Render(0);
+  const auto whole = stage.Render(0);
+  stage.Mapper->SetGPUMemoryBudget(100 * 1024);
+  raymarch_test::Messages messages(stage.Mapper);
+  stage.Render(24);
+  const int uploads = stage.Mapper->GetVolumeUploadCount();
+  const auto streamed = stage.Render(24);
+  EXPECT_EQ(stage.Mapper->GetNumberOfBricks(), 27);
+  EXPECT_GT(stage.Mapper->GetNumberOfStreamedBricks(), 0);
+  EXPECT_GT(stage.Mapper->GetVolumeUploadCount(), uploads) << "streamed bricks upload again";
+  EXPECT_EQ(raymarch_test::Messages::Count(messages.Warnings, "more than GPUMemoryBudget"), 1u)
+    << messages.Warnings;
+  EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+  const double psnr = FloatPSNR(whole, streamed);
+  std::cout << "streamed under a 100 KiB budget: " << psnr << " dB\n";
+  EXPECT_GE(psnr, MinimumPSNR);
+  stage.Mapper->SetGPUMemoryBudget(10 * 1024 * 1024);
+  stage.Render(24);
+  const int resident = stage.Mapper->GetVolumeUploadCount();
+  stage.Render(24);
+  EXPECT_EQ(stage.Mapper->GetVolumeUploadCount(), resident);
+  EXPECT_EQ(stage.Mapper->GetNumberOfStreamedBricks(), 0);
+}

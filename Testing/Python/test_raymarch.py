@@ -73,6 +73,7 @@ SETTINGS = [
     ("MaskType", vtkRayMarchVolumeMapper.BinaryMaskType, 0),
     ("MaskBlendFactor", 0.25, 0.25),
     ("MaximumBrickSize", 256, 256),
+    ("GPUMemoryBudget", 1 << 30, 1 << 30),
 ]
 
 
