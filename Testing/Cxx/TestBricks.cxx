@@ -4,6 +4,7 @@
 // issue #20); each case checks that the volume was bricked, so none passes by drawing it
 // whole.
 #include "RayMarchTestUtilities.h"
+#include "TestPhantomFloatStage.h"
 
 #include "vtkRayMarchImageMetrics.h"
 #include "vtkRayMarchVolumeMapper.h"
@@ -34,8 +35,7 @@
 
 namespace
 {
-constexpr int ImageSize = 128;
-constexpr int PhantomSize = 40;
+constexpr int PhantomSize = raymarch_test::PhantomFloatStage::PhantomSize;
 constexpr double MinimumPSNR = 60.0;
 
 // PSNR (RGB, on 0..255) between two premultiplied float images.
@@ -67,46 +67,19 @@ double LitShare(const std::vector<float>& image)
   return static_cast<double>(lit) / (image.size() / 4);
 }
 
-struct BrickStage
+struct BrickStage : raymarch_test::PhantomFloatStage
 {
-  vtkSmartPointer<vtkImageData> Image = raymarch_test::Phantom(PhantomSize);
-  vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkColorTransferFunction> Color;
-  vtkNew<vtkPiecewiseFunction> Opacity;
   vtkNew<vtkRayMarchVolumeMapper> Mapper;
   vtkNew<vtkVolume> Volume;
 
   BrickStage()
   {
-    this->Window->SetSize(ImageSize, ImageSize);
-    this->Window->SetMultiSamples(0);
-    this->Window->SetOffScreenRendering(1);
-    this->Window->AddRenderer(this->Renderer);
-    const double* range = this->Image->GetScalarRange();
-    const double lo = range[0], span = range[1] - range[0];
-    this->Color->AddRGBPoint(lo, 0.2, 0.1, 0.1);
-    this->Color->AddRGBPoint(lo + 0.3 * span, 0.3, 0.8, 0.4);
-    this->Color->AddRGBPoint(lo + span, 1.0, 1.0, 1.0);
-    this->Opacity->AddPoint(lo, 0.0);
-    this->Opacity->AddPoint(lo + 0.15 * span, 0.1);
-    this->Opacity->AddPoint(lo + span, 0.6);
-    this->Property->SetColor(this->Color);
-    this->Property->SetScalarOpacity(this->Opacity);
-    this->Property->SetInterpolationTypeToLinear();
     this->Mapper->SetInputData(this->Image);
     this->Mapper->SetAutoAdjustSampleDistances(0);
     this->Mapper->SetSampleDistance(0.7);
     this->Volume->SetMapper(this->Mapper);
     this->Volume->SetProperty(this->Property);
     this->Renderer->AddVolume(this->Volume);
-    double bounds[6];
-    this->Image->GetBounds(bounds);
-    this->Renderer->ResetCamera(bounds);
-    this->Renderer->GetActiveCamera()->Azimuth(30.0);
-    this->Renderer->GetActiveCamera()->Elevation(20.0);
-    this->Renderer->ResetCamera(bounds);
   }
 
   std::vector<float> Render(int brickSize)

@@ -4,6 +4,7 @@
 // the two composited front to back on the CPU (C = C_front + (1 - A_front) C_back,
 // premultiplied), against the whole drawn the same way: no 8-bit framebuffer in between.
 #include "RayMarchTestUtilities.h"
+#include "TestPhantomFloatStage.h"
 
 #include "vtkRayMarchVolumeMapper.h"
 
@@ -31,43 +32,8 @@
 
 namespace
 {
-constexpr int ImageSize = 128;
-constexpr int PhantomSize = 40;
-
-struct PiecesStage
+struct PiecesStage : raymarch_test::PhantomFloatStage
 {
-  vtkSmartPointer<vtkImageData> Image = raymarch_test::Phantom(PhantomSize);
-  vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkColorTransferFunction> Color;
-  vtkNew<vtkPiecewiseFunction> Opacity;
-
-  PiecesStage()
-  {
-    this->Window->SetSize(ImageSize, ImageSize);
-    this->Window->SetMultiSamples(0);
-    this->Window->SetOffScreenRendering(1);
-    this->Window->AddRenderer(this->Renderer);
-    const double* range = this->Image->GetScalarRange();
-    const double lo = range[0], span = range[1] - range[0];
-    this->Color->AddRGBPoint(lo, 0.2, 0.1, 0.1);
-    this->Color->AddRGBPoint(lo + 0.3 * span, 0.3, 0.8, 0.4);
-    this->Color->AddRGBPoint(lo + span, 1.0, 1.0, 1.0);
-    this->Opacity->AddPoint(lo, 0.0);
-    this->Opacity->AddPoint(lo + 0.15 * span, 0.1);
-    this->Opacity->AddPoint(lo + span, 0.6);
-    this->Property->SetColor(this->Color);
-    this->Property->SetScalarOpacity(this->Opacity);
-    this->Property->SetInterpolationTypeToLinear();
-    double bounds[6];
-    this->Image->GetBounds(bounds);
-    this->Renderer->ResetCamera(bounds);
-    this->Renderer->GetActiveCamera()->Azimuth(30.0);
-    this->Renderer->GetActiveCamera()->Elevation(20.0);
-    this->Renderer->ResetCamera(bounds);
-  }
-
   // The premultiplied RGBA float image of `extent` (a piece of the image, or all of it),
   // with `ghostLayers` layers of ghost cells (vtkGhostType) beyond each face it shares with
   // the rest of the image.
