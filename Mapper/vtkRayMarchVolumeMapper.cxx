@@ -949,8 +949,12 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   {
     gpu.Volume.SetMemoryLimit(static_cast<long long>(this->VolumeMemoryLimit));
     gpu.Volume.SetVTKComponentStorage(this->VTKCompatible != 0);
-    if (cellData || gpu.Volume.Fits(window, scalars, dims))
+    // Bricks help only a volume too large: cell data and scalars of more components than a
+    // texel holds are refused by the one texture's own checks.
+    if (cellData || gpu.Volume.Fits(window, scalars, dims) ||
+      scalars->GetNumberOfComponents() > vtkRayMarchVolumeTexture::MaximumComponents)
     {
+      this->ReleaseBricks(window, gpu);
       return false; // one texture (cell data: its own checks refuse it)
     }
     size = this->AutomaticBrickSize(window, gpu, image, scalars, overlap);
@@ -964,6 +968,7 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   }
   else if (dims[0] <= size && dims[1] <= size && dims[2] <= size)
   {
+    this->ReleaseBricks(window, gpu);
     return false; // one brick: the volume as it is
   }
   const char* setting = this->ProgressiveRefinement ? "progressive refinement"
@@ -984,6 +989,7 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
     return true;
   }
   in.BrickImages.Update(image, scalars, in.BrickLayout);
+  gpu.Volume.ReleaseGraphicsResources(window); // the whole's texture, if it had one
   const size_t count = in.BrickLayout.GetBricks().size();
   while (gpu.Bricks.size() > count)
   {
@@ -1091,6 +1097,19 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   in.WholeScalars = nullptr;
   gpu.BrickTarget.End(window, originX, originY, width, height);
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::ReleaseBricks(vtkOpenGLRenderWindow* window,
+  vtkRayMarchContextResources& gpu)
+{
+  // Back to one texture: the bricks' textures and their host copies go.
+  for (auto& brick : gpu.Bricks)
+  {
+    brick->ReleaseGraphicsResources(window);
+  }
+  gpu.Bricks.clear();
+  this->Internals->BrickImages.Clear();
 }
 
 //------------------------------------------------------------------------------

@@ -661,6 +661,8 @@ private:
     bool cellData);
   // What bricks cannot draw as one texture would (a frame's features), or an empty string.
   std::string BrickRefusal(const vtkRayMarchFeatureSet& features) const;
+  // Free the bricks' textures and copies (the volume is drawn whole again).
+  void ReleaseBricks(vtkOpenGLRenderWindow* window, vtkRayMarchContextResources& gpu);
   // Free the least recently drawn resident bricks but `brick` until `need` more bytes fit
   // GPUMemoryBudget; returns the bricks freed.
   int MakeRoomForBrick(vtkOpenGLRenderWindow* window,
