@@ -4,10 +4,12 @@
 void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   const vtkRayMarchFeatureSet& features,
   const int dims[3],
-  double jitterRotation) const
+  double jitterRotation,
+  const vtkRayMarchContextResources* volume) const
 {
+  const vtkRayMarchContextResources& own = volume ? *volume : *this;
   // RGBA data are coloured with their texels as VTK 9.1 reads them, not their ranges.
-  this->Volume.Bind(program, features.Components == vtkRayMarchFeatureSet::ComponentKind::RGBA);
+  own.Volume.Bind(program, features.Components == vtkRayMarchFeatureSet::ComponentKind::RGBA);
   const bool components = features.ComponentCount > 1;
   if (components)
   {
@@ -27,7 +29,7 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   }
   if (features.PrecomputedGradients)
   {
-    this->Gradients.Bind(program);
+    own.Gradients.Bind(program);
   }
   if (features.Jitter)
   {
@@ -35,11 +37,11 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   }
   if (features.BinaryMask)
   {
-    this->Mask.BindAsMask(program, false);
+    own.Mask.BindAsMask(program, false);
   }
   if (features.LabelMap)
   {
-    this->Mask.BindAsMask(program, true);
+    own.Mask.BindAsMask(program, true);
     this->LabelMap.Bind(program, features.LabelGradientOpacity);
   }
   if (features.PreIntegrated)
@@ -48,7 +50,7 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   }
   if (features.EmptySpaceSkipping)
   {
-    this->Occupancy.Bind(program, dims);
+    own.Occupancy.Bind(program, dims);
   }
   if (features.OpaqueDepth)
   {
@@ -57,9 +59,11 @@ void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
 }
 
 //------------------------------------------------------------------------------
-void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) const
+void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features,
+  const vtkRayMarchContextResources* volume) const
 {
-  this->Volume.Unbind();
+  const vtkRayMarchContextResources& own = volume ? *volume : *this;
+  own.Volume.Unbind();
   if (features.ComponentCount > 1)
   {
     this->ComponentTables.Unbind();
@@ -78,7 +82,7 @@ void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) 
   }
   if (features.PrecomputedGradients)
   {
-    this->Gradients.Unbind();
+    own.Gradients.Unbind();
   }
   if (features.Jitter)
   {
@@ -86,7 +90,7 @@ void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) 
   }
   if (features.BinaryMask || features.LabelMap)
   {
-    this->Mask.Unbind();
+    own.Mask.Unbind();
   }
   if (features.LabelMap)
   {
@@ -94,7 +98,7 @@ void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features) 
   }
   if (features.EmptySpaceSkipping)
   {
-    this->Occupancy.Unbind();
+    own.Occupancy.Unbind();
   }
   if (features.PreIntegrated)
   {
@@ -124,6 +128,12 @@ void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
   this->Quad.ReleaseGraphicsResources();
   this->Reduced.ReleaseGraphicsResources(window);
   this->Accumulation.ReleaseGraphicsResources(window);
+  this->BrickTarget.ReleaseGraphicsResources(window);
   this->Progressive.Reset();
   this->OccupancyVolumeUpload = -1;
+  for (auto& brick : this->Bricks)
+  {
+    brick->ReleaseGraphicsResources(window);
+  }
+  this->Bricks.clear();
 }

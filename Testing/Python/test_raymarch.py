@@ -72,6 +72,8 @@ SETTINGS = [
     ("ProgressiveFirstStep", 2.0, 2.0),
     ("MaskType", vtkRayMarchVolumeMapper.BinaryMaskType, 0),
     ("MaskBlendFactor", 0.25, 0.25),
+    ("MaximumBrickSize", 256, 256),
+    ("GPUMemoryBudget", 1 << 30, 1 << 30),
 ]
 
 

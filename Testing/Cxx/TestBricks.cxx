@@ -1,0 +1,376 @@
+// A volume that fits one texture renders the same drawn in bricks (MaximumBrickSize): each
+// brick on the whole's sample lattice, drawn back to front over the frame. Both images are
+// the mapper's own float output (RenderVolumeToFloat), compared in RGB on 0..255 (>= 60 dB,
+// issue #20); each case checks that the volume was bricked, so none passes by drawing it
+// whole.
+#include "RayMarchTestUtilities.h"
+#include "TestPhantomFloatStage.h"
+
+#include "vtkRayMarchImageMetrics.h"
+#include "vtkRayMarchVolumeMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr int PhantomSize = raymarch_test::PhantomFloatStage::PhantomSize;
+constexpr double MinimumPSNR = 60.0;
+
+// PSNR (RGB, on 0..255) between two premultiplied float images.
+double FloatPSNR(const std::vector<float>& a, const std::vector<float>& b)
+{
+  double squared = 0.0;
+  size_t count = 0;
+  for (size_t p = 0; p + 3 < a.size() && p + 3 < b.size(); p += 4)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = 255.0 * (static_cast<double>(a[p + c]) - b[p + c]);
+      squared += d * d;
+      ++count;
+    }
+  }
+  const double rmse = count ? std::sqrt(squared / count) : 255.0;
+  return rmse > 0.0 ? 20.0 * std::log10(255.0 / rmse) : 1000.0;
+}
+
+// The share of pixels with some colour (that the scene draws something to compare).
+double LitShare(const std::vector<float>& image)
+{
+  size_t lit = 0;
+  for (size_t p = 0; p + 3 < image.size(); p += 4)
+  {
+    lit += image[p] + image[p + 1] + image[p + 2] > 1e-3f ? 1 : 0;
+  }
+  return static_cast<double>(lit) / (image.size() / 4);
+}
+
+struct BrickStage : raymarch_test::PhantomFloatStage
+{
+  vtkNew<vtkRayMarchVolumeMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+
+  BrickStage()
+  {
+    this->Mapper->SetInputData(this->Image);
+    this->Mapper->SetAutoAdjustSampleDistances(0);
+    this->Mapper->SetSampleDistance(0.7);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+  }
+
+  std::vector<float> Render(int brickSize)
+  {
+    this->Mapper->SetMaximumBrickSize(brickSize);
+    return raymarch_test::RenderVolumeToFloat(this->Window, this->Renderer, this->Volume);
+  }
+
+  // The PSNR of the volume in bricks of `brickSize` points against one texture, after
+  // checking that it was drawn in more than one brick without an error or a warning.
+  double BrickedPSNR(int brickSize, const std::string& what)
+  {
+    raymarch_test::Messages messages(this->Mapper);
+    const auto whole = this->Render(0);
+    EXPECT_EQ(this->Mapper->GetNumberOfBricks(), 1) << what;
+    const auto bricked = this->Render(brickSize);
+    EXPECT_GT(this->Mapper->GetNumberOfBricks(), 1) << what;
+    EXPECT_TRUE(messages.Errors.empty()) << what << ": " << messages.Errors;
+    EXPECT_TRUE(messages.Warnings.empty()) << what << ": " << messages.Warnings;
+    EXPECT_GT(LitShare(whole), 0.05) << what << ": the scene draws next to nothing";
+    const double psnr = FloatPSNR(whole, bricked);
+    std::cout << what << ", " << this->Mapper->GetNumberOfBricks() << " bricks of " << brickSize
+              << " points: " << psnr << " dB\n";
+    return psnr;
+  }
+};
+}
+
+TEST(Bricks, CompositeMatchesOneTexture)
+{
+  BrickStage stage;
+  EXPECT_GE(stage.BrickedPSNR(32, "composite"), MinimumPSNR);
+  EXPECT_GE(stage.BrickedPSNR(16, "composite"), MinimumPSNR);
+}
+
+TEST(Bricks, JitterMatchesOneTexture)
+{
+  BrickStage stage;
+  stage.Mapper->SetUseJittering(1);
+  EXPECT_GE(stage.BrickedPSNR(24, "jittered composite"), MinimumPSNR);
+}
+
+TEST(Bricks, ShadingHasItsGradientsAcrossSeams)
+{
+  BrickStage stage;
+  stage.Property->ShadeOn();
+  EXPECT_GE(stage.BrickedPSNR(24, "shaded composite"), MinimumPSNR);
+  stage.Mapper->SetGradientStep(2.0);
+  EXPECT_GE(stage.BrickedPSNR(24, "shaded composite, GradientStep 2"), MinimumPSNR);
+}
+
+TEST(Bricks, IsoSurfaceCrossingsAtSeamsAreKept)
+{
+  BrickStage stage;
+  stage.Mapper->SetBlendModeToIsoSurface();
+  const double* range = stage.Image->GetScalarRange();
+  stage.Property->GetIsoSurfaceValues()->SetValue(0, range[0] + 0.3 * (range[1] - range[0]));
+  stage.Property->GetIsoSurfaceValues()->SetValue(1, range[0] + 0.6 * (range[1] - range[0]));
+  stage.Property->ShadeOn();
+  EXPECT_GE(stage.BrickedPSNR(24, "shaded isosurface"), MinimumPSNR);
+}
+
+TEST(Bricks, ClippingPlanesStartTheWholeLattice)
+{
+  BrickStage stage;
+  stage.Mapper->SetVTKCompatible(0); // exact planes: VTK's placement is refused in bricks
+  double centre[3];
+  stage.Image->GetCenter(centre);
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(centre[0] + 1.3, centre[1], centre[2]);
+  plane->SetNormal(0.8, 0.5, 0.3);
+  stage.Mapper->AddClippingPlane(plane);
+  EXPECT_GE(stage.BrickedPSNR(24, "clipped"), MinimumPSNR);
+}
+
+TEST(Bricks, CroppingMatchesOneTexture)
+{
+  BrickStage stage;
+  double bounds[6];
+  stage.Image->GetBounds(bounds);
+  stage.Mapper->CroppingOn();
+  stage.Mapper->SetCroppingRegionPlanes(bounds[0] + 0.3 * (bounds[1] - bounds[0]),
+    bounds[0] + 0.75 * (bounds[1] - bounds[0]),
+    bounds[2] + 0.2 * (bounds[3] - bounds[2]),
+    bounds[2] + 0.65 * (bounds[3] - bounds[2]),
+    bounds[4] + 0.4 * (bounds[5] - bounds[4]),
+    bounds[5]);
+  stage.Mapper->SetCroppingRegionFlagsToSubVolume();
+  EXPECT_GE(stage.BrickedPSNR(24, "cropped (VTKCompatible)"), MinimumPSNR);
+  stage.Mapper->SetVTKCompatible(0);
+  EXPECT_GE(stage.BrickedPSNR(24, "cropped (exact)"), MinimumPSNR);
+}
+
+TEST(Bricks, SkippingAndPreIntegrationMatchOneTexture)
+{
+  BrickStage stage;
+  stage.Mapper->SetEmptySpaceSkipping(1);
+  EXPECT_GE(stage.BrickedPSNR(24, "skipping"), MinimumPSNR);
+  stage.Mapper->SetEmptySpaceSkipping(0);
+  stage.Mapper->SetPreIntegration(1);
+  stage.Mapper->SetSampleDistance(2.0);
+  EXPECT_GE(stage.BrickedPSNR(24, "pre-integrated, step 2"), MinimumPSNR);
+}
+
+TEST(Bricks, ImageSampleDistanceMatchesOneTexture)
+{
+  BrickStage stage;
+  stage.Mapper->SetImageSampleDistance(2.0);
+  EXPECT_GE(stage.BrickedPSNR(24, "ImageSampleDistance 2"), MinimumPSNR);
+}
+
+// The cap counts the whole ray's samples: rays cut at 40 samples (28 voxels) end where one
+// texture's end, in whichever brick that is.
+TEST(Bricks, TheSampleCapCountsTheWholeRay)
+{
+  BrickStage stage;
+  stage.Mapper->SetMaximumNumberOfSamples(40);
+  raymarch_test::Messages messages(stage.Mapper);
+  stage.Render(0); // the truncation warning, once per setting
+  EXPECT_NE(messages.Warnings.find("rays are cut at 40 samples"), std::string::npos)
+    << messages.Warnings;
+  EXPECT_GE(stage.BrickedPSNR(24, "rays cut at 40 samples"), MinimumPSNR);
+}
+
+TEST(Bricks, EightBitDataStayEightBit)
+{
+  BrickStage stage;
+  stage.Image = raymarch_test::Phantom(PhantomSize, VTK_UNSIGNED_CHAR);
+  stage.Mapper->SetInputData(stage.Image);
+  EXPECT_GE(stage.BrickedPSNR(24, "8-bit composite"), MinimumPSNR);
+}
+
+// Opaque geometry inside the volume stops every brick's rays at its depth: the window's
+// 8-bit images, bricked and not, against each other.
+TEST(Bricks, OpaqueGeometryStopsEveryBrick)
+{
+  BrickStage stage;
+  double centre[3];
+  stage.Image->GetCenter(centre);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(centre[0] + 5.0, centre[1], centre[2]);
+  sphere->SetRadius(8.0);
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(sphereMapper);
+  stage.Renderer->AddActor(actor);
+  raymarch_test::Messages messages(stage.Mapper);
+  stage.Mapper->SetMaximumBrickSize(0);
+  auto whole = raymarch_test::Capture(stage.Window);
+  stage.Mapper->SetMaximumBrickSize(24);
+  auto bricked = raymarch_test::Capture(stage.Window);
+  EXPECT_GT(stage.Mapper->GetNumberOfBricks(), 1);
+  EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+  const auto result = vtkRayMarchImageMetrics::Compare(whole, bricked);
+  std::cout << "opaque geometry: " << vtkRayMarchImageMetrics::Format(result) << "\n";
+  ASSERT_TRUE(result.Valid) << result.Error;
+  EXPECT_GE(result.PSNR, MinimumPSNR);
+}
+
+// What bricks cannot render as one texture is refused with an error naming it, once a
+// frame, and nothing is drawn.
+TEST(Bricks, WhatBricksCannotRenderIsRefused)
+{
+  const std::vector<std::pair<std::string, std::function<void(BrickStage&)>>> cases = {
+    { "projections", [](BrickStage& s) { s.Mapper->SetBlendModeToMaximumIntensity(); } },
+    { "VTK 9.1's placement of clipping planes",
+      [](BrickStage& s)
+      {
+        vtkNew<vtkPlane> plane;
+        plane->SetOrigin(s.Image->GetCenter());
+        plane->SetNormal(1.0, 0.0, 0.0);
+        s.Mapper->AddClippingPlane(plane);
+      } },
+    { "progressive refinement", [](BrickStage& s) { s.Mapper->SetProgressiveRefinement(1); } },
+    { "cannot hold one cell", [](BrickStage& s) { s.Mapper->SetMaximumBrickSize(5); } },
+  };
+  for (const auto& c : cases)
+  {
+    BrickStage stage;
+    stage.Mapper->SetMaximumBrickSize(24);
+    c.second(stage);
+    raymarch_test::Messages messages(stage.Mapper);
+    const auto pixels =
+      raymarch_test::RenderVolumeToFloat(stage.Window, stage.Renderer, stage.Volume);
+    EXPECT_EQ(raymarch_test::Messages::Count(messages.Errors, c.first), 2u)
+      << c.first << ": " << messages.Errors; // the window's frame and the float one
+    EXPECT_EQ(LitShare(pixels), 0.0) << c.first;
+  }
+}
+
+// Past one texture on llvmpipe (GL_MAX_3D_TEXTURE_SIZE 2048): 2304 x 256 x 256 8-bit points
+// (144 MiB) render in two bricks without an error, and the image has the volume in it (a
+// tube along x whose radius changes with x). Under a 130 MiB VolumeMemoryLimit a brick of
+// 2048 x 256 x 256 fits only as 8-bit texels (128 MiB; 16-bit would halve the bricks).
+TEST(Bricks, AVolumePastOneTextureRenders)
+{
+  const int nx = 2304, ny = 256, nz = 256;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(nx, ny, nz);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* p = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int k = 0; k < nz; ++k)
+  {
+    for (int j = 0; j < ny; ++j)
+    {
+      const double y = 2.0 * j / (ny - 1) - 1.0, z = 2.0 * k / (nz - 1) - 1.0;
+      for (int i = 0; i < nx; ++i, ++p)
+      {
+        const double radius = 0.5 + 0.3 * std::cos(8.0 * i / (nx - 1));
+        *p = static_cast<unsigned char>(y * y + z * z < radius * radius ? 200 : 10);
+      }
+    }
+  }
+  BrickStage stage;
+  stage.Image = image;
+  stage.Mapper->SetInputData(image);
+  stage.Mapper->SetAutoAdjustSampleDistances(1);
+  stage.Mapper->SetVolumeMemoryLimit(130LL * 1024 * 1024);
+  stage.Opacity->RemoveAllPoints();
+  stage.Opacity->AddPoint(0.0, 0.0);
+  stage.Opacity->AddPoint(100.0, 0.0);
+  stage.Opacity->AddPoint(200.0, 0.02);
+  stage.Color->RemoveAllPoints();
+  stage.Color->AddRGBPoint(0.0, 1.0, 0.9, 0.8);
+  stage.Color->AddRGBPoint(255.0, 1.0, 0.9, 0.8);
+  double bounds[6];
+  image->GetBounds(bounds);
+  stage.Renderer->ResetCamera(bounds);
+  raymarch_test::Messages messages(stage.Mapper);
+  const auto pixels =
+    raymarch_test::RenderVolumeToFloat(stage.Window, stage.Renderer, stage.Volume);
+  EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+  EXPECT_EQ(stage.Mapper->GetNumberOfBricks(), 2);
+  EXPECT_GT(LitShare(pixels), 0.05);
+}
+
+// Bricks the classification leaves empty (the phantom's air at the corners, under an opacity
+// that is zero below 40 % of the range) are neither uploaded nor marched, and the image is
+// still one texture's; once the opacity reaches the air, every brick is drawn again.
+TEST(Bricks, EmptyBricksAreNeitherUploadedNorMarched)
+{
+  BrickStage stage;
+  const double* range = stage.Image->GetScalarRange();
+  const double lo = range[0], span = range[1] - range[0];
+  stage.Opacity->RemoveAllPoints();
+  stage.Opacity->AddPoint(lo, 0.0);
+  stage.Opacity->AddPoint(lo + 0.4 * span, 0.0);
+  stage.Opacity->AddPoint(lo + span, 0.6);
+  stage.Mapper->SetMaximumBrickSize(16);
+  stage.Render(16);
+  const int bricks = stage.Mapper->GetNumberOfBricks();
+  const int empty = stage.Mapper->GetNumberOfEmptyBricks();
+  std::cout << empty << " of " << bricks << " bricks empty, "
+            << stage.Mapper->GetVolumeUploadCount() << " uploads\n";
+  EXPECT_GT(empty, 0);
+  EXPECT_EQ(stage.Mapper->GetVolumeUploadCount(), bricks - empty);
+  EXPECT_GE(stage.BrickedPSNR(16, "composite, empty bricks skipped"), MinimumPSNR);
+  stage.Property->ShadeOn();
+  EXPECT_GE(stage.BrickedPSNR(16, "shaded, empty bricks skipped"), MinimumPSNR);
+  stage.Opacity->AddPoint(lo, 0.05);
+  EXPECT_GE(stage.BrickedPSNR(16, "the air made visible"), MinimumPSNR);
+  EXPECT_EQ(stage.Mapper->GetNumberOfEmptyBricks(), 0);
+}
+
+// Under a GPU-memory budget that holds a few of 27 bricks (16-bit, 24^3 points, 27 KiB
+// each), the frame streams them, says so once, and the image is still one texture's; with
+// room for all of them, the second frame uploads nothing.
+TEST(Bricks, ABudgetStreamsTheBricksAndSaysSo)
+{
+  BrickStage stage;
+  stage.Render(0);
+  const auto whole = stage.Render(0);
+  stage.Mapper->SetGPUMemoryBudget(100 * 1024);
+  raymarch_test::Messages messages(stage.Mapper);
+  stage.Render(24);
+  const int uploads = stage.Mapper->GetVolumeUploadCount();
+  const auto streamed = stage.Render(24);
+  EXPECT_EQ(stage.Mapper->GetNumberOfBricks(), 27);
+  EXPECT_GT(stage.Mapper->GetNumberOfStreamedBricks(), 0);
+  EXPECT_GT(stage.Mapper->GetVolumeUploadCount(), uploads) << "streamed bricks upload again";
+  EXPECT_EQ(raymarch_test::Messages::Count(messages.Warnings, "more than GPUMemoryBudget"), 1u)
+    << messages.Warnings;
+  EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+  const double psnr = FloatPSNR(whole, streamed);
+  std::cout << "streamed under a 100 KiB budget: " << psnr << " dB\n";
+  EXPECT_GE(psnr, MinimumPSNR);
+  stage.Mapper->SetGPUMemoryBudget(10 * 1024 * 1024);
+  stage.Render(24);
+  const int resident = stage.Mapper->GetVolumeUploadCount();
+  stage.Render(24);
+  EXPECT_EQ(stage.Mapper->GetVolumeUploadCount(), resident);
+  EXPECT_EQ(stage.Mapper->GetNumberOfStreamedBricks(), 0);
+}
