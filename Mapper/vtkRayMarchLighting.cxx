@@ -136,7 +136,8 @@ void vtkRayMarchLighting::SetSceneLightUniforms(vtkShaderProgram* program,
   vtkRenderer* ren,
   vtkImageData* image,
   const vtkRayMarchRaySetup& rays,
-  int complexity)
+  int complexity,
+  const int* wholeExtent)
 {
   // As vtkOpenGLGPUVolumeRayCastMapper::SetLightingShaderParameters: colours times intensity,
   // the direction of travel (focal point - position) and the position in eye coordinates.
@@ -199,8 +200,32 @@ void vtkRayMarchLighting::SetSceneLightUniforms(vtkShaderProgram* program,
   vtkRayMarchRaySetup::Matrix4 worldToEyeRows{};
   std::copy(&worldToEye->Element[0][0], &worldToEye->Element[0][0] + 16, worldToEyeRows.begin());
   const auto tcToEye = vtkRayMarchRaySetup::Multiply(worldToEyeRows, rays.VTKClipTCToWorld);
-  const auto tcToEyeColumns = vtkRayMarchColumnMajor<4>(tcToEye.data());
-  program->SetUniformMatrix4x4("in_vtkTCToEC", const_cast<float*>(tcToEyeColumns.data()));
+  if (complexity >= 3)
+  {
+    const auto tcToEyeColumns = vtkRayMarchColumnMajor<4>(tcToEye.data());
+    program->SetUniformMatrix4x4("in_vtkTCToEC", const_cast<float*>(tcToEyeColumns.data()));
+  }
+  else
+  {
+    // VTK's view vector of a directional light is that of -p in its texture coordinates: a
+    // piece takes the whole's, 2 p0 - p in its own TC, p0 the whole's TC origin there (the
+    // whole's box [0.5 / N, 1 - 0.5 / N] in this piece's TC, extended by half a cell).
+    vtkRayMarchRaySetup::Matrix4 mirror{};
+    for (int i = 0; i < 4; ++i)
+    {
+      mirror[5 * i] = 1.0;
+    }
+    for (int a = 0; a < 3 && wholeExtent; ++a)
+    {
+      const double cells = std::max(wholeExtent[2 * a + 1] - wholeExtent[2 * a], 1);
+      const double low = rays.WholeBoxMinTC[a];
+      const double origin = low - 0.5 * (rays.WholeBoxMaxTC[a] - low) / cells;
+      mirror[4 * a + 3] = 2.0 * origin;
+    }
+    const auto mirrorToEye = vtkRayMarchRaySetup::Multiply(tcToEye, mirror);
+    const auto columns = vtkRayMarchColumnMajor<4>(mirrorToEye.data());
+    program->SetUniformMatrix4x4("in_vtkMirrorTCToEC", const_cast<float*>(columns.data()));
+  }
   // What VTK 9.1 makes of a gradient g (vtkOpenGLGPUVolumeRayCastMapper BindTransformations):
   // its in_textureToEye is the camera's transposed key matrix (WCVC) times the texture ->
   // world matrix A, uploaded untransposed, so the shader holds (WCVC^T A)^T and its normal is
@@ -208,21 +233,36 @@ void vtkRayMarchLighting::SetSceneLightUniforms(vtkShaderProgram* program,
   // g = Delta_a / spacing_a (taps 1 / (N_a - 1) apart); the same direction as a rotated
   // normal only where A_linear is a multiple of a rotation (a cube of isotropic voxels).
   // Our texture-axes gradient is Delta_a (N_a - 1) / (2 spacing_a N_a) per axis (gradient.glsl,
-  // h = 1): the columns of A_linear^T E_linear scaled by N_a / (N_a - 1).
+  // h = 1): the columns of A_linear^T E_linear scaled by N_a / (N_a - 1). A piece of a larger
+  // whole (or a brick) lights as the whole: A's columns over the whole's N_a - 1 cells, not
+  // its own, and the whole's N_a.
   int dims[3];
   image->GetDimensions(dims);
+  double wholeLinear[3][3]; // A_linear with the whole's columns
+  double scale[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const double points = wholeExtent ? wholeExtent[2 * a + 1] - wholeExtent[2 * a] + 1.0
+                                      : static_cast<double>(dims[a]);
+    const double wholeCells = std::max(points - 1.0, 1.0);
+    const double ownCells = std::max(dims[a] - 1.0, 1.0);
+    scale[a] = points > 1.0 ? points / (points - 1.0) : 1.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      wholeLinear[k][a] = rays.VTKClipTCToWorld[4 * k + a] * wholeCells / ownCells;
+    }
+  }
   double gradientToEye[9];
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 3; ++c)
     {
-      const double scale = dims[c] > 1 ? static_cast<double>(dims[c]) / (dims[c] - 1) : 1.0;
       double sum = 0.0;
       for (int k = 0; k < 3; ++k)
       {
-        sum += rays.VTKClipTCToWorld[4 * k + r] * worldToEyeRows[4 * k + c];
+        sum += wholeLinear[k][r] * worldToEyeRows[4 * k + c];
       }
-      gradientToEye[3 * r + c] = sum * scale;
+      gradientToEye[3 * r + c] = sum * scale[c];
     }
   }
   const auto gradientColumns = vtkRayMarchColumnMajor<3>(gradientToEye);

@@ -32,13 +32,15 @@ public:
   /**
    * The lights of LightComplexity 2 and 3 (shade_vtk_lights.glsl): their colours times
    * intensity, directions, positions, attenuation and cones in eye coordinates, and VTK's
-   * texture -> eye matrices.
+   * texture -> eye matrices; a piece of a larger whole (`wholeExtent`, else null) turns its
+   * gradients into normals as the whole does.
    */
   static void SetSceneLightUniforms(vtkShaderProgram* program,
     vtkRenderer* ren,
     vtkImageData* image,
     const vtkRayMarchRaySetup& rays,
-    int complexity);
+    int complexity,
+    const int* wholeExtent = nullptr);
 
   /**
    * Set in_shading (ambient, diffuse, specular, specular power of component 0), the first

@@ -880,7 +880,8 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   if (features.LightComplexity >= 2)
   {
-    vtkRayMarchLighting::SetSceneLightUniforms(program, ren, image, rays, features.LightComplexity);
+    vtkRayMarchLighting::SetSceneLightUniforms(
+      program, ren, image, rays, features.LightComplexity, features.Piece ? wholeExtent : nullptr);
   }
   const bool gradientMagnitude =
     features.GradientOpacity || features.TransferFunction2D || features.LabelGradientOpacity;

@@ -15,7 +15,13 @@ uniform vec3 in_lightAmbientColor[RAYMARCH_MAX_LIGHTS];  // colour * intensity
 uniform vec3 in_lightDiffuseColor[RAYMARCH_MAX_LIGHTS];
 uniform vec3 in_lightSpecularColor[RAYMARCH_MAX_LIGHTS];
 uniform vec3 in_lightDirectionEC[RAYMARCH_MAX_LIGHTS];   // unit, focal point - position
+#ifdef RAYMARCH_POSITIONAL_LIGHTS
 uniform mat4 in_vtkTCToEC;     // VTK's texture -> eye (its unadjusted texture matrix)
+#else
+// The same taken at the whole's -p: for a piece of a larger whole (a brick), VTK's -p of the
+// whole's texture coordinates, the sample reflected through the whole's TC origin.
+uniform mat4 in_vtkMirrorTCToEC;
+#endif
 uniform mat3 in_gradientToEC;  // our texture-axes gradient -> VTK's eye-space normal
 #ifdef RAYMARCH_POSITIONAL_LIGHTS
 uniform int in_lightPositional[RAYMARCH_MAX_LIGHTS];
@@ -42,7 +48,7 @@ vec3 shadeSceneLights(vec3 color, vec3 gradientTA, vec3 posTC)
   vec3 posEC = p.xyz / p.w;
   vec3 view = normalize(-posEC);
 #else
-  vec4 p = in_vtkTCToEC * vec4(-posTC, 1.0);
+  vec4 p = in_vtkMirrorTCToEC * vec4(-posTC, 1.0);
   vec3 view = normalize(p.xyz / p.w);
 #endif
   for (int l = 0; l < in_lightCount; ++l)

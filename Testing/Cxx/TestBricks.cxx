@@ -14,6 +14,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
@@ -129,6 +130,32 @@ TEST(Bricks, ShadingHasItsGradientsAcrossSeams)
   EXPECT_GE(stage.BrickedPSNR(24, "shaded composite"), MinimumPSNR);
   stage.Mapper->SetGradientStep(2.0);
   EXPECT_GE(stage.BrickedPSNR(24, "shaded composite, GradientStep 2"), MinimumPSNR);
+}
+
+TEST(Bricks, SceneLightsLightEveryBrickAsTheWhole)
+{
+  // VTK's lights turn a gradient into a normal with the texture matrix (not a rotation's on
+  // a volume of unequal sides): each brick must use the whole's, not its own.
+  BrickStage stage;
+  stage.Property->ShadeOn();
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->SetPosition(120, 60, 90);
+  light->SetFocalPoint(20, 20, 20);
+  light->PositionalOn();
+  light->SetConeAngle(60);
+  light->SetAttenuationValues(1.0, 0.002, 0.0);
+  stage.Renderer->AddLight(light);
+  vtkNew<vtkLight> second;
+  second->SetLightTypeToSceneLight();
+  second->SetPosition(-50, 80, -40);
+  second->SetFocalPoint(20, 20, 20);
+  second->SetIntensity(0.6);
+  stage.Renderer->AddLight(second);
+  EXPECT_GE(stage.BrickedPSNR(24, "shaded composite, scene lights"), MinimumPSNR);
+  EXPECT_GE(stage.BrickedPSNR(16, "shaded composite, scene lights"), MinimumPSNR);
+  light->PositionalOff(); // directional lights only: VTK's LightComplexity 2
+  EXPECT_GE(stage.BrickedPSNR(24, "shaded composite, directional scene lights"), MinimumPSNR);
 }
 
 TEST(Bricks, IsoSurfaceCrossingsAtSeamsAreKept)
