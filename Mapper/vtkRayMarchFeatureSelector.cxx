@@ -132,6 +132,8 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   // The occupancy grid classifies one component with the 1D table.
   features.EmptySpaceSkipping = mapper->GetEmptySpaceSkipping() && !features.PreIntegrated &&
     features.ComponentCount == 1 && !features.TransferFunction2D;
+  features.InteriorEmptySpaceSkipping =
+    features.EmptySpaceSkipping && mapper->GetInteriorEmptySpaceSkipping();
   features.ClippedVoxelIntensity = ClippedVoxelIntensity(property, features);
   features.PrecomputedGradients = PrecomputedGradients(mapper, features);
   // Pre-integration, which VTK lacks, integrates the ray's ends instead.

@@ -98,6 +98,8 @@ struct vtkRayMarchFeatureSet
   bool IsoSurfaceDepth = false;
   /// Rays leap over the runs of empty blocks at their two ends (composite blend).
   bool EmptySpaceSkipping = false;
+  /// ... and inside (with EmptySpaceSkipping only).
+  bool InteriorEmptySpaceSkipping = false;
   /// Each step classified as a whole from a 2D pre-integrated table (composite, unshaded).
   bool PreIntegrated = false;
   /// Gradients read from a precomputed texture (vtkRayMarchGradientTexture) instead of six
@@ -137,6 +139,7 @@ struct vtkRayMarchFeatureSet
       this->RefinementSteps,
       this->IsoSurfaceDepth,
       this->EmptySpaceSkipping,
+      this->InteriorEmptySpaceSkipping,
       this->PreIntegrated,
       this->FirstSampleAlways,
       this->ClippedVoxelIntensity,

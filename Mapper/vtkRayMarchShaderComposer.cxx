@@ -262,8 +262,12 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
     features.CoverageSamples > 0 ? "#define RAYMARCH_COVERAGE_SAMPLES " +
         std::to_string(features.CoverageSamples) + "\n" + raymarch_glsl_coverage_samples
                                  : std::string(raymarch_glsl_coverage_pixel));
-  ok &= ReplaceHook(
-    fs, "Skip", features.EmptySpaceSkipping ? raymarch_glsl_skip_blocks : raymarch_glsl_skip_none);
+  // Skipping cuts each ray to its occupied blocks; the define adds the leaps inside it.
+  const std::string skip = !features.EmptySpaceSkipping ? raymarch_glsl_skip_none
+    : features.InteriorEmptySpaceSkipping
+    ? std::string("#define RAYMARCH_SKIP_INTERIOR\n") + raymarch_glsl_skip_blocks
+    : raymarch_glsl_skip_blocks;
+  ok &= ReplaceHook(fs, "Skip", skip);
   ok &= ReplaceHook(fs, "Blend", std::string(blend) + raymarch_glsl_blend_defaults);
   assert(ok && "raymarch_fs.glsl lost one of its hooks");
   (void)ok;

@@ -367,17 +367,28 @@ public:
 
   ///@{
   /**
-   * Empty-space skipping (composite blend): each ray leaps over the blocks of 8^3 voxels that
-   * the classification leaves fully transparent (vtkRayMarchOccupancyGrid), at its ends and
-   * inside (lungs, the air between skin and holder): one lookup of a block's Chebyshev
-   * distance to the nearest occupied block per leap, one integer comparison per sample
-   * between; the samples it takes stay on the same lattice, so the image does not change.
-   * The blocks' density ranges are taken once per volume, their occupancy and distances
-   * again only when the classification changes. Off by default.
+   * Empty-space skipping (composite blend): samples in the blocks of 8^3 voxels that the
+   * classification leaves fully transparent (vtkRayMarchOccupancyGrid) are not taken. Each
+   * ray is cut to its bounds, from its first to its last sample in an occupied block, by
+   * leaping over the empty blocks at its two ends (one lookup of a block's Chebyshev
+   * distance to the nearest occupied block per leap, a few per pixel); with
+   * InteriorEmptySpaceSkipping it leaps inside too. The samples it takes stay on the same
+   * lattice, so the image does not change. The blocks' density ranges are taken once per
+   * volume, their occupancy and distances again only when the classification changes. Off
+   * by default.
    */
   vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
   vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);
   vtkBooleanMacro(EmptySpaceSkipping, vtkTypeBool);
+  /**
+   * With EmptySpaceSkipping, leap over the empty blocks inside each ray too (the lungs, the
+   * air between skin and holder), not only at its ends: the loop marches in passes of a
+   * block's worth of samples (16 at least) and looks up the block between passes. On by
+   * default (it has no effect without EmptySpaceSkipping).
+   */
+  vtkSetMacro(InteriorEmptySpaceSkipping, vtkTypeBool);
+  vtkGetMacro(InteriorEmptySpaceSkipping, vtkTypeBool);
+  vtkBooleanMacro(InteriorEmptySpaceSkipping, vtkTypeBool);
   /// Share of blocks the last frame could skip (0 when skipping is off).
   double GetEmptyBlockShare() const;
   ///@}
@@ -527,6 +538,7 @@ protected:
   int IsoSurfaceRefinementSteps = 0;
   vtkTypeBool RenderIsoSurfaceDepth = 0;
   vtkTypeBool EmptySpaceSkipping = 0;
+  vtkTypeBool InteriorEmptySpaceSkipping = 1;
   vtkTypeBool PrecomputedGradients = 0;
   vtkTypeBool PreIntegration = 0;
   int ClipMode = CLIP_ALL_PLANES;

@@ -152,10 +152,12 @@ void Bench::Initialize(int size)
   this->Window->AddRenderer(this->Renderer);
   this->Renderer->AddVolume(this->VolumeOurs);
   this->Renderer->AddVolume(this->VolumeTheirs);
+  this->Renderer->AddVolume(this->VolumeOther);
   this->NewMappers();
   // No input yet: render an empty frame, only to have a context to ask about.
   this->VolumeOurs->SetVisibility(0);
   this->VolumeTheirs->SetVisibility(0);
+  this->VolumeOther->SetVisibility(0);
   this->Window->Render();
   this->Window->MakeCurrent();
   auto text = [](GLenum name)
@@ -236,8 +238,7 @@ void Bench::SetScene(const Scene& scene)
   this->Renderer->GetActiveCamera()->SetFocalPoint(0, 0, 0);
   this->Renderer->GetActiveCamera()->SetViewUp(0, 1, 0);
   this->Renderer->GetActiveCamera()->SetParallelProjection(0);
-  this->VolumeOurs->SetVisibility(1);
-  this->VolumeTheirs->SetVisibility(0);
+  this->Show(true);
   this->Renderer->ResetCamera();
   if (scene.Camera)
   {
@@ -248,14 +249,26 @@ void Bench::SetScene(const Scene& scene)
 
 void Bench::Show(bool ours)
 {
-  this->VolumeOurs->SetVisibility(ours ? 1 : 0);
-  this->VolumeTheirs->SetVisibility(ours ? 0 : 1);
+  this->ShowOnly(ours ? this->VolumeOurs.Get() : this->VolumeTheirs.Get());
+}
+
+void Bench::ShowOnly(vtkVolume* volume)
+{
+  for (vtkVolume* v : { this->VolumeOurs.Get(), this->VolumeTheirs.Get(), this->VolumeOther.Get() })
+  {
+    v->SetVisibility(v == volume ? 1 : 0);
+  }
 }
 
 double Bench::Frame(bool ours, double& gpuMs)
 {
   const VtkWarningFilter filter(ours ? nullptr : this->Theirs.Get());
-  this->Show(ours);
+  return this->Frame(ours ? this->VolumeOurs.Get() : this->VolumeTheirs.Get(), gpuMs);
+}
+
+double Bench::Frame(vtkVolume* volume, double& gpuMs)
+{
+  this->ShowOnly(volume);
   this->Window->MakeCurrent();
   glFinish();
   const auto start = Clock::now();
@@ -285,7 +298,12 @@ double Bench::Frame(bool ours, double& gpuMs)
 vtkSmartPointer<vtkImageData> Bench::Capture(bool ours)
 {
   const VtkWarningFilter filter(ours ? nullptr : this->Theirs.Get());
-  this->Show(ours);
+  return this->Capture(ours ? this->VolumeOurs.Get() : this->VolumeTheirs.Get());
+}
+
+vtkSmartPointer<vtkImageData> Bench::Capture(vtkVolume* volume)
+{
+  this->ShowOnly(volume);
   this->Window->Render();
   this->ThrowOnMapperError();
   return CaptureImage(this->Window);

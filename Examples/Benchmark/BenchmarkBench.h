@@ -39,6 +39,9 @@ public:
   vtkSmartPointer<vtkGPUVolumeRayCastMapper> Theirs;
   vtkNew<vtkVolume> VolumeOurs;
   vtkNew<vtkVolume> VolumeTheirs;
+  /// A third volume, hidden but where a run gives it a mapper and shows it
+  /// (RunFixedPoint: vtkFixedPointVolumeRayCastMapper's).
+  vtkNew<vtkVolume> VolumeOther;
   bool TimerQueries = false;
   unsigned int Query = 0; // the GL_TIME_ELAPSED query (a GLuint)
   std::string GLRenderer, GLVersion, GLVendor;
@@ -68,11 +71,20 @@ public:
   /// Our volume visible (@p ours) or VTK's.
   void Show(bool ours);
 
+  /// @p volume visible (one of the three), the others hidden.
+  void ShowOnly(vtkVolume* volume);
+
   /// One finished frame with one mapper: wall milliseconds (and GPU ones, NaN without).
   double Frame(bool ours, double& gpuMs);
 
+  /// The same with @p volume alone visible.
+  double Frame(vtkVolume* volume, double& gpuMs);
+
   /// A frame of one mapper, read back as RGB.
   vtkSmartPointer<vtkImageData> Capture(bool ours);
+
+  /// The same with @p volume alone visible.
+  vtkSmartPointer<vtkImageData> Capture(vtkVolume* volume);
 
   /// Throws std::runtime_error when a mapper reported an error: the frame it drew (if any)
   /// is not the scene's, and neither its time nor its image may enter the results.
@@ -130,6 +142,10 @@ void RunCeiling(Bench& bench, const Options& o, std::vector<Record>& records);
 /// The cost of each feature of ours alone over the bare composite shader
 /// (BenchmarkFeatures.cxx).
 void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records);
+
+/// vtkFixedPointVolumeRayCastMapper at its default sample distance against ours at every
+/// step, on trunk-ct and head-ct: our fastest setting at its error (BenchmarkFixedPoint.cxx).
+void RunFixedPoint(Bench& bench, const Options& o, std::vector<Record>& records);
 
 /// Error against the reference versus wall time since the view stopped: ours refining
 /// progressively, VTK's single frames at each step (BenchmarkRefinement.cxx).

@@ -57,6 +57,7 @@ struct Options
   std::string Output = "benchmark-results";
   bool WithVTK = true;
   bool KeepImages = false;
+  bool EqualErrorOnly = false; // --equal-error: the sweeps' settings the targets compare
   std::vector<std::string> FeatureScenes{ "phantom", "trunk-ct" };    // --feature-scenes
   std::vector<std::string> RefinementScenes{ "trunk-ct", "head-ct" }; // the CTs of "refinement"
   bool FeaturesBareOnly = false; // --bare-only: the bare shader both ways and the control

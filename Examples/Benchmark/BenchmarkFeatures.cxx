@@ -68,6 +68,7 @@ struct Feature
   int Refinement = 0;
   bool Geometry = false; // an opaque actor in the scene
   bool Skipping = false;
+  bool InteriorSkipping = true; // with Skipping: leaps inside the ray too, else its bounds only
   bool PreIntegrated = false;
   int Blend = vtkVolumeMapper::COMPOSITE_BLEND; // or a projection (MIP, MinIP, average, additive)
   bool GradientOpacity = false;
@@ -138,6 +139,8 @@ std::vector<Feature> Features(bool bareOnly)
       { x.Iso = vtkRayMarchVolumeMapper::VTK_ISOSURFACE, x.Shade = true, x.Refinement = 4; });
     add("opaque geometry (an actor behind the volume)", [](Feature& x) { x.Geometry = true; });
     add("empty-space skipping", [](Feature& x) { x.Skipping = true; });
+    add("empty-space skipping, the ray's bounds only",
+      [](Feature& x) { x.Skipping = true, x.InteriorSkipping = false; });
     add("pre-integration", [](Feature& x) { x.PreIntegrated = true; });
     // Issue #17's features.
     add("maximum intensity projection",
@@ -476,6 +479,7 @@ void RunFeaturesOn(Bench& bench, Scene scene, const Options& o, std::vector<Reco
     m->SetIsoSurfaceRefinementSteps(f.Refinement);
     m->SetGradientStep(1.0);
     m->SetEmptySpaceSkipping(f.Skipping);
+    m->SetInteriorEmptySpaceSkipping(f.InteriorSkipping);
     m->SetPreIntegration(f.PreIntegrated);
     // Cropping planes at 1/4 and 3/4 of the bounds along each axis.
     m->SetCropping(f.CroppingFlags != 0);

@@ -30,7 +30,8 @@ const char* const AllScenes[] = { "phantom",
   "scaling",
   "ceiling",
   "features",
-  "refinement" };
+  "refinement",
+  "fixed-point" };
 
 std::vector<std::string> SplitList(const std::string& text)
 {
@@ -126,10 +127,17 @@ void PrintUsage(std::ostream& os)
         "  --quick               a short run (under 2 minutes on 2 cores with llvmpipe)\n"
         "  --scenes LIST         comma-separated, from: phantom, phantom-lab, trunk-lab,\n"
         "                        trunk-ct, trunk-ct-shaded, head-ct, head-ct-shaded, iso,\n"
-        "                        scaling, ceiling, features, refinement (default: all;\n"
-        "                        refinement: error versus wall time since the view\n"
+        "                        scaling, ceiling, features, refinement, fixed-point\n"
+        "                        (default: all; refinement: error versus wall time since the view\n"
         "                        stopped, ours progressive against VTK's single frames,\n"
-        "                        on trunk-ct and head-ct; use --image 512)\n"
+        "                        on trunk-ct and head-ct; use --image 512; fixed-point:\n"
+        "                        vtkFixedPointVolumeRayCastMapper at its default sample\n"
+        "                        distance against ours at every step, on trunk-ct and\n"
+        "                        head-ct)\n"
+        "  --equal-error         the sweeps' settings that the equal-error targets compare\n"
+        "                        only: jitter and first-order off, no pre-integration bound\n"
+        "                        and no reference at twice the step (a 512^2 run in less\n"
+        "                        time)\n"
         "  --features            only the per-feature cost (1/2 voxel, ours alone: each\n"
         "                        feature over the bare composite shader); with --scenes,\n"
         "                        added to them\n"
@@ -174,7 +182,7 @@ Options ParseOptions(int argc, char* argv[], bool& help)
       return o;
     }
     if (arg == "--quick" || arg == "--no-vtk" || arg == "--keep-images" || arg == "--features" ||
-      arg == "--bare-only")
+      arg == "--bare-only" || arg == "--equal-error")
     {
       given[arg] = "1";
       continue;
@@ -222,6 +230,7 @@ Options ParseOptions(int argc, char* argv[], bool& help)
   }
   o.WithVTK = given.count("--no-vtk") == 0;
   o.KeepImages = given.count("--keep-images") != 0;
+  o.EqualErrorOnly = given.count("--equal-error") != 0;
   if (given.count("--scenes"))
   {
     for (const std::string& s : SplitList(given["--scenes"]))

@@ -43,6 +43,7 @@ struct Setting
   // Our mapper's own options (VTK has none of them): empty-space skipping, pre-integration,
   // isosurface refinement.
   bool Skipping = false;
+  bool InteriorSkipping = true; // with Skipping: leaps inside the ray too, else its bounds only
   bool PreIntegrated = false;
   int Refinement = 0;
   bool PrecomputedGradients = false; // shaded scenes
@@ -63,7 +64,7 @@ std::string SeriesName(const std::string& mapper, const Setting& s, bool iso)
     return name + " pre-integrated";
   }
   name += s.FirstOrder ? " first-order" : " corrected";
-  name += s.Skipping ? " skipping" : "";
+  name += s.Skipping ? (s.InteriorSkipping ? " skipping" : " skipping-bounds") : "";
   name += s.PrecomputedGradients ? " precomputed-gradients" : "";
   name += s.Jitter ? " jitter" : "";
   return name;
@@ -109,6 +110,12 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
   for (double h : hs)
   {
     references[h] = RenderReference(bench, scene, o.ReferenceSampleDistanceInVoxels, h);
+    if (o.EqualErrorOnly)
+    {
+      std::cout << "   reference (" << VoxelsLabel(o.ReferenceSampleDistanceInVoxels)
+                << " voxel): " << Fixed(references[h].Seconds, 1) << " s\n";
+      continue;
+    }
     // How far the reference itself is from converged: against one at twice its step.
     const Reference coarser =
       RenderReference(bench, scene, 2.0 * o.ReferenceSampleDistanceInVoxels, h);
@@ -139,7 +146,7 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
   // linear between samples one step apart (LinearScalarStepInVoxels), which is the integral an
   // exact table over (front, back) computes. Its distance from the reference is the part of the
   // error that no such table removes.
-  if (!scene.Iso)
+  if (!scene.Iso && !o.EqualErrorOnly)
   {
     for (double sampleDistanceInVoxels : o.SampleDistancesInVoxels)
     {
@@ -198,6 +205,10 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
       {
         for (bool firstOrder : { false, true })
         {
+          if (o.EqualErrorOnly && (jitter || firstOrder))
+          {
+            continue; // the targets compare neither
+          }
           Setting s;
           s.SampleDistanceInVoxels = sampleDistanceInVoxels;
           s.Jitter = jitter;
@@ -206,12 +217,15 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
           settings.push_back(s);
         }
       }
-      // Ours only, without jitter: empty-space skipping, and pre-integration (unshaded) or
-      // precomputed gradients, without and with skipping (shaded).
+      // Ours only, without jitter: empty-space skipping (with interior leaps and the ray's
+      // bounds only), and pre-integration (unshaded) or precomputed gradients, without and
+      // with skipping both ways (shaded).
       Setting skip;
       skip.SampleDistanceInVoxels = sampleDistanceInVoxels;
       skip.Skipping = true;
       skip.VTKToo = false;
+      settings.push_back(skip);
+      skip.InteriorSkipping = false;
       settings.push_back(skip);
       Setting other = skip;
       other.Skipping = false;
@@ -220,6 +234,9 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
         other.PrecomputedGradients = true;
         settings.push_back(other);
         other.Skipping = true;
+        other.InteriorSkipping = false;
+        settings.push_back(other);
+        other.InteriorSkipping = true;
       }
       else
       {
@@ -241,6 +258,7 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
     bench.Ours->SetGradientStep(s.GradientStepInVoxels);
     bench.Ours->SetIsoSurfaceModel(vtkRayMarchVolumeMapper::VTK_ISOSURFACE);
     bench.Ours->SetEmptySpaceSkipping(s.Skipping);
+    bench.Ours->SetInteriorEmptySpaceSkipping(s.InteriorSkipping);
     bench.Ours->SetPreIntegration(s.PreIntegrated);
     bench.Ours->SetPrecomputedGradients(s.PrecomputedGradients);
     bench.Ours->SetIsoSurfaceRefinementSteps(s.Refinement);
@@ -313,7 +331,8 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
         WritePNG(image,
           fs::path(o.Output) /
             (scene.Name + "-" + r.Mapper + "-step" + Fixed(s.SampleDistanceInVoxels, 3) +
-              (s.Jitter ? "-j" : "") + (s.FirstOrder ? "-fo" : "") + (s.Skipping ? "-skip" : "") +
+              (s.Jitter ? "-j" : "") + (s.FirstOrder ? "-fo" : "") +
+              (s.Skipping ? (s.InteriorSkipping ? "-skip" : "-bounds") : "") +
               (s.PreIntegrated ? "-pre" : "") + (s.PrecomputedGradients ? "-pg" : "") + "-h" +
               Fixed(s.GradientStepInVoxels, 1) +
               (s.Refinement ? "-r" + std::to_string(s.Refinement) : "") + ".png"));

@@ -16,6 +16,7 @@ add_executable(raymarch-benchmark
   BenchmarkCeiling.cxx
   BenchmarkCommon.h
   BenchmarkFeatures.cxx
+  BenchmarkFixedPoint.cxx
   BenchmarkOptions.cxx
   BenchmarkPlots.cxx
   BenchmarkRecords.cxx

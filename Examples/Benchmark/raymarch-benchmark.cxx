@@ -40,6 +40,7 @@
 // - BenchmarkCeiling.cxx: the ceiling (MinimalMarcher);
 // - BenchmarkFeatures.cxx: the per-feature cost;
 // - BenchmarkRefinement.cxx: the refinement run and its table;
+// - BenchmarkFixedPoint.cxx: vtkFixedPointVolumeRayCastMapper against ours at its error;
 // - BenchmarkRecords.cxx: formatting, results.csv and results.json, reading results.csv;
 // - BenchmarkSummary.cxx: summary.md and the targets;
 // - BenchmarkPlots.cxx: the PNG plots.
@@ -158,6 +159,10 @@ int Run(const Options& o)
   if (wanted("refinement"))
   {
     RunRefinement(bench, o, records);
+  }
+  if (wanted("fixed-point"))
+  {
+    RunFixedPoint(bench, o, records);
   }
 
   const fs::path dir(o.Output);

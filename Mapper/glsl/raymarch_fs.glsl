@@ -30,7 +30,9 @@
 //               with RAYMARCH_ENTRY_DEPTH also void writeEntryDepth(float tEnter).
 //   Skip        with RAYMARCH_SKIP_EMPTY, int leapEmptyBlocks(i, tFirst, tLeapEnd): the next
 //               sample index to take, at or after i, and int g_nextBlockLookup, the first
-//               index that must call it again (skip_blocks.glsl; skip_none.glsl: nothing).
+//               index that must call it again; int lastOccupiedSample(iFirst, tFirst,
+//               tLeapEnd): the last index to take; RAYMARCH_SKIP_INTERIOR when the loop
+//               leaps inside the ray too (skip_blocks.glsl; skip_none.glsl: nothing).
 //   Blend       bool blendSample(t, posTC, density, firstSample, inout color): false ends
 //               the ray; optional beginBlend, flushBlend, endBlend, each announced by
 //               RAYMARCH_BLEND_DEFINES_BEGIN/_FLUSH/_END (blend_defaults.glsl, placed after
@@ -200,29 +202,34 @@ void main()
   int i = 0;
   beginBlend(tFirst);
 #ifdef RAYMARCH_SKIP_EMPTY
+  // The ray's bounds: its first and last samples in occupied blocks, found by leaping over
+  // the empty blocks at its two ends (a few lookups a pixel, none in the loop).
   float tLeapEnd = min(tExit, tStop + in_sampleDistance); // no sample is taken beyond
+  i = leapEmptyBlocks(0, tFirst, tLeapEnd);
+  int sampleEnd = min(in_maximumNumberOfSamples, lastOccupiedSample(i, tFirst, tLeapEnd) + 1);
+#else
+  int sampleEnd = in_maximumNumberOfSamples;
 #endif
   // The marching loop, in passes where the blend defines RAYMARCH_LOOP_PAUSES: a blend that
   // defers work (the isosurface's hits, shaded outside the loop, where their gradient taps
   // cost nothing to the samples that need none) asks for a pause when its buffer is full, is
-  // flushed, and the loop goes on at the next sample. With RAYMARCH_SKIP_EMPTY each pass
-  // begins with a leap over empty blocks and pauses where the next lookup is due: the lookup
-  // stays outside the per-sample loop (llvmpipe runs both sides of a branch, so inside it
-  // every sample paid for it). Other blends march in one pass, without the outer loop (on
+  // flushed, and the loop goes on at the next sample. With RAYMARCH_SKIP_INTERIOR each pass
+  // ends where the next lookup is due and the next begins with a leap over empty blocks: the
+  // lookup stays outside the per-sample loop (llvmpipe runs both sides of a branch, so inside
+  // it every sample paid for it). Other blends march in one pass, without the outer loop (on
   // llvmpipe it cost 0.2 ms a frame at 256 x 256, marching or not).
-#if defined(RAYMARCH_LOOP_PAUSES) || defined(RAYMARCH_SKIP_EMPTY)
+#if defined(RAYMARCH_LOOP_PAUSES) || defined(RAYMARCH_SKIP_INTERIOR)
   bool paused = true;
   while (paused)
   {
     paused = false;
 #endif
-#ifdef RAYMARCH_SKIP_EMPTY
+#ifdef RAYMARCH_SKIP_INTERIOR
     // The pass ends at the next lookup (the loop's own bound) unless the ray ends first.
-    i = leapEmptyBlocks(i, tFirst, tLeapEnd);
-    int passEnd = min(in_maximumNumberOfSamples, g_nextBlockLookup);
-    paused = passEnd < in_maximumNumberOfSamples;
+    int passEnd = min(sampleEnd, g_nextBlockLookup);
+    paused = passEnd < sampleEnd;
 #else
-    int passEnd = in_maximumNumberOfSamples;
+    int passEnd = sampleEnd;
 #endif
     for (; i < passEnd; ++i)
     {
@@ -236,7 +243,7 @@ void main()
 #endif
       if (pastExit || t - in_sampleDistance >= tStop)
       {
-#ifdef RAYMARCH_SKIP_EMPTY
+#ifdef RAYMARCH_SKIP_INTERIOR
         paused = false;
 #endif
         break;
@@ -250,7 +257,7 @@ void main()
       if (!blendSample(t, posTC, sampleDensity(posTC), firstSample, color) ||
         color.a > in_opacityThreshold)
       {
-#ifdef RAYMARCH_SKIP_EMPTY
+#ifdef RAYMARCH_SKIP_INTERIOR
         paused = false;
 #endif
         break;
@@ -266,7 +273,10 @@ void main()
 #endif
     }
     flushBlend(color);
-#if defined(RAYMARCH_LOOP_PAUSES) || defined(RAYMARCH_SKIP_EMPTY)
+#ifdef RAYMARCH_SKIP_INTERIOR
+    i = paused ? leapEmptyBlocks(i, tFirst, tLeapEnd) : i;
+#endif
+#if defined(RAYMARCH_LOOP_PAUSES) || defined(RAYMARCH_SKIP_INTERIOR)
   }
 #endif
   endBlend(tEnd, color);

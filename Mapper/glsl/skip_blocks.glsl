@@ -1,14 +1,17 @@
 // Empty-space skipping (vtkRayMarchOccupancyGrid): samples that fall in blocks whose
-// densities the classification makes fully transparent are not taken, wherever the blocks
-// lie along the ray (its ends, the lungs, the air between the skin and the holder).
+// densities the classification makes fully transparent are not taken.
 // The texture holds each block's Chebyshev distance d to the nearest occupied block (0:
 // occupied), so the cube of blocks within d - 1 of an empty block along every axis is
 // empty: the ray leaps to where it leaves that cube, one lookup per leap (Cohen and
-// Sheffer 1994, proximity clouds, with the chessboard metric). In occupied blocks the loop
-// marches a block's worth of samples, 16 at least, per pass (lookupPeriod) before it looks up
-// again; the lookups are outside the per-sample loop (raymarch_fs.glsl). Samples stay on the
-// lattice tFirst + i * step and each leap stops short of the cube's face, so no sample that
-// counts is lost or moved and the image is unchanged.
+// Sheffer 1994, proximity clouds, with the chessboard metric). Every ray is first cut to its
+// bounds, its first and last samples in occupied blocks: leaps forward from its first sample
+// and backward from its last (leapEmptyBlocks, lastOccupiedSample), a few lookups a pixel.
+// With RAYMARCH_SKIP_INTERIOR (the composer defines it) the ray leaps inside too (the lungs,
+// the air between the skin and the holder): in occupied blocks the loop marches a block's
+// worth of samples, 16 at least, per pass (lookupPeriod) before it looks up again; the
+// lookups are outside the per-sample loop (raymarch_fs.glsl). Samples stay on the lattice
+// tFirst + i * step and each leap stops short of the cube's face, so no sample that counts
+// is lost or moved and the image is unchanged.
 // Voxel index x = posTC * N - 0.5; block b covers x in [b B, (b + 1) B).
 #define RAYMARCH_SKIP_EMPTY
 uniform sampler3D in_occupancy; // Chebyshev distance to an occupied block / 255 (R8)
@@ -29,6 +32,29 @@ vec3 blockOf(vec3 posTC)
 int sampleIndexAfter(float t, float tFirst)
 {
   return int(clamp(ceil((t - tFirst) / in_sampleDistance), -1.0, float(in_maximumNumberOfSamples)));
+}
+
+// The same rounded down.
+int sampleIndexBefore(float t, float tFirst)
+{
+  return int(
+    clamp(floor((t - tFirst) / in_sampleDistance), -1.0, float(in_maximumNumberOfSamples)));
+}
+
+// The Chebyshev distance of the block that holds the sample at t, and the block.
+float blockDistance(float t, out vec3 block)
+{
+  block = blockOf(g_rayOriginTC + t * g_rayDirTC);
+  return floor(texelFetch(in_occupancy, ivec3(block), 0).r * 255.0 + 0.5);
+}
+
+// Where the ray enters and leaves the cube [block - r, block + r + 1) of empty blocks,
+// r = d - 1, around a block at distance d.
+void intersectEmptyCube(vec3 block, float d, out float tCubeEnter, out float tCubeExit)
+{
+  float r = d - 1.0;
+  intersectSlabs(((block - r) * in_blockSize + 0.5) / in_volumeSize,
+    ((block + r + 1.0) * in_blockSize + 0.5) / in_volumeSize, tCubeEnter, tCubeExit);
 }
 
 // How far short of a face a leap stops: a thousandth of a step, or more where t is large
@@ -68,8 +94,8 @@ int leapEmptyBlocks(int i, float tFirst, float tLeapEnd)
     {
       break;
     }
-    vec3 block = blockOf(g_rayOriginTC + t * g_rayDirTC);
-    float d = floor(texelFetch(in_occupancy, ivec3(block), 0).r * 255.0 + 0.5);
+    vec3 block;
+    float d = blockDistance(t, block);
     if (d == 0.0)
     {
       // The next lookup at the next multiple of the lookup period: neighbouring rays (SIMD
@@ -77,13 +103,32 @@ int leapEmptyBlocks(int i, float tFirst, float tLeapEnd)
       g_nextBlockLookup = (i / lookupPeriod() + 1) * lookupPeriod();
       break;
     }
-    // The cube [block - r, block + r + 1) of empty blocks, r = d - 1, and where the ray
-    // leaves it.
-    float r = d - 1.0;
     float tCubeEnter, tCubeExit;
-    intersectSlabs(((block - r) * in_blockSize + 0.5) / in_volumeSize,
-      ((block + r + 1.0) * in_blockSize + 0.5) / in_volumeSize, tCubeEnter, tCubeExit);
+    intersectEmptyCube(block, d, tCubeEnter, tCubeExit);
     i = max(i + 1, sampleIndexAfter(tCubeExit - leapMargin(tCubeExit), tFirst));
   }
   return i;
+}
+
+// The ray's last sample in an occupied block, leaping backward from the last sample before
+// tLeapEnd over the empty blocks at its far end; iFirst (leapEmptyBlocks' result) when none
+// lies after it, so that the sample the loop would take first is still taken or refused by
+// the loop itself (a ray's sample 0 past the box, RAYMARCH_FIRST_SAMPLE_ALWAYS). Each leap
+// lands on an earlier sample and stops short of the cube's near face, as leapEmptyBlocks.
+int lastOccupiedSample(int iFirst, float tFirst, float tLeapEnd)
+{
+  int i = min(sampleIndexBefore(tLeapEnd, tFirst), in_maximumNumberOfSamples - 1);
+  while (i > iFirst)
+  {
+    vec3 block;
+    float d = blockDistance(tFirst + float(i) * in_sampleDistance, block);
+    if (d == 0.0)
+    {
+      break;
+    }
+    float tCubeEnter, tCubeExit;
+    intersectEmptyCube(block, d, tCubeEnter, tCubeExit);
+    i = min(i - 1, sampleIndexBefore(tCubeEnter + leapMargin(tCubeEnter), tFirst));
+  }
+  return max(i, iFirst);
 }

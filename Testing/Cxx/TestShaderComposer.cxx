@@ -251,6 +251,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.RefinementSteps = 4; },
     [](vtkRayMarchFeatureSet& f) { f.IsoSurfaceDepth = !f.IsoSurfaceDepth; },
     [](vtkRayMarchFeatureSet& f) { f.EmptySpaceSkipping = !f.EmptySpaceSkipping; },
+    [](vtkRayMarchFeatureSet& f) { f.InteriorEmptySpaceSkipping = !f.InteriorEmptySpaceSkipping; },
     [](vtkRayMarchFeatureSet& f) { f.PreIntegrated = !f.PreIntegrated; },
     [](vtkRayMarchFeatureSet& f) { f.FirstSampleAlways = !f.FirstSampleAlways; },
     [](vtkRayMarchFeatureSet& f) { f.ClippedVoxelIntensity = !f.ClippedVoxelIntensity; },
@@ -291,8 +292,13 @@ TEST(ShaderComposer, SkippingAndPreIntegrationOnlyWhenAsked)
   EXPECT_FALSE(Has(plain, "in_occupancy"));
   EXPECT_FALSE(Has(plain, "in_preIntegrated"));
   features.EmptySpaceSkipping = true;
+  const std::string bounds = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_TRUE(Has(bounds, "uniform sampler3D in_occupancy;"));
+  EXPECT_FALSE(Has(bounds, "#define RAYMARCH_SKIP_INTERIOR"));
+  features.InteriorEmptySpaceSkipping = true;
   EXPECT_TRUE(
-    Has(vtkRayMarchShaderComposer::FragmentShader(features), "uniform sampler3D in_occupancy;"));
+    Has(vtkRayMarchShaderComposer::FragmentShader(features), "#define RAYMARCH_SKIP_INTERIOR"));
+  features.InteriorEmptySpaceSkipping = false;
   features.EmptySpaceSkipping = false;
   features.PreIntegrated = true;
   const std::string pre = vtkRayMarchShaderComposer::FragmentShader(features);

@@ -21,24 +21,35 @@ void AirTransparent(Scene& scene, const double range[2], double opacity = 0.2)
   scene.Opacity->AddPoint(range[1], opacity);
 }
 
-// The frame with skipping off and on: both checked (no OpenGL error, bounded), no error
-// message, and the largest difference between them returned.
+// The frame with skipping off and on, both ways (the ray's bounds only, and interior leaps
+// too): each checked (no OpenGL error, bounded), no error message, and the largest
+// difference between the frame without skipping and either with it returned.
 double SkippingDifference(Scene& scene, const std::string& label, double* emptyShare = nullptr)
 {
   scene.Mapper->EmptySpaceSkippingOff();
   const Frame plain = Checked(scene, label + ", skipping off", 0);
-  scene.Mapper->EmptySpaceSkippingOn();
-  const Frame skipped = Checked(scene, label + ", skipping on", 0);
-  EXPECT_NE(std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_occupancy"),
-    std::string::npos)
-    << label << ": the skipping shader was not used";
-  if (emptyShare)
+  double difference = 0.0;
+  for (bool interior : { true, false })
   {
-    *emptyShare = scene.Mapper->GetEmptyBlockShare();
+    const std::string way = interior ? ", interior leaps" : ", bounds only";
+    scene.Mapper->SetInteriorEmptySpaceSkipping(interior);
+    scene.Mapper->EmptySpaceSkippingOn();
+    const Frame skipped = Checked(scene, label + ", skipping on" + way, 0);
+    const std::string source = scene.Mapper->GetLastFragmentShaderSource();
+    EXPECT_NE(source.find("in_occupancy"), std::string::npos)
+      << label << way << ": the skipping shader was not used";
+    EXPECT_EQ(source.find("#define RAYMARCH_SKIP_INTERIOR") != std::string::npos, interior)
+      << label << way;
+    if (emptyShare)
+    {
+      *emptyShare = scene.Mapper->GetEmptyBlockShare();
+    }
+    scene.Mapper->EmptySpaceSkippingOff();
+    difference = std::max(difference, MaxDifference(plain, skipped));
   }
-  scene.Mapper->EmptySpaceSkippingOff();
+  scene.Mapper->InteriorEmptySpaceSkippingOn();
   EXPECT_EQ(scene.Log->Errors, "") << label;
-  return MaxDifference(plain, skipped);
+  return difference;
 }
 }
 
