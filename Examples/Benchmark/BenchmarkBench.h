@@ -147,6 +147,10 @@ void RunFeatures(Bench& bench, const Options& o, std::vector<Record>& records);
 /// step, on trunk-ct and head-ct: our fastest setting at its error (BenchmarkFixedPoint.cxx).
 void RunFixedPoint(Bench& bench, const Options& o, std::vector<Record>& records);
 
+/// Empty-space skipping both ways over no skipping on every composite scene, medians of
+/// each round's ratios (BenchmarkSkipping.cxx).
+void RunSkipping(Bench& bench, const Options& o, std::vector<Record>& records);
+
 /// Error against the reference versus wall time since the view stopped: ours refining
 /// progressively, VTK's single frames at each step (BenchmarkRefinement.cxx).
 void RunRefinement(Bench& bench, const Options& o, std::vector<Record>& records);

@@ -31,7 +31,8 @@ const char* const AllScenes[] = { "phantom",
   "ceiling",
   "features",
   "refinement",
-  "fixed-point" };
+  "fixed-point",
+  "skipping" };
 
 std::vector<std::string> SplitList(const std::string& text)
 {
@@ -127,13 +128,16 @@ void PrintUsage(std::ostream& os)
         "  --quick               a short run (under 2 minutes on 2 cores with llvmpipe)\n"
         "  --scenes LIST         comma-separated, from: phantom, phantom-lab, trunk-lab,\n"
         "                        trunk-ct, trunk-ct-shaded, head-ct, head-ct-shaded, iso,\n"
-        "                        scaling, ceiling, features, refinement, fixed-point\n"
+        "                        scaling, ceiling, features, refinement, fixed-point,\n"
+        "                        skipping\n"
         "                        (default: all; refinement: error versus wall time since the view\n"
         "                        stopped, ours progressive against VTK's single frames,\n"
         "                        on trunk-ct and head-ct; use --image 512; fixed-point:\n"
         "                        vtkFixedPointVolumeRayCastMapper at its default sample\n"
         "                        distance against ours at every step, on trunk-ct and\n"
-        "                        head-ct)\n"
+        "                        head-ct; skipping: empty-space skipping both ways\n"
+        "                        against none on every composite scene, medians of\n"
+        "                        ratios within rounds of --frames)\n"
         "  --equal-error         the sweeps' settings that the equal-error targets compare\n"
         "                        only: jitter and first-order off, no pre-integration bound\n"
         "                        and no reference at twice the step (a 512^2 run in less\n"

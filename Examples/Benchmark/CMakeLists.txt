@@ -23,6 +23,7 @@ add_executable(raymarch-benchmark
   BenchmarkRefinement.cxx
   BenchmarkScenes.cxx
   BenchmarkScenes.h
+  BenchmarkSkipping.cxx
   BenchmarkSummary.cxx
   BenchmarkSweeps.cxx)
 target_link_libraries(raymarch-benchmark

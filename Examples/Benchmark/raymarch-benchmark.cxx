@@ -41,6 +41,7 @@
 // - BenchmarkFeatures.cxx: the per-feature cost;
 // - BenchmarkRefinement.cxx: the refinement run and its table;
 // - BenchmarkFixedPoint.cxx: vtkFixedPointVolumeRayCastMapper against ours at its error;
+// - BenchmarkSkipping.cxx: empty-space skipping against none, ratios within rounds;
 // - BenchmarkRecords.cxx: formatting, results.csv and results.json, reading results.csv;
 // - BenchmarkSummary.cxx: summary.md and the targets;
 // - BenchmarkPlots.cxx: the PNG plots.
@@ -163,6 +164,10 @@ int Run(const Options& o)
   if (wanted("fixed-point"))
   {
     RunFixedPoint(bench, o, records);
+  }
+  if (wanted("skipping"))
+  {
+    RunSkipping(bench, o, records);
   }
 
   const fs::path dir(o.Output);
