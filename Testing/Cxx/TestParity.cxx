@@ -743,13 +743,19 @@ int main(int argc, char* argv[])
   const auto skipping = vtkRayMarchImageMetrics::Compare(imageSkipping, imageOurs);
   std::cout << "empty-space skipping " << name << " (" << 100 * ours->GetEmptyBlockShare()
             << "% of blocks empty): " << vtkRayMarchImageMetrics::Format(skipping) << "\n";
+  // ... nor does it cut to the ray's bounds alone (no interior leaps).
+  ours->InteriorEmptySpaceSkippingOff();
+  const auto bounds = vtkRayMarchImageMetrics::Compare(raymarch_test::Capture(window), imageOurs);
+  std::cout << "empty-space skipping, the ray's bounds only " << name << ": "
+            << vtkRayMarchImageMetrics::Format(bounds) << "\n";
+  ours->InteriorEmptySpaceSkippingOn();
   ours->EmptySpaceSkippingOff();
 
   const auto m = vtkRayMarchImageMetrics::Compare(imageOurs, imageVTK);
   std::cout << "parity " << name << ": " << vtkRayMarchImageMetrics::Format(m) << "\n";
   const double minPSNR = 40.0, minWithin2 = 0.99;
   const bool pass = m.Valid && m.PSNR >= minPSNR && m.Within2 >= minWithin2 && m.Coverage > 0.05 &&
-    skipping.Valid && skipping.MaxDifference <= 1;
+    skipping.Valid && skipping.MaxDifference <= 1 && bounds.Valid && bounds.MaxDifference <= 1;
   const std::string dir = raymarch_test::OutputDirectory();
   if (!pass || std::getenv("RAYMARCH_KEEP_IMAGES"))
   {
