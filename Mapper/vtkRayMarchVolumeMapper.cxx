@@ -726,16 +726,23 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   this->WarnAboutIsoValues(selection, gpu.Volume.GetScalarRange());
   const vtkRayMarchFeatureSet& features = selection.Features;
-  vtkShaderProgram* program = this->ReadyProgram(window, features);
-  if (!program)
-  {
-    vtkErrorMacro("the ray-marching shader did not compile or link (see the messages above)");
-    return;
-  }
 
   // Classification, noise and occupancy, rebuilt only when what they hold changed.
   if (!this->UpdateClassification(window, gpu, property, image, scalars, features))
   {
+    return;
+  }
+  if (features.EmptySpaceSkipping && gpu.Occupancy.GetEmptyShare() == 0.0)
+  {
+    // No block to leap: the same samples without the lookups (the lab's presets leave none
+    // empty; skipping's shader took up to 1.12 x the time there, docs/performance.md).
+    selection.Features.EmptySpaceSkipping = false;
+    selection.Features.InteriorEmptySpaceSkipping = false;
+  }
+  vtkShaderProgram* program = this->ReadyProgram(window, features);
+  if (!program)
+  {
+    vtkErrorMacro("the ray-marching shader did not compile or link (see the messages above)");
     return;
   }
   if (features.BinaryMask && !this->UpdateMask(window, gpu, input, cellData))

@@ -372,7 +372,8 @@ public:
    * ray is cut to its bounds, from its first to its last sample in an occupied block, by
    * leaping over the empty blocks at its two ends (one lookup of a block's Chebyshev
    * distance to the nearest occupied block per leap, a few per pixel); with
-   * InteriorEmptySpaceSkipping it leaps inside too. The samples it takes stay on the same
+   * InteriorEmptySpaceSkipping it leaps inside too. Where the classification leaves no
+   * block empty the shader without skipping draws. The samples it takes stay on the same
    * lattice, so the image does not change. The blocks' density ranges are taken once per
    * volume, their occupancy and distances again only when the classification changes. Off
    * by default.
@@ -383,8 +384,8 @@ public:
   /**
    * With EmptySpaceSkipping, leap over the empty blocks inside each ray too (the lungs, the
    * air between skin and holder), not only at its ends: the loop marches in passes of a
-   * block's worth of samples (16 at least) and looks up the block between passes. On by
-   * default (it has no effect without EmptySpaceSkipping).
+   * block's worth of samples (16 at least) and looks up the block between passes. Off by
+   * default: the passes cost more than they leap on most scenes (docs/performance.md).
    */
   vtkSetMacro(InteriorEmptySpaceSkipping, vtkTypeBool);
   vtkGetMacro(InteriorEmptySpaceSkipping, vtkTypeBool);
@@ -538,7 +539,7 @@ protected:
   int IsoSurfaceRefinementSteps = 0;
   vtkTypeBool RenderIsoSurfaceDepth = 0;
   vtkTypeBool EmptySpaceSkipping = 0;
-  vtkTypeBool InteriorEmptySpaceSkipping = 1;
+  vtkTypeBool InteriorEmptySpaceSkipping = 0;
   vtkTypeBool PrecomputedGradients = 0;
   vtkTypeBool PreIntegration = 0;
   int ClipMode = CLIP_ALL_PLANES;

@@ -71,6 +71,10 @@ void RunSkippingScene(Bench& bench,
       }
     }
   }
+  apply(o.SampleDistancesInVoxels[0], SkipSettings[1]);
+  bench.Frame(true, gl);
+  std::cout << "   blocks the classification leaves empty: "
+            << Fixed(100.0 * bench.Ours->GetEmptyBlockShare(), 1) << " %\n";
   for (size_t k = 0; k < o.SampleDistancesInVoxels.size(); ++k)
   {
     const double step = o.SampleDistancesInVoxels[k];

@@ -152,12 +152,12 @@ TEST(FeatureSelector, ShadingAndPreIntegrationAndSkipping)
   EXPECT_TRUE(f.Shading);
   EXPECT_FALSE(f.PreIntegrated); // pre-integration is unshaded only
   EXPECT_TRUE(f.EmptySpaceSkipping);
-  EXPECT_TRUE(f.InteriorEmptySpaceSkipping); // the mapper's default
-  scene.Mapper->InteriorEmptySpaceSkippingOff();
-  EXPECT_FALSE(scene.Select().Features.InteriorEmptySpaceSkipping);
-  scene.Mapper->EmptySpaceSkippingOff();
+  EXPECT_FALSE(f.InteriorEmptySpaceSkipping); // the mapper's default
   scene.Mapper->InteriorEmptySpaceSkippingOn();
+  EXPECT_TRUE(scene.Select().Features.InteriorEmptySpaceSkipping);
+  scene.Mapper->EmptySpaceSkippingOff();
   EXPECT_FALSE(scene.Select().Features.InteriorEmptySpaceSkipping); // only with skipping
+  scene.Mapper->InteriorEmptySpaceSkippingOff();
   scene.Mapper->EmptySpaceSkippingOn();
   scene.Property->ShadeOff();
   scene.Mapper->SetCompositing(vtkRayMarchVolumeMapper::FIRST_ORDER);

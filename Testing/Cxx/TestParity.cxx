@@ -730,12 +730,16 @@ int main(int argc, char* argv[])
             << "\n";
   ours->VTKCompatibleOn();
 
-  // Empty-space skipping must not change our image (within 1/255 everywhere).
+  // Empty-space skipping must not change our image (within 1/255 everywhere), with interior
+  // leaps or without.
+  ours->InteriorEmptySpaceSkippingOn();
   ours->EmptySpaceSkippingOn();
   auto imageSkipping = raymarch_test::Capture(window);
   const bool skipped =
     std::string(ours->GetLastFragmentShaderSource()).find("in_occupancy") != std::string::npos;
-  if (scene.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND && !skipped)
+  // (Where no block is empty the shader without skipping draws.)
+  if (scene.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND && !skipped &&
+    ours->GetEmptyBlockShare() > 0.0)
   {
     std::cerr << "FAILED: empty-space skipping was asked for but the shader has none\n";
     return 1;
@@ -748,7 +752,6 @@ int main(int argc, char* argv[])
   const auto bounds = vtkRayMarchImageMetrics::Compare(raymarch_test::Capture(window), imageOurs);
   std::cout << "empty-space skipping, the ray's bounds only " << name << ": "
             << vtkRayMarchImageMetrics::Format(bounds) << "\n";
-  ours->InteriorEmptySpaceSkippingOn();
   ours->EmptySpaceSkippingOff();
 
   const auto m = vtkRayMarchImageMetrics::Compare(imageOurs, imageVTK);

@@ -3,7 +3,7 @@
 // same sample lattice): steps from 1e-4 voxel (the cap cuts the rays) to ten times the
 // volume, spacings from 1e-6 to 1e6, the origin at 1e6, the near plane inside the volume, a
 // one-voxel slab, parallel projection, empty runs inside the volume, and a volume where
-// every block is empty.
+// every block is empty, and one where none is.
 #include "TestStabilityCommon.h"
 
 using namespace stability;
@@ -47,7 +47,7 @@ double SkippingDifference(Scene& scene, const std::string& label, double* emptyS
     scene.Mapper->EmptySpaceSkippingOff();
     difference = std::max(difference, MaxDifference(plain, skipped));
   }
-  scene.Mapper->InteriorEmptySpaceSkippingOn();
+  scene.Mapper->InteriorEmptySpaceSkippingOff(); // the default
   EXPECT_EQ(scene.Log->Errors, "") << label;
   return difference;
 }
@@ -228,4 +228,40 @@ TEST(Skipping, EveryBlockEmptyDrawsNothingAndSaysWhy)
   EXPECT_EQ(Coverage(frame), 0.0);
   Report("every block empty: " + Fmt(100 * empty, 3) + " % of blocks empty, coverage " +
     Fmt(Coverage(frame), 3));
+}
+
+TEST(Skipping, NoEmptyBlockDrawsWithoutTheSkippingShader)
+{
+  // Opaque enough everywhere (the phantom's air too): no block is empty, so skipping has
+  // nothing to leap and the shader without it draws the same frame; once the air is
+  // transparent again the skipping shader is back.
+  auto image = Phantom(24);
+  Scene scene(image, 48);
+  const double* range = image->GetScalarRange();
+  scene.Ramp(range, 0.2);
+  scene.Opacity->RemoveAllPoints();
+  scene.Opacity->AddPoint(range[0], 0.01);
+  scene.Opacity->AddPoint(range[1], 0.2);
+  scene.Mapper->SetSampleDistance(0.5);
+  scene.Mapper->EmptySpaceSkippingOff();
+  const Frame plain = Checked(scene, "no block empty, skipping off", 0);
+  for (bool interior : { false, true })
+  {
+    scene.Mapper->SetInteriorEmptySpaceSkipping(interior);
+    scene.Mapper->EmptySpaceSkippingOn();
+    const Frame skipped = Checked(scene, "no block empty, skipping on", 0);
+    EXPECT_EQ(scene.Mapper->GetEmptyBlockShare(), 0.0);
+    EXPECT_EQ(std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_occupancy"),
+      std::string::npos)
+      << "interior " << interior << ": the skipping shader drew with nothing to skip";
+    EXPECT_EQ(MaxDifference(plain, skipped), 0.0) << "interior " << interior;
+  }
+  scene.Mapper->InteriorEmptySpaceSkippingOff();
+  AirTransparent(scene, range);
+  Checked(scene, "air transparent, skipping on", 0);
+  EXPECT_GT(scene.Mapper->GetEmptyBlockShare(), 0.0);
+  EXPECT_NE(std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_occupancy"),
+    std::string::npos)
+    << "the skipping shader did not come back when blocks were empty";
+  EXPECT_EQ(scene.Log->Errors, "");
 }
