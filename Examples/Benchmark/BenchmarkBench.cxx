@@ -247,6 +247,13 @@ void Bench::SetScene(const Scene& scene)
   this->Renderer->ResetCameraClippingRange();
 }
 
+void Bench::SetSceneAndRender(const Scene& scene, int size)
+{
+  this->Window->SetSize(size, size);
+  this->SetScene(scene);
+  this->Window->Render();
+}
+
 void Bench::Show(bool ours)
 {
   this->ShowOnly(ours ? this->VolumeOurs.Get() : this->VolumeTheirs.Get());

@@ -68,6 +68,10 @@ public:
   /// New mappers with the scene's image, property and blend mode; the scene's camera.
   void SetScene(const Scene& scene);
 
+  /// The window at @p size^2, SetScene, and a first frame (the clipping range, the context,
+  /// the textures).
+  void SetSceneAndRender(const Scene& scene, int size);
+
   /// Our volume visible (@p ours) or VTK's.
   void Show(bool ours);
 

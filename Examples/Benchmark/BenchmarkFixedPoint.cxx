@@ -51,9 +51,7 @@ void RunFixedPointScene(Bench& bench,
   std::vector<Record>& records)
 {
   const auto sceneStart = Clock::now();
-  bench.Window->SetSize(o.Image, o.Image);
-  bench.SetScene(scene);
-  bench.Window->Render();
+  bench.SetSceneAndRender(scene, o.Image);
   // VTK's defaults (SampleDistance 1 in world units, ImageSampleDistance 1, intermixed
   // geometry on) but AutoAdjustSampleDistances, which would change the image sample distance
   // from frame to frame with the time each took.

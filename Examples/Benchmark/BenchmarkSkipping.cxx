@@ -35,9 +35,7 @@ void RunSkippingScene(Bench& bench,
   std::vector<Record>& records)
 {
   const auto sceneStart = Clock::now();
-  bench.Window->SetSize(o.Image, o.Image);
-  bench.SetScene(scene);
-  bench.Window->Render();
+  bench.SetSceneAndRender(scene, o.Image);
   const double spacing = SmallestSpacing(scene.Image);
   std::cout << "\n== skipping, " << scene.Name << ": " << scene.Description << ", " << o.Image
             << "x" << o.Image << "; medians of " << o.Frames

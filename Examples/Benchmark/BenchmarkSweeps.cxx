@@ -98,9 +98,7 @@ Record ReferenceRecord(const std::string& kind,
 void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Record>& records)
 {
   const auto sceneStart = Clock::now();
-  bench.Window->SetSize(o.Image, o.Image);
-  bench.SetScene(scene);
-  bench.Window->Render(); // the clipping range, the context, the textures
+  bench.SetSceneAndRender(scene, o.Image);
   std::cout << "\n== " << scene.Name << ": " << scene.Description << ", " << o.Image << "x"
             << o.Image << "\n";
 
