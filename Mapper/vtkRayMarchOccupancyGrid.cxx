@@ -1,6 +1,8 @@
 #include "vtkRayMarchOccupancyGrid.h"
 
+#include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkRayMarchTexture3D.h"
 #include "vtkSMPTools.h"
@@ -10,8 +12,74 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 //------------------------------------------------------------------------------
+namespace
+{
+// Per-block range of component 0 read from the array's own type (no virtual call and no
+// conversion per voxel): the raw minimum and maximum of the block's non-NaN values, then
+// normalized once. The normalization d(v) = (clamp(v, r0, r1) - r0) / (r1 - r0) does not
+// decrease with v, so d(min v) and d(max v) are the block's minimum and maximum density
+// exactly; a NaN voxel maps to the bottom of the range (0), as the volume texture stores it.
+struct BlockRangeWorker
+{
+  template<typename ArrayT>
+  void operator()(ArrayT* array,
+    const int dims[3],
+    const std::array<int, 3>& blocks,
+    const double range[2],
+    std::vector<float>& minMax) const
+  {
+    const auto tuples = vtk::DataArrayTupleRange(array);
+    const double width = range[1] > range[0] ? range[1] - range[0] : 0.0;
+    auto density = [&](double v)
+    {
+      // Constant volumes map to the bottom of the range.
+      return width > 0.0 ? (std::min(std::max(v, range[0]), range[1]) - range[0]) / width : 0.0;
+    };
+    const vtkIdType blockCount = static_cast<vtkIdType>(blocks[0]) * blocks[1] * blocks[2];
+    vtkSMPTools::For(0,
+      blockCount,
+      [&](vtkIdType first, vtkIdType last)
+      {
+        for (vtkIdType b = first; b < last; ++b)
+        {
+          const int block[3] = { static_cast<int>(b % blocks[0]),
+            static_cast<int>((b / blocks[0]) % blocks[1]),
+            static_cast<int>(b / (static_cast<vtkIdType>(blocks[0]) * blocks[1])) };
+          int lo[3], hi[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            lo[a] = std::max(0, block[a] * vtkRayMarchOccupancyGrid::BlockSize - 1);
+            hi[a] = std::min(dims[a] - 1, (block[a] + 1) * vtkRayMarchOccupancyGrid::BlockSize + 1);
+          }
+          double low = std::numeric_limits<double>::infinity();
+          double high = -low;
+          bool nan = false;
+          for (int k = lo[2]; k <= hi[2]; ++k)
+          {
+            for (int j = lo[1]; j <= hi[1]; ++j)
+            {
+              const vtkIdType row = (static_cast<vtkIdType>(k) * dims[1] + j) * dims[0];
+              for (int i = lo[0]; i <= hi[0]; ++i)
+              {
+                const double v = static_cast<double>(tuples[row + i][0]);
+                nan = nan || std::isnan(v);
+                low = std::isnan(v) ? low : std::min(low, v);
+                high = std::isnan(v) ? high : std::max(high, v);
+              }
+            }
+          }
+          const bool finite = low <= high; // some value was not NaN
+          minMax[2 * b] = static_cast<float>(nan || !finite ? 0.0 : density(low));
+          minMax[2 * b + 1] = static_cast<float>(finite ? density(high) : 0.0);
+        }
+      });
+  }
+};
+}
+
 void vtkRayMarchOccupancyGrid::ComputeBlockRanges(vtkDataArray* scalars,
   const int dims[3],
   const double range[2],
@@ -24,49 +92,11 @@ void vtkRayMarchOccupancyGrid::ComputeBlockRanges(vtkDataArray* scalars,
   }
   const int blockCount = blocks[0] * blocks[1] * blocks[2];
   minMax.assign(2 * static_cast<size_t>(blockCount), 0.0f);
-  const double width = range[1] > range[0] ? range[1] - range[0] : 0.0;
-  auto density = [&](vtkIdType id)
+  const BlockRangeWorker worker;
+  if (!vtkArrayDispatch::Dispatch::Execute(scalars, worker, dims, blocks, range, minMax))
   {
-    const double v = scalars->GetComponent(id, 0);
-    if (!(width > 0.0) || std::isnan(v))
-    {
-      return 0.0; // constant volumes and NaN voxels map to the bottom of the range
-    }
-    return (std::min(std::max(v, range[0]), range[1]) - range[0]) / width;
-  };
-  vtkSMPTools::For(0,
-    blockCount,
-    [&](vtkIdType first, vtkIdType last)
-    {
-      for (vtkIdType b = first; b < last; ++b)
-      {
-        const int block[3] = { static_cast<int>(b % blocks[0]),
-          static_cast<int>((b / blocks[0]) % blocks[1]),
-          static_cast<int>(b / (static_cast<vtkIdType>(blocks[0]) * blocks[1])) };
-        int lo[3], hi[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          lo[a] = std::max(0, block[a] * BlockSize - 1);
-          hi[a] = std::min(dims[a] - 1, (block[a] + 1) * BlockSize + 1);
-        }
-        double dmin = 1.0, dmax = 0.0;
-        for (int k = lo[2]; k <= hi[2]; ++k)
-        {
-          for (int j = lo[1]; j <= hi[1]; ++j)
-          {
-            const vtkIdType row = (static_cast<vtkIdType>(k) * dims[1] + j) * dims[0];
-            for (int i = lo[0]; i <= hi[0]; ++i)
-            {
-              const double d = density(row + i);
-              dmin = std::min(dmin, d);
-              dmax = std::max(dmax, d);
-            }
-          }
-        }
-        minMax[2 * b] = static_cast<float>(dmin);
-        minMax[2 * b + 1] = static_cast<float>(dmax);
-      }
-    });
+    worker(scalars, dims, blocks, range, minMax); // any other array, through its virtual API
+  }
 }
 
 //------------------------------------------------------------------------------

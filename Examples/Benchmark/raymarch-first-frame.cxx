@@ -46,6 +46,7 @@ struct Options
   int Repeats = 2;
   int Window = 512;
   double SampleDistance = 1.0;
+  bool Skipping = false; // ours with EmptySpaceSkipping (its block ranges in the first frame)
 };
 
 void PrintUsage(std::ostream& os)
@@ -60,6 +61,8 @@ void PrintUsage(std::ostream& os)
        "  --repeats R            trials per mapper and size (default 2)\n"
        "  --window W             window side in pixels (default 512)\n"
        "  --sample-distance D    step of both mappers, spacing units (default 1: one voxel)\n"
+       "  --skipping             ours with EmptySpaceSkipping on (its block ranges and\n"
+       "                         occupancy are part of its first frame)\n"
        "  --help                 this text\n";
 }
 
@@ -72,6 +75,11 @@ Options Parse(int argc, char* argv[])
     if (arg == "--help" || arg == "-h")
     {
       o.Help = true;
+      continue;
+    }
+    if (arg == "--skipping")
+    {
+      o.Skipping = true;
       continue;
     }
     if (i + 1 >= argc)
@@ -226,6 +234,7 @@ Trial RunTrial(bool ours,
     auto m = vtkSmartPointer<vtkRayMarchVolumeMapper>::New();
     m->SetAutoAdjustSampleDistances(0);
     m->SetSampleDistance(o.SampleDistance);
+    m->SetEmptySpaceSkipping(o.Skipping);
     mapper = m;
   }
   else
@@ -278,13 +287,14 @@ int Run(const Options& o)
   property->SetInterpolationTypeToLinear();
 
   window->Render();
-  std::printf("# %s, %s; window %d^2, step %g voxel, %d next frames, %d trials per mapper\n",
+  std::printf("# %s, %s; window %d^2, step %g voxel, %d next frames, %d trials per mapper%s\n",
     reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
     reinterpret_cast<const char*>(glGetString(GL_VERSION)),
     o.Window,
     o.SampleDistance,
     o.Frames,
-    o.Repeats);
+    o.Repeats,
+    o.Skipping ? "; ours with EmptySpaceSkipping" : "");
   std::printf("%-6s %-6s %-10s %5s %10s %10s %6s\n",
     "size",
     "type",
