@@ -128,6 +128,8 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   // The occupancy grid classifies one component with the 1D table (not the label map's).
   features.EmptySpaceSkipping = mapper->GetEmptySpaceSkipping() && !features.PreIntegrated &&
     features.ComponentCount == 1 && !features.TransferFunction2D && !features.LabelMap;
+  features.InteriorEmptySpaceSkipping =
+    features.EmptySpaceSkipping && mapper->GetInteriorEmptySpaceSkipping();
   features.ClippedVoxelIntensity = ClippedVoxelIntensity(property, features);
   if (features.ClippedVoxelIntensity && features.ComponentCount > 1)
   {

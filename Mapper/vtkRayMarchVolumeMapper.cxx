@@ -811,16 +811,23 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   this->WarnAboutIsoValues(selection, gpu.Volume.GetScalarRange());
   const vtkRayMarchFeatureSet& features = selection.Features;
-  vtkShaderProgram* program = this->ReadyProgram(window, features);
-  if (!program)
-  {
-    vtkErrorMacro("the ray-marching shader did not compile or link (see the messages above)");
-    return;
-  }
 
   // Classification, noise and occupancy, rebuilt only when what they hold changed.
   if (!this->UpdateClassification(window, gpu, frameResources, property, image, scalars, features))
   {
+    return;
+  }
+  if (features.EmptySpaceSkipping && gpu.Occupancy.GetEmptyShare() == 0.0)
+  {
+    // No block to leap: the same samples without the lookups (the lab's presets leave none
+    // empty; skipping's shader took up to 1.12 x the time there, docs/performance.md).
+    selection.Features.EmptySpaceSkipping = false;
+    selection.Features.InteriorEmptySpaceSkipping = false;
+  }
+  vtkShaderProgram* program = this->ReadyProgram(window, features);
+  if (!program)
+  {
+    vtkErrorMacro("the ray-marching shader did not compile or link (see the messages above)");
     return;
   }
   if ((features.BinaryMask || features.LabelMap) && !this->UpdateMask(window, gpu, input, cellData))
@@ -1911,6 +1918,7 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IsoSurfaceRefinementSteps: " << this->IsoSurfaceRefinementSteps << "\n";
   os << indent << "RenderIsoSurfaceDepth: " << this->RenderIsoSurfaceDepth << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "InteriorEmptySpaceSkipping: " << this->InteriorEmptySpaceSkipping << "\n";
   os << indent << "PrecomputedGradients: " << this->PrecomputedGradients << "\n";
   os << indent << "PreIntegration: " << this->PreIntegration << "\n";
   os << indent << "ClipMode: " << this->ClipMode << "\n";

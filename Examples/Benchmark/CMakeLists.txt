@@ -17,12 +17,14 @@ add_executable(raymarch-benchmark
   BenchmarkCeiling.cxx
   BenchmarkCommon.h
   BenchmarkFeatures.cxx
+  BenchmarkFixedPoint.cxx
   BenchmarkOptions.cxx
   BenchmarkPlots.cxx
   BenchmarkRecords.cxx
   BenchmarkRefinement.cxx
   BenchmarkScenes.cxx
   BenchmarkScenes.h
+  BenchmarkSkipping.cxx
   BenchmarkSummary.cxx
   BenchmarkSweeps.cxx)
 target_link_libraries(raymarch-benchmark

@@ -40,6 +40,8 @@
 // - BenchmarkCeiling.cxx: the ceiling (MinimalMarcher);
 // - BenchmarkFeatures.cxx: the per-feature cost;
 // - BenchmarkRefinement.cxx: the refinement run and its table;
+// - BenchmarkFixedPoint.cxx: vtkFixedPointVolumeRayCastMapper against ours at its error;
+// - BenchmarkSkipping.cxx: empty-space skipping against none, ratios within rounds;
 // - BenchmarkRecords.cxx: formatting, results.csv and results.json, reading results.csv;
 // - BenchmarkSummary.cxx: summary.md and the targets;
 // - BenchmarkPlots.cxx: the PNG plots.
@@ -162,6 +164,14 @@ int Run(const Options& o)
   if (wanted("bricks"))
   {
     RunBricks(bench, o, records);
+  }
+  if (wanted("fixed-point"))
+  {
+    RunFixedPoint(bench, o, records);
+  }
+  if (wanted("skipping"))
+  {
+    RunSkipping(bench, o, records);
   }
 
   const fs::path dir(o.Output);
