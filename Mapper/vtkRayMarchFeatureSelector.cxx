@@ -90,8 +90,7 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   // VTK 9.1 multiplies every sample's opacity by the gradient-opacity function; a function
   // that is 1 everywhere (DisableGradientOpacity's) changes nothing and costs nothing here.
   // (Under TF_2D VTK reads no gradient-opacity function: its 2D table holds that opacity.)
-  const bool gradientOpacity = !features.TransferFunction2D && property->HasGradientOpacity(0) &&
-    vtkRayMarchGradientOpacityTable::Matters(property->GetGradientOpacity(0));
+  const bool gradientOpacity = !features.TransferFunction2D && GradientOpacityMatters(property);
   if (gradientOpacity && blendMode != vtkVolumeMapper::COMPOSITE_BLEND)
   {
     selection.Error = "gradient opacity (vtkVolumeProperty::SetGradientOpacity) is supported "
@@ -244,9 +243,7 @@ bool vtkRayMarchFeatureSelector::SelectComponents(vtkRayMarchVolumeMapper* mappe
   // What is rendered for them: the composite blend with VTK's transfer functions, shaded
   // with component 0's lighting coefficients (VTK lights each independent component with
   // its own: they must be the same).
-  const bool gradientOpacity = property->HasGradientOpacity(0) &&
-    vtkRayMarchGradientOpacityTable::Matters(property->GetGradientOpacity(0));
-  const char* unsupported = gradientOpacity
+  const char* unsupported = GradientOpacityMatters(property)
     ? "gradient opacity (vtkVolumeProperty::SetGradientOpacity)"
     : UnlessCompositeUnshaded(mapper, property, true);
   if (!unsupported && independent && property->GetShade(0) &&
@@ -264,6 +261,13 @@ bool vtkRayMarchFeatureSelector::SelectComponents(vtkRayMarchVolumeMapper* mappe
     return false;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchFeatureSelector::GradientOpacityMatters(vtkVolumeProperty* property)
+{
+  return property->HasGradientOpacity(0) &&
+    vtkRayMarchGradientOpacityTable::Matters(property->GetGradientOpacity(0));
 }
 
 //------------------------------------------------------------------------------

@@ -69,6 +69,8 @@ private:
     vtkVolumeProperty* property,
     bool shadingAllowed = false);
   static bool SameLightingCoefficients(vtkVolumeProperty* property, int components);
+  // Whether the property's gradient-opacity function (component 0's) can change an opacity.
+  static bool GradientOpacityMatters(vtkVolumeProperty* property);
   static bool SelectTransferFunction2D(vtkRayMarchVolumeMapper* mapper,
     vtkVolumeProperty* property,
     int components,

@@ -19,6 +19,17 @@
 #include <cmath>
 #include <vector>
 
+namespace
+{
+/// The points along axis `a` of the lattice the gradients are taken on: the whole's for a
+/// piece of a larger whole (`wholeExtent`), else the image's own (`dims`).
+double LatticePoints(const int dims[3], const int* wholeExtent, int a)
+{
+  return wholeExtent ? wholeExtent[2 * a + 1] - wholeExtent[2 * a] + 1.0
+                     : static_cast<double>(dims[a]);
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 void vtkRayMarchLighting::SetUniforms(vtkShaderProgram* program,
   vtkRenderer* ren,
@@ -75,7 +86,7 @@ void vtkRayMarchLighting::SetGradientUniforms(vtkShaderProgram* program,
     if (wholeExtent)
     {
       // A piece steps as the whole does: h N_w / (N_w - 1) texels, N_w the whole's points.
-      const double wholePoints = wholeExtent[2 * a + 1] - wholeExtent[2 * a] + 1;
+      const double wholePoints = LatticePoints(dims, wholeExtent, a);
       const double texels = gradientStep * wholePoints / std::max(wholePoints - 1.0, 1.0);
       stepTC[a] = static_cast<float>(texels / dims[a]);
       stepMC[a] = static_cast<float>(texels * std::abs(spacing[a]));
@@ -93,8 +104,7 @@ void vtkRayMarchLighting::SetGradientUniforms(vtkShaderProgram* program,
     float scale[3];
     for (int a = 0; a < 3; ++a)
     {
-      const double points = wholeExtent ? wholeExtent[2 * a + 1] - wholeExtent[2 * a] + 1
-                                        : dims[a]; // a piece: the whole's
+      const double points = LatticePoints(dims, wholeExtent, a); // a piece: the whole's
       const double cells = points > 1 ? points - 1 : 1;
       scale[a] = static_cast<float>(4.0 * mean * points / cells);
     }
@@ -195,6 +205,8 @@ void vtkRayMarchLighting::SetSceneLightUniforms(vtkShaderProgram* program,
     program->SetUniform1fv("in_lightExponent", count, exponent.data());
   }
 
+  int dims[3];
+  image->GetDimensions(dims);
   // VTK's texture -> eye matrix (its unadjusted texture matrix) for the sample's position.
   vtkMatrix4x4* worldToEye = ren->GetActiveCamera()->GetModelViewTransformMatrix();
   vtkRayMarchRaySetup::Matrix4 worldToEyeRows{};
@@ -217,7 +229,7 @@ void vtkRayMarchLighting::SetSceneLightUniforms(vtkShaderProgram* program,
     }
     for (int a = 0; a < 3 && wholeExtent; ++a)
     {
-      const double cells = std::max(wholeExtent[2 * a + 1] - wholeExtent[2 * a], 1);
+      const double cells = std::max(LatticePoints(dims, wholeExtent, a) - 1.0, 1.0);
       const double low = rays.WholeBoxMinTC[a];
       const double origin = low - 0.5 * (rays.WholeBoxMaxTC[a] - low) / cells;
       mirror[4 * a + 3] = 2.0 * origin;
@@ -236,14 +248,11 @@ void vtkRayMarchLighting::SetSceneLightUniforms(vtkShaderProgram* program,
   // h = 1): the columns of A_linear^T E_linear scaled by N_a / (N_a - 1). A piece of a larger
   // whole (or a brick) lights as the whole: A's columns over the whole's N_a - 1 cells, not
   // its own, and the whole's N_a.
-  int dims[3];
-  image->GetDimensions(dims);
   double wholeLinear[3][3]; // A_linear with the whole's columns
   double scale[3];
   for (int a = 0; a < 3; ++a)
   {
-    const double points = wholeExtent ? wholeExtent[2 * a + 1] - wholeExtent[2 * a] + 1.0
-                                      : static_cast<double>(dims[a]);
+    const double points = LatticePoints(dims, wholeExtent, a);
     const double wholeCells = std::max(points - 1.0, 1.0);
     const double ownCells = std::max(dims[a] - 1.0, 1.0);
     scale[a] = points > 1.0 ? points / (points - 1.0) : 1.0;

@@ -30,16 +30,21 @@ bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec
 #ifdef RAYMARCH_SHADING
   vec4 c[4];
   classifyEachComponent(d, c);
-  vec3 g[4];
-  componentGradients(posTC, g);
-#ifdef RAYMARCH_COMPONENTS_INDEPENDENT
-  for (int i = 0; i < RAYMARCH_COMPONENTS; ++i)
+  // A sample no component makes visible adds nothing: no gradient for it (as the one
+  // component's shaded blend).
+  if (max(max(c[0].a, c[1].a), max(c[2].a, c[3].a)) > 0.0)
   {
-    c[i].rgb = shadeWithGradient(c[i].rgb, g[i], posTC);
-  }
+    vec3 g[4];
+    componentGradients(posTC, g);
+#ifdef RAYMARCH_COMPONENTS_INDEPENDENT
+    for (int i = 0; i < RAYMARCH_COMPONENTS; ++i)
+    {
+      c[i].rgb = shadeWithGradient(c[i].rgb, g[i], posTC);
+    }
 #else
-  c[0].rgb = shadeWithGradient(c[0].rgb, g[0], posTC);
+    c[0].rgb = shadeWithGradient(c[0].rgb, g[0], posTC);
 #endif
+  }
   color += (1.0 - color.a) * combineComponents(c);
 #else
   color += (1.0 - color.a) * classifyComponents(d);
