@@ -12,6 +12,7 @@ set(classes
 # of them, no object library: the tests check the very code the mapper runs.
 set(private_classes
   vtkRayMarchBrickImages
+  vtkRayMarchBrickResolve
   vtkRayMarchBrickLayout
   vtkRayMarchCellLattice
   vtkRayMarchComponentTables

@@ -129,6 +129,7 @@ void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
   this->Reduced.ReleaseGraphicsResources(window);
   this->Accumulation.ReleaseGraphicsResources(window);
   this->BrickTarget.ReleaseGraphicsResources(window);
+  this->BrickResolve.ReleaseGraphicsResources(window);
   this->Progressive.Reset();
   this->OccupancyVolumeUpload = -1;
   for (auto& brick : this->Bricks)

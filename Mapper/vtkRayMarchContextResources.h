@@ -12,6 +12,7 @@
 #ifndef vtkRayMarchContextResources_h
 #define vtkRayMarchContextResources_h
 
+#include "vtkRayMarchBrickResolve.h"
 #include "vtkRayMarchComponentTables.h"
 #include "vtkRayMarchFeatureSet.h"
 #include "vtkRayMarchFrameSignature.h"
@@ -61,6 +62,7 @@ public:
   // of its set unused), and the float target the bricks are drawn into, back to front.
   std::vector<std::unique_ptr<vtkRayMarchContextResources>> Bricks;
   vtkRayMarchReducedImage BrickTarget{ VTK_FLOAT };
+  vtkRayMarchBrickResolve BrickResolve; // the projections' partial results, classified
 
   /**
    * Activate the textures `features` needs and set their uniforms; those of the volume (its

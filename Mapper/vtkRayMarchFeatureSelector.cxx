@@ -15,6 +15,25 @@
 #include <sstream>
 
 //------------------------------------------------------------------------------
+vtkRayMarchFeatureSet::BlendKind vtkRayMarchFeatureSelector::ProjectionOf(int blendMode)
+{
+  using Blend = vtkRayMarchFeatureSet::BlendKind;
+  switch (blendMode)
+  {
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      return Blend::MaximumIntensity;
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      return Blend::MinimumIntensity;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      return Blend::AverageIntensity;
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      return Blend::Additive;
+    default:
+      return Blend::Composite;
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   vtkVolumeProperty* property,
   bool sceneHasOtherProps,
@@ -34,33 +53,16 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
   vtkRayMarchFeatureSet& features = selection.Features;
   const int blendMode = mapper->GetBlendMode();
   using Blend = vtkRayMarchFeatureSet::BlendKind;
-  Blend projection = Blend::Composite;
-  switch (blendMode)
+  const Blend projection = ProjectionOf(blendMode);
+  if (projection == Blend::Composite && blendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
+    blendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
   {
-    case vtkVolumeMapper::COMPOSITE_BLEND:
-    case vtkVolumeMapper::ISOSURFACE_BLEND:
-      break;
-    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
-      projection = Blend::MaximumIntensity;
-      break;
-    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
-      projection = Blend::MinimumIntensity;
-      break;
-    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
-      projection = Blend::AverageIntensity;
-      break;
-    case vtkVolumeMapper::ADDITIVE_BLEND:
-      projection = Blend::Additive;
-      break;
-    default:
-    {
-      std::ostringstream message;
-      message << "blend mode " << blendMode
-              << " is not supported (composite, maximum, minimum, average intensity, additive "
-                 "and isosurface are)";
-      selection.Error = message.str();
-      return false;
-    }
+    std::ostringstream message;
+    message << "blend mode " << blendMode
+            << " is not supported (composite, maximum, minimum, average intensity, additive "
+               "and isosurface are)";
+    selection.Error = message.str();
+    return false;
   }
   if (!SelectComponents(mapper, property, components, selection))
   {

@@ -61,6 +61,9 @@ public:
    */
   static bool SceneHasOtherProps(vtkRenderer* ren, vtkVolume* vol);
 
+  /// The projection a vtkVolumeMapper blend mode asks for, or Composite for the others.
+  static vtkRayMarchFeatureSet::BlendKind ProjectionOf(int blendMode);
+
 private:
   // The first setting that is not a composite, opacity-corrected frame with VTK's transfer
   // functions, unshaded unless `shadingAllowed` (what several components and TF_2D are

@@ -56,8 +56,12 @@ void vtkRayMarchProxyQuad::Draw(vtkOpenGLRenderWindow* window,
   vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
   state->vtkglEnable(GL_BLEND);
   state->vtkglDisable(GL_CULL_FACE);
-  const GLenum destination = blendMode == BlendMode::Add ? GL_ONE : GL_ONE_MINUS_SRC_ALPHA;
+  const GLenum destination = blendMode == BlendMode::Over ? GL_ONE_MINUS_SRC_ALPHA : GL_ONE;
   state->vtkglBlendFuncSeparate(GL_ONE, destination, GL_ONE, destination);
+  if (blendMode == BlendMode::Maximum)
+  {
+    state->vtkglBlendEquation(GL_MAX); // the factors do not apply to MAX
+  }
   if (depth == DepthMode::Write)
   {
     state->vtkglEnable(GL_DEPTH_TEST);
@@ -70,6 +74,10 @@ void vtkRayMarchProxyQuad::Draw(vtkOpenGLRenderWindow* window,
     state->vtkglDepthMask(GL_FALSE);
   }
   glDrawArrays(GL_TRIANGLES, 0, 6);
+  if (blendMode == BlendMode::Maximum)
+  {
+    state->vtkglBlendEquation(GL_FUNC_ADD); // VTK's own
+  }
   this->Quad->Release();
 }
 

@@ -29,7 +29,8 @@ public:
    * shader's gl_FragDepth against each sample's depth with the renderer's depth function,
    * writing none (VTK's state for its box, vtkVolumeStateRAII); DepthMode::None: no test.
    * BlendMode::Add adds the colour to what is there instead (ONE, ONE: progressive
-   * refinement's sum of frames).
+   * refinement's sum of frames, the bricks' partial sums); BlendMode::Maximum keeps the
+   * larger of each channel (the MAX equation: the bricks' partial extremes).
    */
   enum class DepthMode
   {
@@ -40,7 +41,8 @@ public:
   enum class BlendMode
   {
     Over,
-    Add
+    Add,
+    Maximum
   };
   void Draw(vtkOpenGLRenderWindow* window,
     vtkShaderProgram* program,

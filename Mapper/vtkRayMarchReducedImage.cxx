@@ -30,7 +30,10 @@ void vtkRayMarchReducedImage::ReducedSize(int width, int height, double distance
 }
 
 //------------------------------------------------------------------------------
-bool vtkRayMarchReducedImage::Begin(vtkOpenGLRenderWindow* window, const int size[2], bool clear)
+bool vtkRayMarchReducedImage::Begin(vtkOpenGLRenderWindow* window,
+  const int size[2],
+  bool clear,
+  const float* clearValue)
 {
   if (!this->Framebuffer || this->Framebuffer->GetContext() != window)
   {
@@ -64,10 +67,26 @@ bool vtkRayMarchReducedImage::Begin(vtkOpenGLRenderWindow* window, const int siz
   state->vtkglScissor(0, 0, size[0], size[1]);
   if (clear)
   {
-    state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+    // A float target keeps clear values outside [0, 1] (only fixed-point ones are clamped).
+    const float none[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    const float* value = clearValue ? clearValue : none;
+    state->vtkglClearColor(value[0], value[1], value[2], value[3]);
     state->vtkglClear(GL_COLOR_BUFFER_BIT);
+    state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkRayMarchReducedImage::GetTexture() const
+{
+  return this->Colour;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchReducedImage::Finish(vtkOpenGLRenderWindow* window)
+{
+  window->GetState()->PopFramebufferBindings();
 }
 
 //------------------------------------------------------------------------------
@@ -78,7 +97,7 @@ void vtkRayMarchReducedImage::End(vtkOpenGLRenderWindow* window,
   int height,
   double weight)
 {
-  window->GetState()->PopFramebufferBindings();
+  this->Finish(window);
   this->Draw(window, originX, originY, width, height, weight);
 }
 

@@ -40,10 +40,22 @@ public:
 
   /**
    * Bind the offscreen target of `size` pixels with the viewport on it, cleared to
-   * transparent when `clear` or when it was (re)made at this size. Returns false (nothing
-   * bound) when the target cannot be made.
+   * transparent (or to `clearValue`, a float target's RGBA) when `clear` or when it was
+   * (re)made at this size. Returns false (nothing bound) when the target cannot be made.
    */
-  bool Begin(vtkOpenGLRenderWindow* window, const int size[2], bool clear = true);
+  bool Begin(vtkOpenGLRenderWindow* window,
+    const int size[2],
+    bool clear = true,
+    const float* clearValue = nullptr);
+
+  /// Bind the window's framebuffer again, drawing nothing (the target is kept as it is).
+  void Finish(vtkOpenGLRenderWindow* window);
+
+  /// The target's colour texture (null before the first Begin).
+  vtkTextureObject* GetTexture() const;
+
+  /// The target's size in pixels.
+  const int* GetSize() const { return this->Size; }
 
   /**
    * Bind the window's framebuffer again and draw the target over the viewport at

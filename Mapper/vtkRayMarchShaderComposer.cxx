@@ -13,6 +13,7 @@
 #include "raymarch_glsl_blend_extreme_intensity.h"
 #include "raymarch_glsl_blend_isosurface_lab.h"
 #include "raymarch_glsl_blend_isosurface_vtk.h"
+#include "raymarch_glsl_brick_resolve_fs.h"
 #include "raymarch_glsl_classify_components.h"
 #include "raymarch_glsl_classify_grayscale.h"
 #include "raymarch_glsl_classify_table.h"
@@ -78,6 +79,46 @@ std::string vtkRayMarchShaderComposer::VertexShader()
 bool vtkRayMarchShaderComposer::TestsEntryDepth(const vtkRayMarchFeatureSet& features)
 {
   return features.CoverageSamples > 0 && features.OpaqueDepth && !features.IsoSurfaceDepth;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkRayMarchShaderComposer::ProjectionBlend(const vtkRayMarchFeatureSet& features)
+{
+  using Blend = vtkRayMarchFeatureSet::BlendKind;
+  switch (features.Blend)
+  {
+    case Blend::MaximumIntensity:
+    case Blend::MinimumIntensity:
+      return raymarch_glsl_blend_extreme_intensity;
+    case Blend::AverageIntensity:
+      return raymarch_glsl_blend_average_intensity;
+    case Blend::Additive:
+      return raymarch_glsl_blend_additive;
+    default:
+      return nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string vtkRayMarchShaderComposer::BrickResolveShader(const vtkRayMarchFeatureSet& features)
+{
+  assert(vtkRayMarchFeatureSet::IsProjection(features.Blend));
+  // The projections classify with the table's opacity as it is (never opacity-corrected).
+  std::string defines = "#define RAYMARCH_BRICK\n";
+  if (features.Blend == vtkRayMarchFeatureSet::BlendKind::MinimumIntensity)
+  {
+    defines += "#define RAYMARCH_MINIMUM_INTENSITY\n";
+  }
+  std::string fs = raymarch_glsl_brick_resolve_fs;
+  bool ok = ReplaceHook(fs, "Defines", defines);
+  ok &= ReplaceHook(fs,
+    "Classify",
+    features.TransferFunction ? raymarch_glsl_classify_table : raymarch_glsl_classify_grayscale);
+  ok &=
+    ReplaceHook(fs, "Blend", std::string(ProjectionBlend(features)) + raymarch_glsl_blend_defaults);
+  assert(ok && "brick_resolve_fs.glsl lost one of its hooks");
+  (void)ok;
+  return fs;
 }
 
 //------------------------------------------------------------------------------
@@ -215,17 +256,9 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   {
     blend = raymarch_glsl_blend_isosurface_lab;
   }
-  else if (features.Blend == Blend::MaximumIntensity || features.Blend == Blend::MinimumIntensity)
+  else if (projection)
   {
-    blend = raymarch_glsl_blend_extreme_intensity;
-  }
-  else if (features.Blend == Blend::AverageIntensity)
-  {
-    blend = raymarch_glsl_blend_average_intensity;
-  }
-  else if (features.Blend == Blend::Additive)
-  {
-    blend = raymarch_glsl_blend_additive;
+    blend = ProjectionBlend(features);
   }
 
   // Isosurface hits: refinement, then what the first hit does to the depth buffer.

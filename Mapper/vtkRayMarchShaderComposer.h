@@ -27,6 +27,14 @@ public:
   static std::string FragmentShader(const vtkRayMarchFeatureSet& features);
 
   /**
+   * The fragment shader that resolves a projection drawn in bricks (brick_resolve_fs.glsl,
+   * vtkRayMarchBrickResolve): the scene's classification and projection blend files, whose
+   * resolvePartial() turns the bricks' combined partial results into colour. `features` must
+   * be a projection's (vtkRayMarchFeatureSet::IsProjection).
+   */
+  static std::string BrickResolveShader(const vtkRayMarchFeatureSet& features);
+
+  /**
    * Whether the fragment writes the depth where its ray enters the box and is depth-tested
    * (RAYMARCH_ENTRY_DEPTH): in multisampled frames with opaque geometry, as VTK tests its
    * rasterized box against each sample's depth, so geometry that covers part of a pixel in
@@ -39,6 +47,10 @@ public:
    * Returns false (and leaves `source` unchanged) when the hook is not there.
    */
   static bool ReplaceHook(std::string& source, const std::string& hook, const std::string& code);
+
+private:
+  // The projection's blend file (blend_extreme_intensity.glsl, ...), or null for the others.
+  static const char* ProjectionBlend(const vtkRayMarchFeatureSet& features);
 };
 
 #endif

@@ -182,6 +182,7 @@ public:
   vtkRayMarchBrickLayout BrickLayout;
   vtkRayMarchBrickImages BrickImages;
   int CurrentBrick = -1;
+  vtkRayMarchFeatureSet BrickFeatures; // the last brick's
   vtkDataArray* WholeScalars = nullptr;
   bool FrameDrawn = false;
   int BrickCount = 1;                    // of the last frame
@@ -923,7 +924,13 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
       : vtkRayMarchShaderComposer::TestsEntryDepth(features) ? DepthMode::Test
                                                              : DepthMode::None,
     progressive.Schedule ? vtkRayMarchProxyQuad::BlendMode::Add
-                         : vtkRayMarchProxyQuad::BlendMode::Over);
+      : brick && vtkRayMarchBrickResolve::Resolves(features.Blend)
+      ? vtkRayMarchBrickResolve::CombineMode(features.Blend)
+      : vtkRayMarchProxyQuad::BlendMode::Over);
+  if (brick)
+  {
+    in.BrickFeatures = features; // what RenderBricks resolves the projections with
+  }
   frameResources.Unbind(features, &gpu);
   if (offscreen)
   {
@@ -1060,7 +1067,13 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   }
   int targetSize[2];
   vtkRayMarchReducedImage::ReducedSize(width, height, this->ImageSampleDistance, targetSize);
-  if (!gpu.BrickTarget.Begin(window, targetSize))
+  // The projections' bricks write partial results (vtkRayMarchBrickResolve), combined from
+  // the value that means "nothing yet".
+  using Resolve = vtkRayMarchBrickResolve;
+  const auto projection = vtkRayMarchFeatureSelector::ProjectionOf(this->BlendMode);
+  const bool resolves = Resolve::Resolves(projection);
+  const auto clearValue = Resolve::ClearValue(projection);
+  if (!gpu.BrickTarget.Begin(window, targetSize, true, resolves ? clearValue.data() : nullptr))
   {
     vtkErrorMacro("cannot make the float target the bricks are drawn into");
     return true;
@@ -1072,6 +1085,7 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   in.BrickLastDrawn.resize(count, -1);
   double frameBytes = 0.0; // what this frame's bricks take
   int drawn = -1; // the first brick drawn, whose frame brought the shared tables up to date
+  in.BrickFeatures = vtkRayMarchFeatureSet(); // until a brick is drawn
   for (int b : in.BrickLayout.BackToFront(eye, parallel))
   {
     if (drawn >= 0 && this->BrickIsEmpty(gpu, b, drawn, vol->GetProperty()))
@@ -1113,7 +1127,20 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   }
   in.CurrentBrick = -1;
   in.WholeScalars = nullptr;
-  gpu.BrickTarget.End(window, originX, originY, width, height);
+  if (!resolves)
+  {
+    gpu.BrickTarget.End(window, originX, originY, width, height);
+  }
+  else
+  {
+    gpu.BrickTarget.Finish(window);
+    if (Resolve::Resolves(in.BrickFeatures.Blend) &&
+      !gpu.BrickResolve.Resolve(
+        window, gpu.BrickTarget, in.BrickFeatures, gpu.Table, originX, originY, width, height))
+    {
+      vtkErrorMacro("cannot resolve the bricks' projection (its float target or shader)");
+    }
+  }
   return true;
 }
 
@@ -1238,13 +1265,10 @@ int vtkRayMarchVolumeMapper::AutomaticBrickSize(vtkOpenGLRenderWindow* window,
 std::string vtkRayMarchVolumeMapper::BrickRefusal(const vtkRayMarchFeatureSet& features) const
 {
   using Blend = vtkRayMarchFeatureSet::BlendKind;
-  if (features.Blend != Blend::Composite && features.Blend != Blend::IsoSurfaceVTK)
+  if (features.Blend == Blend::IsoSurfaceLab)
   {
-    return features.Blend == Blend::IsoSurfaceLab
-      ? "the lab's isosurface (LAB_ISOSURFACE: its hit ends the ray, which a brick behind it "
-        "cannot know)"
-      : "the maximum, minimum, average-intensity and additive projections (each brick would "
-        "classify its own extreme, mean or sum)";
+    return "the lab's isosurface (LAB_ISOSURFACE: its hit ends the ray, which a brick behind it "
+           "cannot know)";
   }
   if (features.Clip == vtkRayMarchFeatureSet::ClipKind::PlanesVTK)
   {

@@ -20,3 +20,17 @@ void endBlend(float tEnd, inout vec4 color)
 {
   color = vec4(vec3(clamp(g_sum, 0.0, 1.0)), 1.0);
 }
+
+// In bricks (vtkRayMarchBrickResolve): each brick the whole ray is drawn in writes its own
+// sum and a 1 (the ray is drawn, even without a sample, as one texture draws it), added
+// over the bricks; resolvePartial clamps the whole sum as endBlend does.
+#define RAYMARCH_BLEND_PARTIAL
+vec4 blendPartial()
+{
+  return vec4(g_sum, 0.0, 0.0, 1.0);
+}
+
+vec4 resolvePartial(vec4 partial)
+{
+  return partial.a > 0.0 ? vec4(vec3(clamp(partial.r, 0.0, 1.0)), 1.0) : vec4(0.0);
+}

@@ -17,11 +17,29 @@ bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec
   return true;
 }
 
+vec4 averageColour(float weightedSum, float count)
+{
+  return count > 0.0 ? vec4(vec3(clamp(weightedSum / count, 0.0, 1.0)), 1.0) : vec4(0.0);
+}
+
 #define RAYMARCH_BLEND_DEFINES_END
 void endBlend(float tEnd, inout vec4 color)
 {
   if (g_averaged > 0)
   {
-    color = vec4(vec3(clamp(g_weightedSum / float(g_averaged), 0.0, 1.0)), 1.0);
+    color = averageColour(g_weightedSum, float(g_averaged));
   }
+}
+
+// In bricks (vtkRayMarchBrickResolve): each brick writes its own sum and count, added over
+// the bricks; resolvePartial takes the mean as endBlend does.
+#define RAYMARCH_BLEND_PARTIAL
+vec4 blendPartial()
+{
+  return vec4(g_weightedSum, float(g_averaged), 0.0, 0.0);
+}
+
+vec4 resolvePartial(vec4 partial)
+{
+  return averageColour(partial.r, partial.g);
 }

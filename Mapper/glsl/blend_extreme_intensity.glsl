@@ -22,13 +22,39 @@ bool blendSample(float t, vec3 posTC, float density, bool firstSample, inout vec
   return true; // no early termination: any later sample may be the extreme
 }
 
+vec4 extremeColour(float extreme)
+{
+  vec4 c = clamp(classify(extreme), 0.0, 1.0);
+  return vec4(c.rgb * c.a, c.a);
+}
+
 #define RAYMARCH_BLEND_DEFINES_END
 void endBlend(float tEnd, inout vec4 color)
 {
-  if (!g_hasSample)
+  if (g_hasSample)
   {
-    return;
+    color = extremeColour(g_extremeDensity);
   }
-  vec4 c = clamp(classify(g_extremeDensity), 0.0, 1.0);
-  color = vec4(c.rgb * c.a, c.a);
+}
+
+// In bricks (vtkRayMarchBrickResolve): each brick writes the extreme of its own samples,
+// (m, 0, 0, 1), or (-m, 0, 0, 1) for the minimum, and nothing (the target's clear value,
+// alpha 0) without a sample; the bricks combine with the MAX blend equation, so that the
+// target holds the whole ray's extreme, which resolvePartial classifies as endBlend does.
+#define RAYMARCH_BLEND_PARTIAL
+#ifdef RAYMARCH_MINIMUM_INTENSITY
+const float c_extremeSign = -1.0;
+#else
+const float c_extremeSign = 1.0;
+#endif
+
+vec4 blendPartial()
+{
+  return g_hasSample ? vec4(c_extremeSign * g_extremeDensity, 0.0, 0.0, 1.0)
+                     : vec4(-3.0e38, 0.0, 0.0, 0.0);
+}
+
+vec4 resolvePartial(vec4 partial)
+{
+  return partial.a > 0.0 ? extremeColour(c_extremeSign * partial.r) : vec4(0.0);
 }

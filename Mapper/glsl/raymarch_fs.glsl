@@ -347,7 +347,11 @@ void main()
 #if defined(RAYMARCH_LOOP_PAUSES) || defined(RAYMARCH_SKIP_INTERIOR)
   }
 #endif
-#ifdef RAYMARCH_BRICK
+#if defined(RAYMARCH_BRICK) && defined(RAYMARCH_BLEND_PARTIAL)
+  // A projection's brick holds a part of the whole ray's extreme or sums: it writes that
+  // part (blendPartial), which the bricks combine and vtkRayMarchBrickResolve classifies.
+  color = blendPartial();
+#elif defined(RAYMARCH_BRICK)
   // Only the brick that took the whole ray's last sample ends it, at the whole's end: the
   // next sample lies past the whole's exit or the stop, or the blend ended the ray here.
   float tNext = tFirst + float(i) * in_sampleDistance;

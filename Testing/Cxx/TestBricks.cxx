@@ -158,6 +158,73 @@ TEST(Bricks, SceneLightsLightEveryBrickAsTheWhole)
   EXPECT_GE(stage.BrickedPSNR(24, "shaded composite, directional scene lights"), MinimumPSNR);
 }
 
+// The projections are resolved after the last brick (vtkRayMarchBrickResolve): the bricks'
+// extremes and sums combine in a float target and are classified once, as one texture's.
+TEST(Bricks, ProjectionsAreResolvedAsTheWholeRay)
+{
+  BrickStage stage;
+  stage.Mapper->SetBlendModeToMaximumIntensity();
+  EXPECT_GE(stage.BrickedPSNR(24, "maximum intensity"), MinimumPSNR);
+  EXPECT_GE(stage.BrickedPSNR(16, "maximum intensity"), MinimumPSNR);
+  stage.Mapper->SetBlendModeToAverageIntensity();
+  EXPECT_GE(stage.BrickedPSNR(24, "average intensity"), MinimumPSNR);
+  const double* range = stage.Image->GetScalarRange();
+  stage.Mapper->SetAverageIPScalarRange(
+    range[0] + 0.2 * (range[1] - range[0]), range[0] + 0.8 * (range[1] - range[0]));
+  EXPECT_GE(stage.BrickedPSNR(24, "average intensity of a range"), MinimumPSNR);
+  stage.Mapper->SetBlendModeToAdditive();
+  EXPECT_GE(stage.BrickedPSNR(24, "additive"), MinimumPSNR);
+  // The phantom's rays all cross its uniform background, their minimum: a smooth field
+  // whose minimum differs from ray to ray, seen through an opaque floor.
+  stage.Image = vtkSmartPointer<vtkImageData>::New();
+  stage.Image->SetDimensions(PhantomSize, PhantomSize, PhantomSize);
+  stage.Image->AllocateScalars(VTK_FLOAT, 1);
+  auto* values = static_cast<float*>(stage.Image->GetScalarPointer());
+  for (int z = 0; z < PhantomSize; ++z)
+  {
+    for (int y = 0; y < PhantomSize; ++y)
+    {
+      for (int x = 0; x < PhantomSize; ++x)
+      {
+        *values++ = static_cast<float>(range[0] +
+          (range[1] - range[0]) *
+            (0.5 + 0.3 * std::sin(0.21 * x) * std::cos(0.17 * y) + 0.005 * z));
+      }
+    }
+  }
+  stage.Mapper->SetInputData(stage.Image);
+  stage.Opacity->AddPoint(range[0], 0.5);
+  stage.Mapper->SetBlendModeToMinimumIntensity();
+  EXPECT_GE(stage.BrickedPSNR(24, "minimum intensity"), MinimumPSNR);
+}
+
+TEST(Bricks, ProjectionsWithJitterClippingAndReducedImages)
+{
+  BrickStage stage;
+  stage.Mapper->SetBlendModeToMaximumIntensity();
+  stage.Mapper->SetUseJittering(1);
+  EXPECT_GE(stage.BrickedPSNR(24, "maximum intensity, jittered"), MinimumPSNR);
+  stage.Mapper->SetUseJittering(0);
+  stage.Mapper->SetImageSampleDistance(2.0);
+  EXPECT_GE(stage.BrickedPSNR(24, "maximum intensity, ImageSampleDistance 2"), MinimumPSNR);
+  stage.Mapper->SetImageSampleDistance(1.0);
+  stage.Mapper->SetVTKCompatible(0);
+  double centre[3];
+  stage.Image->GetCenter(centre);
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(centre[0] + 1.3, centre[1], centre[2]);
+  plane->SetNormal(0.8, 0.5, 0.3);
+  stage.Mapper->AddClippingPlane(plane);
+  EXPECT_GE(stage.BrickedPSNR(24, "maximum intensity, clipped"), MinimumPSNR);
+  stage.Mapper->SetBlendModeToAdditive();
+  EXPECT_GE(stage.BrickedPSNR(24, "additive, clipped"), MinimumPSNR);
+  stage.Mapper->RemoveAllClippingPlanes();
+  stage.Image = raymarch_test::Phantom(PhantomSize, VTK_UNSIGNED_CHAR);
+  stage.Mapper->SetInputData(stage.Image);
+  stage.Mapper->SetBlendModeToAverageIntensity();
+  EXPECT_GE(stage.BrickedPSNR(24, "8-bit average intensity"), MinimumPSNR);
+}
+
 TEST(Bricks, IsoSurfaceCrossingsAtSeamsAreKept)
 {
   BrickStage stage;
@@ -272,7 +339,12 @@ TEST(Bricks, OpaqueGeometryStopsEveryBrick)
 TEST(Bricks, WhatBricksCannotRenderIsRefused)
 {
   const std::vector<std::pair<std::string, std::function<void(BrickStage&)>>> cases = {
-    { "projections", [](BrickStage& s) { s.Mapper->SetBlendModeToMaximumIntensity(); } },
+    { "the lab's isosurface",
+      [](BrickStage& s)
+      {
+        s.Mapper->SetBlendModeToIsoSurface();
+        s.Mapper->SetIsoSurfaceModel(vtkRayMarchVolumeMapper::LAB_ISOSURFACE);
+      } },
     { "VTK 9.1's placement of clipping planes",
       [](BrickStage& s)
       {

@@ -1,0 +1,107 @@
+#include "vtkRayMarchBrickResolve.h"
+
+#include "vtkRayMarchShaderComposer.h"
+#include "vtkRayMarchTransferFunctionTable.h"
+
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+//------------------------------------------------------------------------------
+vtkRayMarchBrickResolve::vtkRayMarchBrickResolve() = default;
+vtkRayMarchBrickResolve::~vtkRayMarchBrickResolve() = default;
+
+//------------------------------------------------------------------------------
+vtkRayMarchProxyQuad::BlendMode vtkRayMarchBrickResolve::CombineMode(
+  vtkRayMarchFeatureSet::BlendKind blend)
+{
+  using Blend = vtkRayMarchFeatureSet::BlendKind;
+  return blend == Blend::MaximumIntensity || blend == Blend::MinimumIntensity
+    ? vtkRayMarchProxyQuad::BlendMode::Maximum
+    : vtkRayMarchProxyQuad::BlendMode::Add;
+}
+
+//------------------------------------------------------------------------------
+std::array<float, 4> vtkRayMarchBrickResolve::ClearValue(vtkRayMarchFeatureSet::BlendKind blend)
+{
+  // The extremes: below any density, flag 0 (no sample); the sums: zero.
+  return CombineMode(blend) == vtkRayMarchProxyQuad::BlendMode::Maximum
+    ? std::array<float, 4>{ { -3.0e38f, 0.0f, 0.0f, 0.0f } }
+    : std::array<float, 4>{ { 0.0f, 0.0f, 0.0f, 0.0f } };
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchBrickResolve::Resolve(vtkOpenGLRenderWindow* window,
+  const vtkRayMarchReducedImage& partial,
+  const vtkRayMarchFeatureSet& features,
+  const vtkRayMarchTransferFunctionTable& table,
+  int originX,
+  int originY,
+  int width,
+  int height)
+{
+  vtkTextureObject* partialTexture = partial.GetTexture();
+  if (!partialTexture || !this->Resolved.Begin(window, partial.GetSize()))
+  {
+    return false;
+  }
+  const std::string source = vtkRayMarchShaderComposer::BrickResolveShader(features);
+  if (!this->Quad || source != this->Source)
+  {
+    if (this->Quad)
+    {
+      this->Quad->ReleaseGraphicsResources(window);
+    }
+    this->Quad.reset(new vtkOpenGLQuadHelper(window,
+      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
+      source.c_str(),
+      ""));
+    this->Source = source;
+  }
+  else
+  {
+    window->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+  }
+  bool drawn = false;
+  if (this->Quad->Program)
+  {
+    // Each texel replaced by its resolved colour: no blending into the cleared target.
+    vtkOpenGLState* state = window->GetState();
+    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    partialTexture->Activate();
+    this->Quad->Program->SetUniformi("in_partial", partialTexture->GetTextureUnit());
+    if (features.TransferFunction)
+    {
+      table.Bind(this->Quad->Program);
+    }
+    this->Quad->Render();
+    if (features.TransferFunction)
+    {
+      table.Unbind();
+    }
+    partialTexture->Deactivate();
+    drawn = true;
+  }
+  this->Resolved.End(window, originX, originY, width, height);
+  return drawn;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchBrickResolve::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Quad)
+  {
+    this->Quad->ReleaseGraphicsResources(window);
+  }
+  this->Quad.reset();
+  this->Source.clear();
+  this->Resolved.ReleaseGraphicsResources(window);
+}
