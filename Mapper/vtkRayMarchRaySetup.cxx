@@ -102,7 +102,8 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
 
   this->ClippingPlanesTC.clear();
   this->ClippingPlanesWorld.clear();
-  this->ComputeVTKClipMatrices(indexToMC, mcToWorld, tcToWorld, dims, extent, cellLattice);
+  this->ComputeVTKClipMatrices(
+    indexToMC, mcToWorld, tcToWorld, dims, extent, wholeExtent, cellLattice);
   if (planes)
   {
     this->ComputeClippingPlanes(planes, tcToWorld);
@@ -281,21 +282,48 @@ void vtkRayMarchRaySetup::ComputeVTKClipMatrices(const Matrix4& indexToMC,
   const Matrix4& tcToWorld,
   const int dims[3],
   const int extent[6],
+  const int* wholeExtent,
   bool cellLattice)
 {
   // VTK 9.1's clipping maps texture coordinates as if 0 and 1 were the first and last
   // points (its unadjusted TextureToDataset matrix), not texel edges:
   // index = (N - 1) tc + extent_min. For cell data those points are the input's, half a
   // cell beyond the lattice's first and last: index = N tc + extent_min - 1/2.
-  Matrix4 tcToIndexUnadjusted{};
-  for (int a = 0; a < 3; ++a)
+  // The whole's matrix for a piece (a brick) of a whole of Nw points from w, in the piece's
+  // TC (the clipping planes' placement as one texture of the whole): its point
+  // i = N tc + e - 1/2 lies at the whole's tc (i - w + 1/2) / Nw, so
+  // index = (Nw - 1) / Nw (N tc + e - w) + w, the first form when the piece is the whole.
+  auto unadjusted = [&](bool whole)
   {
-    tcToIndexUnadjusted[5 * a] = cellLattice ? dims[a] : dims[a] - 1;
-    tcToIndexUnadjusted[4 * a + 3] = extent[2 * a] - (cellLattice ? 0.5 : 0.0);
-  }
-  tcToIndexUnadjusted[15] = 1.0;
-  this->VTKClipTCToWorld = Multiply(mcToWorld, Multiply(indexToMC, tcToIndexUnadjusted));
+    Matrix4 tcToIndex{};
+    for (int a = 0; a < 3; ++a)
+    {
+      if (cellLattice)
+      {
+        tcToIndex[5 * a] = dims[a];
+        tcToIndex[4 * a + 3] = extent[2 * a] - 0.5;
+        continue;
+      }
+      if (!whole)
+      {
+        tcToIndex[5 * a] = dims[a] - 1.0;
+        tcToIndex[4 * a + 3] = extent[2 * a];
+        continue;
+      }
+      const int w = wholeExtent[2 * a];
+      const double points = wholeExtent[2 * a + 1] - w + 1.0;
+      const double shrink = (points - 1.0) / points;
+      tcToIndex[5 * a] = shrink * dims[a];
+      tcToIndex[4 * a + 3] = shrink * (extent[2 * a] - w) + w;
+    }
+    tcToIndex[15] = 1.0;
+    return Multiply(mcToWorld, Multiply(indexToMC, tcToIndex));
+  };
+  this->VTKClipTCToWorld = unadjusted(false);
   this->VTKClipWorldToTC = Invert(this->VTKClipTCToWorld);
+  this->VTKWholeClipTCToWorld =
+    wholeExtent && !cellLattice ? unadjusted(true) : this->VTKClipTCToWorld;
+  this->VTKWholeClipWorldToTC = Invert(this->VTKWholeClipTCToWorld);
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 3; ++c)

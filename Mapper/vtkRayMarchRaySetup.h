@@ -71,6 +71,10 @@ public:
   /// part (row-major).
   Matrix4 VTKClipTCToWorld{};
   Matrix4 VTKClipWorldToTC{};
+  /// The same map of the whole for a piece (in the piece's TC), and its inverse: the planes
+  /// placed as one texture of the whole places them (bricks use it). The own for the whole.
+  Matrix4 VTKWholeClipTCToWorld{};
+  Matrix4 VTKWholeClipWorldToTC{};
   std::array<double, 9> TCToWorldLinear{};
 
   /**
@@ -121,6 +125,7 @@ private:
     const Matrix4& tcToWorld,
     const int dims[3],
     const int extent[6],
+    const int* wholeExtent,
     bool cellLattice);
   /// ClippingPlanesTC and ClippingPlanesWorld from the world planes.
   void ComputeClippingPlanes(vtkPlaneCollection* planes, const Matrix4& tcToWorld);

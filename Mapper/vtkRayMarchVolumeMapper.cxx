@@ -1265,16 +1265,6 @@ int vtkRayMarchVolumeMapper::AutomaticBrickSize(vtkOpenGLRenderWindow* window,
 std::string vtkRayMarchVolumeMapper::BrickRefusal(const vtkRayMarchFeatureSet& features) const
 {
   using Blend = vtkRayMarchFeatureSet::BlendKind;
-  if (features.Blend == Blend::IsoSurfaceLab)
-  {
-    return "the lab's isosurface (LAB_ISOSURFACE: its hit ends the ray, which a brick behind it "
-           "cannot know)";
-  }
-  if (features.Clip == vtkRayMarchFeatureSet::ClipKind::PlanesVTK)
-  {
-    return "VTK 9.1's placement of clipping planes (it moves the ray's entry off the ray, per "
-           "texture): turn VTKCompatible off for exact planes";
-  }
   if (features.ComponentCount > 1)
   {
     return "2 to 4 components";
@@ -1802,8 +1792,11 @@ void vtkRayMarchVolumeMapper::SetClippingUniforms(vtkShaderProgram* program,
   }
   program->SetUniform4fv("in_clipOriginsWC", count, origins.data());
   program->SetUniform4fv("in_clipNormalsWC", count, normals.data());
-  const auto toWorld = vtkRayMarchColumnMajor<4>(rays.VTKClipTCToWorld.data());
-  const auto toTC = vtkRayMarchColumnMajor<4>(rays.VTKClipWorldToTC.data());
+  // A brick places them as the whole's texture does (clip_planes_vtk.glsl moves the whole ray).
+  const auto toWorld = vtkRayMarchColumnMajor<4>(
+    (features.Brick ? rays.VTKWholeClipTCToWorld : rays.VTKClipTCToWorld).data());
+  const auto toTC = vtkRayMarchColumnMajor<4>(
+    (features.Brick ? rays.VTKWholeClipWorldToTC : rays.VTKClipWorldToTC).data());
   const auto linear = vtkRayMarchColumnMajor<3>(rays.TCToWorldLinear.data());
   program->SetUniformMatrix4x4("in_vtkClipTCToWC", const_cast<float*>(toWorld.data()));
   program->SetUniformMatrix4x4("in_vtkClipWCToTC", const_cast<float*>(toTC.data()));

@@ -4,6 +4,11 @@
 // and the ray ends. The hit is refined and shaded after the loop (flushBlend), once per
 // ray: with the gradient's taps inside the marching loop, llvmpipe ran the loop 3 x slower
 // even where no ray hit (measured on the isosurface benchmark scene).
+//
+// In bricks (drawn back to front, "over"): a brick's hit makes it opaque over every brick
+// behind, so the whole ray's first hit is the one seen; a brick is primed with the sample
+// before its first (RAYMARCH_BLEND_READS_PREVIOUS), the bracket of a hit at its seam.
+#define RAYMARCH_BLEND_READS_PREVIOUS
 uniform float in_isoValues[RAYMARCH_NUMBER_OF_ISO_VALUES + 2];
 float g_previousT;
 float g_previousDensity;

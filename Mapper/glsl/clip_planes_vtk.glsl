@@ -5,6 +5,18 @@
 // points, not texel edges), moved along the true ray direction onto each plane that cuts
 // them, and brought back; the samples then start from the moved entry, which can lie a
 // little off the ray, and VTK counts the samples to the stop point by distance only.
+//
+// A brick moves the whole ray as one texture would (raymarch_fs.glsl's clipWholeRay): from
+// the whole's entry, in the whole's box, with the whole's unadjusted matrix (in the brick's
+// texture coordinates, vtkRayMarchRaySetup).
+#define RAYMARCH_CLIP_MOVES_RAY
+#ifdef RAYMARCH_BRICK
+#define RAYMARCH_CLIP_BOX_MIN in_wholeBoxMinTC
+#define RAYMARCH_CLIP_BOX_MAX in_wholeBoxMaxTC
+#else
+#define RAYMARCH_CLIP_BOX_MIN in_boxMinTC
+#define RAYMARCH_CLIP_BOX_MAX in_boxMaxTC
+#endif
 uniform vec4 in_clipOriginsWC[RAYMARCH_NUMBER_OF_PLANES]; // xyz: a point of the plane
 uniform vec4 in_clipNormalsWC[RAYMARCH_NUMBER_OF_PLANES]; // xyz: unit normal, kept side
 uniform mat4 in_vtkClipTCToWC;  // VTK's unadjusted texture -> world
@@ -63,7 +75,8 @@ void clipRayInterval(inout float tEnter, inout float tExit, inout float tStop)
   vec3 movedStopTC = stopMoved ? (in_vtkClipWCToTC * vec4(stop, 1.0)).xyz : stopTC;
   float offset = rayStartOffset() * in_sampleDistance;
   vec3 firstTC = movedEntryTC + offset * g_rayDirTC;
-  if (any(greaterThan(firstTC, in_boxMaxTC)) || any(lessThan(firstTC, in_boxMinTC)))
+  if (any(greaterThan(firstTC, RAYMARCH_CLIP_BOX_MAX)) ||
+    any(lessThan(firstTC, RAYMARCH_CLIP_BOX_MIN)))
   {
     tStop = -1.0; // VTK discards a ray whose first sample left the box
     return;
@@ -72,7 +85,8 @@ void clipRayInterval(inout float tEnter, inout float tExit, inout float tStop)
   g_rayOriginTC = movedEntryTC - tEnter * g_rayDirTC;
   float tBoxEnter;
   float tBoxExit;
-  if (intersectBox(tBoxEnter, tBoxExit))
+  intersectSlabs(RAYMARCH_CLIP_BOX_MIN, RAYMARCH_CLIP_BOX_MAX, tBoxEnter, tBoxExit);
+  if (tBoxEnter <= tBoxExit)
   {
     tExit = min(tExit, tBoxExit);
   }

@@ -139,6 +139,10 @@ float pieceFirstSample(float tEnter, float offset)
 {
   float tWholeEnter;
   float tWholeExit;
+#if defined(RAYMARCH_BRICK) && defined(RAYMARCH_CLIP_MOVES_RAY)
+  tWholeEnter = g_wholeEnterT; // clipWholeRay took them, moving the ray
+  tWholeExit = g_wholeExitT;
+#else
   intersectSlabs(in_wholeBoxMinTC, in_wholeBoxMaxTC, tWholeEnter, tWholeExit);
   tWholeEnter = max(tWholeEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
 #ifdef RAYMARCH_BRICK
@@ -149,6 +153,7 @@ float pieceFirstSample(float tEnter, float offset)
   tWholeExit = min(tWholeExit, g_segmentLengthMC);
   g_wholeEnterT = tWholeEnter;
   g_wholeExitT = tWholeExit;
+#endif
 #endif
   g_wholeEntryTC = g_rayOriginTC + tWholeEnter * g_rayDirTC;
   float tLattice = tWholeEnter + offset * in_sampleDistance;
@@ -167,6 +172,34 @@ float pieceFirstSample(float tEnter, float offset)
 }
 #endif
 
+#if defined(RAYMARCH_BRICK) && defined(RAYMARCH_CLIP_MOVES_RAY)
+// VTK 9.1's plane placement moves the ray itself from where it enters (clip_planes_vtk.glsl):
+// a brick moves the whole ray as one texture does, from the whole box's entry, then takes
+// its own part [tEnter, tExit] of the moved ray. False when the ray misses either box.
+bool clipWholeRay(out float tEnter, out float tExit, inout float tStop)
+{
+  float tWholeEnter;
+  float tWholeExit;
+  intersectSlabs(in_wholeBoxMinTC, in_wholeBoxMaxTC, tWholeEnter, tWholeExit);
+  if (tWholeEnter > tWholeExit)
+  {
+    return false;
+  }
+  tWholeEnter = max(tWholeEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
+  tWholeExit = min(tWholeExit, g_segmentLengthMC);
+  clipRayInterval(tWholeEnter, tWholeExit, tStop);
+  g_wholeEnterT = tWholeEnter;
+  g_wholeExitT = tWholeExit;
+  if (!intersectBox(tEnter, tExit))
+  {
+    return false;
+  }
+  tEnter = max(tEnter, tWholeEnter);
+  tExit = min(tExit, tWholeExit);
+  return true;
+}
+#endif
+
 void main()
 {
   writeSampleCoverage(); // before any discard: every path that goes on has its mask
@@ -180,6 +213,13 @@ void main()
 
   float tEnter;
   float tExit;
+#if defined(RAYMARCH_BRICK) && defined(RAYMARCH_CLIP_MOVES_RAY)
+  float tStop = opaqueGeometryDistance(ndcXY);
+  if (!clipWholeRay(tEnter, tExit, tStop))
+  {
+    discard;
+  }
+#else
   if (!intersectBox(tEnter, tExit))
   {
     discard;
@@ -196,6 +236,7 @@ void main()
   // Opaque geometry and the clipping planes end the ray at tStop.
   float tStop = opaqueGeometryDistance(ndcXY);
   clipRayInterval(tEnter, tExit, tStop);
+#endif
 #ifdef RAYMARCH_BRICK
   // The whole ray's one sample past its stop (below) may lie in a brick behind the stop.
   if (tStop + in_sampleDistance < tEnter)

@@ -28,6 +28,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -72,6 +73,7 @@ struct BrickStage : raymarch_test::PhantomFloatStage
 {
   vtkNew<vtkRayMarchVolumeMapper> Mapper;
   vtkNew<vtkVolume> Volume;
+  vtkSmartPointer<vtkImageData> Mask;
 
   BrickStage()
   {
@@ -236,10 +238,26 @@ TEST(Bricks, IsoSurfaceCrossingsAtSeamsAreKept)
   EXPECT_GE(stage.BrickedPSNR(24, "shaded isosurface"), MinimumPSNR);
 }
 
+// The lab's isosurface: the ray composites until its first hit, which ends it opaque. The
+// brick of the hit covers those behind it; a hit at a seam is bracketed by the sample before.
+TEST(Bricks, TheLabIsoSurfaceEndsTheWholeRay)
+{
+  BrickStage stage;
+  stage.Mapper->SetBlendModeToIsoSurface();
+  stage.Mapper->SetIsoSurfaceModel(vtkRayMarchVolumeMapper::LAB_ISOSURFACE);
+  const double* range = stage.Image->GetScalarRange();
+  stage.Property->GetIsoSurfaceValues()->SetValue(0, range[0] + 0.45 * (range[1] - range[0]));
+  EXPECT_GE(stage.BrickedPSNR(24, "the lab's isosurface"), MinimumPSNR);
+  EXPECT_GE(stage.BrickedPSNR(16, "the lab's isosurface"), MinimumPSNR);
+  stage.Mapper->SetClassification(vtkRayMarchVolumeMapper::GRAYSCALE);
+  stage.Mapper->SetUseJittering(1);
+  EXPECT_GE(stage.BrickedPSNR(24, "the lab's isosurface, grayscale, jittered"), MinimumPSNR);
+}
+
 TEST(Bricks, ClippingPlanesStartTheWholeLattice)
 {
   BrickStage stage;
-  stage.Mapper->SetVTKCompatible(0); // exact planes: VTK's placement is refused in bricks
+  stage.Mapper->SetVTKCompatible(0); // exact planes
   double centre[3];
   stage.Image->GetCenter(centre);
   vtkNew<vtkPlane> plane;
@@ -247,6 +265,41 @@ TEST(Bricks, ClippingPlanesStartTheWholeLattice)
   plane->SetNormal(0.8, 0.5, 0.3);
   stage.Mapper->AddClippingPlane(plane);
   EXPECT_GE(stage.BrickedPSNR(24, "clipped"), MinimumPSNR);
+}
+
+// VTK 9.1's placement (VTKCompatible, the default) moves the ray's entry onto each plane with
+// its unadjusted texture matrix, a little off the ray: each brick moves the whole ray as one
+// texture does, with the whole's matrix, and takes its part of the moved ray.
+TEST(Bricks, VTKPlacedClippingPlanesMoveTheWholeRay)
+{
+  BrickStage stage;
+  double centre[3];
+  stage.Image->GetCenter(centre);
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(centre[0] + 1.3, centre[1], centre[2]);
+  plane->SetNormal(0.8, 0.5, 0.3);
+  stage.Mapper->AddClippingPlane(plane);
+  // VTK's placement differs from exact planes' by a sliver at the cut (60.5 dB here): the
+  // bricks must be far closer to it than that, so that exact planes would not pass.
+  const auto placed = stage.Render(0);
+  stage.Mapper->SetVTKCompatible(0);
+  const auto exact = stage.Render(0);
+  stage.Mapper->SetVTKCompatible(1);
+  const double apart = FloatPSNR(placed, exact);
+  std::cout << "VTK's placement against exact planes: " << apart << " dB\n";
+  EXPECT_GE(stage.BrickedPSNR(24, "clipped, VTK's placement"), std::max(MinimumPSNR, apart + 20.0));
+  EXPECT_GE(stage.BrickedPSNR(16, "clipped, VTK's placement"), MinimumPSNR);
+  vtkNew<vtkPlane> second; // a wedge: the two planes remove the box's near quarter
+  second->SetOrigin(centre[0], centre[1] - 2.0, centre[2]);
+  second->SetNormal(-0.3, 0.9, -0.2);
+  stage.Mapper->AddClippingPlane(second);
+  stage.Mapper->SetUseJittering(1);
+  EXPECT_GE(stage.BrickedPSNR(24, "two planes, VTK's placement, jittered"), MinimumPSNR);
+  stage.Property->ShadeOn();
+  EXPECT_GE(stage.BrickedPSNR(24, "two planes, VTK's placement, shaded"), MinimumPSNR);
+  stage.Property->ShadeOff();
+  stage.Mapper->SetBlendModeToMaximumIntensity();
+  EXPECT_GE(stage.BrickedPSNR(24, "two planes, VTK's placement, maximum intensity"), MinimumPSNR);
 }
 
 TEST(Bricks, CroppingMatchesOneTexture)
@@ -339,19 +392,12 @@ TEST(Bricks, OpaqueGeometryStopsEveryBrick)
 TEST(Bricks, WhatBricksCannotRenderIsRefused)
 {
   const std::vector<std::pair<std::string, std::function<void(BrickStage&)>>> cases = {
-    { "the lab's isosurface",
+    { "a mask (SetMaskInput)",
       [](BrickStage& s)
       {
-        s.Mapper->SetBlendModeToIsoSurface();
-        s.Mapper->SetIsoSurfaceModel(vtkRayMarchVolumeMapper::LAB_ISOSURFACE);
-      } },
-    { "VTK 9.1's placement of clipping planes",
-      [](BrickStage& s)
-      {
-        vtkNew<vtkPlane> plane;
-        plane->SetOrigin(s.Image->GetCenter());
-        plane->SetNormal(1.0, 0.0, 0.0);
-        s.Mapper->AddClippingPlane(plane);
+        s.Mask = raymarch_test::Phantom(PhantomSize, VTK_UNSIGNED_CHAR);
+        s.Mapper->SetMaskInput(s.Mask);
+        s.Mapper->SetMaskTypeToBinary();
       } },
     { "progressive refinement", [](BrickStage& s) { s.Mapper->SetProgressiveRefinement(1); } },
     { "cannot hold one cell", [](BrickStage& s) { s.Mapper->SetMaximumBrickSize(5); } },
