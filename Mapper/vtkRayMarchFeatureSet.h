@@ -126,6 +126,9 @@ struct vtkRayMarchFeatureSet
   /// starts where the whole ray starts once clipped, each brick primes its blend with the
   /// sample before its first, and only the brick with the ray's last sample ends the blend.
   bool Brick = false;
+  /// The bricks are drawn front to back, each "under" those in front, reading their opacity
+  /// (vtkRayMarchReducedImage::CanReadWhileDrawing): each ray ends where the whole's does.
+  bool BrickReadsFront = false;
 
   /// Every member, once: what equality (and so the shader cache) keys on.
   auto Tie() const
@@ -158,7 +161,8 @@ struct vtkRayMarchFeatureSet
       this->CoverageSamples,
       this->PrecomputedGradients,
       this->Piece,
-      this->Brick);
+      this->Brick,
+      this->BrickReadsFront);
   }
   bool operator==(const vtkRayMarchFeatureSet& o) const { return this->Tie() == o.Tie(); }
   bool operator!=(const vtkRayMarchFeatureSet& o) const { return !(*this == o); }

@@ -56,8 +56,9 @@ void vtkRayMarchProxyQuad::Draw(vtkOpenGLRenderWindow* window,
   vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
   state->vtkglEnable(GL_BLEND);
   state->vtkglDisable(GL_CULL_FACE);
+  const GLenum source = blendMode == BlendMode::Under ? GL_ONE_MINUS_DST_ALPHA : GL_ONE;
   const GLenum destination = blendMode == BlendMode::Over ? GL_ONE_MINUS_SRC_ALPHA : GL_ONE;
-  state->vtkglBlendFuncSeparate(GL_ONE, destination, GL_ONE, destination);
+  state->vtkglBlendFuncSeparate(source, destination, source, destination);
   if (blendMode == BlendMode::Maximum)
   {
     state->vtkglBlendEquation(GL_MAX); // the factors do not apply to MAX

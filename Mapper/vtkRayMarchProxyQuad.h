@@ -30,7 +30,9 @@ public:
    * writing none (VTK's state for its box, vtkVolumeStateRAII); DepthMode::None: no test.
    * BlendMode::Add adds the colour to what is there instead (ONE, ONE: progressive
    * refinement's sum of frames, the bricks' partial sums); BlendMode::Maximum keeps the
-   * larger of each channel (the MAX equation: the bricks' partial extremes).
+   * larger of each channel (the MAX equation: the bricks' partial extremes);
+   * BlendMode::Under draws it behind what is there (ONE_MINUS_DST_ALPHA, ONE: bricks front
+   * to back).
    */
   enum class DepthMode
   {
@@ -42,7 +44,8 @@ public:
   {
     Over,
     Add,
-    Maximum
+    Maximum,
+    Under
   };
   void Draw(vtkOpenGLRenderWindow* window,
     vtkShaderProgram* program,

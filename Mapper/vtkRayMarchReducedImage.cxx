@@ -13,6 +13,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 //------------------------------------------------------------------------------
 vtkRayMarchReducedImage::vtkRayMarchReducedImage(int texelType)
@@ -75,6 +76,27 @@ bool vtkRayMarchReducedImage::Begin(vtkOpenGLRenderWindow* window,
     state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchReducedImage::CanReadWhileDrawing()
+{
+  // RAYMARCH_NO_TEXTURE_BARRIER (set, any value) takes the path of a context without one.
+  return !std::getenv("RAYMARCH_NO_TEXTURE_BARRIER") &&
+    (GLEW_VERSION_4_5 || GLEW_ARB_texture_barrier || GLEW_NV_texture_barrier);
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchReducedImage::TextureBarrier()
+{
+  if (GLEW_VERSION_4_5 || GLEW_ARB_texture_barrier)
+  {
+    glTextureBarrier();
+  }
+  else if (GLEW_NV_texture_barrier)
+  {
+    glTextureBarrierNV();
+  }
 }
 
 //------------------------------------------------------------------------------

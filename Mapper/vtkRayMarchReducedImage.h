@@ -51,6 +51,18 @@ public:
   /// Bind the window's framebuffer again, drawing nothing (the target is kept as it is).
   void Finish(vtkOpenGLRenderWindow* window);
 
+  /**
+   * Whether a shader may read the target while drawing into it, each fragment its own texel
+   * (texelFetch at gl_FragCoord), the next draw seeing the last one's writes once
+   * TextureBarrier is called between them (OpenGL 4.5, ARB_ or NV_texture_barrier). The
+   * window's context must be current. The environment variable RAYMARCH_NO_TEXTURE_BARRIER
+   * makes it false (what a context without a barrier gets, for tests and comparisons).
+   */
+  static bool CanReadWhileDrawing();
+
+  /// Make this draw's writes visible to the next draw's reads (CanReadWhileDrawing).
+  static void TextureBarrier();
+
   /// The target's colour texture (null before the first Begin).
   vtkTextureObject* GetTexture() const;
 

@@ -165,6 +165,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
   {
     defines += "#define RAYMARCH_BRICK\n";
   }
+  if (features.BrickReadsFront)
+  {
+    defines += "#define RAYMARCH_BRICK_READS_FRONT\n";
+  }
   using Components = vtkRayMarchFeatureSet::ComponentKind;
   const bool components = features.Components != Components::One;
   if (components)

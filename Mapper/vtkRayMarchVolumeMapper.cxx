@@ -181,7 +181,10 @@ public:
   // (-1: the whole volume) and the whole's scalars meanwhile, whether it drew.
   vtkRayMarchBrickLayout BrickLayout;
   vtkRayMarchBrickImages BrickImages;
+  vtkRayMarchBrickImages MaskBrickImages;   // the mask's, in the same bricks
+  vtkDataArray* WholeMaskScalars = nullptr; // the mask's scalars while the bricks are drawn
   int CurrentBrick = -1;
+  bool BricksReadFront = false;        // this frame's bricks are drawn front to back, under
   vtkRayMarchFeatureSet BrickFeatures; // the last brick's
   vtkDataArray* WholeScalars = nullptr;
   bool FrameDrawn = false;
@@ -797,6 +800,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   selection.Features.Piece = rays.Piece;
   selection.Features.Brick = brick;
+  selection.Features.BrickReadsFront = brick && in.BricksReadFront;
   const std::string brickRefusal = brick ? this->BrickRefusal(selection.Features) : "";
   if (!brickRefusal.empty())
   {
@@ -831,9 +835,19 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro("the ray-marching shader did not compile or link (see the messages above)");
     return;
   }
-  if ((features.BinaryMask || features.LabelMap) && !this->UpdateMask(window, gpu, input, cellData))
+  if (features.BinaryMask || features.LabelMap)
   {
-    return;
+    // A brick's mask is its brick of the mask (RenderBricks checked and cut it).
+    vtkDataArray* maskScalars = brick ? in.MaskBrickImages.GetScalars(in.CurrentBrick)
+                                      : this->CheckedMaskScalars(input, cellData);
+    vtkImageData* mask =
+      brick ? in.MaskBrickImages.GetImage(in.CurrentBrick) : in.MaskInput.GetPointer();
+    if (!maskScalars ||
+      !this->UpdateMask(
+        window, gpu, mask, maskScalars, cellData, brick ? in.WholeMaskScalars : nullptr))
+    {
+      return;
+    }
   }
   const double cap = this->SampleCap(rays, features);
 
@@ -914,6 +928,12 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     dims,
     progressive.Schedule ? progressive.Plan.Rotation : this->JitterRotation,
     &gpu);
+  if (features.BrickReadsFront)
+  {
+    vtkTextureObject* front = frameResources.BrickTarget.GetTexture();
+    front->Activate();
+    program->SetUniformi("in_frontImage", front->GetTextureUnit());
+  }
   using DepthMode = vtkRayMarchProxyQuad::DepthMode;
   frameResources.Quad.Draw(window,
     program,
@@ -926,7 +946,13 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     progressive.Schedule ? vtkRayMarchProxyQuad::BlendMode::Add
       : brick && vtkRayMarchBrickResolve::Resolves(features.Blend)
       ? vtkRayMarchBrickResolve::CombineMode(features.Blend)
-      : vtkRayMarchProxyQuad::BlendMode::Over);
+      : features.BrickReadsFront ? vtkRayMarchProxyQuad::BlendMode::Under
+                                 : vtkRayMarchProxyQuad::BlendMode::Over);
+  if (features.BrickReadsFront)
+  {
+    frameResources.BrickTarget.GetTexture()->Deactivate();
+    vtkRayMarchReducedImage::TextureBarrier(); // the next brick reads what this one drew
+  }
   if (brick)
   {
     in.BrickFeatures = features; // what RenderBricks resolves the projections with
@@ -1014,6 +1040,21 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
     return true;
   }
   in.BrickImages.Update(image, scalars, in.BrickLayout);
+  // The mask in the same bricks (a mask's dimensions are the input's).
+  in.WholeMaskScalars = nullptr;
+  if (in.MaskInput)
+  {
+    in.WholeMaskScalars = this->CheckedMaskScalars(image, false);
+    if (!in.WholeMaskScalars)
+    {
+      return true;
+    }
+    in.MaskBrickImages.Update(in.MaskInput, in.WholeMaskScalars, in.BrickLayout);
+  }
+  else
+  {
+    in.MaskBrickImages.Clear();
+  }
   gpu.Volume.ReleaseGraphicsResources(window); // the whole's texture, if it had one
   const size_t count = in.BrickLayout.GetBricks().size();
   while (gpu.Bricks.size() > count)
@@ -1086,7 +1127,17 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   double frameBytes = 0.0; // what this frame's bricks take
   int drawn = -1; // the first brick drawn, whose frame brought the shared tables up to date
   in.BrickFeatures = vtkRayMarchFeatureSet(); // until a brick is drawn
-  for (int b : in.BrickLayout.BackToFront(eye, parallel))
+  // Composited bricks front to back, each under those in front and reading their opacity,
+  // so that each ray ends where one texture's does; without a texture barrier back to front,
+  // each over those behind (a ray then ends only within its brick: bricks behind a ray's end
+  // add at most 1/255 of their light).
+  in.BricksReadFront = !resolves && vtkRayMarchReducedImage::CanReadWhileDrawing();
+  std::vector<int> order = in.BrickLayout.BackToFront(eye, parallel);
+  if (in.BricksReadFront)
+  {
+    std::reverse(order.begin(), order.end());
+  }
+  for (int b : order)
   {
     if (drawn >= 0 && this->BrickIsEmpty(gpu, b, drawn, vol->GetProperty()))
     {
@@ -1127,6 +1178,8 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   }
   in.CurrentBrick = -1;
   in.WholeScalars = nullptr;
+  in.WholeMaskScalars = nullptr;
+  in.BricksReadFront = false;
   if (!resolves)
   {
     gpu.BrickTarget.End(window, originX, originY, width, height);
@@ -1155,6 +1208,7 @@ void vtkRayMarchVolumeMapper::ReleaseBricks(vtkOpenGLRenderWindow* window,
   }
   gpu.Bricks.clear();
   this->Internals->BrickImages.Clear();
+  this->Internals->MaskBrickImages.Clear();
 }
 
 //------------------------------------------------------------------------------
@@ -1204,7 +1258,9 @@ bool vtkRayMarchVolumeMapper::BrickIsEmpty(vtkRayMarchContextResources& gpu,
   // the table brick `drawn` just updated. Pre-integration integrates another table: not
   // skipped.
   vtkInternals& in = *this->Internals;
+  // (A label map's labels have their own functions: not skipped.)
   if (this->BlendMode != COMPOSITE_BLEND || this->PreIntegration ||
+    (in.MaskInput && this->MaskType == LabelMapMaskType) ||
     in.WholeScalars->GetNumberOfComponents() != 1 ||
     property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
   {
@@ -1265,18 +1321,6 @@ int vtkRayMarchVolumeMapper::AutomaticBrickSize(vtkOpenGLRenderWindow* window,
 std::string vtkRayMarchVolumeMapper::BrickRefusal(const vtkRayMarchFeatureSet& features) const
 {
   using Blend = vtkRayMarchFeatureSet::BlendKind;
-  if (features.ComponentCount > 1)
-  {
-    return "2 to 4 components";
-  }
-  if (features.TransferFunction2D)
-  {
-    return "a 2D transfer function (TF_2D)";
-  }
-  if (features.BinaryMask || features.LabelMap)
-  {
-    return "a mask (SetMaskInput)";
-  }
   if (features.IsoSurfaceDepth)
   {
     return "RenderIsoSurfaceDepth";
@@ -1592,13 +1636,9 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
 }
 
 //------------------------------------------------------------------------------
-bool vtkRayMarchVolumeMapper::UpdateMask(vtkOpenGLRenderWindow* window,
-  vtkRayMarchContextResources& gpu,
-  vtkImageData* input,
-  bool cellData)
+vtkDataArray* vtkRayMarchVolumeMapper::CheckedMaskScalars(vtkImageData* input, bool cellData)
 {
-  // VTK 9.1 (LoadMask): the mask's scalars by the input's ScalarMode and array, uploaded as
-  // a texture over the same texture coordinates, read nearest.
+  // VTK 9.1 (LoadMask): the mask's scalars by the input's ScalarMode and array.
   vtkImageData* mask = this->Internals->MaskInput;
   int cellFlag = 0;
   vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
@@ -1614,11 +1654,25 @@ bool vtkRayMarchVolumeMapper::UpdateMask(vtkOpenGLRenderWindow* window,
     vtkErrorMacro("the mask (SetMaskInput) must be an image of the input's dimensions ("
       << dims[0] << " x " << dims[1] << " x " << dims[2] << ") with one component of "
       << (cellData ? "cell" : "point") << " scalars, found by the input's ScalarMode and array");
-    return false;
+    return nullptr;
   }
+  return scalars;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeMapper::UpdateMask(vtkOpenGLRenderWindow* window,
+  vtkRayMarchContextResources& gpu,
+  vtkImageData* mask,
+  vtkDataArray* scalars,
+  bool cellData,
+  vtkDataArray* wholeScalars)
+{
+  // Uploaded as a texture over the same texture coordinates, read nearest (VTK 9.1); a
+  // brick's by the whole mask's range.
   std::string error;
   vtkImageData* image = cellData ? this->Internals->MaskLattice.Update(mask, scalars, error) : mask;
   gpu.Mask.SetVTKValueScale(true); // a label map's values as VTK normalizes them
+  gpu.Mask.SetRangeSource(wholeScalars);
   if (!image || !gpu.Mask.Update(window, image, scalars, error))
   {
     vtkErrorMacro("cannot use the mask (SetMaskInput): " << error);

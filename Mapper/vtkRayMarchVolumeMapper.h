@@ -651,10 +651,13 @@ private:
     const vtkRayMarchFeatureSet& features);
   // The last window's progressive schedule while ProgressiveRefinement is on, else null.
   const vtkRayMarchProgressiveRefinement* ActiveProgressiveSchedule() const;
+  vtkDataArray* CheckedMaskScalars(vtkImageData* input, bool cellData);
   bool UpdateMask(vtkOpenGLRenderWindow* window,
     vtkRayMarchContextResources& gpu,
-    vtkImageData* input,
-    bool cellData);
+    vtkImageData* mask,
+    vtkDataArray* scalars,
+    bool cellData,
+    vtkDataArray* wholeScalars);
   double SampleCap(const vtkRayMarchRaySetup& rays, const vtkRayMarchFeatureSet& features);
   void SetMapperUniforms(vtkShaderProgram* program,
     const vtkRayMarchRaySetup& rays,

@@ -113,7 +113,7 @@ void endBlend(float tEnd, inout vec4 color)
     return;
   }
   float f = (tEnd - g_backT) / in_sampleDistance;
-  if (f > 0.0 && f < 1.001 && color.a <= in_opacityThreshold)
+  if (f > 0.0 && f < 1.001 && color.a <= g_opacityThreshold)
   {
     color += (1.0 - color.a) * partialSegment(g_frontDensity, endDensity, min(f, 1.0));
   }

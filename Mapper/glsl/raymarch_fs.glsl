@@ -74,6 +74,10 @@ float g_latticeStartT;  // the whole ray's sample 0
 int g_brickFirstIndex;  // the whole ray's index of this brick's first sample
 bool g_rayEnded = false; // the blend or early termination ended the ray in this brick
 #endif
+#ifdef RAYMARCH_BRICK_READS_FRONT
+uniform sampler2D in_frontImage; // the bricks in front, drawn into the target drawn into
+#endif
+float g_opacityThreshold; // the opacity this ray's own samples end it at
 
 vec3 g_rayOriginTC;
 vec3 g_rayDirTC;   // TC displacement per MC unit
@@ -203,6 +207,20 @@ bool clipWholeRay(out float tEnter, out float tExit, inout float tStop)
 void main()
 {
   writeSampleCoverage(); // before any discard: every path that goes on has its mask
+#ifdef RAYMARCH_BRICK_READS_FRONT
+  // Bricks front to back, each drawn under those in front (vtkRayMarchVolumeMapper::
+  // RenderBricks): the whole ray ends where the opacity in front a_f and this brick's own a
+  // pass the threshold T, a_f + (1 - a_f) a > T, i.e. a > (T - a_f) / (1 - a_f); a ray
+  // already ended in front takes nothing here. (Each fragment reads its own texel once.)
+  float frontAlpha = texelFetch(in_frontImage, ivec2(gl_FragCoord.xy), 0).a;
+  if (frontAlpha > in_opacityThreshold)
+  {
+    discard;
+  }
+  g_opacityThreshold = (in_opacityThreshold - frontAlpha) / (1.0 - frontAlpha);
+#else
+  g_opacityThreshold = in_opacityThreshold;
+#endif
   // The pixel's ray: from the near plane (NDC z = -1) to the far plane (z = +1).
   vec2 ndcXY = v_ndcXY;
   g_rayOriginTC = v_nearTC.xyz / v_nearTC.w;
@@ -361,7 +379,7 @@ void main()
         continue;
       }
       if (!blendSample(t, posTC, sampleDensity(posTC), firstSample, color) ||
-        color.a > in_opacityThreshold)
+        color.a > g_opacityThreshold)
       {
 #ifdef RAYMARCH_BRICK
         g_rayEnded = true;

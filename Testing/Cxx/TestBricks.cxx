@@ -73,7 +73,6 @@ struct BrickStage : raymarch_test::PhantomFloatStage
 {
   vtkNew<vtkRayMarchVolumeMapper> Mapper;
   vtkNew<vtkVolume> Volume;
-  vtkSmartPointer<vtkImageData> Mask;
 
   BrickStage()
   {
@@ -116,6 +115,24 @@ TEST(Bricks, CompositeMatchesOneTexture)
   BrickStage stage;
   EXPECT_GE(stage.BrickedPSNR(32, "composite"), MinimumPSNR);
   EXPECT_GE(stage.BrickedPSNR(16, "composite"), MinimumPSNR);
+}
+
+// Without a texture barrier (RAYMARCH_NO_TEXTURE_BARRIER: as in a context without one) the
+// bricks are drawn back to front, each over those behind: a ray then ends only within its
+// brick, and the bricks behind where it ends add up to 1/255 of their light.
+TEST(Bricks, WithoutATextureBarrierBricksAreDrawnBackToFront)
+{
+  setenv("RAYMARCH_NO_TEXTURE_BARRIER", "1", 1);
+  BrickStage stage;
+  const double backToFront = stage.BrickedPSNR(24, "composite, back to front");
+  stage.Property->ShadeOn();
+  const double shaded = stage.BrickedPSNR(24, "shaded composite, back to front");
+  unsetenv("RAYMARCH_NO_TEXTURE_BARRIER");
+  EXPECT_GE(backToFront, MinimumPSNR);
+  EXPECT_GE(shaded, MinimumPSNR);
+  stage.Property->ShadeOff();
+  EXPECT_GT(stage.BrickedPSNR(24, "composite, front to back"), backToFront + 20.0)
+    << "front to back, each ray ends where one texture's does";
 }
 
 TEST(Bricks, JitterMatchesOneTexture)
@@ -236,6 +253,118 @@ TEST(Bricks, IsoSurfaceCrossingsAtSeamsAreKept)
   stage.Property->GetIsoSurfaceValues()->SetValue(1, range[0] + 0.6 * (range[1] - range[0]));
   stage.Property->ShadeOn();
   EXPECT_GE(stage.BrickedPSNR(24, "shaded isosurface"), MinimumPSNR);
+}
+
+// Several components (each its own range, the whole's) and the 2D transfer function (the
+// gradient magnitude's scale, the whole's) composite as one component does.
+TEST(Bricks, ComponentsAndTheTwoDimensionalTableMatchOneTexture)
+{
+  BrickStage stage;
+  const int n = PhantomSize;
+  const double* range = stage.Image->GetScalarRange();
+  vtkNew<vtkImageData> twoComponents;
+  twoComponents->SetDimensions(n, n, n);
+  twoComponents->SetSpacing(stage.Image->GetSpacing());
+  twoComponents->SetOrigin(stage.Image->GetOrigin());
+  twoComponents->AllocateScalars(VTK_FLOAT, 2);
+  auto* phantom = static_cast<float*>(stage.Image->GetScalarPointer());
+  auto* values = static_cast<float*>(twoComponents->GetScalarPointer());
+  for (int z = 0; z < n; ++z)
+  {
+    for (int y = 0; y < n; ++y)
+    {
+      for (int x = 0; x < n; ++x)
+      {
+        *values++ = *phantom++;
+        *values++ = static_cast<float>(5.0 + 3.0 * std::sin(0.2 * x) * std::cos(0.15 * z));
+      }
+    }
+  }
+  stage.Mapper->SetInputData(twoComponents);
+  vtkNew<vtkColorTransferFunction> secondColour;
+  secondColour->AddRGBPoint(2.0, 0.0, 0.2, 0.9);
+  secondColour->AddRGBPoint(8.0, 0.9, 0.6, 0.1);
+  vtkNew<vtkPiecewiseFunction> secondOpacity;
+  secondOpacity->AddPoint(2.0, 0.0);
+  secondOpacity->AddPoint(8.0, 0.3);
+  stage.Property->SetColor(1, secondColour);
+  stage.Property->SetScalarOpacity(1, secondOpacity);
+  EXPECT_GE(stage.BrickedPSNR(24, "2 independent components"), MinimumPSNR);
+  stage.Property->ShadeOn();
+  EXPECT_GE(stage.BrickedPSNR(24, "2 independent components, shaded"), MinimumPSNR);
+  stage.Property->ShadeOff();
+  stage.Property->IndependentComponentsOff(); // colour of the first, opacity of the second
+  EXPECT_GE(stage.BrickedPSNR(24, "2 dependent components"), MinimumPSNR);
+
+  BrickStage table;
+  vtkNew<vtkImageData> transferFunction2D; // 128 densities x 64 gradient magnitudes, RGBA
+  transferFunction2D->SetDimensions(128, 64, 1);
+  transferFunction2D->AllocateScalars(VTK_FLOAT, 4);
+  auto* entries = static_cast<float*>(transferFunction2D->GetScalarPointer());
+  for (int g = 0; g < 64; ++g)
+  {
+    for (int d = 0; d < 128; ++d)
+    {
+      const float density = d / 127.0f, gradient = g / 63.0f;
+      *entries++ = density;
+      *entries++ = 0.3f + 0.7f * gradient;
+      *entries++ = 1.0f - density;
+      *entries++ = density > 0.2f ? 0.05f + 0.4f * gradient : 0.0f;
+    }
+  }
+  table.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+  table.Property->SetTransferFunction2D(transferFunction2D);
+  (void)range;
+  EXPECT_GE(table.BrickedPSNR(24, "a 2D transfer function"), MinimumPSNR);
+  table.Property->ShadeOn();
+  EXPECT_GE(table.BrickedPSNR(24, "a 2D transfer function, shaded"), MinimumPSNR);
+}
+
+// A mask (binary, or VTK's label map with each label's functions) cut into the same bricks
+// as the volume, each brick's normalized by the whole mask's range.
+TEST(Bricks, MasksAreCutIntoTheSameBricks)
+{
+  BrickStage stage;
+  const int n = PhantomSize;
+  vtkNew<vtkImageData> mask; // labels 1 and 2 in two balls, 0 elsewhere
+  mask->SetDimensions(n, n, n);
+  mask->SetSpacing(stage.Image->GetSpacing());
+  mask->SetOrigin(stage.Image->GetOrigin());
+  mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* labels = static_cast<unsigned char*>(mask->GetScalarPointer());
+  for (int z = 0; z < n; ++z)
+  {
+    for (int y = 0; y < n; ++y)
+    {
+      for (int x = 0; x < n; ++x)
+      {
+        const double d1 = std::hypot(x - 0.4 * n, y - 0.5 * n, z - 0.5 * n);
+        const double d2 = std::hypot(x - 0.7 * n, y - 0.4 * n, z - 0.6 * n);
+        *labels++ = d1 < 0.3 * n ? 1 : d2 < 0.2 * n ? 2 : 0;
+      }
+    }
+  }
+  stage.Mapper->SetMaskInput(mask);
+  stage.Mapper->SetMaskTypeToBinary();
+  EXPECT_GE(stage.BrickedPSNR(24, "a binary mask"), MinimumPSNR);
+  EXPECT_GE(stage.BrickedPSNR(16, "a binary mask"), MinimumPSNR);
+  stage.Mapper->SetMaskTypeToLabelMap();
+  vtkNew<vtkColorTransferFunction> red;
+  red->AddRGBPoint(0.0, 0.9, 0.1, 0.1);
+  vtkNew<vtkColorTransferFunction> blue;
+  blue->AddRGBPoint(0.0, 0.1, 0.2, 0.9);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  const double* range = stage.Image->GetScalarRange();
+  opacity->AddPoint(range[0], 0.05);
+  opacity->AddPoint(range[1], 0.4);
+  stage.Property->SetLabelColor(1, red);
+  stage.Property->SetLabelScalarOpacity(1, opacity);
+  stage.Property->SetLabelColor(2, blue);
+  stage.Property->SetLabelScalarOpacity(2, opacity);
+  stage.Mapper->SetMaskBlendFactor(0.7f);
+  EXPECT_GE(stage.BrickedPSNR(24, "a label map"), MinimumPSNR);
+  stage.Property->ShadeOn();
+  EXPECT_GE(stage.BrickedPSNR(24, "a label map, shaded"), MinimumPSNR);
 }
 
 // The lab's isosurface: the ray composites until its first hit, which ends it opaque. The
@@ -392,12 +521,13 @@ TEST(Bricks, OpaqueGeometryStopsEveryBrick)
 TEST(Bricks, WhatBricksCannotRenderIsRefused)
 {
   const std::vector<std::pair<std::string, std::function<void(BrickStage&)>>> cases = {
-    { "a mask (SetMaskInput)",
+    { "RenderIsoSurfaceDepth",
       [](BrickStage& s)
       {
-        s.Mask = raymarch_test::Phantom(PhantomSize, VTK_UNSIGNED_CHAR);
-        s.Mapper->SetMaskInput(s.Mask);
-        s.Mapper->SetMaskTypeToBinary();
+        s.Mapper->SetBlendModeToIsoSurface();
+        const double* range = s.Image->GetScalarRange();
+        s.Property->GetIsoSurfaceValues()->SetValue(0, 0.5 * (range[0] + range[1]));
+        s.Mapper->SetRenderIsoSurfaceDepth(1);
       } },
     { "progressive refinement", [](BrickStage& s) { s.Mapper->SetProgressiveRefinement(1); } },
     { "cannot hold one cell", [](BrickStage& s) { s.Mapper->SetMaximumBrickSize(5); } },

@@ -269,6 +269,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.PrecomputedGradients = !f.PrecomputedGradients; },
     [](vtkRayMarchFeatureSet& f) { f.Piece = !f.Piece; },
     [](vtkRayMarchFeatureSet& f) { f.Brick = !f.Brick; },
+    [](vtkRayMarchFeatureSet& f) { f.BrickReadsFront = !f.BrickReadsFront; },
     [](vtkRayMarchFeatureSet& f) { f.Components = vtkRayMarchFeatureSet::ComponentKind::RGBA; },
     [](vtkRayMarchFeatureSet& f) { f.ComponentCount = 4; },
     [](vtkRayMarchFeatureSet& f) { f.TransferFunction2D = !f.TransferFunction2D; },
@@ -296,6 +297,29 @@ TEST(ShaderComposer, BricksMarchTheWholeRay)
   const std::string brick = vtkRayMarchShaderComposer::FragmentShader(features);
   EXPECT_TRUE(Has(brick, "#define RAYMARCH_BRICK"));
   EXPECT_TRUE(Has(brick, "#define RAYMARCH_PIECE"));
+  EXPECT_FALSE(Has(brick, "#define RAYMARCH_BRICK_READS_FRONT"));
+  features.BrickReadsFront = true; // front to back, reading the opacity in front
+  EXPECT_TRUE(
+    Has(vtkRayMarchShaderComposer::FragmentShader(features), "#define RAYMARCH_BRICK_READS_FRONT"));
+}
+
+TEST(ShaderComposer, TheBricksProjectionsAreResolvedWithTheirClassification)
+{
+  using Blend = vtkRayMarchFeatureSet::BlendKind;
+  vtkRayMarchFeatureSet features;
+  features.Blend = Blend::MinimumIntensity;
+  features.TransferFunction = true;
+  const std::string table = vtkRayMarchShaderComposer::BrickResolveShader(features);
+  EXPECT_TRUE(Has(table, "vec4 resolvePartial(vec4 partial)"));
+  EXPECT_TRUE(Has(table, "#define RAYMARCH_MINIMUM_INTENSITY"));
+  EXPECT_TRUE(Has(table, "uniform sampler1D in_transferFunction"));
+  EXPECT_FALSE(Has(table, "//RAYMARCH::"));
+  features.TransferFunction = false;
+  features.Blend = Blend::AverageIntensity;
+  const std::string grey = vtkRayMarchShaderComposer::BrickResolveShader(features);
+  EXPECT_FALSE(Has(grey, "in_transferFunction"));
+  EXPECT_FALSE(Has(grey, "RAYMARCH_MINIMUM_INTENSITY"));
+  EXPECT_TRUE(Has(grey, "averageColour"));
 }
 
 TEST(ShaderComposer, PrecomputedGradientsReplaceTheTaps)
