@@ -46,7 +46,7 @@ add_executable(raymarch-image-compare "${PROJECT_SOURCE_DIR}/ParaView/Testing/Ra
 target_link_libraries(raymarch-image-compare PRIVATE RayMarch::Reference VTK::IOImage)
 
 set(raymarch_paraview_test_output "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
-foreach (paraview_test IN ITEMS load pvbatch-2 pvserver-2)
+foreach (paraview_test IN ITEMS load pvbatch-2 pvbatch-2-bricks pvserver-2)
   add_test(NAME ParaView.${paraview_test}
     COMMAND "${PROJECT_SOURCE_DIR}/ParaView/Testing/run-paraview-test.sh" ${paraview_test})
   set_tests_properties(ParaView.${paraview_test} PROPERTIES

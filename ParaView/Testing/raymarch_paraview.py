@@ -7,6 +7,7 @@ pvpython connected to a pvserver (--server host:port). Used by the ctests of the
   raymarch_paraview.py --plugin RayMarch.so --output out.png
       [--representation "Ray March Volume" | Volume] [--ct cranium.mhd] [--size 256]
       [--server localhost:11111] [--check-ranks N] [--jitter] [--shade] [--step S] [--front]
+      [--bricks N]
 """
 import sys
 
@@ -32,6 +33,9 @@ parser.add_argument("--jitter", action="store_true", help="the representation's 
 parser.add_argument("--shade", action="store_true", help="shaded (the volume property's Shade)")
 parser.add_argument("--front", action="store_true",
                     help="look at the data's +y side, z up (the CT's face), not obliquely")
+parser.add_argument("--bricks", type=int, default=0,
+                    help="the representation's RayMarchMaximumBrickSize (each rank's piece "
+                    "in bricks of at most that many points a side)")
 parser.add_argument("--step", type=float, default=0.0,
                     help="a fixed sample distance (AutoAdjustSampleDistances off): the step "
                     "then does not follow each rank's own frame time")
@@ -71,7 +75,9 @@ if args.representation == "Ray March Volume":
     # The mapper's settings as the representation's properties (the README lists them).
     for name in ("RayMarchSampleDistance", "RayMarchAutoAdjustSampleDistances",
                  "RayMarchJittering", "RayMarchJitterNoise", "RayMarchPreIntegration",
-                 "RayMarchEmptySpaceSkipping", "RayMarchProgressiveRefinement",
+                 "RayMarchEmptySpaceSkipping", "RayMarchInteriorEmptySpaceSkipping",
+                 "RayMarchMaximumBrickSize", "RayMarchGPUMemoryBudget",
+                 "RayMarchProgressiveRefinement",
                  "RayMarchProgressiveFrames", "RayMarchProgressiveHalvings"):
         if display.GetProperty(name) is None:
             sys.exit("FAIL: the representation has no property %s" % name)
@@ -89,6 +95,8 @@ if args.jitter:
     display.RayMarchJittering = 1
 if args.shade:
     display.Shade = 1
+if args.bricks:
+    display.RayMarchMaximumBrickSize = args.bricks
 if args.step > 0.0:
     display.RayMarchAutoAdjustSampleDistances = 0
     display.RayMarchSampleDistance = args.step
@@ -115,4 +123,11 @@ else:
 view.ResetCamera()
 Render(view)
 SaveScreenshot(args.output, view, ImageResolution=[args.size, args.size])
+if args.bricks:
+    # The root rank's mapper drew its piece in bricks.
+    display.UpdatePropertyInformation()
+    bricks = display.GetProperty("RayMarchNumberOfBricks").GetElement(0)
+    if bricks < 2:
+        sys.exit("FAIL: %d brick(s) drawn, bricks of %d points asked" % (bricks, args.bricks))
+    print("%d bricks on the root rank" % bricks)
 print("wrote %s (%s)" % (args.output, args.representation))

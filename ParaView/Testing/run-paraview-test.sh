@@ -9,6 +9,9 @@
 #               one rank (no jitter, and with jittering on), at a fixed step and with the
 #               view's FXAA off (raymarch_paraview.py: ParaView applies it to volumes only
 #               across ranks): >= 60 dB, the issue's bar (63.9 dB here).
+#   pvbatch-2-bricks  mpiexec -n 2 pvbatch with each rank's piece in bricks of at most 16
+#               points a side (RayMarchMaximumBrickSize) against one rank's one texture: the
+#               same bar (past one texture and past one machine at once).
 #   pvserver-2  pvpython driving a 2-rank pvserver (mpiexec -n 2 pvserver), in a network
 #               namespace of its own (unshare -n: loopback only; 5.11's pvserver cannot bind to
 #               127.0.0.1 alone) against pvbatch on one rank: the same bar.
@@ -60,6 +63,12 @@ case "${test_name}" in
         || status=1
     done
     exit "${status}"
+    ;;
+  pvbatch-2-bricks)
+    pvbatch "${script}" "${common[@]}" --step 0.5 --check-ranks 1 --output "${out}/one.png"
+    mpiexec -n 2 pvbatch "${script}" "${common[@]}" --step 0.5 --check-ranks 2 --bricks 16 \
+      --output "${out}/two-bricked.png"
+    compare "${out}/two-bricked.png" "${out}/one.png" "${DISTRIBUTED_MIN_DB}" 0.1
     ;;
   pvserver-2)
     command -v ip >/dev/null 2>&1 || {

@@ -59,6 +59,35 @@
         <Documentation>Leap over blocks that the transfer function leaves
         transparent.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RayMarchInteriorEmptySpaceSkipping"
+                         command="SetInteriorEmptySpaceSkipping"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>With empty-space skipping, leap over the empty blocks inside each ray
+        too, not only at its two ends.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RayMarchMaximumBrickSize"
+                         command="SetMaximumBrickSize"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>0: each rank's piece in one 3D texture while it fits, else in the
+        largest bricks that do; n: bricks of at most n points a side.</Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="RayMarchGPUMemoryBudget"
+                            command="SetGPUMemoryBudget"
+                            number_of_elements="1"
+                            default_values="0">
+        <Documentation>Bytes the bricks' textures may take together (0: no budget); bricks
+        past it are streamed, with a warning.</Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="RayMarchNumberOfBricks"
+                         command="GetNumberOfBricks"
+                         information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>The bricks the last frame drew the (root rank's) piece in.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RayMarchProgressiveRefinement"
                          command="SetProgressiveRefinement"
                          number_of_elements="1"
@@ -104,6 +133,10 @@
             <Property name="RayMarchJitterNoise" />
             <Property name="RayMarchPreIntegration" />
             <Property name="RayMarchEmptySpaceSkipping" />
+            <Property name="RayMarchInteriorEmptySpaceSkipping" />
+            <Property name="RayMarchMaximumBrickSize" />
+            <Property name="RayMarchGPUMemoryBudget" />
+            <Property name="RayMarchNumberOfBricks" />
             <Property name="RayMarchProgressiveRefinement" />
             <Property name="RayMarchProgressiveFrames" />
             <Property name="RayMarchProgressiveHalvings" />

@@ -81,10 +81,19 @@ vtkRayMarchForwardToMapper(UseJittering, int);
 vtkRayMarchForwardToMapper(JitterNoise, int);
 vtkRayMarchForwardToMapper(PreIntegration, int);
 vtkRayMarchForwardToMapper(EmptySpaceSkipping, int);
+vtkRayMarchForwardToMapper(InteriorEmptySpaceSkipping, int);
+vtkRayMarchForwardToMapper(MaximumBrickSize, int);
+vtkRayMarchForwardToMapper(GPUMemoryBudget, vtkIdType);
 vtkRayMarchForwardToMapper(ProgressiveRefinement, int);
 vtkRayMarchForwardToMapper(ProgressiveFrames, int);
 vtkRayMarchForwardToMapper(ProgressiveHalvings, int);
 #undef vtkRayMarchForwardToMapper
+
+//------------------------------------------------------------------------------
+int vtkRayMarchVolumeRepresentation::GetNumberOfBricks() const
+{
+  return this->RayMarchMapper->GetNumberOfBricks();
+}
 
 //------------------------------------------------------------------------------
 void vtkRayMarchVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)

@@ -41,6 +41,11 @@ public:
   void SetJitterNoise(int noise);
   void SetPreIntegration(int on);
   void SetEmptySpaceSkipping(int on);
+  void SetInteriorEmptySpaceSkipping(int on);
+  void SetMaximumBrickSize(int points);
+  void SetGPUMemoryBudget(vtkIdType bytes);
+  /// The bricks the mapper drew this rank's piece in, last frame (1: one texture).
+  int GetNumberOfBricks() const;
   void SetProgressiveRefinement(int on);
   void SetProgressiveFrames(int frames);
   void SetProgressiveHalvings(int halvings);
