@@ -1,5 +1,7 @@
 #include "vtkRayMarchBrickResolve.h"
 
+#include "vtkRayMarchColumnMajor.h"
+#include "vtkRayMarchRaySetup.h"
 #include "vtkRayMarchShaderComposer.h"
 #include "vtkRayMarchTransferFunctionTable.h"
 
@@ -36,19 +38,15 @@ std::array<float, 4> vtkRayMarchBrickResolve::ClearValue(vtkRayMarchFeatureSet::
 }
 
 //------------------------------------------------------------------------------
-bool vtkRayMarchBrickResolve::Resolve(vtkOpenGLRenderWindow* window,
+vtkRayMarchReducedImage* vtkRayMarchBrickResolve::Resolve(vtkOpenGLRenderWindow* window,
   const vtkRayMarchReducedImage& partial,
   const vtkRayMarchFeatureSet& features,
-  const vtkRayMarchTransferFunctionTable& table,
-  int originX,
-  int originY,
-  int width,
-  int height)
+  const vtkRayMarchTransferFunctionTable& table)
 {
   vtkTextureObject* partialTexture = partial.GetTexture();
   if (!partialTexture || !this->Resolved.Begin(window, partial.GetSize()))
   {
-    return false;
+    return nullptr;
   }
   const std::string source = vtkRayMarchShaderComposer::BrickResolveShader(features);
   if (!this->Quad || source != this->Source)
@@ -90,8 +88,52 @@ bool vtkRayMarchBrickResolve::Resolve(vtkOpenGLRenderWindow* window,
     partialTexture->Deactivate();
     drawn = true;
   }
-  this->Resolved.End(window, originX, originY, width, height);
-  return drawn;
+  this->Resolved.Finish(window);
+  return drawn ? &this->Resolved : nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchBrickResolve::DrawCovered(vtkOpenGLRenderWindow* window,
+  const vtkRayMarchReducedImage& bricks,
+  const vtkRayMarchRaySetup& wholeRays,
+  int samples,
+  vtkRayMarchProxyQuad& quad,
+  int originX,
+  int originY,
+  int width,
+  int height)
+{
+  vtkTextureObject* image = bricks.GetTexture();
+  vtkShaderProgram* program = image
+    ? window->GetShaderCache()->ReadyShaderProgram(
+        vtkRayMarchShaderComposer::VertexShader().c_str(),
+        vtkRayMarchShaderComposer::BricksOverFrameShader(samples).c_str(),
+        "")
+    : nullptr;
+  if (!program)
+  {
+    return false;
+  }
+  vtkOpenGLState* state = window->GetState();
+  state->vtkglViewport(originX, originY, width, height);
+  state->vtkglScissor(originX, originY, width, height);
+  const auto ndcToTC = vtkRayMarchColumnMajor<4>(wholeRays.NDCToTC.data());
+  program->SetUniformMatrix4x4("in_ndcToTC", const_cast<float*>(ndcToTC.data()));
+  program->SetUniformf("in_nearCapNDC", static_cast<float>(wholeRays.NearCapNDC));
+  program->SetUniform3f("in_boxMinTC", wholeRays.BoxMinTC.data());
+  program->SetUniform3f("in_boxMaxTC", wholeRays.BoxMaxTC.data());
+  vtkRayMarchProxyQuad::SetCoverageUniforms(program, samples, originX, originY, width, height);
+  image->Activate();
+  program->SetUniformi("in_bricksImage", image->GetTextureUnit());
+  quad.Draw(window,
+    program,
+    wholeRays.ScreenRectNDC,
+    width,
+    height,
+    vtkRayMarchProxyQuad::DepthMode::None,
+    vtkRayMarchProxyQuad::BlendMode::Over);
+  image->Deactivate();
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -13,7 +13,8 @@
  * draws the blend's resolvePartial() of each texel (brick_resolve_fs.glsl, composed by
  * vtkRayMarchShaderComposer with the scene's classification) into a second float target,
  * which is drawn over the frame as one volume's image is (premultiplied "over", bilinear at
- * ImageSampleDistance's size).
+ * ImageSampleDistance's size). In a multisampled frame the composited bricks are drawn on
+ * the samples the whole box covers (DrawCovered).
  */
 #ifndef vtkRayMarchBrickResolve_h
 #define vtkRayMarchBrickResolve_h
@@ -29,6 +30,7 @@
 
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
+class vtkRayMarchRaySetup;
 class vtkRayMarchTransferFunctionTable;
 class vtkWindow;
 
@@ -52,14 +54,27 @@ public:
 
   /**
    * Classify the combined partial results of `partial` (a float target, not bound) with
-   * `features`' blend and classification (`table`, for a transfer function) and draw them over
-   * the viewport at (originX, originY), width x height. Returns false when the resolved
-   * target cannot be made or the shader does not compile (nothing drawn).
+   * `features`' blend and classification (`table`, for a transfer function) into a float
+   * target of its size, returned (not bound) to be drawn over the frame. Null when that
+   * target cannot be made or the shader does not compile.
    */
-  bool Resolve(vtkOpenGLRenderWindow* window,
+  vtkRayMarchReducedImage* Resolve(vtkOpenGLRenderWindow* window,
     const vtkRayMarchReducedImage& partial,
     const vtkRayMarchFeatureSet& features,
-    const vtkRayMarchTransferFunctionTable& table,
+    const vtkRayMarchTransferFunctionTable& table);
+
+  /**
+   * Draw `bricks` (the bricks' composited float image of the viewport's size, not bound)
+   * over a frame of `samples` (> 1) samples a pixel with `quad`: on each pixel's samples
+   * whose rays hit the whole volume's box (`wholeRays`: its box and NDC -> TC matrix), as
+   * one texture's fragment covers them, so that the box's edges are antialiased alike.
+   * Returns false when the shader does not compile (nothing drawn).
+   */
+  static bool DrawCovered(vtkOpenGLRenderWindow* window,
+    const vtkRayMarchReducedImage& bricks,
+    const vtkRayMarchRaySetup& wholeRays,
+    int samples,
+    vtkRayMarchProxyQuad& quad,
     int originX,
     int originY,
     int width,

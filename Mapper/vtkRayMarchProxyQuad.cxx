@@ -8,6 +8,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <vector>
 
 //------------------------------------------------------------------------------
 vtkRayMarchProxyQuad::vtkRayMarchProxyQuad() = default;
@@ -96,4 +97,26 @@ void vtkRayMarchProxyQuad::ReleaseGraphicsResources()
   this->Quad = nullptr;
   this->Buffer = nullptr;
   this->BoundProgram = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchProxyQuad::SetCoverageUniforms(vtkShaderProgram* program,
+  int samples,
+  int originX,
+  int originY,
+  int width,
+  int height)
+{
+  std::vector<float> positions(2 * static_cast<size_t>(samples));
+  for (int i = 0; i < samples; ++i)
+  {
+    glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<GLuint>(i), &positions[2 * i]);
+  }
+  program->SetUniform2fv(
+    "in_samplePositions", samples, reinterpret_cast<const float(*)[2]>(positions.data()));
+  const float viewport[4] = { static_cast<float>(originX),
+    static_cast<float>(originY),
+    static_cast<float>(width),
+    static_cast<float>(height) };
+  program->SetUniform4f("in_coverageViewport", viewport);
 }

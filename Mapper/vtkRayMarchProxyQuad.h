@@ -55,6 +55,17 @@ public:
     DepthMode depth,
     BlendMode blend = BlendMode::Over);
 
+  /**
+   * The uniforms of coverage_samples.glsl for a frame of `samples` samples a pixel: their
+   * positions within the pixel (GL_SAMPLE_POSITION) and the viewport, in window pixels.
+   */
+  static void SetCoverageUniforms(vtkShaderProgram* program,
+    int samples,
+    int originX,
+    int originY,
+    int width,
+    int height);
+
   /// Free the vertex array and buffer (in the context they were made in, current now).
   void ReleaseGraphicsResources();
 

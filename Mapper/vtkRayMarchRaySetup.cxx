@@ -247,10 +247,13 @@ void vtkRayMarchRaySetup::ComputeNearCap(vtkCamera* camera,
   camera->GetPosition(cameraPosition);
   camera->GetDirectionOfProjection(projection);
   camera->GetClippingRange(clipping);
+  // A piece's (a brick's) cap is the whole's, so that its rays start where the whole's do.
+  const auto& low = this->Piece ? this->WholeBoxMinTC : this->BoxMinTC;
+  const auto& high = this->Piece ? this->WholeBoxMaxTC : this->BoxMaxTC;
   double depthMin = VTK_DOUBLE_MAX, depthMax = -VTK_DOUBLE_MAX;
   for (int corner = 0; corner < 8; ++corner)
   {
-    const auto p = BoxCorner(this->BoxMinTC, this->BoxMaxTC, corner);
+    const auto p = BoxCorner(low, high, corner);
     const auto world = TransformPoint(tcToWorld, { p[0], p[1], p[2] });
     const double depth = (world[0] - cameraPosition[0]) * projection[0] +
       (world[1] - cameraPosition[1]) * projection[1] +

@@ -14,6 +14,7 @@
 #include "raymarch_glsl_blend_isosurface_lab.h"
 #include "raymarch_glsl_blend_isosurface_vtk.h"
 #include "raymarch_glsl_brick_resolve_fs.h"
+#include "raymarch_glsl_bricks_over_frame_fs.h"
 #include "raymarch_glsl_classify_components.h"
 #include "raymarch_glsl_classify_grayscale.h"
 #include "raymarch_glsl_classify_table.h"
@@ -49,6 +50,7 @@
 #include "raymarch_glsl_shading_sample.h"
 #include "raymarch_glsl_skip_blocks.h"
 #include "raymarch_glsl_skip_none.h"
+#include "raymarch_glsl_slabs.h"
 
 #include <cassert>
 
@@ -117,6 +119,22 @@ std::string vtkRayMarchShaderComposer::BrickResolveShader(const vtkRayMarchFeatu
   ok &=
     ReplaceHook(fs, "Blend", std::string(ProjectionBlend(features)) + raymarch_glsl_blend_defaults);
   assert(ok && "brick_resolve_fs.glsl lost one of its hooks");
+  (void)ok;
+  return fs;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkRayMarchShaderComposer::BricksOverFrameShader(int coverageSamples)
+{
+  assert(coverageSamples > 1);
+  std::string fs = raymarch_glsl_bricks_over_frame_fs;
+  bool ok = ReplaceHook(fs, "Extensions", "#extension GL_ARB_sample_shading : require\n");
+  ok &= ReplaceHook(fs, "Slabs", raymarch_glsl_slabs);
+  ok &= ReplaceHook(fs,
+    "Coverage",
+    "#define RAYMARCH_COVERAGE_SAMPLES " + std::to_string(coverageSamples) + "\n" +
+      raymarch_glsl_coverage_samples);
+  assert(ok && "bricks_over_frame_fs.glsl lost one of its hooks");
   (void)ok;
   return fs;
 }
@@ -284,6 +302,7 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
     "Extensions",
     features.CoverageSamples > 0 ? "#extension GL_ARB_sample_shading : require\n" : "");
   ok &= ReplaceHook(fs, "Defines", defines);
+  ok &= ReplaceHook(fs, "Slabs", raymarch_glsl_slabs);
   // Pre-integration classifies whole steps itself: no 1D classification, no compositing.
   const char* classify =
     features.TransferFunction ? raymarch_glsl_classify_table : raymarch_glsl_classify_grayscale;

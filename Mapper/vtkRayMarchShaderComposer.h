@@ -35,6 +35,13 @@ public:
   static std::string BrickResolveShader(const vtkRayMarchFeatureSet& features);
 
   /**
+   * The fragment shader that draws the bricks' image over a frame of `coverageSamples` (> 1)
+   * samples a pixel, covering the samples whose rays hit the whole box
+   * (bricks_over_frame_fs.glsl, vtkRayMarchBrickResolve::DrawCovered).
+   */
+  static std::string BricksOverFrameShader(int coverageSamples);
+
+  /**
    * Whether the fragment writes the depth where its ray enters the box and is depth-tested
    * (RAYMARCH_ENTRY_DEPTH): in multisampled frames with opaque geometry, as VTK tests its
    * rasterized box against each sample's depth, so geometry that covers part of a pixel in

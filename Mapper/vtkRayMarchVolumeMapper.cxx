@@ -894,7 +894,8 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   }
   if (features.CoverageSamples > 0)
   {
-    SetCoverageUniforms(program, features.CoverageSamples, originX, originY, width, height);
+    vtkRayMarchProxyQuad::SetCoverageUniforms(
+      program, features.CoverageSamples, originX, originY, width, height);
   }
   if (features.Shading)
   {
@@ -1106,6 +1107,8 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   {
     gpu.Depth.Capture(window, originX, originY, width, height);
   }
+  // The frame's samples a pixel (before the target is bound): VTK's reduced image has one.
+  const int frameSamples = this->ImageSampleDistance == 1.0 ? this->FrameSamples() : 0;
   int targetSize[2];
   vtkRayMarchReducedImage::ReducedSize(width, height, this->ImageSampleDistance, targetSize);
   // The projections' bricks write partial results (vtkRayMarchBrickResolve), combined from
@@ -1180,19 +1183,41 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   in.WholeScalars = nullptr;
   in.WholeMaskScalars = nullptr;
   in.BricksReadFront = false;
-  if (!resolves)
+  gpu.BrickTarget.Finish(window);
+  vtkRayMarchReducedImage* result = &gpu.BrickTarget;
+  if (resolves)
   {
-    gpu.BrickTarget.End(window, originX, originY, width, height);
-  }
-  else
-  {
-    gpu.BrickTarget.Finish(window);
-    if (Resolve::Resolves(in.BrickFeatures.Blend) &&
-      !gpu.BrickResolve.Resolve(
-        window, gpu.BrickTarget, in.BrickFeatures, gpu.Table, originX, originY, width, height))
+    result = Resolve::Resolves(in.BrickFeatures.Blend)
+      ? gpu.BrickResolve.Resolve(window, gpu.BrickTarget, in.BrickFeatures, gpu.Table)
+      : nullptr; // no brick drawn
+    if (!result && Resolve::Resolves(in.BrickFeatures.Blend))
     {
       vtkErrorMacro("cannot resolve the bricks' projection (its float target or shader)");
     }
+  }
+  if (result && frameSamples > 1)
+  {
+    // A multisampled frame: the samples the whole box covers, as one texture's fragments.
+    vtkRayMarchRaySetup wholeRays;
+    int wholeExtent[6], ownedExtent[6];
+    if (this->PieceWholeExtent(image, wholeExtent) && NonGhostExtent(image, ownedExtent) &&
+      wholeRays.Compute(image,
+        vol->GetMatrix(),
+        camera,
+        ren->GetTiledAspectRatio(),
+        nullptr,
+        wholeExtent,
+        ownedExtent,
+        false) &&
+      !Resolve::DrawCovered(
+        window, *result, wholeRays, frameSamples, gpu.Quad, originX, originY, width, height))
+    {
+      vtkErrorMacro("the shader that draws the bricks over a multisampled frame did not compile");
+    }
+  }
+  else if (result)
+  {
+    result->Draw(window, originX, originY, width, height);
   }
   return true;
 }
@@ -1367,28 +1392,6 @@ int vtkRayMarchVolumeMapper::FrameSamples()
     return 0;
   }
   return samples;
-}
-
-//------------------------------------------------------------------------------
-void vtkRayMarchVolumeMapper::SetCoverageUniforms(vtkShaderProgram* program,
-  int samples,
-  int originX,
-  int originY,
-  int width,
-  int height)
-{
-  std::vector<float> positions(2 * static_cast<size_t>(samples));
-  for (int i = 0; i < samples; ++i)
-  {
-    glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<GLuint>(i), &positions[2 * i]);
-  }
-  program->SetUniform2fv(
-    "in_samplePositions", samples, reinterpret_cast<const float(*)[2]>(positions.data()));
-  const float viewport[4] = { static_cast<float>(originX),
-    static_cast<float>(originY),
-    static_cast<float>(width),
-    static_cast<float>(height) };
-  program->SetUniform4f("in_coverageViewport", viewport);
 }
 
 //------------------------------------------------------------------------------

@@ -631,12 +631,6 @@ private:
   bool PieceWholeExtent(vtkImageData* image, int whole[6]);
   static bool InsideDepthPeeling(vtkVolume* vol);
   int FrameSamples();
-  static void SetCoverageUniforms(vtkShaderProgram* program,
-    int samples,
-    int originX,
-    int originY,
-    int width,
-    int height);
   void WarnAboutIsoValues(const vtkRayMarchFeatureSelection& selection, const double range[2]);
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* window,
     const vtkRayMarchFeatureSet& features);

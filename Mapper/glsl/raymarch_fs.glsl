@@ -8,8 +8,9 @@
 // line below (RAYMARCH:: and a name) with one file of Mapper/glsl/, chosen by the feature set.
 //
 // The hooks' contract, in the order they are placed. Each file may use what the skeleton
-// declares above the hooks (uniforms, g_* ray state, sampleDensity, intersectSlabsAlong,
-// intersectSlabs, intersectBox) and what the hooks before it define; nothing else.
+// declares above the hooks (uniforms, g_* ray state, sampleDensity, intersectSlabsAlong
+// (slabs.glsl, at the Slabs hook), intersectSlabs, intersectBox) and what the hooks before it
+// define; nothing else.
 //   Classify    vec4 classify(float density): colour and opacity of one step
 //               (classify_table, classify_grayscale; empty with pre-integration); for 2 to
 //               4 components instead vec4 sampleComponents(vec3 posTC) and the premultiplied
@@ -94,20 +95,7 @@ float sampleDensity(vec3 posTC)
   return (textureLod(in_volume, posTC, 0.0).r - in_densityOffsetScale.x) * in_densityOffsetScale.y;
 }
 
-// Slab test (Kay and Kajiya 1986): the t interval where origin + t dir is inside the box
-// [lowTC, highTC]; empty when tEnter > tExit.
-void intersectSlabsAlong(vec3 origin, vec3 dir, vec3 lowTC, vec3 highTC, out float tEnter,
-  out float tExit)
-{
-  // Keep the sign of each direction component but never divide by zero.
-  vec3 safeDir = mix(dir, sign(dir + 1e-30) * 1e-30, lessThan(abs(dir), vec3(1e-30)));
-  vec3 t0 = (lowTC - origin) / safeDir;
-  vec3 t1 = (highTC - origin) / safeDir;
-  vec3 tNear = min(t0, t1);
-  vec3 tFar = max(t0, t1);
-  tEnter = max(max(tNear.x, tNear.y), tNear.z);
-  tExit = min(min(tFar.x, tFar.y), tFar.z);
-}
+//RAYMARCH::Slabs
 
 // The same for this pixel's ray, p(t) = g_rayOriginTC + t * g_rayDirTC.
 void intersectSlabs(vec3 lowTC, vec3 highTC, out float tEnter, out float tExit)

@@ -516,6 +516,46 @@ TEST(Bricks, OpaqueGeometryStopsEveryBrick)
   EXPECT_GE(result.PSNR, MinimumPSNR);
 }
 
+// VTK's default window is multisampled: one texture's fragments cover the samples whose rays
+// hit the box, antialiasing its edges; the bricks' image is drawn on those samples too.
+TEST(Bricks, AMultisampledWindowCoversTheBoxAsOneTexture)
+{
+  BrickStage stage;
+  stage.Window->SetMultiSamples(8);
+  for (const bool parallel : { false, true })
+  {
+    stage.Renderer->GetActiveCamera()->SetParallelProjection(parallel);
+    raymarch_test::Messages messages(stage.Mapper);
+    stage.Mapper->SetMaximumBrickSize(0);
+    auto whole = raymarch_test::Capture(stage.Window);
+    stage.Mapper->SetMaximumBrickSize(24);
+    auto bricked = raymarch_test::Capture(stage.Window);
+    EXPECT_GT(stage.Mapper->GetNumberOfBricks(), 1);
+    EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+    const auto result = vtkRayMarchImageMetrics::Compare(whole, bricked);
+    std::cout << (parallel ? "parallel" : "perspective")
+              << ", 8 samples a pixel: " << vtkRayMarchImageMetrics::Format(result) << "\n";
+    ASSERT_TRUE(result.Valid) << result.Error;
+    EXPECT_GE(result.PSNR, MinimumPSNR);
+  }
+}
+
+// A camera inside the volume starts the rays on the near plane pushed in (VTK's cap): each
+// brick takes the whole box's cap, not its own (a brick the near plane does not cut had
+// none, and took the samples between the near plane and the cap).
+TEST(Bricks, ACameraInsideStartsEveryBrickAtTheWholeCap)
+{
+  BrickStage stage;
+  double centre[3];
+  stage.Image->GetCenter(centre);
+  vtkCamera* camera = stage.Renderer->GetActiveCamera();
+  camera->SetPosition(centre[0] - 8.0, centre[1] - 6.0, centre[2] - 5.0);
+  camera->SetFocalPoint(centre[0] + 10.0, centre[1] + 4.0, centre[2] + 2.0);
+  stage.Renderer->ResetCameraClippingRange();
+  EXPECT_GE(stage.BrickedPSNR(24, "camera inside"), MinimumPSNR);
+  EXPECT_GE(stage.BrickedPSNR(16, "camera inside"), MinimumPSNR);
+}
+
 // What bricks cannot render as one texture is refused with an error naming it, once a
 // frame, and nothing is drawn.
 TEST(Bricks, WhatBricksCannotRenderIsRefused)
