@@ -5,6 +5,7 @@
 #include "vtkRayMarchShaderComposer.h"
 #include "vtkRayMarchTransferFunctionTable.h"
 
+#include "vtkMatrix4x4.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderUtilities.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -97,6 +98,7 @@ bool vtkRayMarchBrickResolve::DrawCovered(vtkOpenGLRenderWindow* window,
   const vtkRayMarchReducedImage& bricks,
   const vtkRayMarchRaySetup& wholeRays,
   int samples,
+  bool opaqueGeometry,
   vtkRayMarchProxyQuad& quad,
   int originX,
   int originY,
@@ -107,7 +109,7 @@ bool vtkRayMarchBrickResolve::DrawCovered(vtkOpenGLRenderWindow* window,
   vtkShaderProgram* program = image
     ? window->GetShaderCache()->ReadyShaderProgram(
         vtkRayMarchShaderComposer::VertexShader().c_str(),
-        vtkRayMarchShaderComposer::BricksOverFrameShader(samples).c_str(),
+        vtkRayMarchShaderComposer::BricksOverFrameShader(samples, opaqueGeometry).c_str(),
         "")
     : nullptr;
   if (!program)
@@ -123,6 +125,13 @@ bool vtkRayMarchBrickResolve::DrawCovered(vtkOpenGLRenderWindow* window,
   program->SetUniform3f("in_boxMinTC", wholeRays.BoxMinTC.data());
   program->SetUniform3f("in_boxMaxTC", wholeRays.BoxMaxTC.data());
   vtkRayMarchProxyQuad::SetCoverageUniforms(program, samples, originX, originY, width, height);
+  if (opaqueGeometry)
+  {
+    double tcToNDC[16];
+    vtkMatrix4x4::Invert(wholeRays.NDCToTC.data(), tcToNDC);
+    const auto columns = vtkRayMarchColumnMajor<4>(tcToNDC);
+    program->SetUniformMatrix4x4("in_tcToNDC", const_cast<float*>(columns.data()));
+  }
   image->Activate();
   program->SetUniformi("in_bricksImage", image->GetTextureUnit());
   quad.Draw(window,
@@ -130,7 +139,7 @@ bool vtkRayMarchBrickResolve::DrawCovered(vtkOpenGLRenderWindow* window,
     wholeRays.ScreenRectNDC,
     width,
     height,
-    vtkRayMarchProxyQuad::DepthMode::None,
+    opaqueGeometry ? vtkRayMarchProxyQuad::DepthMode::Test : vtkRayMarchProxyQuad::DepthMode::None,
     vtkRayMarchProxyQuad::BlendMode::Over);
   image->Deactivate();
   return true;

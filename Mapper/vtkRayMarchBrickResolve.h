@@ -67,13 +67,15 @@ public:
    * Draw `bricks` (the bricks' composited float image of the viewport's size, not bound)
    * over a frame of `samples` (> 1) samples a pixel with `quad`: on each pixel's samples
    * whose rays hit the whole volume's box (`wholeRays`: its box and NDC -> TC matrix), as
-   * one texture's fragment covers them, so that the box's edges are antialiased alike.
+   * one texture's fragment covers them, so that the box's edges are antialiased alike; with
+   * `opaqueGeometry`, each sample depth-tested at the box's entry, as one texture's.
    * Returns false when the shader does not compile (nothing drawn).
    */
   static bool DrawCovered(vtkOpenGLRenderWindow* window,
     const vtkRayMarchReducedImage& bricks,
     const vtkRayMarchRaySetup& wholeRays,
     int samples,
+    bool opaqueGeometry,
     vtkRayMarchProxyQuad& quad,
     int originX,
     int originY,

@@ -124,11 +124,12 @@ std::string vtkRayMarchShaderComposer::BrickResolveShader(const vtkRayMarchFeatu
 }
 
 //------------------------------------------------------------------------------
-std::string vtkRayMarchShaderComposer::BricksOverFrameShader(int coverageSamples)
+std::string vtkRayMarchShaderComposer::BricksOverFrameShader(int coverageSamples, bool entryDepth)
 {
   assert(coverageSamples > 1);
   std::string fs = raymarch_glsl_bricks_over_frame_fs;
   bool ok = ReplaceHook(fs, "Extensions", "#extension GL_ARB_sample_shading : require\n");
+  ok &= ReplaceHook(fs, "Defines", entryDepth ? "#define RAYMARCH_BOX_ENTRY_DEPTH\n" : "");
   ok &= ReplaceHook(fs, "Slabs", raymarch_glsl_slabs);
   ok &= ReplaceHook(fs,
     "Coverage",

@@ -37,9 +37,10 @@ public:
   /**
    * The fragment shader that draws the bricks' image over a frame of `coverageSamples` (> 1)
    * samples a pixel, covering the samples whose rays hit the whole box
-   * (bricks_over_frame_fs.glsl, vtkRayMarchBrickResolve::DrawCovered).
+   * (bricks_over_frame_fs.glsl, vtkRayMarchBrickResolve::DrawCovered); with `entryDepth`
+   * the box's entry depth too, for a depth test against opaque geometry.
    */
-  static std::string BricksOverFrameShader(int coverageSamples);
+  static std::string BricksOverFrameShader(int coverageSamples, bool entryDepth);
 
   /**
    * Whether the fragment writes the depth where its ray enters the box and is depth-tested

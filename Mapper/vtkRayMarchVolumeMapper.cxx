@@ -1209,8 +1209,16 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
         wholeExtent,
         ownedExtent,
         false) &&
-      !Resolve::DrawCovered(
-        window, *result, wholeRays, frameSamples, gpu.Quad, originX, originY, width, height))
+      !Resolve::DrawCovered(window,
+        *result,
+        wholeRays,
+        frameSamples,
+        vtkRayMarchFeatureSelector::SceneHasOtherProps(ren, vol),
+        gpu.Quad,
+        originX,
+        originY,
+        width,
+        height))
     {
       vtkErrorMacro("the shader that draws the bricks over a multisampled frame did not compile");
     }

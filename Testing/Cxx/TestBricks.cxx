@@ -16,6 +16,7 @@
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
+#include "vtkOutlineSource.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
@@ -522,8 +523,34 @@ TEST(Bricks, AMultisampledWindowCoversTheBoxAsOneTexture)
 {
   BrickStage stage;
   stage.Window->SetMultiSamples(8);
-  for (const bool parallel : { false, true })
+  vtkNew<vtkOutlineSource> outline; // and a sphere partly in front: each sample depth-tested
+  outline->SetBounds(stage.Image->GetBounds());
+  vtkNew<vtkPolyDataMapper> outlineMapper;
+  outlineMapper->SetInputConnection(outline->GetOutputPort());
+  vtkNew<vtkActor> outlineActor;
+  outlineActor->SetMapper(outlineMapper);
+  double bounds[6];
+  stage.Image->GetBounds(bounds);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(bounds[0], 0.5 * (bounds[2] + bounds[3]), bounds[5]);
+  sphere->SetRadius(0.2 * (bounds[1] - bounds[0]));
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> sphereActor;
+  sphereActor->SetMapper(sphereMapper);
+  const std::vector<std::pair<bool, bool>> cases = { // parallel, the actors
+    { false, false },
+    { true, false },
+    { false, true }
+  };
+  for (const auto& c : cases)
   {
+    const bool parallel = c.first;
+    if (c.second)
+    {
+      stage.Renderer->AddActor(outlineActor);
+      stage.Renderer->AddActor(sphereActor);
+    }
     stage.Renderer->GetActiveCamera()->SetParallelProjection(parallel);
     raymarch_test::Messages messages(stage.Mapper);
     stage.Mapper->SetMaximumBrickSize(0);
@@ -534,6 +561,7 @@ TEST(Bricks, AMultisampledWindowCoversTheBoxAsOneTexture)
     EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
     const auto result = vtkRayMarchImageMetrics::Compare(whole, bricked);
     std::cout << (parallel ? "parallel" : "perspective")
+              << (stage.Renderer->GetActors()->GetNumberOfItems() ? ", outline and sphere" : "")
               << ", 8 samples a pixel: " << vtkRayMarchImageMetrics::Format(result) << "\n";
     ASSERT_TRUE(result.Valid) << result.Error;
     EXPECT_GE(result.PSNR, MinimumPSNR);
