@@ -164,6 +164,31 @@ float pieceFirstSample(float tEnter, float offset)
 }
 #endif
 
+#if defined(RAYMARCH_BRICK) && defined(RAYMARCH_FIRST_SAMPLE_ALWAYS)
+// VTK's rule takes a whole ray's sample 0 even past the whole box's exit, read clamped to
+// the box (RAYMARCH_FIRST_SAMPLE_ALWAYS): the brick holding that clamped point takes it,
+// though the ray may not cross that brick (a ray grazing the box near a seam). Then its
+// interval is empty at the whole's entry, where pieceFirstSample finds sample 0 its own.
+bool holdsShortWholeRay(out float tEnter, out float tExit)
+{
+  float tWholeEnter;
+  float tWholeExit;
+  intersectSlabs(in_wholeBoxMinTC, in_wholeBoxMaxTC, tWholeEnter, tWholeExit);
+  if (tWholeEnter > tWholeExit)
+  {
+    return false;
+  }
+  tWholeEnter = max(tWholeEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
+  vec3 firstTC = clamp(g_rayOriginTC + (tWholeEnter + rayStartOffset() * in_sampleDistance) *
+      g_rayDirTC,
+    in_wholeBoxMinTC,
+    in_wholeBoxMaxTC);
+  tEnter = tWholeEnter;
+  tExit = tWholeEnter;
+  return all(greaterThanEqual(firstTC, in_boxMinTC)) && all(lessThanEqual(firstTC, in_boxMaxTC));
+}
+#endif
+
 #if defined(RAYMARCH_BRICK) && defined(RAYMARCH_CLIP_MOVES_RAY)
 // VTK 9.1's plane placement moves the ray itself from where it enters (clip_planes_vtk.glsl):
 // a brick moves the whole ray as one texture does, from the whole box's entry, then takes
@@ -226,7 +251,11 @@ void main()
     discard;
   }
 #else
+#if defined(RAYMARCH_BRICK) && defined(RAYMARCH_FIRST_SAMPLE_ALWAYS)
+  if (!intersectBox(tEnter, tExit) && !holdsShortWholeRay(tEnter, tExit))
+#else
   if (!intersectBox(tEnter, tExit))
+#endif
   {
     discard;
   }

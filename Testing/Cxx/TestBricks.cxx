@@ -568,6 +568,40 @@ TEST(Bricks, AMultisampledWindowCoversTheBoxAsOneTexture)
   }
 }
 
+// VTK's rule takes a ray's first sample even past the box's exit (a ray that crosses less
+// than a step of it, at the silhouette): the brick that holds the clamped sample takes it,
+// whether or not the ray crosses that brick. An outline (VTK's usual companion) in a
+// single-sampled window, whose depth stops those rays at the box's edges.
+TEST(Bricks, AShortRaysFirstSampleIsTakenByTheBrickHoldingIt)
+{
+  BrickStage stage;
+  vtkNew<vtkOutlineSource> outline;
+  outline->SetBounds(stage.Image->GetBounds());
+  vtkNew<vtkPolyDataMapper> outlineMapper;
+  outlineMapper->SetInputConnection(outline->GetOutputPort());
+  vtkNew<vtkActor> outlineActor;
+  outlineActor->SetMapper(outlineMapper);
+  stage.Renderer->AddActor(outlineActor);
+  // The phantom's air made visible: the rays at the silhouette see something.
+  stage.Opacity->AddPoint(stage.Image->GetScalarRange()[0], 0.3);
+  for (const int size : { 16, 24 })
+  {
+    raymarch_test::Messages messages(stage.Mapper);
+    stage.Mapper->SetMaximumBrickSize(0);
+    auto whole = raymarch_test::Capture(stage.Window);
+    stage.Mapper->SetMaximumBrickSize(size);
+    auto bricked = raymarch_test::Capture(stage.Window);
+    EXPECT_GT(stage.Mapper->GetNumberOfBricks(), 1);
+    EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+    const auto result = vtkRayMarchImageMetrics::Compare(whole, bricked);
+    std::cout << "outline, bricks of " << size << ": " << vtkRayMarchImageMetrics::Format(result)
+              << "\n";
+    ASSERT_TRUE(result.Valid) << result.Error;
+    EXPECT_GE(result.PSNR, MinimumPSNR);
+    EXPECT_LE(result.MaxDifference, 2);
+  }
+}
+
 // A camera inside the volume starts the rays on the near plane pushed in (VTK's cap): each
 // brick takes the whole box's cap, not its own (a brick the near plane does not cut had
 // none, and took the samples between the near plane and the cap).
