@@ -81,6 +81,7 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
   const Matrix4 indexToMC = FromVTK(image->GetIndexToPhysicalMatrix());
   const Matrix4 tcToMC = this->ComputeTextureToModel(indexToMC, dims, extent, cellLattice);
   this->Piece = false;
+  this->WholeTCPerTC = { { 1.0, 1.0, 1.0 } };
   if (wholeExtent)
   {
     this->ComputePieceBoxes(dims, extent, wholeExtent, ownedExtent ? ownedExtent : extent);
@@ -155,6 +156,8 @@ void vtkRayMarchRaySetup::ComputePieceBoxes(const int dims[3],
   const double faceShift = 1e-3; // texels
   for (int a = 0; a < 3; ++a)
   {
+    this->WholeTCPerTC[a] =
+      static_cast<double>(dims[a]) / (wholeExtent[2 * a + 1] - wholeExtent[2 * a] + 1);
     if (dims[a] < 2)
     {
       continue; // a single slice keeps its one-voxel box

@@ -48,6 +48,8 @@ public:
    * faces), so that a sample on such a face belongs to exactly one piece, the one above.
    */
   bool Piece = false;
+  /// A piece's TC units in the whole's TC units, per axis (N / N_whole; 1 for the whole).
+  std::array<double, 3> WholeTCPerTC{ { 1.0, 1.0, 1.0 } };
   std::array<double, 3> WholeBoxMinTC{};
   std::array<double, 3> WholeBoxMaxTC{};
   /// Length of the box's diagonal in MC: no ray inside the box is longer.

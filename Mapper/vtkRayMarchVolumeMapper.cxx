@@ -1866,6 +1866,10 @@ void vtkRayMarchVolumeMapper::SetClippingUniforms(vtkShaderProgram* program,
   program->SetUniformMatrix4x4("in_vtkClipTCToWC", const_cast<float*>(toWorld.data()));
   program->SetUniformMatrix4x4("in_vtkClipWCToTC", const_cast<float*>(toTC.data()));
   program->SetUniformMatrix3x3("in_tcToWCLinear", const_cast<float*>(linear.data()));
+  if (features.Brick)
+  {
+    program->SetUniform3f("in_wholeTCPerTC", rays.WholeTCPerTC.data());
+  }
 }
 
 //------------------------------------------------------------------------------

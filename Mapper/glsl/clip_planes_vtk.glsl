@@ -10,10 +10,15 @@
 // the whole's entry, in the whole's box, with the whole's unadjusted matrix (in the brick's
 // texture coordinates, vtkRayMarchRaySetup).
 #define RAYMARCH_CLIP_MOVES_RAY
+// VTK measures the samples to the stop point in its texture's coordinates: a brick's
+// lengths in the whole's (its TC axes scaled by N / N_whole, in_wholeTCPerTC).
 #ifdef RAYMARCH_BRICK
 #define RAYMARCH_CLIP_BOX_MIN in_wholeBoxMinTC
 #define RAYMARCH_CLIP_BOX_MAX in_wholeBoxMaxTC
+uniform vec3 in_wholeTCPerTC;
+#define RAYMARCH_VTK_TC_LENGTH(v) length((v)*in_wholeTCPerTC)
 #else
+#define RAYMARCH_VTK_TC_LENGTH(v) length(v)
 #define RAYMARCH_CLIP_BOX_MIN in_boxMinTC
 #define RAYMARCH_CLIP_BOX_MAX in_boxMaxTC
 #endif
@@ -90,5 +95,6 @@ void clipRayInterval(inout float tEnter, inout float tExit, inout float tStop)
   {
     tExit = min(tExit, tBoxExit);
   }
-  tStop = tEnter + offset + length(movedStopTC - firstTC) / length(g_rayDirTC);
+  tStop = tEnter + offset +
+    RAYMARCH_VTK_TC_LENGTH(movedStopTC - firstTC) / RAYMARCH_VTK_TC_LENGTH(g_rayDirTC);
 }

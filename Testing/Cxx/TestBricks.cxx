@@ -15,6 +15,7 @@
 #include "vtkContourValues.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
+#include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkOutlineSource.h"
 #include "vtkPiecewiseFunction.h"
@@ -397,6 +398,39 @@ TEST(Bricks, ClippingPlanesStartTheWholeLattice)
   EXPECT_GE(stage.BrickedPSNR(24, "clipped"), MinimumPSNR);
 }
 
+// The trunk CT as its reader gives it (122 x 101 x 112 short, 3 mm), cut by one plane in
+// VTK's placement, plain and shaded, in bricks of 64 points (12 bricks of unequal sides): VTK
+// counts the samples to a moved stop by a length in its texture's coordinates, the whole's.
+TEST(Bricks, ARealCTClippedByAPlaneInVTKsPlacement)
+{
+  const std::string path = raymarch_test::SharedTrunkCT();
+  if (path.empty())
+  {
+    GTEST_SKIP() << "the trunk CT (Data/ct-trunk-totalsegmentator.nii.gz) is not there";
+  }
+  vtkNew<vtkNIFTIImageReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  BrickStage stage;
+  stage.Image = reader->GetOutput();
+  stage.Mapper->SetInputData(stage.Image);
+  stage.Mapper->SetAutoAdjustSampleDistances(1); // VTK's default: the step follows the spacing
+  stage.Opacity->RemoveAllPoints();
+  stage.Opacity->AddPoint(-300.0, 0.0);
+  stage.Opacity->AddPoint(100.0, 0.15);
+  stage.Opacity->AddPoint(1500.0, 0.8);
+  double bounds[6];
+  stage.Image->GetBounds(bounds);
+  stage.Renderer->ResetCamera(bounds);
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(stage.Image->GetCenter());
+  plane->SetNormal(0.6, 0.7, 0.2);
+  stage.Mapper->AddClippingPlane(plane);
+  EXPECT_GE(stage.BrickedPSNR(64, "the trunk CT, clipped, VTK's placement"), MinimumPSNR);
+  stage.Property->ShadeOn();
+  EXPECT_GE(stage.BrickedPSNR(64, "the trunk CT, clipped, VTK's placement, shaded"), MinimumPSNR);
+}
+
 // VTK 9.1's placement (VTKCompatible, the default) moves the ray's entry onto each plane with
 // its unadjusted texture matrix, a little off the ray: each brick moves the whole ray as one
 // texture does, with the whole's matrix, and takes its part of the moved ray.
@@ -419,6 +453,21 @@ TEST(Bricks, VTKPlacedClippingPlanesMoveTheWholeRay)
   std::cout << "VTK's placement against exact planes: " << apart << " dB\n";
   EXPECT_GE(stage.BrickedPSNR(24, "clipped, VTK's placement"), std::max(MinimumPSNR, apart + 20.0));
   EXPECT_GE(stage.BrickedPSNR(16, "clipped, VTK's placement"), MinimumPSNR);
+  // The kept side toward the camera: the planes move the rays' stop, whose samples VTK counts
+  // by the length of a vector off the ray in its texture's coordinates, the whole's (a
+  // brick's axes scale unequally against the whole's on a volume of unequal sides).
+  {
+    BrickStage unequal;
+    unequal.Image = raymarch_test::Phantom(44, 36, 28);
+    unequal.Mapper->SetInputData(unequal.Image);
+    vtkNew<vtkPlane> facing;
+    unequal.Image->GetCenter(centre);
+    facing->SetOrigin(centre[0] + 1.3, centre[1], centre[2]);
+    facing->SetNormal(-0.8, -0.5, -0.3);
+    unequal.Mapper->AddClippingPlane(facing);
+    EXPECT_GE(unequal.BrickedPSNR(24, "the stop clipped, VTK's placement"), MinimumPSNR);
+    EXPECT_GE(unequal.BrickedPSNR(16, "the stop clipped, VTK's placement"), MinimumPSNR);
+  }
   vtkNew<vtkPlane> second; // a wedge: the two planes remove the box's near quarter
   second->SetOrigin(centre[0], centre[1] - 2.0, centre[2]);
   second->SetNormal(-0.3, 0.9, -0.2);
