@@ -346,6 +346,23 @@ TEST(Bricks, MasksAreCutIntoTheSameBricks)
       }
     }
   }
+  {
+    // A mask of other dimensions is refused before it is cut (nothing drawn), as one
+    // texture refuses it.
+    vtkNew<vtkImageData> smaller;
+    smaller->SetDimensions(n - 4, n, n);
+    smaller->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    stage.Mapper->SetMaskInput(smaller);
+    stage.Mapper->SetMaximumBrickSize(24);
+    raymarch_test::Messages messages(stage.Mapper);
+    const auto pixels =
+      raymarch_test::RenderVolumeToFloat(stage.Window, stage.Renderer, stage.Volume);
+    EXPECT_NE(messages.Errors.find("the mask (SetMaskInput) must be an image of the input's "
+                                   "dimensions"),
+      std::string::npos)
+      << messages.Errors;
+    EXPECT_EQ(LitShare(pixels), 0.0);
+  }
   stage.Mapper->SetMaskInput(mask);
   stage.Mapper->SetMaskTypeToBinary();
   EXPECT_GE(stage.BrickedPSNR(24, "a binary mask"), MinimumPSNR);
