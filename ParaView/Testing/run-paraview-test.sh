@@ -6,7 +6,8 @@
 #               and with ParaView's own "Volume" (vtkSmartVolumeMapper, same transfer
 #               functions): not black (coverage >= 0.1), and >= LOAD_MIN_DB against "Volume".
 #   pvbatch-2   mpiexec -n 2 pvbatch, the wavelet split across the two ranks, against pvbatch on
-#               one rank (no jitter, and with jittering on), at a fixed step and with the
+#               one rank (no jitter, with jittering on, and shaded under ParaView's light
+#               kit), at a fixed step and with the
 #               view's FXAA off (raymarch_paraview.py: ParaView applies it to volumes only
 #               across ranks): >= 60 dB, the bar (63.9 dB here).
 #   pvbatch-2-bricks  mpiexec -n 2 pvbatch with each rank's piece in bricks of at most 16
@@ -55,7 +56,7 @@ case "${test_name}" in
     ;;
   pvbatch-2)
     status=0
-    for jitter in "" --jitter; do
+    for jitter in "" --jitter --shade; do
       pvbatch "${script}" "${common[@]}" ${jitter} --step 0.5 --check-ranks 1 --output "${out}/one${jitter}.png"
       mpiexec -n 2 pvbatch "${script}" "${common[@]}" ${jitter} --step 0.5 --check-ranks 2 \
         --output "${out}/two${jitter}.png"
