@@ -129,7 +129,8 @@ void vtkRayMarchReducedImage::Draw(vtkOpenGLRenderWindow* window,
   int originY,
   int width,
   int height,
-  double weight)
+  double weight,
+  bool add)
 {
   if (!this->Colour || this->Size[0] < 1)
   {
@@ -160,7 +161,8 @@ void vtkRayMarchReducedImage::Draw(vtkOpenGLRenderWindow* window,
   state->vtkglEnable(GL_BLEND);
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDepthMask(GL_FALSE);
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  const GLenum destination = add ? GL_ONE : GL_ONE_MINUS_SRC_ALPHA;
+  state->vtkglBlendFuncSeparate(GL_ONE, destination, GL_ONE, destination);
   // Texel for pixel at the target's own size (exact), bilinear when drawn larger.
   const int filter = this->Size[0] == width && this->Size[1] == height ? vtkTextureObject::Nearest
                                                                        : vtkTextureObject::Linear;

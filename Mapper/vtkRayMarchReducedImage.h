@@ -82,7 +82,8 @@ public:
 
   /**
    * Draw the target as it is, times `weight`, over the viewport: premultiplied, blended
-   * ONE, ONE_MINUS_SRC_ALPHA, no depth test; bilinear when its size is not the viewport's.
+   * ONE, ONE_MINUS_SRC_ALPHA (with `add`, ONE, ONE: added to what is there), no depth test;
+   * bilinear when its size is not the viewport's.
    * Does nothing when there is no target yet.
    */
   void Draw(vtkOpenGLRenderWindow* window,
@@ -90,7 +91,8 @@ public:
     int originY,
     int width,
     int height,
-    double weight = 1.0);
+    double weight = 1.0,
+    bool add = false);
 
   void ReleaseGraphicsResources(vtkWindow* window);
 

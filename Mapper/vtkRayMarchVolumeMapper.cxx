@@ -114,9 +114,11 @@ bool NonGhostExtent(vtkImageData* image, int owned[6])
   return true;
 }
 
+}
+
 // One frame of progressive refinement: committed to its schedule once drawn (its signature
 // kept); a frame that stopped half way (an error) leaves the sum unknown: a restart.
-struct ProgressiveFrame
+struct vtkRayMarchProgressiveFrame
 {
   vtkRayMarchProgressiveRefinement* Schedule = nullptr; // null: refinement off
   vtkRayMarchFrameSignature* Committed = nullptr;       // the last committed frame's
@@ -124,10 +126,10 @@ struct ProgressiveFrame
   vtkRayMarchFrameSignature Signature;
   bool Drawn = false;
 
-  ProgressiveFrame() = default;
-  ProgressiveFrame(const ProgressiveFrame&) = delete;
-  ProgressiveFrame& operator=(const ProgressiveFrame&) = delete;
-  ~ProgressiveFrame()
+  vtkRayMarchProgressiveFrame() = default;
+  vtkRayMarchProgressiveFrame(const vtkRayMarchProgressiveFrame&) = delete;
+  vtkRayMarchProgressiveFrame& operator=(const vtkRayMarchProgressiveFrame&) = delete;
+  ~vtkRayMarchProgressiveFrame()
   {
     if (this->Schedule && this->Drawn)
     {
@@ -140,7 +142,6 @@ struct ProgressiveFrame
     }
   }
 };
-}
 
 //------------------------------------------------------------------------------
 class vtkRayMarchVolumeMapper::vtkInternals
@@ -184,7 +185,11 @@ public:
   vtkRayMarchBrickImages MaskBrickImages;   // the mask's, in the same bricks
   vtkDataArray* WholeMaskScalars = nullptr; // the mask's scalars while the bricks are drawn
   int CurrentBrick = -1;
-  bool BricksReadFront = false;        // this frame's bricks are drawn front to back, under
+  bool BricksReadFront = false; // this frame's bricks are drawn front to back, under
+  // Progressive refinement of a bricked frame: the step and noise rotation of every brick.
+  bool BrickProgressive = false;
+  double BrickProgressiveStep = 0.0;
+  double BrickRotation = 0.0;
   vtkRayMarchFeatureSet BrickFeatures; // the last brick's
   vtkDataArray* WholeScalars = nullptr;
   bool FrameDrawn = false;
@@ -668,37 +673,17 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
 
-  // Progressive refinement: what this frame does; once converged, only the mean is drawn.
-  using Refinement = vtkRayMarchProgressiveRefinement;
-  ProgressiveFrame progressive;
-  if (this->ProgressiveRefinement)
+  // Progressive refinement: what this frame does; once converged, only the mean is drawn. A
+  // brick takes its frame's (RenderBricks').
+  vtkRayMarchProgressiveFrame progressive;
+  if (this->ProgressiveRefinement && !brick &&
+    !this->BeginProgressiveFrame(ren, vol, window, gpu, image, scalars, progressive))
   {
-    const int viewport[4] = { originX, originY, width, height };
-    progressive.Schedule = &gpu.Progressive;
-    progressive.Committed = &gpu.ProgressiveSignature;
-    progressive.Signature = vtkRayMarchFrameSignature::Of(
-      ren, vol, this, image, scalars, viewport, in.Step, in.MaskInput);
-    progressive.Plan =
-      gpu.Progressive.Next(!progressive.Signature.Matches(gpu.ProgressiveSignature),
-        this->ProgressiveFrames,
-        this->ProgressiveFirstStep > in.Step,
-        this->ProgressiveHalvings);
-    if (progressive.Plan.What == Refinement::Kind::Show)
-    {
-      gpu.Accumulation.Draw(
-        window, originX, originY, width, height, 1.0 / progressive.Plan.Divisor);
-      progressive.Drawn = true;
-      in.OnlyDrewMean = true;
-      return;
-    }
-    if (progressive.Plan.What == Refinement::Kind::Preview)
-    {
-      in.Step = this->ProgressiveFirstStep;
-    }
-    else
-    {
-      in.Step = std::ldexp(in.Step, -progressive.Plan.Level); // the level's step / 2^L
-    }
+    return;
+  }
+  if (brick && in.BrickProgressive)
+  {
+    in.Step = in.BrickProgressiveStep;
   }
 
   // Rays: matrices, the data's box and the clipping planes, in texture coordinates; for a
@@ -794,7 +779,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro(<< selection.Error);
     return;
   }
-  if (progressive.Schedule)
+  if (progressive.Schedule || (brick && in.BrickProgressive))
   {
     selection.Features.Jitter = true; // each frame of the mean its own rotation
   }
@@ -927,7 +912,9 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   frameResources.Bind(program,
     features,
     dims,
-    progressive.Schedule ? progressive.Plan.Rotation : this->JitterRotation,
+    progressive.Schedule             ? progressive.Plan.Rotation
+      : brick && in.BrickProgressive ? in.BrickRotation
+                                     : this->JitterRotation,
     &gpu);
   if (features.BrickReadsFront)
   {
@@ -970,6 +957,41 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
+bool vtkRayMarchVolumeMapper::BeginProgressiveFrame(vtkRenderer* ren,
+  vtkVolume* vol,
+  vtkOpenGLRenderWindow* window,
+  vtkRayMarchContextResources& gpu,
+  vtkImageData* image,
+  vtkDataArray* scalars,
+  vtkRayMarchProgressiveFrame& progressive)
+{
+  vtkInternals& in = *this->Internals;
+  int width, height, originX, originY;
+  ren->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
+  const int viewport[4] = { originX, originY, width, height };
+  progressive.Schedule = &gpu.Progressive;
+  progressive.Committed = &gpu.ProgressiveSignature;
+  progressive.Signature =
+    vtkRayMarchFrameSignature::Of(ren, vol, this, image, scalars, viewport, in.Step, in.MaskInput);
+  progressive.Plan = gpu.Progressive.Next(!progressive.Signature.Matches(gpu.ProgressiveSignature),
+    this->ProgressiveFrames,
+    this->ProgressiveFirstStep > in.Step,
+    this->ProgressiveHalvings);
+  using Refinement = vtkRayMarchProgressiveRefinement;
+  if (progressive.Plan.What == Refinement::Kind::Show)
+  {
+    gpu.Accumulation.Draw(window, originX, originY, width, height, 1.0 / progressive.Plan.Divisor);
+    progressive.Drawn = true;
+    in.OnlyDrewMean = true;
+    return false;
+  }
+  in.Step = progressive.Plan.What == Refinement::Kind::Preview
+    ? this->ProgressiveFirstStep
+    : std::ldexp(in.Step, -progressive.Plan.Level); // the level's step / 2^L
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   vtkVolume* vol,
   vtkOpenGLRenderWindow* window,
@@ -986,14 +1008,17 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   // blends that start from the sample before a brick's first (isosurface crossings,
   // pre-integrated segments), one step (step / spacing voxels at most along an axis).
   const double* spacing = image->GetSpacing();
+  // (Progressive refinement's preview may march at its own, longer step.)
   const bool primed = this->BlendMode == ISOSURFACE_BLEND || this->PreIntegration;
+  const double longestStep =
+    this->ProgressiveRefinement ? std::max(in.Step, this->ProgressiveFirstStep) : in.Step;
   double gradientVoxels = 0.0;
   double stepVoxels = 0.0;
   for (int a = 0; a < 3; ++a)
   {
     gradientVoxels =
       std::max(gradientVoxels, this->GradientStep * dims[a] / std::max(dims[a] - 1.0, 1.0));
-    stepVoxels = primed ? std::max(stepVoxels, in.Step / std::abs(spacing[a])) : 0.0;
+    stepVoxels = primed ? std::max(stepVoxels, longestStep / std::abs(spacing[a])) : 0.0;
   }
   const int overlap = vtkRayMarchBrickLayout::OverlapFor(gradientVoxels, stepVoxels);
   int size = this->MaximumBrickSize;
@@ -1023,15 +1048,10 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
     this->ReleaseBricks(window, gpu);
     return false; // one brick: the volume as it is
   }
-  const char* setting = this->ProgressiveRefinement ? "progressive refinement"
-    : cellData                                      ? "cell scalars"
-                                                    : nullptr;
-  if (setting)
+  if (cellData)
   {
-    vtkErrorMacro("a volume drawn in bricks (MaximumBrickSize " << this->MaximumBrickSize
-                                                                << ", or past one texture) cannot "
-                                                                   "render "
-                                                                << setting);
+    vtkErrorMacro("a volume drawn in bricks (MaximumBrickSize "
+      << this->MaximumBrickSize << ", or past one texture) cannot render cell scalars");
     return true;
   }
   std::string error;
@@ -1107,8 +1127,24 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   {
     gpu.Depth.Capture(window, originX, originY, width, height);
   }
+  // Progressive refinement: the frame's plan, its step and noise rotation for every brick
+  // (once converged only the mean is drawn); its image is added to the sum (single-sampled,
+  // as one texture's).
+  vtkRayMarchProgressiveFrame progressive;
+  in.BrickProgressive = false;
+  if (this->ProgressiveRefinement)
+  {
+    if (!this->BeginProgressiveFrame(ren, vol, window, gpu, image, scalars, progressive))
+    {
+      return true;
+    }
+    in.BrickProgressive = true;
+    in.BrickProgressiveStep = in.Step;
+    in.BrickRotation = progressive.Plan.Rotation;
+  }
   // The frame's samples a pixel (before the target is bound): VTK's reduced image has one.
-  const int frameSamples = this->ImageSampleDistance == 1.0 ? this->FrameSamples() : 0;
+  const int frameSamples =
+    this->ImageSampleDistance == 1.0 && !progressive.Schedule ? this->FrameSamples() : 0;
   int targetSize[2];
   vtkRayMarchReducedImage::ReducedSize(width, height, this->ImageSampleDistance, targetSize);
   // The projections' bricks write partial results (vtkRayMarchBrickResolve), combined from
@@ -1183,6 +1219,7 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   in.WholeScalars = nullptr;
   in.WholeMaskScalars = nullptr;
   in.BricksReadFront = false;
+  in.BrickProgressive = false;
   gpu.BrickTarget.Finish(window);
   vtkRayMarchReducedImage* result = &gpu.BrickTarget;
   if (resolves)
@@ -1195,7 +1232,22 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
       vtkErrorMacro("cannot resolve the bricks' projection (its float target or shader)");
     }
   }
-  if (result && frameSamples > 1)
+  if (result && progressive.Schedule)
+  {
+    // The frame's bricks added to the sum, whose mean is drawn.
+    if (gpu.Accumulation.Begin(window, targetSize, progressive.Plan.Clear))
+    {
+      result->Draw(window, 0, 0, targetSize[0], targetSize[1], 1.0, true);
+      gpu.Accumulation.End(window, originX, originY, width, height, 1.0 / progressive.Plan.Divisor);
+      progressive.Drawn = in.FrameDrawn;
+      in.Converged = in.FrameDrawn && progressive.Plan.Converges;
+    }
+    else
+    {
+      vtkErrorMacro("cannot make the offscreen target of progressive refinement");
+    }
+  }
+  else if (result && frameSamples > 1)
   {
     // A multisampled frame: the samples the whole box covers, as one texture's fragments.
     vtkRayMarchRaySetup wholeRays;

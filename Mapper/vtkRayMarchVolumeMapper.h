@@ -58,6 +58,7 @@ class vtkRayMarchContextResources;
 class vtkRayMarchProgressiveRefinement;
 class vtkRayMarchRaySetup;
 class vtkRayMarchVolumeTexture;
+struct vtkRayMarchProgressiveFrame;
 struct vtkRayMarchFeatureSelection;
 struct vtkRayMarchFeatureSet;
 class vtkRenderer;
@@ -653,6 +654,15 @@ private:
     bool cellData,
     vtkDataArray* wholeScalars);
   double SampleCap(const vtkRayMarchRaySetup& rays, const vtkRayMarchFeatureSet& features);
+  // Progressive refinement's plan for this frame (its step into Internals' Step); false when
+  // it drew the converged mean alone.
+  bool BeginProgressiveFrame(vtkRenderer* ren,
+    vtkVolume* vol,
+    vtkOpenGLRenderWindow* window,
+    vtkRayMarchContextResources& gpu,
+    vtkImageData* image,
+    vtkDataArray* scalars,
+    vtkRayMarchProgressiveFrame& progressive);
   void SetMapperUniforms(vtkShaderProgram* program,
     const vtkRayMarchRaySetup& rays,
     const vtkRayMarchFeatureSelection& selection,

@@ -11,6 +11,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
 #include "vtkImageData.h"
@@ -21,6 +22,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
+#include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -684,6 +686,47 @@ TEST(Bricks, ACameraInsideStartsEveryBrickAtTheWholeCap)
   EXPECT_GE(stage.BrickedPSNR(16, "camera inside"), MinimumPSNR);
 }
 
+// Progressive refinement: every brick of a frame marches at its step with its noise rotation,
+// the frame's image is added to the sum, and the mean drawn: the same means as one texture's,
+// frame after frame, through the preview and a halving, to the converged mean.
+TEST(Bricks, ProgressiveRefinementAccumulatesTheBrickedFrames)
+{
+  auto means = [](int brickSize, std::vector<int>& bricks)
+  {
+    BrickStage stage;
+    stage.Mapper->SetMaximumBrickSize(brickSize);
+    stage.Mapper->SetProgressiveRefinement(1);
+    stage.Mapper->SetProgressiveFrames(3);
+    stage.Mapper->SetProgressiveHalvings(1);
+    stage.Mapper->SetProgressiveFirstStep(2.0);
+    stage.Property->ShadeOn();
+    raymarch_test::Messages messages(stage.Mapper);
+    std::vector<vtkSmartPointer<vtkImageData>> frames;
+    for (int k = 0; k < 9; ++k) // the preview, 3 frames, 3 at half the step, then the mean
+    {
+      frames.push_back(raymarch_test::Capture(stage.Window));
+      bricks.push_back(stage.Mapper->GetNumberOfBricks());
+    }
+    EXPECT_TRUE(stage.Mapper->GetProgressiveRefinementConverged());
+    EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
+    return frames;
+  };
+  std::vector<int> wholeBricks, brickedBricks;
+  const auto whole = means(0, wholeBricks);
+  const auto bricked = means(24, brickedBricks);
+  ASSERT_EQ(whole.size(), bricked.size());
+  for (size_t k = 0; k < whole.size(); ++k)
+  {
+    const auto result = vtkRayMarchImageMetrics::Compare(whole[k], bricked[k]);
+    std::cout << "progressive frame " << k + 1 << ", " << brickedBricks[k]
+              << " bricks: " << vtkRayMarchImageMetrics::Format(result) << "\n";
+    ASSERT_TRUE(result.Valid) << result.Error;
+    EXPECT_GE(result.PSNR, MinimumPSNR) << "frame " << k + 1;
+    EXPECT_EQ(wholeBricks[k], 1);
+  }
+  EXPECT_GT(brickedBricks[1], 1);
+}
+
 // What bricks cannot render as one texture is refused with an error naming it, once a
 // frame, and nothing is drawn.
 TEST(Bricks, WhatBricksCannotRenderIsRefused)
@@ -697,7 +740,16 @@ TEST(Bricks, WhatBricksCannotRenderIsRefused)
         s.Property->GetIsoSurfaceValues()->SetValue(0, 0.5 * (range[0] + range[1]));
         s.Mapper->SetRenderIsoSurfaceDepth(1);
       } },
-    { "progressive refinement", [](BrickStage& s) { s.Mapper->SetProgressiveRefinement(1); } },
+    { "cell scalars",
+      [](BrickStage& s)
+      {
+        vtkNew<vtkImageData> cells; // 24^3 cells of 25^3 points, their scalars on the cells
+        cells->SetDimensions(25, 25, 25);
+        cells->GetCellData()->SetScalars(raymarch_test::Phantom(24)->GetPointData()->GetScalars());
+        s.Image = cells;
+        s.Mapper->SetInputData(cells);
+        s.Mapper->SetMaximumBrickSize(16);
+      } },
     { "cannot hold one cell", [](BrickStage& s) { s.Mapper->SetMaximumBrickSize(5); } },
   };
   for (const auto& c : cases)
