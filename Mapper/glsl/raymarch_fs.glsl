@@ -122,7 +122,25 @@ bool intersectBox(out float tEnter, out float tExit)
 //RAYMARCH::Skip
 //RAYMARCH::Blend
 
+// The distance along this pixel's ray to the near plane pushed in (VTK's cap, when the camera
+// is inside the box; the near plane itself otherwise).
+float nearCapDistance()
+{
+  return length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC));
+}
+
 #ifdef RAYMARCH_PIECE
+// The whole ray's interval in the whole data set's box, beyond the near cap and before the
+// far plane; false when the ray misses that box.
+bool intersectWholeBox(out float tEnter, out float tExit)
+{
+  intersectSlabs(in_wholeBoxMinTC, in_wholeBoxMaxTC, tEnter, tExit);
+  bool hit = tEnter <= tExit;
+  tEnter = max(tEnter, nearCapDistance());
+  tExit = min(tExit, g_segmentLengthMC);
+  return hit;
+}
+
 // A piece of a larger whole takes the samples the whole would take, where they fall in the
 // piece: the whole's lattice tWhole + (offset + k) step, tWhole where the ray enters the
 // whole box (beyond the near cap), k the first index at or past the piece's entry tEnter:
@@ -135,14 +153,12 @@ float pieceFirstSample(float tEnter, float offset)
   tWholeEnter = g_wholeEnterT; // clipWholeRay took them, moving the ray
   tWholeExit = g_wholeExitT;
 #else
-  intersectSlabs(in_wholeBoxMinTC, in_wholeBoxMaxTC, tWholeEnter, tWholeExit);
-  tWholeEnter = max(tWholeEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
+  intersectWholeBox(tWholeEnter, tWholeExit);
 #ifdef RAYMARCH_BRICK
   // A brick of one volume: its lattice starts where the unbricked ray's does, at the whole
   // box's entry moved by the clipping planes (the same planes, in this brick's TC).
   float tUnusedStop = 1e30;
   clipRayInterval(tWholeEnter, tWholeExit, tUnusedStop);
-  tWholeExit = min(tWholeExit, g_segmentLengthMC);
   g_wholeEnterT = tWholeEnter;
   g_wholeExitT = tWholeExit;
 #endif
@@ -173,12 +189,10 @@ bool holdsShortWholeRay(out float tEnter, out float tExit)
 {
   float tWholeEnter;
   float tWholeExit;
-  intersectSlabs(in_wholeBoxMinTC, in_wholeBoxMaxTC, tWholeEnter, tWholeExit);
-  if (tWholeEnter > tWholeExit)
+  if (!intersectWholeBox(tWholeEnter, tWholeExit))
   {
     return false;
   }
-  tWholeEnter = max(tWholeEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
   vec3 firstTC = clamp(g_rayOriginTC + (tWholeEnter + rayStartOffset() * in_sampleDistance) *
       g_rayDirTC,
     in_wholeBoxMinTC,
@@ -197,13 +211,10 @@ bool clipWholeRay(out float tEnter, out float tExit, inout float tStop)
 {
   float tWholeEnter;
   float tWholeExit;
-  intersectSlabs(in_wholeBoxMinTC, in_wholeBoxMaxTC, tWholeEnter, tWholeExit);
-  if (tWholeEnter > tWholeExit)
+  if (!intersectWholeBox(tWholeEnter, tWholeExit))
   {
     return false;
   }
-  tWholeEnter = max(tWholeEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
-  tWholeExit = min(tWholeExit, g_segmentLengthMC);
   clipRayInterval(tWholeEnter, tWholeExit, tStop);
   g_wholeEnterT = tWholeEnter;
   g_wholeExitT = tWholeExit;
@@ -262,7 +273,7 @@ void main()
   // Only what lies beyond the near plane is seen. When the camera is inside the box, VTK
   // starts the rays on the near plane pushed in by max(0.001 (far - near), 1.19e-4), a plane
   // of constant NDC depth in_nearCapNDC.
-  tEnter = max(tEnter, length(in_tcToMC * (v_capTC.xyz / v_capTC.w - g_rayOriginTC)));
+  tEnter = max(tEnter, nearCapDistance());
   tExit = min(tExit, segmentLengthMC);
 #ifdef RAYMARCH_ENTRY_DEPTH
   writeEntryDepth(tEnter); // depth-tested against each sample (coverage_samples.glsl)

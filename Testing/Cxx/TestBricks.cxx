@@ -111,6 +111,37 @@ struct BrickStage : raymarch_test::PhantomFloatStage
               << " points: " << psnr << " dB\n";
     return psnr;
   }
+
+  // A plane near the data's centre (1.3 along x from it) keeping the side `normal` points to,
+  // added to the mapper's clipping planes.
+  vtkPlane* AddPlane(double nx, double ny, double nz)
+  {
+    double centre[3];
+    this->Image->GetCenter(centre);
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(centre[0] + 1.3, centre[1], centre[2]);
+    plane->SetNormal(nx, ny, nz);
+    this->Mapper->AddClippingPlane(plane);
+    return plane; // the mapper's collection holds it
+  }
+
+  // The window's 8-bit images (as users see them: its own samples, other actors), one
+  // texture against bricks of `brickSize` points, after checking that it was bricked.
+  vtkRayMarchImageMetrics::Result BrickedWindow(int brickSize, const std::string& what)
+  {
+    raymarch_test::Messages messages(this->Mapper);
+    this->Mapper->SetMaximumBrickSize(0);
+    auto whole = raymarch_test::Capture(this->Window);
+    this->Mapper->SetMaximumBrickSize(brickSize);
+    auto bricked = raymarch_test::Capture(this->Window);
+    EXPECT_GT(this->Mapper->GetNumberOfBricks(), 1) << what;
+    EXPECT_TRUE(messages.Errors.empty()) << what << ": " << messages.Errors;
+    const auto result = vtkRayMarchImageMetrics::Compare(whole, bricked);
+    std::cout << what << ", bricks of " << brickSize << ": "
+              << vtkRayMarchImageMetrics::Format(result) << "\n";
+    EXPECT_TRUE(result.Valid) << what << ": " << result.Error;
+    return result;
+  }
 };
 }
 
@@ -232,12 +263,7 @@ TEST(Bricks, ProjectionsWithJitterClippingAndReducedImages)
   EXPECT_GE(stage.BrickedPSNR(24, "maximum intensity, ImageSampleDistance 2"), MinimumPSNR);
   stage.Mapper->SetImageSampleDistance(1.0);
   stage.Mapper->SetVTKCompatible(0);
-  double centre[3];
-  stage.Image->GetCenter(centre);
-  vtkNew<vtkPlane> plane;
-  plane->SetOrigin(centre[0] + 1.3, centre[1], centre[2]);
-  plane->SetNormal(0.8, 0.5, 0.3);
-  stage.Mapper->AddClippingPlane(plane);
+  stage.AddPlane(0.8, 0.5, 0.3);
   EXPECT_GE(stage.BrickedPSNR(24, "maximum intensity, clipped"), MinimumPSNR);
   stage.Mapper->SetBlendModeToAdditive();
   EXPECT_GE(stage.BrickedPSNR(24, "additive, clipped"), MinimumPSNR);
@@ -408,12 +434,7 @@ TEST(Bricks, ClippingPlanesStartTheWholeLattice)
 {
   BrickStage stage;
   stage.Mapper->SetVTKCompatible(0); // exact planes
-  double centre[3];
-  stage.Image->GetCenter(centre);
-  vtkNew<vtkPlane> plane;
-  plane->SetOrigin(centre[0] + 1.3, centre[1], centre[2]);
-  plane->SetNormal(0.8, 0.5, 0.3);
-  stage.Mapper->AddClippingPlane(plane);
+  stage.AddPlane(0.8, 0.5, 0.3);
   EXPECT_GE(stage.BrickedPSNR(24, "clipped"), MinimumPSNR);
 }
 
@@ -456,12 +477,7 @@ TEST(Bricks, ARealCTClippedByAPlaneInVTKsPlacement)
 TEST(Bricks, VTKPlacedClippingPlanesMoveTheWholeRay)
 {
   BrickStage stage;
-  double centre[3];
-  stage.Image->GetCenter(centre);
-  vtkNew<vtkPlane> plane;
-  plane->SetOrigin(centre[0] + 1.3, centre[1], centre[2]);
-  plane->SetNormal(0.8, 0.5, 0.3);
-  stage.Mapper->AddClippingPlane(plane);
+  stage.AddPlane(0.8, 0.5, 0.3);
   // VTK's placement differs from exact planes' by a sliver at the cut (60.5 dB here): the
   // bricks must be far closer to it than that, so that exact planes would not pass.
   const auto placed = stage.Render(0);
@@ -479,14 +495,12 @@ TEST(Bricks, VTKPlacedClippingPlanesMoveTheWholeRay)
     BrickStage unequal;
     unequal.Image = raymarch_test::Phantom(44, 36, 28);
     unequal.Mapper->SetInputData(unequal.Image);
-    vtkNew<vtkPlane> facing;
-    unequal.Image->GetCenter(centre);
-    facing->SetOrigin(centre[0] + 1.3, centre[1], centre[2]);
-    facing->SetNormal(-0.8, -0.5, -0.3);
-    unequal.Mapper->AddClippingPlane(facing);
+    unequal.AddPlane(-0.8, -0.5, -0.3);
     EXPECT_GE(unequal.BrickedPSNR(24, "the stop clipped, VTK's placement"), MinimumPSNR);
     EXPECT_GE(unequal.BrickedPSNR(16, "the stop clipped, VTK's placement"), MinimumPSNR);
   }
+  double centre[3];
+  stage.Image->GetCenter(centre);
   vtkNew<vtkPlane> second; // a wedge: the two planes remove the box's near quarter
   second->SetOrigin(centre[0], centre[1] - 2.0, centre[2]);
   second->SetNormal(-0.3, 0.9, -0.2);
@@ -572,17 +586,7 @@ TEST(Bricks, OpaqueGeometryStopsEveryBrick)
   vtkNew<vtkActor> actor;
   actor->SetMapper(sphereMapper);
   stage.Renderer->AddActor(actor);
-  raymarch_test::Messages messages(stage.Mapper);
-  stage.Mapper->SetMaximumBrickSize(0);
-  auto whole = raymarch_test::Capture(stage.Window);
-  stage.Mapper->SetMaximumBrickSize(24);
-  auto bricked = raymarch_test::Capture(stage.Window);
-  EXPECT_GT(stage.Mapper->GetNumberOfBricks(), 1);
-  EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
-  const auto result = vtkRayMarchImageMetrics::Compare(whole, bricked);
-  std::cout << "opaque geometry: " << vtkRayMarchImageMetrics::Format(result) << "\n";
-  ASSERT_TRUE(result.Valid) << result.Error;
-  EXPECT_GE(result.PSNR, MinimumPSNR);
+  EXPECT_GE(stage.BrickedWindow(24, "opaque geometry").PSNR, MinimumPSNR);
 }
 
 // VTK's default window is multisampled: one texture's fragments cover the samples whose rays
@@ -620,19 +624,9 @@ TEST(Bricks, AMultisampledWindowCoversTheBoxAsOneTexture)
       stage.Renderer->AddActor(sphereActor);
     }
     stage.Renderer->GetActiveCamera()->SetParallelProjection(parallel);
-    raymarch_test::Messages messages(stage.Mapper);
-    stage.Mapper->SetMaximumBrickSize(0);
-    auto whole = raymarch_test::Capture(stage.Window);
-    stage.Mapper->SetMaximumBrickSize(24);
-    auto bricked = raymarch_test::Capture(stage.Window);
-    EXPECT_GT(stage.Mapper->GetNumberOfBricks(), 1);
-    EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
-    const auto result = vtkRayMarchImageMetrics::Compare(whole, bricked);
-    std::cout << (parallel ? "parallel" : "perspective")
-              << (stage.Renderer->GetActors()->GetNumberOfItems() ? ", outline and sphere" : "")
-              << ", 8 samples a pixel: " << vtkRayMarchImageMetrics::Format(result) << "\n";
-    ASSERT_TRUE(result.Valid) << result.Error;
-    EXPECT_GE(result.PSNR, MinimumPSNR);
+    const std::string what = std::string(parallel ? "parallel" : "perspective") +
+      (c.second ? ", outline and sphere" : "") + ", 8 samples a pixel";
+    EXPECT_GE(stage.BrickedWindow(24, what).PSNR, MinimumPSNR);
   }
 }
 
@@ -654,17 +648,7 @@ TEST(Bricks, AShortRaysFirstSampleIsTakenByTheBrickHoldingIt)
   stage.Opacity->AddPoint(stage.Image->GetScalarRange()[0], 0.3);
   for (const int size : { 16, 24 })
   {
-    raymarch_test::Messages messages(stage.Mapper);
-    stage.Mapper->SetMaximumBrickSize(0);
-    auto whole = raymarch_test::Capture(stage.Window);
-    stage.Mapper->SetMaximumBrickSize(size);
-    auto bricked = raymarch_test::Capture(stage.Window);
-    EXPECT_GT(stage.Mapper->GetNumberOfBricks(), 1);
-    EXPECT_TRUE(messages.Errors.empty()) << messages.Errors;
-    const auto result = vtkRayMarchImageMetrics::Compare(whole, bricked);
-    std::cout << "outline, bricks of " << size << ": " << vtkRayMarchImageMetrics::Format(result)
-              << "\n";
-    ASSERT_TRUE(result.Valid) << result.Error;
+    const auto result = stage.BrickedWindow(size, "an outline");
     EXPECT_GE(result.PSNR, MinimumPSNR);
     EXPECT_LE(result.MaxDifference, 2);
   }
