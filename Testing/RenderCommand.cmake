@@ -26,6 +26,9 @@ raymarch_add_exit_tests(RenderCommand raymarch-render render-command 30
     "progressive-not-a-number|2|--input,a.mhd,--output,a.png,--progressive,four|--progressive: 'four' is not a whole number"
     "progressive-fraction|2|--input,a.mhd,--output,a.png,--progressive,2.5|--progressive: '2.5' is not a whole number"
     "progressive-with-vtk|2|--input,a.mhd,--output,a.png,--mapper,vtk,--progressive,4|--progressive needs --mapper raymarch"
+    "bricks-negative|2|--input,a.mhd,--output,a.png,--max-brick-size,-1|--max-brick-size: -1 is out of range"
+    "bricks-not-a-number|2|--input,a.mhd,--output,a.png,--max-brick-size,big|--max-brick-size: 'big' is not a whole number"
+    "bricks-with-vtk|2|--input,a.mhd,--output,a.png,--mapper,vtk,--max-brick-size,64|--max-brick-size needs --mapper raymarch"
     "missing-file|1|--input,no-such-volume.mhd,--output,a.png|cannot read volume 'no-such-volume.mhd'")
 
 # Bad volumes (Testing/write-bad-volumes.py writes them, as a fixture): each gets status 1
@@ -95,6 +98,16 @@ foreach (flag IN ITEMS skip-empty-space)
   set_tests_properties(RenderCommand.${flag}-same-image PROPERTIES
     LABELS "render;render-command" TIMEOUT 60 SKIP_REGULAR_EXPRESSION "SKIP:")
 endforeach ()
+# A volume drawn in bricks (--max-brick-size 96: the cranium's 256 x 256 x 108 in 18 bricks)
+# renders as one texture does, to the issue's 60 dB (raymarch-image-compare: defined in
+# ParaView/RayMarchParaView.cmake, with or without ParaView).
+add_test(NAME RenderCommand.max-brick-size-close-image
+  COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:raymarch-render>"
+    "-DCOMPARE=$<TARGET_FILE:raymarch-image-compare>" "-DINPUT=${RAYMARCH_CRANIUM_CT}"
+    "-DOUT=${raymarch_render_out}/max-brick-size" "-DFLAGS=--max-brick-size;96" -DMIN_DB=60
+    "-DEXPECT=bricks: 18" -P "${CMAKE_CURRENT_SOURCE_DIR}/RenderClose.cmake")
+set_tests_properties(RenderCommand.max-brick-size-close-image PROPERTIES
+  LABELS "render;render-command" TIMEOUT 60 SKIP_REGULAR_EXPRESSION "SKIP:")
 # The default preset is the shaded bone one; the flat one is a flag away. On the trunk CT,
 # which is in Data/.
 set(raymarch_trunk_ct "${RAYMARCH_SHARED_DATA_DIR}/ct-trunk-totalsegmentator.nii.gz")

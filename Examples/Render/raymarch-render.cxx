@@ -60,7 +60,9 @@ struct Options
   bool Jitter = false;
   bool SkipEmptySpace = false;
   bool PreIntegration = false;
-  int Progressive = 0; // 0: one frame; N: the mean of N progressive frames
+  int Progressive = 0;  // 0: one frame; N: the mean of N progressive frames
+  int MaxBrickSize = 0; // 0: bricks only past one texture; N: bricks of at most N points
+  bool MaxBrickSizeGiven = false;
   bool Help = false;
 };
 
@@ -94,6 +96,8 @@ void PrintUsage(std::ostream& os)
         "                          (colour = opacity = normalized density; raymarch only)\n"
         "  --max-samples N         most samples per ray, >= 0; 0 = as many as the ray needs\n"
         "                          (default 0; raymarch only)\n"
+        "  --max-brick-size N      draw the volume in bricks of at most N points a side (>= 0;\n"
+        "                          default 0: bricks only past one 3D texture; raymarch only)\n"
         "  --jitter                offset each ray's first sample by a random fraction of a step\n"
         "  --skip-empty-space      leap the transparent blocks at both ends of each ray (the\n"
         "                          same image, sooner; raymarch only)\n"
@@ -175,6 +179,7 @@ Options ParseArguments(int argc, char* argv[])
       "--preset",
       "--classification",
       "--max-samples",
+      "--max-brick-size",
       "--progressive" };
     if (std::find(std::begin(valued), std::end(valued), arg) == std::end(valued))
     {
@@ -249,6 +254,21 @@ Options ParseArguments(int argc, char* argv[])
       options.MaxSamples = static_cast<int>(samples);
       options.MaxSamplesGiven = true;
     }
+    else if (arg == "--max-brick-size")
+    {
+      long long points = 0;
+      if (!ParseInt(value, points))
+      {
+        throw UsageError("--max-brick-size: '" + value + "' is not a whole number");
+      }
+      if (points < 0 || points > std::numeric_limits<int>::max())
+      {
+        throw UsageError("--max-brick-size: " + value + " is out of range (0.." +
+          std::to_string(std::numeric_limits<int>::max()) + ")");
+      }
+      options.MaxBrickSize = static_cast<int>(points);
+      options.MaxBrickSizeGiven = true;
+    }
     else if (arg == "--progressive")
     {
       long long frames = 0;
@@ -288,6 +308,10 @@ Options ParseArguments(int argc, char* argv[])
   if (options.Mapper == "vtk" && options.MaxSamplesGiven)
   {
     throw UsageError("--max-samples needs --mapper raymarch");
+  }
+  if (options.Mapper == "vtk" && options.MaxBrickSizeGiven)
+  {
+    throw UsageError("--max-brick-size needs --mapper raymarch");
   }
   if (options.Mapper == "vtk" && options.Progressive > 0)
   {
@@ -400,6 +424,7 @@ int Run(const Options& options)
     rayMarch->SetAutoAdjustSampleDistances(0);
     rayMarch->SetSampleDistance(step);
     rayMarch->SetMaximumNumberOfSamples(options.MaxSamples);
+    rayMarch->SetMaximumBrickSize(options.MaxBrickSize);
     rayMarch->SetUseJittering(options.Jitter ? 1 : 0);
     rayMarch->SetEmptySpaceSkipping(options.SkipEmptySpace ? 1 : 0);
     rayMarch->SetPreIntegration(options.PreIntegration ? 1 : 0);
@@ -456,7 +481,8 @@ int Run(const Options& options)
             << "settings: mapper " << options.Mapper << ", step " << step << ", camera "
             << options.Camera << ", preset " << options.Preset << " (shade "
             << (property->GetShade() ? "on" : "off") << "), classification "
-            << options.Classification << ", max-samples " << options.MaxSamples << ", jitter "
+            << options.Classification << ", max-samples " << options.MaxSamples
+            << ", max-brick-size " << options.MaxBrickSize << ", jitter "
             << (options.Jitter || options.Progressive > 0 ? "on" : "off") << ", skip-empty-space "
             << (options.SkipEmptySpace ? "on" : "off") << ", pre-integration "
             << (options.PreIntegration ? "on" : "off") << ", progressive "
@@ -504,6 +530,10 @@ int Run(const Options& options)
             << (frames > 1 ? " ms for " + std::to_string(frames) + " frames (the first"
                            : " ms (first frame")
             << ": includes upload and shader compilation)\n";
+  if (auto* rayMarch = vtkRayMarchVolumeMapper::SafeDownCast(mapper))
+  {
+    std::cout << "bricks: " << rayMarch->GetNumberOfBricks() << "\n";
+  }
   return 0;
 }
 
