@@ -118,6 +118,43 @@ bool intersectBox(out float tEnter, out float tExit)
   return tEnter <= tExit;
 }
 
+// Whether the ray ends before its sample i, at t = tFirst + i step: the sample lies past the
+// box's exit (but sample 0 with RAYMARCH_FIRST_SAMPLE_ALWAYS), or the sample before it at or
+// past tStop (main's comment gives VTK's reasons). Monotone in i: rounding never makes t
+// decrease, so once true it stays true.
+bool rayEndsBefore(int i, float tFirst, float tExit, float tStop)
+{
+  float t = tFirst + float(i) * in_sampleDistance;
+#if defined(RAYMARCH_FIRST_SAMPLE_ALWAYS) && defined(RAYMARCH_PIECE)
+  bool pastExit = t > tExit && (i > 0 || !g_holdsWholeFirst);
+#elif defined(RAYMARCH_FIRST_SAMPLE_ALWAYS)
+  bool pastExit = t > tExit && i > 0;
+#else
+  bool pastExit = t > tExit;
+#endif
+  return pastExit || t - in_sampleDistance >= tStop;
+}
+
+// The ray's samples as one count, the first i in [0, cap] where rayEndsBefore(i) (cap if
+// none), so that the marching loop tests its bound alone and not the exit and the stop at
+// every sample. The quotient's estimate can be off by one either way (t is rounded), so it
+// is moved to the exact index with the same test; the quotient is clamped before it becomes
+// an int (at a tiny step or with tStop at 3.4e38 it exceeds any int).
+int raySampleCount(float tFirst, float tExit, float tStop, int cap)
+{
+  float tLast = min(tExit, tStop + in_sampleDistance);
+  int n = int(clamp(floor((tLast - tFirst) / in_sampleDistance) + 1.0, 0.0, float(cap)));
+  while (n > 0 && rayEndsBefore(n - 1, tFirst, tExit, tStop))
+  {
+    --n;
+  }
+  while (n < cap && !rayEndsBefore(n, tFirst, tExit, tStop))
+  {
+    ++n;
+  }
+  return n;
+}
+
 //RAYMARCH::Classify
 //RAYMARCH::Composite
 //RAYMARCH::Jitter
@@ -275,6 +312,7 @@ void main()
 #else
   int sampleEnd = sampleCap;
 #endif
+  sampleEnd = min(sampleEnd, raySampleCount(tFirst, tExit, tStop, sampleCap));
   // The marching loop, in passes where the blend defines RAYMARCH_LOOP_PAUSES: a blend that
   // defers work (the isosurface's hits, shaded outside the loop, where their gradient taps
   // cost nothing to the samples that need none) asks for a pause when its buffer is full, is
@@ -299,20 +337,6 @@ void main()
     for (; i < passEnd; ++i)
     {
       float t = tFirst + float(i) * in_sampleDistance;
-#if defined(RAYMARCH_FIRST_SAMPLE_ALWAYS) && defined(RAYMARCH_PIECE)
-      bool pastExit = t > tExit && (i > 0 || !g_holdsWholeFirst);
-#elif defined(RAYMARCH_FIRST_SAMPLE_ALWAYS)
-      bool pastExit = t > tExit && i > 0;
-#else
-      bool pastExit = t > tExit;
-#endif
-      if (pastExit || t - in_sampleDistance >= tStop)
-      {
-#ifdef RAYMARCH_SKIP_INTERIOR
-        paused = false;
-#endif
-        break;
-      }
       vec3 posTC = g_rayOriginTC + t * g_rayDirTC;
       if (sampleIsClipped(posTC))
       {
