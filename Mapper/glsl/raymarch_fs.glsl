@@ -334,7 +334,10 @@ void main()
 #else
     int passEnd = sampleEnd;
 #endif
-    for (; i < passEnd; ++i)
+    // Early ray termination is tested in the loop's bound, before each sample: no sample
+    // follows the one that made the colour opaque, as VTK's test after each sample (tested
+    // after it, llvmpipe paid for a second exit in every sample).
+    for (; i < passEnd && !(color.a > in_opacityThreshold); ++i)
     {
       float t = tFirst + float(i) * in_sampleDistance;
       vec3 posTC = g_rayOriginTC + t * g_rayDirTC;
@@ -343,8 +346,7 @@ void main()
         firstSample = true; // clipped samples are skipped, and a crossing needs two samples
         continue;
       }
-      if (!blendSample(t, posTC, sampleDensity(posTC), firstSample, color) ||
-        color.a > in_opacityThreshold)
+      if (!blendSample(t, posTC, sampleDensity(posTC), firstSample, color))
       {
 #ifdef RAYMARCH_BRICK
         g_rayEnded = true;
@@ -364,6 +366,14 @@ void main()
       }
 #endif
     }
+    // An opaque ray ends: no later pass, and a brick ends the whole ray.
+    bool opaque = color.a > in_opacityThreshold;
+#ifdef RAYMARCH_BRICK
+    g_rayEnded = g_rayEnded || opaque;
+#endif
+#if defined(RAYMARCH_LOOP_PAUSES) || defined(RAYMARCH_SKIP_INTERIOR)
+    paused = paused && !opaque;
+#endif
     flushBlend(color);
 #ifdef RAYMARCH_SKIP_INTERIOR
     i = paused ? leapEmptyBlocks(i, tFirst, tLeapEnd) : i;
