@@ -137,21 +137,22 @@ bool rayEndsBefore(int i, float tFirst, float tExit, float tStop)
 
 // The ray's samples as one count, the first i in [0, cap] where rayEndsBefore(i) (cap if
 // none), so that the marching loop tests its bound alone and not the exit and the stop at
-// every sample. The quotient's estimate can be off by one either way (t is rounded), so it
-// is moved to the exact index with the same test; the quotient is clamped before it becomes
-// an int (at a tiny step or with tStop at 3.4e38 it exceeds any int).
+// every sample. The quotient's estimate is one off where it is an integer, where sample 0
+// is taken past the exit, and by t's rounding (about 6e-8 t / step: under 1 while the step
+// is over 1e-7 of t), so it is moved by up to two indices each way to the exact index with
+// the same test. In steps, not loops: llvmpipe counts every pass of every loop of a
+// fragment against its 65 535 (HardSampleLimit), and two loops here cost rays one sample
+// under the cap their last sample (Stability.StepLength.RaysOneSampleUnder...). The
+// quotient is clamped before it becomes an int (at a tiny step or with tStop at 3.4e38 it
+// exceeds any int).
 int raySampleCount(float tFirst, float tExit, float tStop, int cap)
 {
   float tLast = min(tExit, tStop + in_sampleDistance);
   int n = int(clamp(floor((tLast - tFirst) / in_sampleDistance) + 1.0, 0.0, float(cap)));
-  while (n > 0 && rayEndsBefore(n - 1, tFirst, tExit, tStop))
-  {
-    --n;
-  }
-  while (n < cap && !rayEndsBefore(n, tFirst, tExit, tStop))
-  {
-    ++n;
-  }
+  n -= (n > 0 && rayEndsBefore(n - 1, tFirst, tExit, tStop)) ? 1 : 0;
+  n -= (n > 0 && rayEndsBefore(n - 1, tFirst, tExit, tStop)) ? 1 : 0;
+  n += (n < cap && !rayEndsBefore(n, tFirst, tExit, tStop)) ? 1 : 0;
+  n += (n < cap && !rayEndsBefore(n, tFirst, tExit, tStop)) ? 1 : 0;
   return n;
 }
 

@@ -87,13 +87,16 @@ TEST(StepLength, TenThousandthOfAVoxelConvergesBelowTheSampleLimit)
     Fmt(MaxDifference(fine, coarse) * 255, 3) + "/255");
 }
 
-TEST(StepLength, RaysJustUnderTheSampleLimitAreNotCutSilently)
+namespace
 {
-  // Parallel rays through a uniform block holding n = HardSampleLimit - 5 samples (the chord
-  // is (n + 0.5) steps): alpha must be 1 - (1 - a)^(n ds), optical depth 3. A driver that
-  // stops shader loops early (llvmpipe counts the iterations of all of a fragment's loops,
-  // the nested loop's outer ones included) would leave out the last samples without a word.
-  const int n = vtkRayMarchVolumeMapper::HardSampleLimit - 5;
+// Parallel rays through a uniform block holding n samples (the chord is (n + 0.5) steps) of
+// optical depth 3: how many samples the frame holds, from its transmittance (n - 0.77 when
+// every one is taken: the half step at the chord's end), and the warnings. A driver that
+// stops shader loops early (llvmpipe counts the passes of all of a fragment's loops, the
+// nested loop's outer ones and any loop before the marching one included) would leave out
+// the last samples.
+double SamplesAlongUniformRays(int n, std::string& warnings)
+{
   const double step = 1e-3;
   const double chord = (n + 0.5) * step;
   // A thin column (1e-3 across) so that its diagonal, which sets the sample cap, is the chord.
@@ -105,15 +108,37 @@ TEST(StepLength, RaysJustUnderTheSampleLimitAreNotCutSilently)
   scene.Uniform(white, a);
   scene.Mapper->SetSampleDistance(step);
   scene.LookAlong(2, -1, 3e-4);
-  Frame frame = Checked(scene, "n = HardSampleLimit - 5", 0);
-  EXPECT_EQ(scene.Log->Warnings, "");
+  Frame frame = Checked(scene, "n = " + std::to_string(n), 0);
+  warnings = scene.Log->Warnings;
   const double got = frame.Alpha(4, 4);
-  const double all = 1.0 - std::pow(1.0 - a, n * step);
-  // How many samples the frame holds, from its transmittance.
   const double samples = std::log(1.0 - got) / std::log(1.0 - a) / step;
   Report("rays of " + std::to_string(n) + " samples: alpha " + Fmt(got, 8) + ", expected " +
-    Fmt(all, 8) + " (the frame holds " + Fmt(samples, 7) + " samples)");
+    Fmt(1.0 - std::pow(1.0 - a, n * step), 8) + " (the frame holds " + Fmt(samples, 7) +
+    " samples)");
+  return samples;
+}
+} // namespace
+
+TEST(StepLength, RaysJustUnderTheSampleLimitAreNotCutSilently)
+{
+  // n = HardSampleLimit - 5: no warning, and alpha 1 - (1 - a)^(n ds).
+  const int n = vtkRayMarchVolumeMapper::HardSampleLimit - 5;
+  std::string warnings;
+  const double samples = SamplesAlongUniformRays(n, warnings);
+  EXPECT_EQ(warnings, "");
   EXPECT_NEAR(samples, n, 3.0) << "samples left out without a warning";
+}
+
+TEST(StepLength, RaysOneSampleUnderTheSampleLimitKeepEverySample)
+{
+  // n = HardSampleLimit - 1: the cap (the longest ray, the box's diagonal, needs one more)
+  // warns, but these rays fit under it and take every sample. Two loops before the marching
+  // loop (raySampleCount's first version) cost them their last sample: n - 1.76.
+  const int n = vtkRayMarchVolumeMapper::HardSampleLimit - 1;
+  std::string warnings;
+  const double samples = SamplesAlongUniformRays(n, warnings);
+  EXPECT_NE(warnings.find("rays are cut"), std::string::npos) << warnings;
+  EXPECT_NEAR(samples, n, 1.0) << "samples left out under the cap";
 }
 
 TEST(StepLength, HardSampleLimitStopsAnUnboundedRequest)
