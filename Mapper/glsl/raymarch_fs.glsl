@@ -110,6 +110,44 @@ bool intersectBox(out float tEnter, out float tExit)
   return tEnter <= tExit;
 }
 
+// Whether the ray ends before its sample i, at t = tFirst + i step: the sample lies past the
+// box's exit (but sample 0 with RAYMARCH_FIRST_SAMPLE_ALWAYS), or the sample before it at or
+// past tStop (main's comment gives VTK's reasons). Monotone in i: rounding never makes t
+// decrease, so once true it stays true.
+bool rayEndsBefore(int i, float tFirst, float tExit, float tStop)
+{
+  float t = tFirst + float(i) * in_sampleDistance;
+#if defined(RAYMARCH_FIRST_SAMPLE_ALWAYS) && defined(RAYMARCH_PIECE)
+  bool pastExit = t > tExit && (i > 0 || !g_holdsWholeFirst);
+#elif defined(RAYMARCH_FIRST_SAMPLE_ALWAYS)
+  bool pastExit = t > tExit && i > 0;
+#else
+  bool pastExit = t > tExit;
+#endif
+  return pastExit || t - in_sampleDistance >= tStop;
+}
+
+// The ray's samples as one count, the first i in [0, cap] where rayEndsBefore(i) (cap if
+// none), so that the marching loop tests its bound alone and not the exit and the stop at
+// every sample. The quotient's estimate is one off where it is an integer, where sample 0
+// is taken past the exit, and by t's rounding (about 6e-8 t / step: under 1 while the step
+// is over 1e-7 of t), so it is moved by up to two indices each way to the exact index with
+// the same test. In steps, not loops: llvmpipe counts every pass of every loop of a
+// fragment against its 65 535 (HardSampleLimit), and two loops here cost rays one sample
+// under the cap their last sample (Stability.StepLength.RaysOneSampleUnder...). The
+// quotient is clamped before it becomes an int (at a tiny step or with tStop at 3.4e38 it
+// exceeds any int).
+int raySampleCount(float tFirst, float tExit, float tStop, int cap)
+{
+  float tLast = min(tExit, tStop + in_sampleDistance);
+  int n = int(clamp(floor((tLast - tFirst) / in_sampleDistance) + 1.0, 0.0, float(cap)));
+  n -= (n > 0 && rayEndsBefore(n - 1, tFirst, tExit, tStop)) ? 1 : 0;
+  n -= (n > 0 && rayEndsBefore(n - 1, tFirst, tExit, tStop)) ? 1 : 0;
+  n += (n < cap && !rayEndsBefore(n, tFirst, tExit, tStop)) ? 1 : 0;
+  n += (n < cap && !rayEndsBefore(n, tFirst, tExit, tStop)) ? 1 : 0;
+  return n;
+}
+
 //RAYMARCH::Classify
 //RAYMARCH::Composite
 //RAYMARCH::Jitter
@@ -362,6 +400,7 @@ void main()
 #else
   int sampleEnd = sampleCap;
 #endif
+  sampleEnd = min(sampleEnd, raySampleCount(tFirst, tExit, tStop, sampleCap));
   // The marching loop, in passes where the blend defines RAYMARCH_LOOP_PAUSES: a blend that
   // defers work (the isosurface's hits, shaded outside the loop, where their gradient taps
   // cost nothing to the samples that need none) asks for a pause when its buffer is full, is
@@ -383,31 +422,19 @@ void main()
 #else
     int passEnd = sampleEnd;
 #endif
-    for (; i < passEnd; ++i)
+    // Early ray termination is tested in the loop's bound, before each sample: no sample
+    // follows the one that made the colour opaque, as VTK's test after each sample (tested
+    // after it, llvmpipe paid for a second exit in every sample).
+    for (; i < passEnd && !(color.a > g_opacityThreshold); ++i)
     {
       float t = tFirst + float(i) * in_sampleDistance;
-#if defined(RAYMARCH_FIRST_SAMPLE_ALWAYS) && defined(RAYMARCH_PIECE)
-      bool pastExit = t > tExit && (i > 0 || !g_holdsWholeFirst);
-#elif defined(RAYMARCH_FIRST_SAMPLE_ALWAYS)
-      bool pastExit = t > tExit && i > 0;
-#else
-      bool pastExit = t > tExit;
-#endif
-      if (pastExit || t - in_sampleDistance >= tStop)
-      {
-#ifdef RAYMARCH_SKIP_INTERIOR
-        paused = false;
-#endif
-        break;
-      }
       vec3 posTC = g_rayOriginTC + t * g_rayDirTC;
       if (sampleIsClipped(posTC))
       {
         firstSample = true; // clipped samples are skipped, and a crossing needs two samples
         continue;
       }
-      if (!blendSample(t, posTC, sampleDensity(posTC), firstSample, color) ||
-        color.a > g_opacityThreshold)
+      if (!blendSample(t, posTC, sampleDensity(posTC), firstSample, color))
       {
 #ifdef RAYMARCH_BRICK
         g_rayEnded = true;
@@ -427,6 +454,14 @@ void main()
       }
 #endif
     }
+    // An opaque ray ends: no later pass, and a brick ends the whole ray.
+    bool opaque = color.a > g_opacityThreshold;
+#ifdef RAYMARCH_BRICK
+    g_rayEnded = g_rayEnded || opaque;
+#endif
+#if defined(RAYMARCH_LOOP_PAUSES) || defined(RAYMARCH_SKIP_INTERIOR)
+    paused = paused && !opaque;
+#endif
     flushBlend(color);
 #ifdef RAYMARCH_SKIP_INTERIOR
     i = paused ? leapEmptyBlocks(i, tFirst, tLeapEnd) : i;
