@@ -386,8 +386,9 @@ public:
    * InteriorEmptySpaceSkipping it leaps inside too. Where the classification leaves no
    * block empty the shader without skipping draws. The samples it takes stay on the same
    * lattice, so the image does not change. The blocks' density ranges are taken once per
-   * volume, their occupancy and distances again only when the classification changes. Off
-   * by default.
+   * volume, their occupancy and distances again only when the classification changes. On
+   * by default (issue #19: the ray's bounds never lost beyond noise on any benchmark scene,
+   * docs/performance.md).
    */
   vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
   vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);
@@ -600,7 +601,7 @@ protected:
   double GradientStep = 1.0;
   int IsoSurfaceRefinementSteps = 0;
   vtkTypeBool RenderIsoSurfaceDepth = 0;
-  vtkTypeBool EmptySpaceSkipping = 0;
+  vtkTypeBool EmptySpaceSkipping = 1;
   vtkTypeBool InteriorEmptySpaceSkipping = 0;
   vtkTypeBool PrecomputedGradients = 0;
   vtkTypeBool PreIntegration = 0;

@@ -1,6 +1,7 @@
 # raymarch-render, the README's first command, from the outside: --help, usage errors
 # (status 2), files it cannot read or render (status 1), and the options beyond VTK 9.1 on
-# the cranium CT: --skip-empty-space writes exactly the image without it, --pre-integration
+# the cranium CT: --no-skip-empty-space writes exactly the image of the default (skipping),
+# --pre-integration
 # renders; and setup.sh waiting for apt's lock. Included from Testing/CMakeLists.txt after
 # ParityMatrix.cmake (for RAYMARCH_CRANIUM_CT).
 if (NOT TARGET raymarch-render)
@@ -20,6 +21,8 @@ raymarch_add_exit_tests(RenderCommand raymarch-render render-command 30
     "bad-size|2|--input,a.mhd,--output,a.png,--size,10x10|--size: 10 is out of range"
     "flag-with-value|2|--input,a.mhd,--output,a.png,--skip-empty-space=1|--skip-empty-space takes no value"
     "skip-with-vtk|2|--input,a.mhd,--output,a.png,--mapper,vtk,--skip-empty-space|--skip-empty-space needs --mapper raymarch"
+    "no-skip-with-vtk|2|--input,a.mhd,--output,a.png,--mapper,vtk,--no-skip-empty-space|--no-skip-empty-space needs --mapper raymarch"
+    "skip-both-ways|2|--input,a.mhd,--output,a.png,--skip-empty-space,--no-skip-empty-space|contradict each other"
     "pre-integration-with-vtk|2|--input,a.mhd,--output,a.png,--mapper,vtk,--pre-integration|--pre-integration needs --mapper raymarch"
     "progressive-zero|2|--input,a.mhd,--output,a.png,--progressive,0|--progressive: 0 is out of range \\(1..4096 frames\\)"
     "progressive-negative|2|--input,a.mhd,--output,a.png,--progressive,-3|--progressive: -3 is out of range"
@@ -90,7 +93,7 @@ add_test(NAME Setup.waits-for-apt-lock
 set_tests_properties(Setup.waits-for-apt-lock PROPERTIES
   LABELS "setup" TIMEOUT 120 SKIP_REGULAR_EXPRESSION "SKIP:")
 
-foreach (flag IN ITEMS skip-empty-space)
+foreach (flag IN ITEMS no-skip-empty-space)
   add_test(NAME RenderCommand.${flag}-same-image
     COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:raymarch-render>"
       "-DINPUT=${RAYMARCH_CRANIUM_CT}" "-DOUT=${raymarch_render_out}/${flag}"

@@ -58,7 +58,8 @@ struct Options
   int MaxSamples = 0;
   bool MaxSamplesGiven = false;
   bool Jitter = false;
-  bool SkipEmptySpace = false;
+  bool SkipEmptySpace = false;   // --skip-empty-space: the default, said
+  bool NoSkipEmptySpace = false; // --no-skip-empty-space
   bool PreIntegration = false;
   int Progressive = 0;  // 0: one frame; N: the mean of N progressive frames
   int MaxBrickSize = 0; // 0: bricks only past one texture; N: bricks of at most N points
@@ -99,8 +100,9 @@ void PrintUsage(std::ostream& os)
         "  --max-brick-size N      draw the volume in bricks of at most N points a side (>= 0;\n"
         "                          default 0: bricks only past one 3D texture; raymarch only)\n"
         "  --jitter                offset each ray's first sample by a random fraction of a step\n"
-        "  --skip-empty-space      leap the transparent blocks at both ends of each ray (the\n"
-        "                          same image, sooner; raymarch only)\n"
+        "  --no-skip-empty-space   march the transparent blocks at both ends of each ray too\n"
+        "                          (the same image, later; skipping them is the default,\n"
+        "                          --skip-empty-space says so; raymarch only)\n"
         "  --pre-integration       classify each step as a whole (pre-integrated table; thin\n"
         "                          bands of the transfer function survive large steps;\n"
         "                          raymarch only)\n"
@@ -155,11 +157,12 @@ Options ParseArguments(int argc, char* argv[])
       hasInlineValue = true;
     }
 
-    bool* flag = arg == "--help"    ? &options.Help
-      : arg == "--jitter"           ? &options.Jitter
-      : arg == "--skip-empty-space" ? &options.SkipEmptySpace
-      : arg == "--pre-integration"  ? &options.PreIntegration
-                                    : nullptr;
+    bool* flag = arg == "--help"       ? &options.Help
+      : arg == "--jitter"              ? &options.Jitter
+      : arg == "--skip-empty-space"    ? &options.SkipEmptySpace
+      : arg == "--no-skip-empty-space" ? &options.NoSkipEmptySpace
+      : arg == "--pre-integration"     ? &options.PreIntegration
+                                       : nullptr;
     if (flag)
     {
       if (hasInlineValue)
@@ -318,10 +321,16 @@ Options ParseArguments(int argc, char* argv[])
     throw UsageError("--progressive needs --mapper raymarch "
                      "(vtkGPUVolumeRayCastMapper has no progressive refinement)");
   }
-  if (options.Mapper == "vtk" && (options.SkipEmptySpace || options.PreIntegration))
+  if (options.SkipEmptySpace && options.NoSkipEmptySpace)
   {
-    throw UsageError(
-      std::string(options.SkipEmptySpace ? "--skip-empty-space" : "--pre-integration") +
+    throw UsageError("--skip-empty-space and --no-skip-empty-space contradict each other");
+  }
+  if (options.Mapper == "vtk" &&
+    (options.SkipEmptySpace || options.NoSkipEmptySpace || options.PreIntegration))
+  {
+    throw UsageError(std::string(options.SkipEmptySpace ? "--skip-empty-space"
+                         : options.NoSkipEmptySpace     ? "--no-skip-empty-space"
+                                                        : "--pre-integration") +
       " needs --mapper raymarch (vtkGPUVolumeRayCastMapper has no such option)");
   }
   return options;
@@ -426,7 +435,7 @@ int Run(const Options& options)
     rayMarch->SetMaximumNumberOfSamples(options.MaxSamples);
     rayMarch->SetMaximumBrickSize(options.MaxBrickSize);
     rayMarch->SetUseJittering(options.Jitter ? 1 : 0);
-    rayMarch->SetEmptySpaceSkipping(options.SkipEmptySpace ? 1 : 0);
+    rayMarch->SetEmptySpaceSkipping(options.NoSkipEmptySpace ? 0 : 1);
     rayMarch->SetPreIntegration(options.PreIntegration ? 1 : 0);
     if (options.Progressive > 0)
     {
@@ -484,8 +493,8 @@ int Run(const Options& options)
             << options.Classification << ", max-samples " << options.MaxSamples
             << ", max-brick-size " << options.MaxBrickSize << ", jitter "
             << (options.Jitter || options.Progressive > 0 ? "on" : "off") << ", skip-empty-space "
-            << (options.SkipEmptySpace ? "on" : "off") << ", pre-integration "
-            << (options.PreIntegration ? "on" : "off") << ", progressive "
+            << (options.Mapper == "raymarch" && !options.NoSkipEmptySpace ? "on" : "off")
+            << ", pre-integration " << (options.PreIntegration ? "on" : "off") << ", progressive "
             << (options.Progressive > 0 ? std::to_string(options.Progressive) + " frames" : "off")
             << ", size " << options.Width << "x" << options.Height << "\n"
             << std::flush;

@@ -92,12 +92,12 @@ struct ViewerSettings
   bool FirstOrder = false; ///< FIRST_ORDER compositing (else OPACITY_CORRECTED); ours only
   int MaxSamples = 0;      ///< MaximumNumberOfSamples (0: as many as a ray needs; lab: 1000)
   // Beyond VTK 9.1 (ours only).
-  bool EmptySpaceSkipping = false; ///< EmptySpaceSkipping
-  bool PreIntegration = false;     ///< PreIntegration (unshaded composite)
-  int RefinementSteps = 0;         ///< IsoSurfaceRefinementSteps, 0 to 8 here
-  bool Clipping = false;           ///< the enabled planes cut the volume
-  bool Wedge = true;               ///< CLIP_WEDGE (else CLIP_ALL_PLANES); ours only
-  bool VtkCompatible = true;       ///< VTKCompatible of ours (VTK 9.1's image where the two differ)
+  bool EmptySpaceSkipping = true; ///< EmptySpaceSkipping (the mapper's default)
+  bool PreIntegration = false;    ///< PreIntegration (unshaded composite)
+  int RefinementSteps = 0;        ///< IsoSurfaceRefinementSteps, 0 to 8 here
+  bool Clipping = false;          ///< the enabled planes cut the volume
+  bool Wedge = true;              ///< CLIP_WEDGE (else CLIP_ALL_PLANES); ours only
+  bool VtkCompatible = true;      ///< VTKCompatible of ours (VTK 9.1's image where the two differ)
   // The frame-time dial. FrameBudget: both mappers AutoAdjustSampleDistances (VTK's step from
   // the spacing, reduced while the interactor's DesiredUpdateRate = UpdateRate asks for it).
   // Refine (ours): ProgressiveRefinement, RefineFrames frames once the view is still.

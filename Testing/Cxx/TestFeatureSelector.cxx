@@ -65,7 +65,10 @@ TEST(FeatureSelector, DefaultsAreVTKsCompositeBlend)
   EXPECT_EQ(f.ClippingPlanes, 0);
   EXPECT_FALSE(f.Shading);
   EXPECT_FALSE(f.PreIntegrated);
-  EXPECT_FALSE(f.EmptySpaceSkipping);
+  // Skipping to the ray's bounds is ours, on by default (the same image); its interior leaps
+  // are not (issue #19's figures).
+  EXPECT_TRUE(f.EmptySpaceSkipping);
+  EXPECT_FALSE(f.InteriorEmptySpaceSkipping);
   EXPECT_EQ(f.Components, Components::One);
   EXPECT_EQ(f.ComponentCount, 1);
 }

@@ -730,10 +730,14 @@ int main(int argc, char* argv[])
             << "\n";
   ours->VTKCompatibleOn();
 
-  // Empty-space skipping must not change our image (within 1/255 everywhere), with interior
-  // leaps or without.
+  // Empty-space skipping (on by default: the ray's bounds) must not change our image
+  // (within 1/255 everywhere): with interior leaps, and without skipping at all.
+  if (!ours->GetEmptySpaceSkipping())
+  {
+    std::cerr << "FAILED: EmptySpaceSkipping is not on by default\n";
+    return 1;
+  }
   ours->InteriorEmptySpaceSkippingOn();
-  ours->EmptySpaceSkippingOn();
   auto imageSkipping = raymarch_test::Capture(window);
   const bool skipped =
     std::string(ours->GetLastFragmentShaderSource()).find("in_occupancy") != std::string::npos;
@@ -747,12 +751,14 @@ int main(int argc, char* argv[])
   const auto skipping = vtkRayMarchImageMetrics::Compare(imageSkipping, imageOurs);
   std::cout << "empty-space skipping " << name << " (" << 100 * ours->GetEmptyBlockShare()
             << "% of blocks empty): " << vtkRayMarchImageMetrics::Format(skipping) << "\n";
-  // ... nor does it cut to the ray's bounds alone (no interior leaps).
+  // ... nor does marching every sample of the box (skipping off) differ from the default's
+  // ray bounds.
   ours->InteriorEmptySpaceSkippingOff();
-  const auto bounds = vtkRayMarchImageMetrics::Compare(raymarch_test::Capture(window), imageOurs);
-  std::cout << "empty-space skipping, the ray's bounds only " << name << ": "
-            << vtkRayMarchImageMetrics::Format(bounds) << "\n";
   ours->EmptySpaceSkippingOff();
+  const auto bounds = vtkRayMarchImageMetrics::Compare(raymarch_test::Capture(window), imageOurs);
+  std::cout << "empty-space skipping off against the ray's bounds (the default) " << name << ": "
+            << vtkRayMarchImageMetrics::Format(bounds) << "\n";
+  ours->EmptySpaceSkippingOn();
 
   const auto m = vtkRayMarchImageMetrics::Compare(imageOurs, imageVTK);
   std::cout << "parity " << name << ": " << vtkRayMarchImageMetrics::Format(m) << "\n";

@@ -54,7 +54,7 @@
       <IntVectorProperty name="RayMarchEmptySpaceSkipping"
                          command="SetEmptySpaceSkipping"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>Leap over blocks that the transfer function leaves
         transparent.</Documentation>
