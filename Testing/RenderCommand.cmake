@@ -107,8 +107,8 @@ endforeach ()
 add_test(NAME RenderCommand.max-brick-size-close-image
   COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:raymarch-render>"
     "-DCOMPARE=$<TARGET_FILE:raymarch-image-compare>" "-DINPUT=${RAYMARCH_CRANIUM_CT}"
-    "-DOUT=${raymarch_render_out}/max-brick-size" "-DFLAGS=--max-brick-size;96" -DMIN_DB=60
-    "-DEXPECT=bricks: 18" -P "${CMAKE_CURRENT_SOURCE_DIR}/RenderClose.cmake")
+    "-DOUT=${raymarch_render_out}/max-brick-size" "-DFLAG=--max-brick-size;96" -DMIN_DB=60
+    "-DEXPECT=bricks: 18" -P "${CMAKE_CURRENT_SOURCE_DIR}/RenderSame.cmake")
 set_tests_properties(RenderCommand.max-brick-size-close-image PROPERTIES
   LABELS "render;render-command" TIMEOUT 60 SKIP_REGULAR_EXPRESSION "SKIP:")
 # The default preset is the shaded bone one; the flat one is a flag away. On the trunk CT,

@@ -44,6 +44,27 @@ namespace
 const char* const Program = "raymarch-render";
 constexpr int MaxProgressiveFrames = 4096;
 
+// The whole number `value` of option `arg`, in [low, high] (of `unit`); a usage error
+// otherwise.
+int WholeNumber(const std::string& arg,
+  const std::string& value,
+  long long low,
+  long long high = std::numeric_limits<int>::max(),
+  const std::string& unit = "")
+{
+  long long number = 0;
+  if (!ParseInt(value, number))
+  {
+    throw UsageError(arg + ": '" + value + "' is not a whole number");
+  }
+  if (number < low || number > high)
+  {
+    throw UsageError(arg + ": " + value + " is out of range (" + std::to_string(low) + ".." +
+      std::to_string(high) + unit + ")");
+  }
+  return static_cast<int>(number);
+}
+
 struct Options
 {
   std::string Input;
@@ -244,47 +265,17 @@ Options ParseArguments(int argc, char* argv[])
     }
     else if (arg == "--max-samples")
     {
-      long long samples = 0;
-      if (!ParseInt(value, samples))
-      {
-        throw UsageError("--max-samples: '" + value + "' is not a whole number");
-      }
-      if (samples < 0 || samples > std::numeric_limits<int>::max())
-      {
-        throw UsageError("--max-samples: " + value + " is out of range (0.." +
-          std::to_string(std::numeric_limits<int>::max()) + ")");
-      }
-      options.MaxSamples = static_cast<int>(samples);
+      options.MaxSamples = WholeNumber(arg, value, 0);
       options.MaxSamplesGiven = true;
     }
     else if (arg == "--max-brick-size")
     {
-      long long points = 0;
-      if (!ParseInt(value, points))
-      {
-        throw UsageError("--max-brick-size: '" + value + "' is not a whole number");
-      }
-      if (points < 0 || points > std::numeric_limits<int>::max())
-      {
-        throw UsageError("--max-brick-size: " + value + " is out of range (0.." +
-          std::to_string(std::numeric_limits<int>::max()) + ")");
-      }
-      options.MaxBrickSize = static_cast<int>(points);
+      options.MaxBrickSize = WholeNumber(arg, value, 0);
       options.MaxBrickSizeGiven = true;
     }
     else if (arg == "--progressive")
     {
-      long long frames = 0;
-      if (!ParseInt(value, frames))
-      {
-        throw UsageError("--progressive: '" + value + "' is not a whole number");
-      }
-      if (frames < 1 || frames > MaxProgressiveFrames)
-      {
-        throw UsageError("--progressive: " + value + " is out of range (1.." +
-          std::to_string(MaxProgressiveFrames) + " frames)");
-      }
-      options.Progressive = static_cast<int>(frames);
+      options.Progressive = WholeNumber(arg, value, 1, MaxProgressiveFrames, " frames");
     }
   }
   if (options.Help)
