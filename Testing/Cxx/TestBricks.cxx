@@ -652,6 +652,15 @@ TEST(Bricks, AShortRaysFirstSampleIsTakenByTheBrickHoldingIt)
     EXPECT_GE(result.PSNR, MinimumPSNR);
     EXPECT_LE(result.MaxDifference, 2);
   }
+  // The same with a plane in VTK's placement, which moves the whole ray first (and discards a
+  // ray whose first sample left the box, so no brick has one to take).
+  stage.AddPlane(0.8, 0.5, 0.3);
+  for (const int size : { 16, 24 })
+  {
+    const auto result = stage.BrickedWindow(size, "an outline, a plane in VTK's placement");
+    EXPECT_GE(result.PSNR, MinimumPSNR);
+    EXPECT_LE(result.MaxDifference, 2);
+  }
 }
 
 // A camera inside the volume starts the rays on the near plane pushed in (VTK's cap): each
