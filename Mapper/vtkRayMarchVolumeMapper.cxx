@@ -1123,7 +1123,8 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   {
     return true;
   }
-  if (vtkRayMarchFeatureSelector::SceneHasOtherProps(ren, vol))
+  const bool otherProps = vtkRayMarchFeatureSelector::SceneHasOtherProps(ren, vol);
+  if (otherProps)
   {
     gpu.Depth.Capture(window, originX, originY, width, height);
   }
@@ -1221,18 +1222,44 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
   in.BricksReadFront = false;
   in.BrickProgressive = false;
   gpu.BrickTarget.Finish(window);
+  this->DrawBricksOverFrame(
+    ren, vol, window, gpu, image, otherProps, frameSamples, progressive, targetSize);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchVolumeMapper::DrawBricksOverFrame(vtkRenderer* ren,
+  vtkVolume* vol,
+  vtkOpenGLRenderWindow* window,
+  vtkRayMarchContextResources& gpu,
+  vtkImageData* image,
+  bool otherProps,
+  int frameSamples,
+  vtkRayMarchProgressiveFrame& progressive,
+  const int targetSize[2])
+{
+  // The bricks' image (the projections' resolved first) over the viewport: added to
+  // progressive refinement's sum, or on the samples the whole box covers in a multisampled
+  // frame, or as one volume's reduced image is drawn.
+  vtkInternals& in = *this->Internals;
+  using Resolve = vtkRayMarchBrickResolve;
+  int width, height, originX, originY;
+  ren->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
   vtkRayMarchReducedImage* result = &gpu.BrickTarget;
-  if (resolves)
+  if (Resolve::Resolves(vtkRayMarchFeatureSelector::ProjectionOf(this->BlendMode)))
   {
-    result = Resolve::Resolves(in.BrickFeatures.Blend)
-      ? gpu.BrickResolve.Resolve(window, gpu.BrickTarget, in.BrickFeatures, gpu.Table)
-      : nullptr; // no brick drawn
-    if (!result && Resolve::Resolves(in.BrickFeatures.Blend))
+    if (!Resolve::Resolves(in.BrickFeatures.Blend))
+    {
+      return; // no brick drawn: nothing to resolve
+    }
+    result = gpu.BrickResolve.Resolve(window, gpu.BrickTarget, in.BrickFeatures, gpu.Table);
+    if (!result)
     {
       vtkErrorMacro("cannot resolve the bricks' projection (its float target or shader)");
+      return;
     }
   }
-  if (result && progressive.Schedule)
+  if (progressive.Schedule)
   {
     // The frame's bricks added to the sum, whose mean is drawn.
     if (gpu.Accumulation.Begin(window, targetSize, progressive.Plan.Clear))
@@ -1247,7 +1274,7 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
       vtkErrorMacro("cannot make the offscreen target of progressive refinement");
     }
   }
-  else if (result && frameSamples > 1)
+  else if (frameSamples > 1)
   {
     // A multisampled frame: the samples the whole box covers, as one texture's fragments.
     vtkRayMarchRaySetup wholeRays;
@@ -1255,7 +1282,7 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
     if (this->PieceWholeExtent(image, wholeExtent) && NonGhostExtent(image, ownedExtent) &&
       wholeRays.Compute(image,
         vol->GetMatrix(),
-        camera,
+        ren->GetActiveCamera(),
         ren->GetTiledAspectRatio(),
         nullptr,
         wholeExtent,
@@ -1265,7 +1292,7 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
         *result,
         wholeRays,
         frameSamples,
-        vtkRayMarchFeatureSelector::SceneHasOtherProps(ren, vol),
+        otherProps,
         gpu.Quad,
         originX,
         originY,
@@ -1275,11 +1302,10 @@ bool vtkRayMarchVolumeMapper::RenderBricks(vtkRenderer* ren,
       vtkErrorMacro("the shader that draws the bricks over a multisampled frame did not compile");
     }
   }
-  else if (result)
+  else
   {
     result->Draw(window, originX, originY, width, height);
   }
-  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -655,6 +655,15 @@ private:
     bool cellData,
     vtkDataArray* wholeScalars);
   double SampleCap(const vtkRayMarchRaySetup& rays, const vtkRayMarchFeatureSet& features);
+  void DrawBricksOverFrame(vtkRenderer* ren,
+    vtkVolume* vol,
+    vtkOpenGLRenderWindow* window,
+    vtkRayMarchContextResources& gpu,
+    vtkImageData* image,
+    bool otherProps,
+    int frameSamples,
+    vtkRayMarchProgressiveFrame& progressive,
+    const int targetSize[2]);
   // Progressive refinement's plan for this frame (its step into Internals' Step); false when
   // it drew the converged mean alone.
   bool BeginProgressiveFrame(vtkRenderer* ren,
