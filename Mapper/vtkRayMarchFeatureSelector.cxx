@@ -12,6 +12,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 //------------------------------------------------------------------------------
@@ -107,6 +108,7 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
     const bool vtkModel = features.Shading && features.Blend == Blend::IsoSurfaceVTK;
     features.LightComplexity = vtkModel ? lightComplexity : 0;
     features.PrecomputedGradients = PrecomputedGradients(mapper, features);
+    features.SpecularPower = WholeSpecularPower(property, features);
     return ok;
   }
   if (projection != Blend::Composite)
@@ -139,6 +141,7 @@ bool vtkRayMarchFeatureSelector::Select(vtkRayMarchVolumeMapper* mapper,
     return false;
   }
   features.PrecomputedGradients = PrecomputedGradients(mapper, features);
+  features.SpecularPower = WholeSpecularPower(property, features);
   // Pre-integration, which VTK lacks, integrates the ray's ends instead.
   features.FirstSampleAlways = features.FirstSampleAlways && !features.PreIntegrated;
   return true;
@@ -434,6 +437,20 @@ bool vtkRayMarchFeatureSelector::PrecomputedGradients(vtkRayMarchVolumeMapper* m
   return mapper->GetPrecomputedGradients() &&
     (features.Shading || features.GradientOpacity || features.LabelGradientOpacity) &&
     !features.ClippedVoxelIntensity && features.ComponentCount == 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkRayMarchFeatureSelector::WholeSpecularPower(vtkVolumeProperty* property,
+  const vtkRayMarchFeatureSet& features)
+{
+  // VTK's model lights with pow(N.H, p) (its LightComplexity 1 to 3); the lab's has no
+  // specular power, and with no light on nothing is lit.
+  const bool vtkLighting = features.Shading && features.LightComplexity > 0 &&
+    features.Blend != vtkRayMarchFeatureSet::BlendKind::IsoSurfaceLab;
+  const double p = property->GetSpecularPower(0);
+  const bool whole =
+    p >= 0.0 && p <= vtkRayMarchFeatureSet::MaximumWholeSpecularPower && p == std::floor(p);
+  return vtkLighting && whole ? static_cast<int>(p) : -1;
 }
 
 //------------------------------------------------------------------------------

@@ -97,6 +97,8 @@ private:
   /// gradient opacity) and no tap reads ClippedVoxelIntensity (the texture holds the data's).
   static bool PrecomputedGradients(vtkRayMarchVolumeMapper* mapper,
     const vtkRayMarchFeatureSet& features);
+  /// The specular power as the shader's constant (vtkRayMarchFeatureSet::SpecularPower).
+  static int WholeSpecularPower(vtkVolumeProperty* property, const vtkRayMarchFeatureSet& features);
   static bool ClippedVoxelIntensity(vtkVolumeProperty* property,
     const vtkRayMarchFeatureSet& features);
 };

@@ -95,6 +95,11 @@ struct vtkRayMarchFeatureSet
   /// headlight of intensity 1), 2 directional lights, 3 positional lights; 0 unshaded, or
   /// shaded with no light on (black, as VTK 9.1 draws it).
   int LightComplexity = 0;
+  /// VTK's specular power p when shading with VTK's model and p is a whole number in
+  /// [0, MaximumWholeSpecularPower]: N.H^p by repeated squaring (RAYMARCH_SPECULAR_POWER);
+  /// -1: GLSL's pow with the uniform (any other p, or no VTK shading).
+  int SpecularPower = -1;
+  static constexpr int MaximumWholeSpecularPower = 127;
   /// Each sample's opacity times the property's gradient-opacity function of the gradient
   /// magnitude (composite blend; only when the function is not 1 everywhere).
   bool GradientOpacity = false;
@@ -150,6 +155,7 @@ struct vtkRayMarchFeatureSet
       this->IsoValues,
       this->Shading,
       this->LightComplexity,
+      this->SpecularPower,
       this->GradientOpacity,
       this->RefinementSteps,
       this->IsoSurfaceDepth,

@@ -234,6 +234,10 @@ std::string vtkRayMarchShaderComposer::FragmentShader(const vtkRayMarchFeatureSe
     }
     shading += raymarch_glsl_shading_sample;
     defines += "#define RAYMARCH_SHADING\n";
+    if (features.SpecularPower >= 0)
+    {
+      defines += "#define RAYMARCH_SPECULAR_POWER " + std::to_string(features.SpecularPower) + "\n";
+    }
   }
   else if (features.GradientOpacity || features.TransferFunction2D || features.LabelGradientOpacity)
   {

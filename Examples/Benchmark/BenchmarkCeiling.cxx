@@ -270,6 +270,9 @@ void RunCeiling(Bench& bench, const Options& o, std::vector<Record>& records)
   bench.SetScene(scene);
   bench.Ours->SetClassification(vtkRayMarchVolumeMapper::GRAYSCALE);
   bench.Ours->SetCompositing(vtkRayMarchVolumeMapper::FIRST_ORDER);
+  // Every sample, as the minimal marcher takes them: skipping (on by default) would leap the
+  // phantom's air and count samples not taken.
+  bench.Ours->SetEmptySpaceSkipping(false);
   bench.Ours->SetSampleDistance(sampleDistance);
   bench.Ours->SetUseJittering(0);
   bench.Show(true);
@@ -365,6 +368,7 @@ void RunCeiling(Bench& bench, const Options& o, std::vector<Record>& records)
   minimal.Release(bench.Window);
   bench.Ours->SetClassification(vtkRayMarchVolumeMapper::TRANSFER_FUNCTION);
   bench.Ours->SetCompositing(vtkRayMarchVolumeMapper::OPACITY_CORRECTED);
+  bench.Ours->SetEmptySpaceSkipping(true); // the mapper's default again
   std::cout << "   (ceiling: " << Fixed(Seconds(start), 0) << " s)\n";
 }
 } // namespace raymarchBenchmark

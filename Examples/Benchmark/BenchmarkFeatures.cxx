@@ -78,6 +78,7 @@ struct Feature
   double ImageSampleDistance = 1.0;
   bool VTKCompatible = true;
   bool PrecomputedGradients = false;
+  double SpecularPower = -1.0; // -1: the scene's own
   // The data as it comes (issue #17's inputs): the scene's point scalars, the same values as
   // cell scalars, or two independent components; a 2D transfer function; a binary mask.
   enum class Data
@@ -128,6 +129,14 @@ std::vector<Feature> Features(bool bareOnly)
       [](Feature& x) { x.Shade = x.PrecomputedGradients = true; });
     add("shading, precomputed gradients + skipping",
       [](Feature& x) { x.Shade = x.PrecomputedGradients = x.Skipping = true; });
+    // A specular power that is not a whole number is raised by GLSL's pow at every sample; a
+    // whole one (the scenes' 10) by multiplies (vtkRayMarchFeatureSet::SpecularPower).
+    add("shading, precomputed gradients, specular power 10.5 (pow)",
+      [](Feature& x)
+      {
+        x.Shade = x.PrecomputedGradients = true;
+        x.SpecularPower = 10.5;
+      });
     add("isosurface, VTK model (unshaded)",
       [](Feature& x) { x.Iso = vtkRayMarchVolumeMapper::VTK_ISOSURFACE; });
     add("isosurface, VTK model, shaded",
@@ -461,6 +470,7 @@ void RunFeaturesOn(Bench& bench, Scene scene, const Options& o, std::vector<Reco
     labelColours->SetNodeValue(n, node);
   }
   scene.Property->SetLabelColor(1, labelColours);
+  const double specularPower = scene.Property->GetSpecularPower(0);
   auto apply = [&](size_t i)
   {
     const Feature& f = features[i];
@@ -489,6 +499,7 @@ void RunFeaturesOn(Bench& bench, Scene scene, const Options& o, std::vector<Reco
     m->SetClipMode(
       f.Wedge ? vtkRayMarchVolumeMapper::CLIP_WEDGE : vtkRayMarchVolumeMapper::CLIP_ALL_PLANES);
     scene.Property->SetShade(f.Shade ? 1 : 0);
+    scene.Property->SetSpecularPower(f.SpecularPower >= 0.0 ? f.SpecularPower : specularPower);
     scene.Property->SetDisableGradientOpacity(f.GradientOpacity ? 0 : 1);
     m->SetBlendMode(f.Iso >= 0 ? vtkVolumeMapper::ISOSURFACE_BLEND : f.Blend);
     m->SetIsoSurfaceModel(f.Iso >= 0 ? f.Iso : vtkRayMarchVolumeMapper::VTK_ISOSURFACE);
@@ -562,6 +573,7 @@ void RunFeaturesOn(Bench& bench, Scene scene, const Options& o, std::vector<Reco
   apply(0);
   bench.Renderer->RemoveActor(actor);
   FeatureLights::Restore(bench.Renderer);
+  scene.Property->SetSpecularPower(specularPower);
   bench.Ours->SetClippingPlanes(static_cast<vtkPlaneCollection*>(nullptr));
   std::cout << "   (features, " << scene.Name << ": " << Fixed(Seconds(start), 0) << " s)\n";
 }

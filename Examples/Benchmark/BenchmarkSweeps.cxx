@@ -108,6 +108,11 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
   for (double h : hs)
   {
     references[h] = RenderReference(bench, scene, o.ReferenceSampleDistanceInVoxels, h);
+    if (o.KeepImages)
+    {
+      WritePNG(references[h].RGB,
+        fs::path(o.Output) / ("reference-" + scene.Name + "-h" + Fixed(h, 1) + ".png"));
+    }
     if (o.EqualErrorOnly)
     {
       std::cout << "   reference (" << VoxelsLabel(o.ReferenceSampleDistanceInVoxels)
@@ -133,11 +138,6 @@ void RunSweep(Bench& bench, const Scene& scene, const Options& o, std::vector<Re
       self);
     check.GradientStepInVoxels = h;
     records.push_back(check);
-    if (o.KeepImages)
-    {
-      WritePNG(references[h].RGB,
-        fs::path(o.Output) / ("reference-" + scene.Name + "-h" + Fixed(h, 1) + ".png"));
-    }
   }
 
   // What pre-integration can reach at each step: the reference with the scalar taken as

@@ -82,9 +82,9 @@ vec3 shadeSceneLights(vec3 color, vec3 gradientTA, vec3 posTC)
     if (nDotH > 0.0)
     {
 #ifdef RAYMARCH_POSITIONAL_LIGHTS
-      specular += attenuation * pow(nDotH, in_shading.w) * in_lightSpecularColor[l];
+      specular += attenuation * specularPower(nDotH) * in_lightSpecularColor[l];
 #else
-      specular = in_lightSpecularColor[l] * pow(nDotH, in_shading.w);
+      specular = in_lightSpecularColor[l] * specularPower(nDotH);
 #endif
     }
     ambient += in_lightAmbientColor[l];

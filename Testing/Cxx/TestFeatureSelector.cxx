@@ -32,6 +32,7 @@ struct Scene
   bool OtherProps = false;
   int Planes = 0;
   int Components = 1;
+  int LightComplexity = 1; // VTK's headlight
 
   vtkRayMarchFeatureSelection Select(bool expectOk = true)
   {
@@ -43,7 +44,7 @@ struct Scene
       Range,
       selection,
       0,
-      1,
+      this->LightComplexity,
       this->Components);
     EXPECT_EQ(ok, expectOk) << selection.Error;
     EXPECT_EQ(ok, selection.Error.empty());
@@ -165,6 +166,37 @@ TEST(FeatureSelector, ShadingAndPreIntegrationAndSkipping)
   scene.Property->ShadeOff();
   scene.Mapper->SetCompositing(vtkRayMarchVolumeMapper::FIRST_ORDER);
   EXPECT_FALSE(scene.Select().Features.PreIntegrated); // needs opacity correction
+}
+
+TEST(FeatureSelector, AWholeSpecularPowerIsTheShadersConstant)
+{
+  Scene scene;
+  EXPECT_EQ(scene.Select().Features.SpecularPower, -1); // unshaded: no specular term
+  scene.Property->ShadeOn();
+  EXPECT_EQ(scene.Select().Features.SpecularPower, 10); // vtkVolumeProperty's default
+  for (double p : { 0.0, 1.0, 37.0, 127.0 })
+  {
+    scene.Property->SetSpecularPower(p);
+    EXPECT_EQ(scene.Select().Features.SpecularPower, static_cast<int>(p)) << p;
+  }
+  for (double p : { 10.5, 0.25, 128.0, 1e6 })
+  {
+    scene.Property->SetSpecularPower(p);
+    EXPECT_EQ(scene.Select().Features.SpecularPower, -1) << p; // GLSL's pow
+  }
+  scene.Property->SetSpecularPower(10.0);
+  for (int lights : { 2, 3 })
+  {
+    scene.LightComplexity = lights;
+    EXPECT_EQ(scene.Select().Features.SpecularPower, 10) << lights; // the scene's lights too
+  }
+  scene.LightComplexity = 0; // no light on: nothing is lit
+  EXPECT_EQ(scene.Select().Features.SpecularPower, -1);
+  scene.LightComplexity = 1;
+  scene.Mapper->SetBlendModeToIsoSurface();
+  EXPECT_EQ(scene.Select().Features.SpecularPower, 10); // VTK's isosurface, shaded
+  scene.Mapper->SetIsoSurfaceModel(vtkRayMarchVolumeMapper::LAB_ISOSURFACE);
+  EXPECT_EQ(scene.Select().Features.SpecularPower, -1); // the lab's model has no power
 }
 
 TEST(FeatureSelector, IsoSurfaceNeedsValues)

@@ -257,6 +257,7 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
     [](vtkRayMarchFeatureSet& f) { f.IsoValues = 2; },
     [](vtkRayMarchFeatureSet& f) { f.Shading = !f.Shading; },
     [](vtkRayMarchFeatureSet& f) { f.LightComplexity = 3; },
+    [](vtkRayMarchFeatureSet& f) { f.SpecularPower = 10; },
     [](vtkRayMarchFeatureSet& f) { f.GradientOpacity = !f.GradientOpacity; },
     [](vtkRayMarchFeatureSet& f) { f.RefinementSteps = 4; },
     [](vtkRayMarchFeatureSet& f) { f.IsoSurfaceDepth = !f.IsoSurfaceDepth; },
@@ -285,6 +286,22 @@ TEST(ShaderComposer, EveryFeatureTakesPartInEquality)
   }
   // ... and it must be all of them: the struct holds no member these changes miss.
   EXPECT_EQ(std::tuple_size<decltype(base.Tie())>::value, changes.size());
+}
+
+TEST(ShaderComposer, AWholeSpecularPowerIsAConstant)
+{
+  vtkRayMarchFeatureSet features;
+  features.Shading = true;
+  features.LightComplexity = 1;
+  const std::string powered = vtkRayMarchShaderComposer::FragmentShader(features);
+  EXPECT_FALSE(Has(powered, "#define RAYMARCH_SPECULAR_POWER"));
+  EXPECT_TRUE(Has(powered, "pow(x, in_shading.w)"));
+  features.SpecularPower = 10;
+  EXPECT_TRUE(Has(
+    vtkRayMarchShaderComposer::FragmentShader(features), "#define RAYMARCH_SPECULAR_POWER 10\n"));
+  features.LightComplexity = 3; // the scene's lights take it too
+  EXPECT_TRUE(Has(
+    vtkRayMarchShaderComposer::FragmentShader(features), "#define RAYMARCH_SPECULAR_POWER 10\n"));
 }
 
 TEST(ShaderComposer, BricksMarchTheWholeRay)

@@ -247,6 +247,48 @@ TEST(GradientStep, PhantomShadedAtEveryStep)
   }
 }
 
+TEST(GradientStep, WholeSpecularPowersAreRaisedAsPowRaisesThem)
+{
+  // A whole specular power p is the shader's constant, x^p taken by multiplying squares
+  // (vtkRayMarchFeatureSet::SpecularPower); p + 1e-3 is not whole, so GLSL's pow raises it.
+  // The two agree within what 1e-3 in the power moves: |x^p (x^1e-3 - 1)| <= 1e-3 / (e p),
+  // under 4e-4 for p >= 1, plus pow's own rounding. The specular term is made large
+  // (Specular 1) and checked to show: without it the frame moves by more than 0.02 (0.06 at
+  // p = 127, whose highlight is the smallest).
+  auto image = Phantom(24, VTK_FLOAT);
+  Scene scene(image, 48);
+  scene.Ramp(image->GetScalarRange(), 0.3);
+  scene.Property->ShadeOn();
+  scene.Property->SetAmbient(0.1);
+  scene.Property->SetDiffuse(0.3);
+  scene.Property->SetSpecular(1.0);
+  for (double p : { 1.0, 2.0, 10.0, 37.0, 127.0 })
+  {
+    const std::string label = "specular power " + Fmt(p);
+    scene.Property->SetSpecularPower(p);
+    const Frame whole = Checked(scene, label, 0);
+    EXPECT_NE(std::string(scene.Mapper->GetLastFragmentShaderSource())
+                .find("#define RAYMARCH_SPECULAR_POWER " + std::to_string(static_cast<int>(p))),
+      std::string::npos)
+      << label;
+    scene.Property->SetSpecularPower(p + 1e-3);
+    const Frame raised = Checked(scene, label + " + 1e-3", 0);
+    EXPECT_EQ(std::string(scene.Mapper->GetLastFragmentShaderSource())
+                .find("#define RAYMARCH_SPECULAR_POWER"),
+      std::string::npos)
+      << label;
+    EXPECT_GT(Coverage(whole), 0.05) << label;
+    const double difference = MaxDifference(whole, raised);
+    EXPECT_LE(difference, 1e-3) << label;
+    scene.Property->SetSpecular(0.0);
+    const double specular = MaxDifference(whole, Checked(scene, label + ", no specular", 0));
+    EXPECT_GT(specular, 0.02) << label;
+    std::cout << label << ": largest difference from pow's " << difference
+              << ", the specular term's " << specular << "\n";
+    scene.Property->SetSpecular(1.0);
+  }
+}
+
 TEST(GradientStep, PrecomputedGradientsGiveTheTapsNormalOnLinearRamps)
 {
   // On a linear ramp both gradients are the ramp's slope wherever neither reaches the
