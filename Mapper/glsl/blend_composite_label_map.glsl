@@ -30,14 +30,14 @@ vec4 unmaskedSample(vec4 src, vec3 gradient, vec3 posTC)
   return src;
 }
 
-// VTK's computeLighting for a label: shaded, times the label's gradient opacity.
+// VTK's computeLighting for a label: lit (not clamped), times the label's gradient opacity.
 vec4 labelledSample(vec4 src, vec3 gradient, vec3 posTC, float label)
 {
 #ifdef RAYMARCH_LABEL_GRADIENT_OPACITY
   src.a *= labelGradientOpacity(gradient, label);
 #endif
 #ifdef RAYMARCH_SHADING
-  src.rgb = shadeWithGradient(src.rgb, gradient, posTC);
+  src.rgb = lightWithGradient(src.rgb, gradient, posTC);
 #endif
   return src;
 }

@@ -48,6 +48,7 @@ float specularPower(float x)
 #endif
 }
 
+// The lit colour, not clamped (shading_sample.glsl clamps it where VTK does).
 vec3 shade(vec3 color, vec3 normal)
 {
   float nDotL = dot(normal, g_lightDirMC);
@@ -58,5 +59,5 @@ vec3 shade(vec3 color, vec3 normal)
   float nDotH = nDotL; // headlight: H = L
   vec3 diffuse = nDotL > 0.0 ? nDotL * in_shading.y * in_lightDiffuse * color : vec3(0.0);
   vec3 specular = specularPower(max(nDotH, 0.0)) * in_shading.z * in_lightSpecular;
-  return clamp(in_shading.x * color + diffuse + specular, 0.0, 1.0);
+  return in_shading.x * color + diffuse + specular;
 }

@@ -89,6 +89,6 @@ vec3 shadeSceneLights(vec3 color, vec3 gradientTA, vec3 posTC)
     }
     ambient += in_lightAmbientColor[l];
   }
-  return clamp(in_shading.x * ambient + in_shading.y * diffuse * color + in_shading.z * specular,
-    0.0, 1.0);
+  // Not clamped (shading_sample.glsl clamps it where VTK does).
+  return in_shading.x * ambient + in_shading.y * diffuse * color + in_shading.z * specular;
 }

@@ -161,6 +161,15 @@ void Shaded(Scene& s)
   s.Property->SetSpecularPower(12);
 }
 
+// Lighting coefficients that add up to 2.3: lit colours past white where the light faces the
+// surface.
+void BrightLighting(Scene& s)
+{
+  s.Property->SetAmbient(0.6);
+  s.Property->SetDiffuse(0.9);
+  s.Property->SetSpecular(0.8);
+}
+
 vtkSmartPointer<vtkPlane> Plane(double ox, double oy, double oz, double nx, double ny, double nz)
 {
   auto plane = vtkSmartPointer<vtkPlane>::New();
@@ -405,6 +414,22 @@ vtkSmartPointer<vtkImageData> BallMask(vtkImageData* image)
   return mask;
 }
 
+// The ball of BallMask as label 1 of a label-map mask, with its own colour and opacity.
+void LabelMapBall(Scene& s)
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(s.Range()[0], 1.0, 0.2, 0.1);
+  color->AddRGBPoint(s.Range()[1], 1.0, 0.9, 0.2);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(s.Range()[0], 0.0);
+  opacity->AddPoint(s.Range()[1], 0.3);
+  s.Property->SetLabelColor(1, color);
+  s.Property->SetLabelScalarOpacity(1, opacity);
+  auto mask = BallMask(s.Image);
+  s.Ours->SetMaskInput(mask);
+  s.Theirs->SetMaskInput(mask);
+}
+
 std::vector<SettingCase> Cases()
 {
   using M = vtkVolumeMapper;
@@ -643,20 +668,29 @@ std::vector<SettingCase> Cases()
     "SetMaskInput, MaskType label map (VTK's default; the ball as label 1, its own functions)",
     "label-map",
     Nothing,
+    LabelMapBall);
+  // VTK 9.1 composites the lit colour of TF_2D and of a label unclamped (computeLighting),
+  // the 1D table's clamped (computeColor): lighting whose terms add up past 1 shows it.
+  add(
+    "TransferFunction2DShadedBright",
+    "Ambient 0.6, Diffuse 0.9, Specular 0.8 under TF_2D, shaded",
+    "2D",
     [](Scene& s)
     {
-      vtkNew<vtkColorTransferFunction> color;
-      color->AddRGBPoint(s.Range()[0], 1.0, 0.2, 0.1);
-      color->AddRGBPoint(s.Range()[1], 1.0, 0.9, 0.2);
-      vtkNew<vtkPiecewiseFunction> opacity;
-      opacity->AddPoint(s.Range()[0], 0.0);
-      opacity->AddPoint(s.Range()[1], 0.3);
-      s.Property->SetLabelColor(1, color);
-      s.Property->SetLabelScalarOpacity(1, opacity);
-      auto mask = BallMask(s.Image);
-      s.Ours->SetMaskInput(mask);
-      s.Theirs->SetMaskInput(mask);
-    });
+      vtkRayMarchPhantomSource::ApplyTransferFunction2D(s.Property);
+      Shaded(s);
+    },
+    BrightLighting);
+  add(
+    "MaskLabelMapShadedBright",
+    "Ambient 0.6, Diffuse 0.9, Specular 0.8 through a label map, shaded",
+    "label-map",
+    [](Scene& s)
+    {
+      LabelMapBall(s);
+      Shaded(s);
+    },
+    BrightLighting);
 
   // vtkVolumeMapper, vtkAbstractVolumeMapper, vtkAbstractMapper.
   add("BlendMaximumIntensity",
