@@ -70,7 +70,8 @@ void vtkRayMarchLighting::SetGradientUniforms(vtkShaderProgram* program,
   vtkImageData* image,
   double gradientStep,
   bool magnitudeScale,
-  const int* wholeExtent)
+  const int* wholeExtent,
+  bool vtkNormal)
 {
   // Central differences: h voxels along each texture axis.
   int dims[3];
@@ -94,7 +95,24 @@ void vtkRayMarchLighting::SetGradientUniforms(vtkShaderProgram* program,
   }
   program->SetUniform3f("in_gradientStepTC", stepTC);
   program->SetUniform3f("in_gradientStepMC", stepMC);
-  const double* direction = image->GetDirectionMatrix()->GetData();
+  // The headlight's normal from the texture-axes gradient: the direction matrix D, and for
+  // VTK's normal D diag(N_a / (N_a - 1)) (N_a the whole's points for a piece). VTK 9.1's
+  // computeGradient divides the taps' difference, 1 / (N - 1) of the texture apart (its
+  // in_cellStep: spacing N / (N - 1) apart), by the spacing (in_cellSpacing), so each axis
+  // of its gradient is N / (N - 1) times the derivative; its normal tilts toward the axes
+  // with fewer points (a cube of N^3 points: not at all). The scene lights' in_gradientToEC
+  // takes the same factor.
+  const double* d = image->GetDirectionMatrix()->GetData();
+  double direction[9];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double points = LatticePoints(dims, wholeExtent, c);
+      const double scale = vtkNormal && points > 1.0 ? points / (points - 1.0) : 1.0;
+      direction[3 * r + c] = d[3 * r + c] * scale;
+    }
+  }
   const auto axesToMC = vtkRayMarchColumnMajor<3>(direction);
   program->SetUniformMatrix3x3("in_textureAxesToMC", const_cast<float*>(axesToMC.data()));
   if (magnitudeScale)

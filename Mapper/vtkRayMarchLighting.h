@@ -56,13 +56,16 @@ public:
    * The gradient's step of `gradientStep` voxels (in_gradientStepTC, in_gradientStepMC,
    * in_textureAxesToMC), for shading and gradient opacity; with `magnitudeScale`, also
    * VTK's gradient-magnitude scale of gradient_opacity.glsl (in_gradientMagnitudeScale).
-   * `wholeExtent`, for a piece of a larger whole: the step is the whole's voxel.
+   * `wholeExtent`, for a piece of a larger whole: the step is the whole's voxel. With
+   * `vtkNormal` the headlight's normal is VTK 9.1's (each axis's difference over the spacing,
+   * not over the taps' distance: N / (N - 1) times the axis's derivative), else the gradient's.
    */
   static void SetGradientUniforms(vtkShaderProgram* program,
     vtkImageData* image,
     double gradientStep,
     bool magnitudeScale,
-    const int* wholeExtent = nullptr);
+    const int* wholeExtent = nullptr,
+    bool vtkNormal = false);
 };
 
 #endif

@@ -895,11 +895,15 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     features.GradientOpacity || features.TransferFunction2D || features.LabelGradientOpacity;
   if (features.Shading || gradientMagnitude)
   {
+    // VTK's normal under VTKCompatible, for VTK's lighting model (not the lab's isosurface).
+    const bool vtkNormal =
+      this->VTKCompatible && features.Blend != vtkRayMarchFeatureSet::BlendKind::IsoSurfaceLab;
     vtkRayMarchLighting::SetGradientUniforms(program,
       image,
       this->GradientStep,
       gradientMagnitude,
-      features.Piece ? wholeExtent : nullptr);
+      features.Piece ? wholeExtent : nullptr,
+      vtkNormal);
   }
   if (features.TransferFunction2D && property->GetDisableGradientOpacity())
   {

@@ -161,6 +161,28 @@ void Shaded(Scene& s)
   s.Property->SetSpecularPower(12);
 }
 
+// A float lattice of nx x n x n points, spacing (sx, 1, 1), of f = 10 (x + y) (x, y physical):
+// a diagonal ramp whose normal lies in the x-y plane.
+vtkSmartPointer<vtkImageData> DiagonalRamp(int nx, int n, double sx)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(nx, n, n);
+  image->SetSpacing(sx, 1.0, 1.0);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  auto* f = static_cast<float*>(image->GetScalarPointer());
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < nx; ++i)
+      {
+        *f++ = static_cast<float>(10.0 * (i * sx + j));
+      }
+    }
+  }
+  return image;
+}
+
 // Lighting coefficients that add up to 2.3: lit colours past white where the light faces the
 // surface.
 void BrightLighting(Scene& s)
@@ -525,6 +547,18 @@ std::vector<SettingCase> Cases()
     "pecular",
     Shaded,
     [](Scene& s) { s.Property->SetSpecularPower(50); });
+  // VTK 9.1 divides each axis's tap difference (1 / (N - 1) of the texture apart) by the
+  // spacing: its normal takes N / (N - 1) on each axis, which tilts it on a lattice of
+  // unequal axes (none on the phantom's cube).
+  add("ShadeUnequalAxes",
+    "Shade on, a 4 x 48 x 48 lattice (spacing 15.7, 1, 1) of a diagonal ramp",
+    "hade",
+    Shaded,
+    [](Scene& s)
+    {
+      s.Image = DiagonalRamp(4, 48, 47.0 / 3.0);
+      vtkRayMarchPhantomSource::ApplyTransferFunction(s.Property, s.Range());
+    });
   add("GradientOpacity", "gradient opacity (unshaded)", "gradient", Nothing, GradientOpacity);
   add("GradientOpacityShaded", "gradient opacity (shaded)", "gradient", Shaded, GradientOpacity);
   add("DisableGradientOpacity",
