@@ -9,8 +9,12 @@ uniform int in_twoSidedLighting;
 
 // The specular factor x^p, x = N.H in [0, 1]. With RAYMARCH_SPECULAR_POWER (the property's
 // p when a whole number up to 127, the composer's constant) as the product of the squares
-// x^(2^k) for the bits k set in p: at most 12 multiplies (the compiler removes the squares
-// no bit takes) instead of pow's exp2(p log2(x)); x^0 is 1, where pow(0, 0) is undefined.
+// x^(2^k) for the bits k set in p: at most 12 multiplies (the factors of the bits not set
+// are the constant 1, folded away with the squares no bit takes) instead of pow's
+// exp2(p log2(x)); x^0 is 1, where pow(0, 0) is undefined.
+#ifdef RAYMARCH_SPECULAR_POWER
+#define RAYMARCH_POWER_BIT(bit, square) (((RAYMARCH_SPECULAR_POWER & (bit)) != 0) ? (square) : 1.0)
+#endif
 float specularPower(float x)
 {
 #ifdef RAYMARCH_SPECULAR_POWER
@@ -20,29 +24,9 @@ float specularPower(float x)
   float x16 = x8 * x8;
   float x32 = x16 * x16;
   float x64 = x32 * x32;
-  float power = 1.0;
-#if (RAYMARCH_SPECULAR_POWER & 1) != 0
-  power *= x;
-#endif
-#if (RAYMARCH_SPECULAR_POWER & 2) != 0
-  power *= x2;
-#endif
-#if (RAYMARCH_SPECULAR_POWER & 4) != 0
-  power *= x4;
-#endif
-#if (RAYMARCH_SPECULAR_POWER & 8) != 0
-  power *= x8;
-#endif
-#if (RAYMARCH_SPECULAR_POWER & 16) != 0
-  power *= x16;
-#endif
-#if (RAYMARCH_SPECULAR_POWER & 32) != 0
-  power *= x32;
-#endif
-#if (RAYMARCH_SPECULAR_POWER & 64) != 0
-  power *= x64;
-#endif
-  return power;
+  return RAYMARCH_POWER_BIT(1, x) * RAYMARCH_POWER_BIT(2, x2) * RAYMARCH_POWER_BIT(4, x4) *
+    RAYMARCH_POWER_BIT(8, x8) * RAYMARCH_POWER_BIT(16, x16) * RAYMARCH_POWER_BIT(32, x32) *
+    RAYMARCH_POWER_BIT(64, x64);
 #else
   return pow(x, in_shading.w);
 #endif
