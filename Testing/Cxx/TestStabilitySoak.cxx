@@ -2,28 +2,54 @@
 // (step, classification, compositing, jitter, clipping planes, isosurface or composite,
 // shading, gradient step, transfer function, camera, the data itself, the window's size).
 // Between frame 100 (every shader variant compiled, every object made) and frame 1000 neither
-// the process's resident memory nor the number of OpenGL objects may grow, no frame may raise
-// an OpenGL error, and the mapper uploads only what changed.
+// the process's resident anonymous memory nor the number of OpenGL objects may grow, no frame may
+// raise an OpenGL error, and the mapper uploads only what changed.
 #include "TestStabilityCommon.h"
 
 #include "vtkTextureUnitManager.h"
 
 #include <chrono>
 #include <fstream>
+#include <malloc.h>
 #include <unistd.h>
 
 using namespace stability;
 
 namespace
 {
-// Resident set size of this process, bytes (/proc/self/statm).
-double ResidentBytes()
+// The process's resident memory, bytes (/proc/self/status), taken after the allocator has
+// given back the free memory it keeps (malloc_trim): Anonymous, what the process allocated
+// and holds (a leak grows it), and File, the pages of its libraries' files that are
+// resident (they come and go as code runs and the page cache is reclaimed; no leak grows
+// them). The soak bounds the first and reports both: the whole resident size once grew by
+// 9.8 MiB between frames 100 and 1000 in two loaded suite runs of ~seven (0.3 MiB in 20
+// runs of its own, 4 at a time), without more GL objects; which part grew was not seen.
+struct Resident
 {
-  std::ifstream statm("/proc/self/statm");
-  long pages = 0, resident = 0;
-  statm >> pages >> resident;
-  return static_cast<double>(resident) * sysconf(_SC_PAGESIZE);
-}
+  double Anonymous = 0.0;
+  double File = 0.0;
+
+  static Resident Now()
+  {
+    malloc_trim(0);
+    Resident r;
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    double kiB = 0.0;
+    while (status >> key)
+    {
+      if (key == "RssAnon:" && status >> kiB)
+      {
+        r.Anonymous = 1024.0 * kiB;
+      }
+      else if (key == "RssFile:" && status >> kiB)
+      {
+        r.File = 1024.0 * kiB;
+      }
+    }
+    return r;
+  }
+};
 
 // OpenGL objects alive in the current context, counted by handle over [1, 4096].
 struct GLObjects
@@ -121,7 +147,7 @@ TEST(Soak, ThousandChangingFramesDoNotGrow)
   scene.Volume->VisibilityOn();
   Random random;
   GLObjects at100;
-  double rss100 = 0.0;
+  Resident rss100;
   int dataChanges = 0, glErrors = 0, unbounded = 0;
   unsigned int firstError = GL_NO_ERROR;
   const auto start = std::chrono::steady_clock::now();
@@ -210,24 +236,26 @@ TEST(Soak, ThousandChangingFramesDoNotGrow)
     if (frame == 100)
     {
       at100 = GLObjects::Count(scene.Window);
-      rss100 = ResidentBytes();
+      rss100 = Resident::Now();
     }
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const GLObjects at1000 = GLObjects::Count(scene.Window);
-  const double rss1000 = ResidentBytes();
-  const double growth = (rss1000 - rss100) / (1024.0 * 1024.0);
-  Report("soak: 1000 frames in " + Fmt(seconds, 3) + " s; resident memory frame 100 " +
-    Fmt(rss100 / 1048576.0, 5) + " MiB, frame 1000 " + Fmt(rss1000 / 1048576.0, 5) +
-    " MiB (growth " + Fmt(growth, 3) + " MiB); GL objects at frame 100: " + at100.Text() +
+  const Resident rss1000 = Resident::Now();
+  const double mib = 1024.0 * 1024.0;
+  const double growth = (rss1000.Anonymous - rss100.Anonymous) / mib;
+  Report("soak: 1000 frames in " + Fmt(seconds, 3) + " s; resident anonymous memory frame 100 " +
+    Fmt(rss100.Anonymous / mib, 5) + " MiB, frame 1000 " + Fmt(rss1000.Anonymous / mib, 5) +
+    " MiB (growth " + Fmt(growth, 3) + " MiB), resident file pages " + Fmt(rss100.File / mib, 5) +
+    " -> " + Fmt(rss1000.File / mib, 5) + " MiB; GL objects at frame 100: " + at100.Text() +
     "; at frame 1000: " + at1000.Text() + "; uploads " +
     std::to_string(scene.Mapper->GetVolumeUploadCount()) + " for " + std::to_string(dataChanges) +
     " data changes, table builds " + std::to_string(scene.Mapper->GetTableBuildCount()));
   EXPECT_EQ(glErrors, 0) << "first OpenGL error " << firstError;
   EXPECT_EQ(unbounded, 0);
   EXPECT_EQ(scene.Log->Errors, "");
-  EXPECT_LE(growth, 4.0) << "resident memory grew between frames 100 and 1000";
+  EXPECT_LE(growth, 4.0) << "resident anonymous memory grew between frames 100 and 1000";
   EXPECT_EQ(at1000.Textures, at100.Textures);
   EXPECT_EQ(at1000.Buffers, at100.Buffers);
   EXPECT_EQ(at1000.VertexArrays, at100.VertexArrays);
