@@ -28,6 +28,16 @@ double LatticePoints(const int dims[3], const int* wholeExtent, int a)
   return wholeExtent ? wholeExtent[2 * a + 1] - wholeExtent[2 * a] + 1.0
                      : static_cast<double>(dims[a]);
 }
+
+/// VTK 9.1's factor on axis `a` of its gradient: N / (N - 1) for the lattice's N points (1
+/// for a single point). Its computeGradient divides the taps' difference by the spacing
+/// (in_cellSpacing), though the taps lie 1 / (N - 1) of the texture, spacing N / (N - 1),
+/// apart (in_cellStep).
+double VTKGradientFactor(const int dims[3], const int* wholeExtent, int a)
+{
+  const double points = LatticePoints(dims, wholeExtent, a);
+  return points > 1.0 ? points / (points - 1.0) : 1.0;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -96,21 +106,22 @@ void vtkRayMarchLighting::SetGradientUniforms(vtkShaderProgram* program,
   program->SetUniform3f("in_gradientStepTC", stepTC);
   program->SetUniform3f("in_gradientStepMC", stepMC);
   // The headlight's normal from the texture-axes gradient: the direction matrix D, and for
-  // VTK's normal D diag(N_a / (N_a - 1)) (N_a the whole's points for a piece). VTK 9.1's
-  // computeGradient divides the taps' difference, 1 / (N - 1) of the texture apart (its
-  // in_cellStep: spacing N / (N - 1) apart), by the spacing (in_cellSpacing), so each axis
-  // of its gradient is N / (N - 1) times the derivative; its normal tilts toward the axes
-  // with fewer points (a cube of N^3 points: not at all). The scene lights' in_gradientToEC
-  // takes the same factor.
+  // VTK's normal D diag(VTKGradientFactor) (N_a the whole's points for a piece): each axis of
+  // VTK's gradient is N / (N - 1) times the derivative, so its normal tilts toward the axes
+  // with fewer points (a cube of N^3 points: not at all), as the scene lights'
+  // in_gradientToEC takes it too.
+  double factor[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    factor[a] = vtkNormal ? VTKGradientFactor(dims, wholeExtent, a) : 1.0;
+  }
   const double* d = image->GetDirectionMatrix()->GetData();
   double direction[9];
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 3; ++c)
     {
-      const double points = LatticePoints(dims, wholeExtent, c);
-      const double scale = vtkNormal && points > 1.0 ? points / (points - 1.0) : 1.0;
-      direction[3 * r + c] = d[3 * r + c] * scale;
+      direction[3 * r + c] = d[3 * r + c] * factor[c];
     }
   }
   const auto axesToMC = vtkRayMarchColumnMajor<3>(direction);
@@ -122,9 +133,7 @@ void vtkRayMarchLighting::SetGradientUniforms(vtkShaderProgram* program,
     float scale[3];
     for (int a = 0; a < 3; ++a)
     {
-      const double points = LatticePoints(dims, wholeExtent, a); // a piece: the whole's
-      const double cells = points > 1 ? points - 1 : 1;
-      scale[a] = static_cast<float>(4.0 * mean * points / cells);
+      scale[a] = static_cast<float>(4.0 * mean * VTKGradientFactor(dims, wholeExtent, a));
     }
     program->SetUniform3f("in_gradientMagnitudeScale", scale);
   }
@@ -270,10 +279,9 @@ void vtkRayMarchLighting::SetSceneLightUniforms(vtkShaderProgram* program,
   double scale[3];
   for (int a = 0; a < 3; ++a)
   {
-    const double points = LatticePoints(dims, wholeExtent, a);
-    const double wholeCells = std::max(points - 1.0, 1.0);
+    const double wholeCells = std::max(LatticePoints(dims, wholeExtent, a) - 1.0, 1.0);
     const double ownCells = std::max(dims[a] - 1.0, 1.0);
-    scale[a] = points > 1.0 ? points / (points - 1.0) : 1.0;
+    scale[a] = VTKGradientFactor(dims, wholeExtent, a);
     for (int k = 0; k < 3; ++k)
     {
       wholeLinear[k][a] = rays.VTKClipTCToWorld[4 * k + a] * wholeCells / ownCells;
