@@ -5,7 +5,6 @@
 #include "vtkRayMarchShaderComposer.h"
 #include "vtkRayMarchTransferFunctionTable.h"
 
-#include "vtkMatrix4x4.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderUtilities.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -127,9 +126,7 @@ bool vtkRayMarchBrickResolve::DrawCovered(vtkOpenGLRenderWindow* window,
   vtkRayMarchProxyQuad::SetCoverageUniforms(program, samples, originX, originY, width, height);
   if (opaqueGeometry)
   {
-    double tcToNDC[16];
-    vtkMatrix4x4::Invert(wholeRays.NDCToTC.data(), tcToNDC);
-    const auto columns = vtkRayMarchColumnMajor<4>(tcToNDC);
+    const auto columns = vtkRayMarchColumnMajor<4>(wholeRays.TCToNDC.data());
     program->SetUniformMatrix4x4("in_tcToNDC", const_cast<float*>(columns.data()));
   }
   image->Activate();

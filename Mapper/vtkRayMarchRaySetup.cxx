@@ -91,6 +91,7 @@ bool vtkRayMarchRaySetup::Compute(vtkImageData* image,
   const Matrix4 tcToWorld = Multiply(mcToWorld, tcToMC);
   const Matrix4 tcToNDC = Multiply(worldToNDC, tcToWorld);
   this->NDCToTC = Invert(tcToNDC);
+  this->TCToNDC = tcToNDC;
 
   this->ComputeBoxDiagonal(tcToMC);
   this->ComputeScreenRect(tcToNDC);

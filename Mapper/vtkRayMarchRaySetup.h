@@ -34,6 +34,8 @@ public:
 
   /// NDC -> TC: inverse(worldToNDC * modelToWorld) followed by MC -> TC.
   Matrix4 NDCToTC{};
+  /// TC -> NDC, the product it inverts (the depth of a point in TC).
+  Matrix4 TCToNDC{};
   /// Linear part of TC -> MC, row-major 3x3: lengths along a ray in model units.
   std::array<double, 9> TCToMC{};
   /// MC -> TC, affine, row-major 4x4.

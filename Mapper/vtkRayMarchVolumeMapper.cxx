@@ -1895,9 +1895,7 @@ void vtkRayMarchVolumeMapper::SetMapperUniforms(vtkShaderProgram* program,
   }
   if (features.IsoSurfaceDepth || vtkRayMarchShaderComposer::TestsEntryDepth(features))
   {
-    double inverse[16];
-    vtkMatrix4x4::Invert(rays.NDCToTC.data(), inverse);
-    const auto columns = vtkRayMarchColumnMajor<4>(inverse);
+    const auto columns = vtkRayMarchColumnMajor<4>(rays.TCToNDC.data());
     program->SetUniformMatrix4x4("in_tcToNDC", const_cast<float*>(columns.data()));
   }
 }
