@@ -14,6 +14,7 @@ bool vtkRayMarchComponentTables::Update(vtkOpenGLRenderWindow* window,
   const vtkRayMarchVolumeTexture& volume,
   double step,
   bool vtkRules,
+  bool refined,
   std::string& error)
 {
   using Kind = vtkRayMarchFeatureSet::ComponentKind;
@@ -73,7 +74,8 @@ bool vtkRayMarchComponentTables::Update(vtkOpenGLRenderWindow* window,
       functions,
       volume.GetComponentRange(source.Range),
       step / (unitDistance > 0.0 ? unitDistance : 1.0),
-      vtkRules);
+      vtkRules,
+      refined);
   }
   return true;
 }

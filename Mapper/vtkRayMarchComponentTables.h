@@ -40,8 +40,8 @@ public:
   /**
    * Rebuild what changed of the tables `kind` needs for `count` components, the ranges
    * taken from `volume`; `step` is the frame's sample distance and `vtkRules` VTK 9.1's
-   * table rules (vtkRayMarchTransferFunctionTable::Update). Returns false, with `error` set,
-   * when an opacity function has no points.
+   * table rules (vtkRayMarchTransferFunctionTable::Update), `refined` their refined lookup.
+   * Returns false, with `error` set, when an opacity function has no points.
    */
   bool Update(vtkOpenGLRenderWindow* window,
     vtkVolumeProperty* property,
@@ -50,6 +50,7 @@ public:
     const vtkRayMarchVolumeTexture& volume,
     double step,
     bool vtkRules,
+    bool refined,
     std::string& error);
 
   /// Activate the tables of the last Update and set in_componentTable0 .. and, for

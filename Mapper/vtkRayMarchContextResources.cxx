@@ -1,5 +1,11 @@
 #include "vtkRayMarchContextResources.h"
 
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
 //------------------------------------------------------------------------------
 void vtkRayMarchContextResources::Bind(vtkShaderProgram* program,
   const vtkRayMarchFeatureSet& features,
@@ -113,6 +119,7 @@ void vtkRayMarchContextResources::Unbind(const vtkRayMarchFeatureSet& features,
 //------------------------------------------------------------------------------
 void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
 {
+  this->SoftwareRasterizer = -1; // a new context may be another renderer's
   this->Volume.ReleaseGraphicsResources(window);
   this->Table.ReleaseGraphicsResources(window);
   this->ComponentTables.ReleaseGraphicsResources(window);
@@ -137,4 +144,37 @@ void vtkRayMarchContextResources::ReleaseGraphicsResources(vtkWindow* window)
     brick->ReleaseGraphicsResources(window);
   }
   this->Bricks.clear();
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchContextResources::NamesSoftwareRasterizer(const char* renderer)
+{
+  if (!renderer)
+  {
+    return false;
+  }
+  std::string name(renderer);
+  std::transform(name.begin(),
+    name.end(),
+    name.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* software : { "llvmpipe", "softpipe", "swrast", "swiftshader", "gdi generic" })
+  {
+    if (name.find(software) != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchContextResources::RendersInSoftware()
+{
+  if (this->SoftwareRasterizer < 0)
+  {
+    this->SoftwareRasterizer =
+      NamesSoftwareRasterizer(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) ? 1 : 0;
+  }
+  return this->SoftwareRasterizer == 1;
 }

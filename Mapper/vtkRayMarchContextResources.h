@@ -78,6 +78,18 @@ public:
 
   /// Free every object, `window`'s context being current.
   void ReleaseGraphicsResources(vtkWindow* window);
+
+  /**
+   * Whether this context renders in software (NamesSoftwareRasterizer of its GL_RENDERER),
+   * asked once; the context current.
+   */
+  bool RendersInSoftware();
+  /// Whether a GL_RENDERER string names a software rasterizer: Mesa's llvmpipe, softpipe or
+  /// swrast, SwiftShader, Windows' "GDI Generic" (case-insensitive; nullptr: no).
+  static bool NamesSoftwareRasterizer(const char* renderer);
+
+private:
+  int SoftwareRasterizer = -1; // 1 software, 0 a GPU, -1 not asked yet
 };
 
 #endif

@@ -64,14 +64,9 @@ int vtkRayMarchTransferFunctionTable::TableWidth(vtkVolumeProperty* property,
   return std::max(colorWidth, opacityWidth);
 }
 
-namespace
-{
-/**
- * `channels` values a texel of a table `from` entries wide, resampled to `to` entries as a
- * linear, clamp-to-edge lookup of it returns at each new texel centre (GL's rule:
- * texel position u from - 0.5, u = (i + 0.5) / to). The identity when to == from.
- */
-std::vector<double> ResampleAsLinearLookup(const std::vector<double>& table,
+//------------------------------------------------------------------------------
+std::vector<double> vtkRayMarchTransferFunctionTable::ResampleAsLinearLookup(
+  const std::vector<double>& table,
   int channels,
   int from,
   int to)
@@ -95,6 +90,18 @@ std::vector<double> ResampleAsLinearLookup(const std::vector<double>& table,
   }
   return out;
 }
+
+//------------------------------------------------------------------------------
+int vtkRayMarchTransferFunctionTable::RefinedWidth(int width, int maximumWidth)
+{
+  const int limit =
+    maximumWidth > 0 ? std::min(RefinedWidthLimit, maximumWidth) : RefinedWidthLimit;
+  int k = MaximumRefinement;
+  while (k >= MinimumRefinement && (width > limit / k))
+  {
+    k /= 2;
+  }
+  return k >= MinimumRefinement ? k * width : width;
 }
 
 //------------------------------------------------------------------------------
@@ -184,8 +191,9 @@ void vtkRayMarchTransferFunctionTable::Bake(vtkVolumeProperty* property,
     v = correct ? CorrectOpacity(a, opacityExponent) : std::min(std::max(a, 0.0), 1.0);
   }
   // The corrected opacities are interpolated, as VTK's GPU interpolates its corrected table.
-  color = ResampleAsLinearLookup(color, 3, colorWidth, width);
-  opacity = ResampleAsLinearLookup(opacity, 1, opacityWidth, width);
+  color = vtkRayMarchTransferFunctionTable::ResampleAsLinearLookup(color, 3, colorWidth, width);
+  opacity =
+    vtkRayMarchTransferFunctionTable::ResampleAsLinearLookup(opacity, 1, opacityWidth, width);
 
   rgba.resize(4 * static_cast<size_t>(width));
   for (int i = 0; i < width; ++i)
@@ -249,15 +257,34 @@ void vtkRayMarchTransferFunctionTable::Upload(vtkOpenGLRenderWindow* window,
 }
 
 //------------------------------------------------------------------------------
-void vtkRayMarchTransferFunctionTable::SetFiltering(bool linear, bool force)
+void vtkRayMarchTransferFunctionTable::UploadForLookup(vtkOpenGLRenderWindow* window,
+  std::vector<float>& rgba,
+  int width,
+  bool linear,
+  bool refined)
 {
-  if (force || linear != this->BuiltLinear)
+  const int fine = linear && refined
+    ? RefinedWidth(width, vtkTextureObject::GetMaximumTextureSize(window))
+    : width;
+  if (fine != width)
   {
-    const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
-    this->Texture->SetMinificationFilter(filter);
-    this->Texture->SetMagnificationFilter(filter);
-    this->BuiltLinear = linear;
+    const std::vector<double> coarse(rgba.begin(), rgba.end());
+    const std::vector<double> resampled = ResampleAsLinearLookup(coarse, 4, width, fine);
+    rgba.assign(resampled.begin(), resampled.end());
   }
+  this->Upload(window, rgba, fine);
+  this->SetFiltering(linear && fine == width);
+  this->BuiltInterpolationLinear = linear;
+  this->BuiltRefined = refined;
+}
+
+//------------------------------------------------------------------------------
+void vtkRayMarchTransferFunctionTable::SetFiltering(bool linear)
+{
+  const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
+  this->Texture->SetMinificationFilter(filter);
+  this->Texture->SetMagnificationFilter(filter);
+  this->BuiltLinear = linear;
 }
 
 //------------------------------------------------------------------------------
@@ -265,7 +292,8 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
   vtkVolumeProperty* property,
   const double range[2],
   double opacityExponent,
-  bool vtkRules)
+  bool vtkRules,
+  bool refined)
 {
   vtkObject* color = vtkRules ? static_cast<vtkObject*>(property->GetRGBTransferFunction(0))
     : property->GetColorChannels(0) == 1
@@ -278,7 +306,10 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
     color != this->BuiltFunctions[0] || opacity != this->BuiltFunctions[1] ||
     functionsTime > this->BuildTime || range[0] != this->BuiltRange[0] ||
     range[1] != this->BuiltRange[1] || opacityExponent != this->BuiltExponent ||
-    vtkRules != this->BuiltVTKRules;
+    vtkRules != this->BuiltVTKRules ||
+    (property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION) !=
+      this->BuiltInterpolationLinear ||
+    refined != this->BuiltRefined;
   if (changed)
   {
     // VTK 9.1 colours with the property's RGB function whatever its ColorChannels say (a gray
@@ -316,7 +347,8 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
       opacityExponent,
       rgba,
       vtkRules ? VTKUncorrectedOpacity : 0.0);
-    this->Upload(window, rgba, width);
+    this->UploadForLookup(
+      window, rgba, width, property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION, refined);
     this->BuiltSource = property;
     this->BuiltFunctions[0] = color;
     this->BuiltFunctions[1] = opacity;
@@ -325,18 +357,19 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
     this->BuiltExponent = opacityExponent;
     this->BuiltVTKRules = vtkRules;
   }
-  this->SetFiltering(property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION, changed);
 }
 
 //------------------------------------------------------------------------------
 bool vtkRayMarchTransferFunctionTable::UpdateRaw(vtkOpenGLRenderWindow* window,
   vtkDataArray* rgba,
   double opacityExponent,
-  bool linear)
+  bool linear,
+  bool refined)
 {
   const bool changed = !this->Texture || this->Texture->GetContext() != window ||
     this->Texture->GetHandle() == 0 || rgba != this->BuiltSource ||
-    rgba->GetMTime() > this->BuildTime || opacityExponent != this->BuiltExponent;
+    rgba->GetMTime() > this->BuildTime || opacityExponent != this->BuiltExponent ||
+    linear != this->BuiltInterpolationLinear || refined != this->BuiltRefined;
   if (changed)
   {
     std::vector<float> table;
@@ -344,12 +377,12 @@ bool vtkRayMarchTransferFunctionTable::UpdateRaw(vtkOpenGLRenderWindow* window,
     {
       return false;
     }
-    this->Upload(window, table, static_cast<int>(rgba->GetNumberOfTuples()));
+    this->UploadForLookup(
+      window, table, static_cast<int>(rgba->GetNumberOfTuples()), linear, refined);
     this->BuiltSource = rgba;
     this->BuiltFunctions[0] = this->BuiltFunctions[1] = nullptr;
     this->BuiltExponent = opacityExponent;
   }
-  this->SetFiltering(linear, changed);
   return true;
 }
 

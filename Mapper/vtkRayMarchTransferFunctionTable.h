@@ -13,6 +13,14 @@
  * loses tiny opacities).
  *
  * The table is rebuilt only when the property, its functions, the range or r change.
+ *
+ * A refined lookup (Update's and UpdateRaw's `refined`) replaces the linear lookup of the
+ * W-wide table by a nearest lookup of a table k W wide (RefinedWidth) whose texels hold that
+ * linear lookup at their centres: the same function within max_i |t(i+1) - t(i)| / (2 k) (a
+ * nearest texel is at most half a fine texel, 1 / (2 k) of a coarse one, from the point it
+ * stands for), at one texel read instead of two and their blend. Software rasterizers pay
+ * for every filtered read (llvmpipe: a quarter of a sample's cost, docs/performance.md);
+ * a GPU's texture unit filters at no extra cost.
  */
 #ifndef vtkRayMarchTransferFunctionTable_h
 #define vtkRayMarchTransferFunctionTable_h
@@ -46,6 +54,29 @@ public:
    * texture). Functions with steep steps get wide tables, so their edges stay sharp.
    */
   static int TableWidth(vtkVolumeProperty* property, const double range[2], int maximumWidth);
+
+  /// The widest refined table and the refinement a refined lookup takes at most.
+  static constexpr int RefinedWidthLimit = 16384;
+  static constexpr int MaximumRefinement = 16;
+  static constexpr int MinimumRefinement = 4;
+
+  /**
+   * The refined lookup's width for a table `width` wide: k width with k the largest power of
+   * two <= MaximumRefinement for which it fits in RefinedWidthLimit and `maximumWidth` (the
+   * context's largest texture; <= 0: no limit of its own); `width` itself (no refinement)
+   * when that k is under MinimumRefinement.
+   */
+  static int RefinedWidth(int width, int maximumWidth);
+
+  /**
+   * `channels` values a texel of a table `from` entries wide, resampled to `to` entries as a
+   * linear, clamp-to-edge lookup of it returns at each new texel centre (GL's rule: texel
+   * position u from - 0.5, u = (i + 0.5) / to). The identity when to == from.
+   */
+  static std::vector<double> ResampleAsLinearLookup(const std::vector<double>& table,
+    int channels,
+    int from,
+    int to);
 
   /**
    * VTK 9.1 sizes its colour and its opacity tables apart (vtkOpenGLVolumeRGBTable and
@@ -109,22 +140,27 @@ public:
    * Rebuild and upload the table when anything it depends on changed. `vtkRules`: as VTK 9.1
    * builds its tables, the colour and the opacity each at its own width (FunctionWidths) and
    * opacities <= VTKUncorrectedOpacity uncorrected; otherwise both at the wider width and
-   * every opacity corrected.
+   * every opacity corrected. `refined`: a linearly interpolated property's table is looked
+   * up refined (the class's comment), GetData() then holds the refined table and GetLinear()
+   * is false.
    */
   void Update(vtkOpenGLRenderWindow* window,
     vtkVolumeProperty* property,
     const double range[2],
     double opacityExponent,
-    bool vtkRules = false);
+    bool vtkRules = false,
+    bool refined = false);
 
   /**
    * Upload a raw lookup table (see BakeRaw) when it or the exponent changed; `linear`
-   * chooses linear or nearest filtering. Returns false for an unusable array.
+   * chooses linear or nearest filtering, `refined` a linear lookup refined (the class's
+   * comment). Returns false for an unusable array.
    */
   bool UpdateRaw(vtkOpenGLRenderWindow* window,
     vtkDataArray* rgba,
     double opacityExponent,
-    bool linear);
+    bool linear,
+    bool refined = false);
 
   vtkTextureObject* GetTexture() const;
 
@@ -147,11 +183,19 @@ private:
   double BuiltExponent = -1.0;
   bool BuiltVTKRules = false;
   bool BuiltLinear = true;
+  bool BuiltInterpolationLinear = true; // the lookup asked for, before refinement
+  bool BuiltRefined = false;
   int BuiltWidth = 0;
   std::vector<float> Data;
 
   void Upload(vtkOpenGLRenderWindow* window, const std::vector<float>& rgba, int width);
-  void SetFiltering(bool linear, bool force);
+  /// Upload `rgba` (W x RGBA) for a linear or nearest lookup, refined where asked and able.
+  void UploadForLookup(vtkOpenGLRenderWindow* window,
+    std::vector<float>& rgba,
+    int width,
+    bool linear,
+    bool refined);
+  void SetFiltering(bool linear);
   int BuildCount = 0;
 };
 

@@ -170,6 +170,7 @@ public:
   double WarnedIsoValue = std::numeric_limits<double>::quiet_NaN();
   bool WarnedNoSampleShading = false; // multisampled, without per-sample coverage
   bool WarnedNoIsoValues = false;
+  bool LastTableLookupRefined = false; // the tables of the last frame were read refined
   double Step = 0.0; // the step of the frame being drawn (GetActualSampleDistance)
   // vtkGPUVolumeRayCastMapper's frame timing (ComputeReductionFactor).
   double ReductionFactor = 1.0;
@@ -285,6 +286,12 @@ void vtkRayMarchVolumeMapper::SetMaskInput(vtkImageData* mask)
 vtkImageData* vtkRayMarchVolumeMapper::GetMaskInput() const
 {
   return this->Internals->MaskInput;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeMapper::GetLastTableLookupRefined() const
+{
+  return this->Internals->LastTableLookupRefined;
 }
 
 //------------------------------------------------------------------------------
@@ -1630,6 +1637,10 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
     features.OpacityCorrected && features.Blend != vtkRayMarchFeatureSet::BlendKind::IsoSurfaceVTK;
   const double tableExponent = corrected ? opacityExponent : 0.0;
   const int builds = tables.Table.GetBuildCount() + tables.ComponentTables.GetBuildCount();
+  // TABLE_LOOKUP_AUTOMATIC: refined where every filtered read costs (a software rasterizer).
+  const bool refined = this->TableLookup == TABLE_LOOKUP_REFINED ||
+    (this->TableLookup == TABLE_LOOKUP_AUTOMATIC && gpu.RendersInSoftware());
+  in.LastTableLookupRefined = refined;
   std::string error;
   if (features.ComponentCount > 1)
   {
@@ -1641,6 +1652,7 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
           gpu.Volume,
           in.Step,
           this->VTKCompatible != 0,
+          refined,
           error))
     {
       vtkErrorMacro(<< error);
@@ -1659,7 +1671,8 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
       !tables.Table.UpdateRaw(window,
         in.LookupTable,
         tableExponent,
-        this->LookupTableInterpolation == VTK_LINEAR_INTERPOLATION))
+        this->LookupTableInterpolation == VTK_LINEAR_INTERPOLATION,
+        refined))
     {
       vtkErrorMacro("LOOKUP_TABLE classification needs SetLookupTable() with an array of N >= 1 "
                     "tuples of 4 components (r, g, b, alpha)");
@@ -1674,7 +1687,7 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
                     "sample would be transparent. Add points (AddPoint) to it");
       return false;
     }
-    tables.Table.Update(window, property, range, tableExponent, this->VTKCompatible != 0);
+    tables.Table.Update(window, property, range, tableExponent, this->VTKCompatible != 0, refined);
   }
   in.TableBuilds += tables.Table.GetBuildCount() + tables.ComponentTables.GetBuildCount() - builds;
   if (features.GradientOpacity)
@@ -2074,6 +2087,7 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Classification: " << this->Classification << "\n";
   os << indent << "LookupTable: " << this->Internals->LookupTable.Get() << "\n";
   os << indent << "LookupTableInterpolation: " << this->LookupTableInterpolation << "\n";
+  os << indent << "TableLookup: " << this->TableLookup << "\n";
   os << indent << "Compositing: " << this->Compositing << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";
   os << indent << "JitterNoise: " << this->JitterNoise << "\n";

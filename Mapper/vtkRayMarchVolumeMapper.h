@@ -125,6 +125,17 @@ public:
     CLIP_WEDGE = 1
   };
 
+  /// How the shader reads the 1D transfer-function tables (SetTableLookup).
+  enum TableLookup
+  {
+    /// REFINED on a software rasterizer (llvmpipe, softpipe, SwiftShader), FILTERED on a GPU.
+    TABLE_LOOKUP_AUTOMATIC = 0,
+    /// The texture unit's linear filter between the table's entries, as VTK reads its tables.
+    TABLE_LOOKUP_FILTERED = 1,
+    /// A nearest read of a table up to 16 times wider holding the filtered values.
+    TABLE_LOOKUP_REFINED = 2
+  };
+
   ///@{
   /**
    * Distance between two samples along a ray, in the input's physical units (VTK's
@@ -235,6 +246,25 @@ public:
     VTK_NEAREST_INTERPOLATION,
     VTK_LINEAR_INTERPOLATION);
   vtkGetMacro(LookupTableInterpolation, int);
+  ///@}
+
+  ///@{
+  /**
+   * How the shader reads the 1D tables of linearly interpolated classification (the
+   * property's colour and scalar opacity, the components' tables, LOOKUP_TABLE's with linear
+   * LookupTableInterpolation). TABLE_LOOKUP_FILTERED: the texture unit's linear filter
+   * between the table's entries, as VTK. TABLE_LOOKUP_REFINED: one nearest read of a table
+   * up to 16 times wider whose texels hold that filter's values at their centres
+   * (vtkRayMarchTransferFunctionTable::RefinedWidth): the same function within 1/32 of one
+   * entry's step at 16 times, 1/8 at the least refinement, 4 times (a wider table is not
+   * refined). TABLE_LOOKUP_AUTOMATIC (default): REFINED on a software rasterizer, where the
+   * filtered read costs about a quarter of an unshaded sample (llvmpipe,
+   * docs/performance.md), FILTERED on a GPU, whose texture unit filters at no extra cost.
+   */
+  vtkSetClampMacro(TableLookup, int, TABLE_LOOKUP_AUTOMATIC, TABLE_LOOKUP_REFINED);
+  vtkGetMacro(TableLookup, int);
+  /// Whether the last frame read its tables refined (TABLE_LOOKUP_AUTOMATIC's choice).
+  bool GetLastTableLookupRefined() const;
   ///@}
 
   ///@{
@@ -593,6 +623,7 @@ protected:
   int MaximumNumberOfSamples = 0;
   int Classification = TRANSFER_FUNCTION;
   int LookupTableInterpolation = VTK_NEAREST_INTERPOLATION;
+  int TableLookup = TABLE_LOOKUP_AUTOMATIC;
   int Compositing = OPACITY_CORRECTED;
   vtkTypeBool UseJittering = 0;
   int JitterNoise = VTK_NOISE;

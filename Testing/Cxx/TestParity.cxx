@@ -12,6 +12,7 @@
 // On failure the two images and a difference heat map are written to the output folder.
 #include "RayMarchTestUtilities.h"
 
+#include "vtkRayMarchContextResources.h"
 #include "vtkRayMarchImageMetrics.h"
 #include "vtkRayMarchPhantomSource.h"
 #include "vtkRayMarchVolumeMapper.h"
@@ -42,6 +43,7 @@
 #include "vtkSphereSource.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
 
 #include <cstdio>
 #include <functional>
@@ -760,11 +762,54 @@ int main(int argc, char* argv[])
             << vtkRayMarchImageMetrics::Format(bounds) << "\n";
   ours->EmptySpaceSkippingOn();
 
+  // The table lookups: refined (TABLE_LOOKUP_AUTOMATIC's choice on a software rasterizer)
+  // and filtered (its choice on a GPU, VTK's own) must give the same image within 2/255 at
+  // every pixel and within 1/255 at 99.9 % of them (not bit for bit: the refined read is the
+  // filter's function within 1/32 of a table step, and one of msaa-plane's 36 864 pixels
+  // differs by 2/255), and each of them VTK's (the filtered one printed, the default
+  // asserted).
+  if (ours->GetTableLookup() != vtkRayMarchVolumeMapper::TABLE_LOOKUP_AUTOMATIC)
+  {
+    std::cerr << "FAILED: TableLookup is not TABLE_LOOKUP_AUTOMATIC by default\n";
+    return 1;
+  }
+  const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const bool software = vtkRayMarchContextResources::NamesSoftwareRasterizer(renderer);
+  std::cout << "table lookup " << name << ": the default chose "
+            << (ours->GetLastTableLookupRefined() ? "refined" : "filtered") << " on "
+            << (renderer ? renderer : "(no renderer string)") << "\n";
+  if (ours->GetLastTableLookupRefined() != software)
+  {
+    std::cerr << "FAILED: TABLE_LOOKUP_AUTOMATIC must read refined on a software rasterizer "
+                 "and filtered on a GPU\n";
+    return 1;
+  }
+  ours->SetTableLookup(vtkRayMarchVolumeMapper::TABLE_LOOKUP_FILTERED);
+  auto imageFiltered = raymarch_test::Capture(window);
+  const bool filteredChosen = !ours->GetLastTableLookupRefined();
+  ours->SetTableLookup(vtkRayMarchVolumeMapper::TABLE_LOOKUP_REFINED);
+  auto imageRefined = raymarch_test::Capture(window);
+  const bool refinedChosen = ours->GetLastTableLookupRefined();
+  ours->SetTableLookup(vtkRayMarchVolumeMapper::TABLE_LOOKUP_AUTOMATIC);
+  const auto lookups = vtkRayMarchImageMetrics::Compare(imageRefined, imageFiltered);
+  std::cout << "table lookup refined against filtered " << name << ": "
+            << vtkRayMarchImageMetrics::Format(lookups) << "\n";
+  std::cout << "parity " << name << " (TABLE_LOOKUP_FILTERED, not asserted): "
+            << vtkRayMarchImageMetrics::Format(
+                 vtkRayMarchImageMetrics::Compare(imageFiltered, imageVTK))
+            << "\n";
+  if (!filteredChosen || !refinedChosen)
+  {
+    std::cerr << "FAILED: SetTableLookup's FILTERED or REFINED was not the one read\n";
+    return 1;
+  }
+
   const auto m = vtkRayMarchImageMetrics::Compare(imageOurs, imageVTK);
   std::cout << "parity " << name << ": " << vtkRayMarchImageMetrics::Format(m) << "\n";
   const double minPSNR = 40.0, minWithin2 = 0.99;
   const bool pass = m.Valid && m.PSNR >= minPSNR && m.Within2 >= minWithin2 && m.Coverage > 0.05 &&
-    skipping.Valid && skipping.MaxDifference <= 1 && bounds.Valid && bounds.MaxDifference <= 1;
+    skipping.Valid && skipping.MaxDifference <= 1 && bounds.Valid && bounds.MaxDifference <= 1 &&
+    lookups.Valid && lookups.MaxDifference <= 2 && lookups.Within1 >= 0.999;
   const std::string dir = raymarch_test::OutputDirectory();
   if (!pass || std::getenv("RAYMARCH_KEEP_IMAGES"))
   {
@@ -779,7 +824,9 @@ int main(int argc, char* argv[])
   {
     std::cerr << "FAILED: needs PSNR >= " << minPSNR << " dB, >= " << 100 * minWithin2
               << "% within 2/255, the volume on more than 5% of the image, and the same image "
-                 "(within 1/255) with empty-space skipping; images in "
+                 "(within 1/255) with empty-space skipping, within 2/255 with either table "
+                 "lookup; "
+                 "images in "
               << dir << "\n";
     return 1;
   }

@@ -71,6 +71,10 @@ TEST(Clipping, PlaneParallelToTheViewRays)
   {
     Scene scene(image, 48);
     scene.Ramp(image->GetScalarRange(), 0.2);
+    // The filtered table lookup, continuous in the density: a nearest (refined) lookup jumps
+    // by up to 1/32 of a table step where a sample's position moves by float rounding (the
+    // kept side then differed by 5.6e-6), which is not the plane's doing.
+    scene.Mapper->SetTableLookup(vtkRayMarchVolumeMapper::TABLE_LOOKUP_FILTERED);
     double cut = 15.3;
     if (parallel)
     {

@@ -1,6 +1,8 @@
 // The lookup table: VTK's sample positions, exact opacity correction, gray functions.
 #include "vtkRayMarchTransferFunctionTable.h"
 
+#include "vtkRayMarchContextResources.h"
+
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -8,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -181,4 +184,88 @@ TEST(TransferFunctionTable, ColourAtItsOwnWidthIsReadAsVTKsLinearLookup)
     EXPECT_NEAR(rgba[4 * i], expectedRed[i], 1e-6) << i;
     EXPECT_NEAR(rgba[4 * i + 3], 0.25, 1e-7) << i;
   }
+}
+
+TEST(TransferFunctionTable, RefinedWidthIsTheLargestPowerOfTwoThatFits)
+{
+  using Table = vtkRayMarchTransferFunctionTable;
+  EXPECT_EQ(Table::RefinedWidth(1024, 16384), 16384); // 16 x
+  EXPECT_EQ(Table::RefinedWidth(1024, 0), 16384);     // no context limit: the class's own
+  EXPECT_EQ(Table::RefinedWidth(2048, 32768), 16384); // 8 x: the class's limit
+  EXPECT_EQ(Table::RefinedWidth(4096, 16384), 16384); // 4 x, the least refinement
+  EXPECT_EQ(Table::RefinedWidth(8192, 16384), 8192);  // 2 x would be too little: none
+  EXPECT_EQ(Table::RefinedWidth(1024, 8192), 8192);   // the context's limit: 8 x
+  EXPECT_EQ(Table::RefinedWidth(1024, 2048), 1024);   // 2 x: none
+  EXPECT_EQ(Table::RefinedWidth(100, 16384), 1600);   // the lab's 1 x 100 table
+}
+
+namespace
+{
+// GL's linear, clamp-to-edge lookup of a one-channel table at u in [0, 1].
+double LinearLookup(const std::vector<double>& t, double u)
+{
+  const int n = static_cast<int>(t.size());
+  const double p = std::min(std::max(u * n - 0.5, 0.0), n - 1.0);
+  const int j = std::min(static_cast<int>(p), n - 2);
+  return t[j] + (p - j) * (t[j + 1] - t[j]);
+}
+
+// GL's nearest, clamp-to-edge lookup.
+double NearestLookup(const std::vector<double>& t, double u)
+{
+  const int n = static_cast<int>(t.size());
+  return t[std::min(std::max(static_cast<int>(std::floor(u * n)), 0), n - 1)];
+}
+}
+
+TEST(TransferFunctionTable, RefinedNearestLookupStaysWithinItsBoundOfTheLinearLookup)
+{
+  // A 1024-entry table with steps of every size (a ramp, a cliff, noise), refined 16 x: the
+  // nearest lookup of the refined table differs from the linear lookup of the coarse one by
+  // at most max |t(i + 1) - t(i)| / (2 k), checked at 200 001 densities, and comes within a
+  // tenth of that bound somewhere (the bound is not loose).
+  using Table = vtkRayMarchTransferFunctionTable;
+  const int n = 1024;
+  std::vector<double> coarse(n);
+  unsigned state = 12345u;
+  double maxStep = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    state = state * 1664525u + 1013904223u;
+    const double noise = (state >> 8) / double(1u << 24);
+    coarse[i] = i < 300 ? i / 300.0 : (i < 600 ? (i < 450 ? 0.1 : 0.9) : 0.5 + 0.3 * noise);
+    if (i > 0)
+    {
+      maxStep = std::max(maxStep, std::abs(coarse[i] - coarse[i - 1]));
+    }
+  }
+  const int fineWidth = Table::RefinedWidth(n, 16384);
+  ASSERT_EQ(fineWidth, 16 * n);
+  const std::vector<double> fine = Table::ResampleAsLinearLookup(coarse, 1, n, fineWidth);
+  const double bound = maxStep / (2.0 * 16);
+  double worst = 0.0;
+  for (int s = 0; s <= 200000; ++s)
+  {
+    const double u = s / 200000.0;
+    worst = std::max(worst, std::abs(NearestLookup(fine, u) - LinearLookup(coarse, u)));
+  }
+  EXPECT_LE(worst, bound * (1.0 + 1e-9));
+  EXPECT_GT(worst, 0.9 * bound);
+}
+
+TEST(TransferFunctionTable, SoftwareRasterizersAreToldFromGPUsByTheirRendererString)
+{
+  // TABLE_LOOKUP_AUTOMATIC reads refined where GL_RENDERER names a software rasterizer.
+  using Resources = vtkRayMarchContextResources;
+  EXPECT_TRUE(Resources::NamesSoftwareRasterizer("llvmpipe (LLVM 15.0.6, 256 bits)"));
+  EXPECT_TRUE(Resources::NamesSoftwareRasterizer("Gallium 0.4 on softpipe"));
+  EXPECT_TRUE(Resources::NamesSoftwareRasterizer("Mesa DRI swrast"));
+  EXPECT_TRUE(Resources::NamesSoftwareRasterizer("Google SwiftShader"));
+  EXPECT_TRUE(Resources::NamesSoftwareRasterizer("GDI Generic"));
+  EXPECT_FALSE(Resources::NamesSoftwareRasterizer("NVIDIA H100 80GB HBM3/PCIe/SSE2"));
+  EXPECT_FALSE(
+    Resources::NamesSoftwareRasterizer("AMD Radeon RX 6800 (navi21, LLVM 15.0.6, DRM 3.49)"));
+  EXPECT_FALSE(Resources::NamesSoftwareRasterizer("Mesa Intel(R) UHD Graphics 620 (KBL GT2)"));
+  EXPECT_FALSE(Resources::NamesSoftwareRasterizer(""));
+  EXPECT_FALSE(Resources::NamesSoftwareRasterizer(nullptr));
 }
