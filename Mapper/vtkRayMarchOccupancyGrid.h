@@ -89,6 +89,19 @@ public:
   const std::array<int, 3>& GetBlocks() const { return this->Blocks; }
   /// Share of blocks marked empty by the last Update.
   double GetEmptyShare() const { return this->EmptyShare; }
+
+  /**
+   * Whether leaping can pay for an unshaded sample at a step of `stepInVoxels`: when the
+   * empty blocks hold, on average, at least one sample per block a ray crosses,
+   *   E B / step >= 1   (E the empty share, B = BlockSize voxels).
+   * Below it the leaps' lookups cost more than the samples they save (llvmpipe, trunk CT at
+   * 4 voxels: E = 0.20, E B / step = 0.41, the ray's bounds 1.04 to 1.07 x the time without;
+   * head CT at 4 voxels: 1.08, 0.82 to 0.87 x; docs/performance.md, fifth session).
+   */
+  static bool LeapsPay(double emptyShare, double stepInVoxels)
+  {
+    return emptyShare * BlockSize >= stepInVoxels;
+  }
   int GetBuildCount() const { return this->BuildCount; }
 
   void ReleaseGraphicsResources(vtkWindow* window);

@@ -170,7 +170,8 @@ public:
   double WarnedIsoValue = std::numeric_limits<double>::quiet_NaN();
   bool WarnedNoSampleShading = false; // multisampled, without per-sample coverage
   bool WarnedNoIsoValues = false;
-  bool LastTableLookupRefined = false; // the tables of the last frame were read refined
+  bool LastTableLookupRefined = false;     // the tables of the last frame were read refined
+  bool LastFrameSkippedEmptySpace = false; // the last draw's shader leapt empty blocks
   double Step = 0.0; // the step of the frame being drawn (GetActualSampleDistance)
   // vtkGPUVolumeRayCastMapper's frame timing (ComputeReductionFactor).
   double ReductionFactor = 1.0;
@@ -286,6 +287,31 @@ void vtkRayMarchVolumeMapper::SetMaskInput(vtkImageData* mask)
 vtkImageData* vtkRayMarchVolumeMapper::GetMaskInput() const
 {
   return this->Internals->MaskInput;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeMapper::GetLastFrameSkippedEmptySpace() const
+{
+  return this->Internals->LastFrameSkippedEmptySpace;
+}
+
+//------------------------------------------------------------------------------
+bool vtkRayMarchVolumeMapper::LeapsPay(const vtkRayMarchFeatureSet& features,
+  const vtkRayMarchContextResources& gpu,
+  vtkImageData* image) const
+{
+  // Only the bare sample is cheap enough for the lookups to lose (AutomaticEmptySpaceSkipping).
+  const bool bareSample = !features.Shading && !features.GradientOpacity &&
+    !features.TransferFunction2D && !features.LabelMap && features.ComponentCount == 1;
+  if (!this->AutomaticEmptySpaceSkipping || !bareSample)
+  {
+    return true;
+  }
+  const double* spacing = image->GetSpacing();
+  const double voxel =
+    std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
+  const double stepInVoxels = voxel > 0.0 ? this->Internals->Step / voxel : 0.0;
+  return vtkRayMarchOccupancyGrid::LeapsPay(gpu.Occupancy.GetEmptyShare(), stepInVoxels);
 }
 
 //------------------------------------------------------------------------------
@@ -814,13 +840,16 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
-  if (features.EmptySpaceSkipping && gpu.Occupancy.GetEmptyShare() == 0.0)
+  if (features.EmptySpaceSkipping &&
+    (gpu.Occupancy.GetEmptyShare() == 0.0 || !this->LeapsPay(features, gpu, image)))
   {
-    // No block to leap: the same samples without the lookups (the lab's presets leave none
-    // empty; skipping's shader took up to 1.12 x the time there, docs/performance.md).
+    // No block to leap, or too few samples in them to pay for the lookups: the same samples
+    // without the lookups (the lab's presets leave no block empty; skipping's shader took up
+    // to 1.12 x the time there, docs/performance.md).
     selection.Features.EmptySpaceSkipping = false;
     selection.Features.InteriorEmptySpaceSkipping = false;
   }
+  in.LastFrameSkippedEmptySpace = features.EmptySpaceSkipping;
   vtkShaderProgram* program = this->ReadyProgram(window, features);
   if (!program)
   {
@@ -2099,6 +2128,7 @@ void vtkRayMarchVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RenderIsoSurfaceDepth: " << this->RenderIsoSurfaceDepth << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "InteriorEmptySpaceSkipping: " << this->InteriorEmptySpaceSkipping << "\n";
+  os << indent << "AutomaticEmptySpaceSkipping: " << this->AutomaticEmptySpaceSkipping << "\n";
   os << indent << "PrecomputedGradients: " << this->PrecomputedGradients << "\n";
   os << indent << "PreIntegration: " << this->PreIntegration << "\n";
   os << indent << "ClipMode: " << this->ClipMode << "\n";

@@ -432,6 +432,19 @@ public:
   vtkSetMacro(InteriorEmptySpaceSkipping, vtkTypeBool);
   vtkGetMacro(InteriorEmptySpaceSkipping, vtkTypeBool);
   vtkBooleanMacro(InteriorEmptySpaceSkipping, vtkTypeBool);
+  /**
+   * With EmptySpaceSkipping, draw the shader without skipping on frames where the leaps
+   * cannot pay: unshaded one-component classification (no gradient, no TF_2D, no label map)
+   * with E B / step < 1, E the share of empty blocks and B = 8 voxels
+   * (vtkRayMarchOccupancyGrid::LeapsPay). The image is the same either way. On by default
+   * (the ray's bounds took 1.04 to 1.07 x the time of no skipping on the trunk CT at 4
+   * voxels, E B / step = 0.41; docs/performance.md); off: leap wherever a block is empty.
+   */
+  vtkSetMacro(AutomaticEmptySpaceSkipping, vtkTypeBool);
+  vtkGetMacro(AutomaticEmptySpaceSkipping, vtkTypeBool);
+  vtkBooleanMacro(AutomaticEmptySpaceSkipping, vtkTypeBool);
+  /// Whether the last frame's shader leapt over empty blocks.
+  bool GetLastFrameSkippedEmptySpace() const;
   /// Share of blocks the last frame could skip (0 when skipping is off).
   double GetEmptyBlockShare() const;
   ///@}
@@ -634,6 +647,7 @@ protected:
   vtkTypeBool RenderIsoSurfaceDepth = 0;
   vtkTypeBool EmptySpaceSkipping = 1;
   vtkTypeBool InteriorEmptySpaceSkipping = 0;
+  vtkTypeBool AutomaticEmptySpaceSkipping = 1;
   vtkTypeBool PrecomputedGradients = 0;
   vtkTypeBool PreIntegration = 0;
   int ClipMode = CLIP_ALL_PLANES;
@@ -761,6 +775,10 @@ private:
 
   // r = step / ScalarOpacityUnitDistance of component 0.
   double OpacityExponent(vtkVolumeProperty* property) const;
+  /// AutomaticEmptySpaceSkipping's test for this frame (true where it does not apply).
+  bool LeapsPay(const vtkRayMarchFeatureSet& features,
+    const vtkRayMarchContextResources& gpu,
+    vtkImageData* image) const;
 
   // The classification as (colour, opacity per unit distance) at 1024 densities i / 1023.
   std::vector<float> RawClassification(vtkVolumeProperty* property, const double range[2]) const;

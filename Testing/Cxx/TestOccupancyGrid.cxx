@@ -132,3 +132,18 @@ TEST(OccupancyGrid, ChebyshevDistancesAreCappedAt255)
   EXPECT_EQ(d[255], 255);
   EXPECT_EQ(d[299], 255);
 }
+
+TEST(OccupancyGrid, LeapsPayWhereTheEmptyBlocksHoldASampleABlock)
+{
+  // E B / step >= 1, B = 8: at a 4-voxel step half the blocks must be empty, at 1 voxel an
+  // eighth; nothing to leap never pays.
+  using Grid = vtkRayMarchOccupancyGrid;
+  EXPECT_TRUE(Grid::LeapsPay(0.5, 4.0));
+  EXPECT_FALSE(Grid::LeapsPay(0.49, 4.0));
+  EXPECT_FALSE(Grid::LeapsPay(0.203, 4.0)); // the trunk CT under ct-bone-skin
+  EXPECT_FALSE(Grid::LeapsPay(0.203, 2.0));
+  EXPECT_TRUE(Grid::LeapsPay(0.203, 1.0));
+  EXPECT_TRUE(Grid::LeapsPay(0.541, 4.0)); // the head CT
+  EXPECT_TRUE(Grid::LeapsPay(0.125, 1.0));
+  EXPECT_FALSE(Grid::LeapsPay(0.0, 0.01));
+}

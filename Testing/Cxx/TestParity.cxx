@@ -744,12 +744,28 @@ int main(int argc, char* argv[])
   const bool skipped =
     std::string(ours->GetLastFragmentShaderSource()).find("in_occupancy") != std::string::npos;
   // (Where no block is empty the shader without skipping draws.)
-  if (scene.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND && !skipped &&
+  // (Nor where AutomaticEmptySpaceSkipping finds that the leaps cannot pay; the mapper says
+  // which it drew.)
+  if (skipped != ours->GetLastFrameSkippedEmptySpace())
+  {
+    std::cerr << "FAILED: GetLastFrameSkippedEmptySpace says the opposite of the shader\n";
+    return 1;
+  }
+  ours->AutomaticEmptySpaceSkippingOff();
+  auto imageLeaping = raymarch_test::Capture(window);
+  const bool leaping =
+    std::string(ours->GetLastFragmentShaderSource()).find("in_occupancy") != std::string::npos;
+  ours->AutomaticEmptySpaceSkippingOn();
+  if (scene.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND && !leaping &&
     ours->GetEmptyBlockShare() > 0.0)
   {
     std::cerr << "FAILED: empty-space skipping was asked for but the shader has none\n";
     return 1;
   }
+  const auto leaps = vtkRayMarchImageMetrics::Compare(imageLeaping, imageOurs);
+  std::cout << "empty-space skipping " << name
+            << " (leaping wherever a block is empty, interior too): "
+            << vtkRayMarchImageMetrics::Format(leaps) << "\n";
   const auto skipping = vtkRayMarchImageMetrics::Compare(imageSkipping, imageOurs);
   std::cout << "empty-space skipping " << name << " (" << 100 * ours->GetEmptyBlockShare()
             << "% of blocks empty): " << vtkRayMarchImageMetrics::Format(skipping) << "\n";
@@ -809,7 +825,8 @@ int main(int argc, char* argv[])
   const double minPSNR = 40.0, minWithin2 = 0.99;
   const bool pass = m.Valid && m.PSNR >= minPSNR && m.Within2 >= minWithin2 && m.Coverage > 0.05 &&
     skipping.Valid && skipping.MaxDifference <= 1 && bounds.Valid && bounds.MaxDifference <= 1 &&
-    lookups.Valid && lookups.MaxDifference <= 2 && lookups.Within1 >= 0.999;
+    leaps.Valid && leaps.MaxDifference <= 1 && lookups.Valid && lookups.MaxDifference <= 2 &&
+    lookups.Within1 >= 0.999;
   const std::string dir = raymarch_test::OutputDirectory();
   if (!pass || std::getenv("RAYMARCH_KEEP_IMAGES"))
   {

@@ -6,6 +6,11 @@
 // every block is empty, and one where none is.
 #include "TestStabilityCommon.h"
 
+#include "vtkRayMarchOccupancyGrid.h"
+#include "vtkVolumeProperty.h"
+
+#include <string>
+
 using namespace stability;
 
 namespace
@@ -26,6 +31,9 @@ void AirTransparent(Scene& scene, const double range[2], double opacity = 0.2)
 // difference between the frame without skipping and either with it returned.
 double SkippingDifference(Scene& scene, const std::string& label, double* emptyShare = nullptr)
 {
+  // The leaps themselves at every step, where AutomaticEmptySpaceSkipping would leave them
+  // out (they cannot pay at large steps; the image is the same either way).
+  scene.Mapper->AutomaticEmptySpaceSkippingOff();
   scene.Mapper->EmptySpaceSkippingOff();
   const Frame plain = Checked(scene, label + ", skipping off", 0);
   double difference = 0.0;
@@ -47,7 +55,8 @@ double SkippingDifference(Scene& scene, const std::string& label, double* emptyS
     scene.Mapper->EmptySpaceSkippingOff();
     difference = std::max(difference, MaxDifference(plain, skipped));
   }
-  scene.Mapper->InteriorEmptySpaceSkippingOff(); // the default
+  scene.Mapper->InteriorEmptySpaceSkippingOff(); // the defaults
+  scene.Mapper->AutomaticEmptySpaceSkippingOn();
   EXPECT_EQ(scene.Log->Errors, "") << label;
   return difference;
 }
@@ -263,5 +272,55 @@ TEST(Skipping, NoEmptyBlockDrawsWithoutTheSkippingShader)
   EXPECT_NE(std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_occupancy"),
     std::string::npos)
     << "the skipping shader did not come back when blocks were empty";
+  EXPECT_EQ(scene.Log->Errors, "");
+}
+
+TEST(Skipping, TheLeapsAreLeftOutWhereTheyCannotPay)
+{
+  // AutomaticEmptySpaceSkipping (default on): on an unshaded frame whose empty blocks hold
+  // under one sample a block crossed (E B / step < 1) the shader without skipping draws; at
+  // twice that many samples the skipping shader does; shaded, the leaps are kept at any step
+  // (a lit sample costs several bare ones). The image is the same in every case.
+  auto image = Phantom(32);
+  Scene scene(image, 48);
+  AirTransparent(scene, image->GetScalarRange());
+  scene.Mapper->SetSampleDistance(0.5);
+  Checked(scene, "the empty share", 0);
+  const double share = scene.Mapper->GetEmptyBlockShare();
+  ASSERT_GT(share, 0.05);
+  const double B = vtkRayMarchOccupancyGrid::BlockSize;
+  auto usesSkipping = [&scene]
+  {
+    const bool inShader =
+      std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_occupancy") !=
+      std::string::npos;
+    EXPECT_EQ(inShader, scene.Mapper->GetLastFrameSkippedEmptySpace());
+    return inShader;
+  };
+  for (bool shaded : { false, true })
+  {
+    scene.Property->SetShade(shaded);
+    for (double samplesPerBlock : { 0.5, 2.0 })
+    {
+      // The phantom's spacing is 1: the step in voxels is the sample distance.
+      const double step = share * B / samplesPerBlock;
+      scene.Mapper->SetSampleDistance(step);
+      const std::string label = std::string(shaded ? "shaded" : "unshaded") +
+        ", E B / step = " + std::to_string(samplesPerBlock);
+      scene.Mapper->EmptySpaceSkippingOff();
+      const Frame plain = Checked(scene, label + ", skipping off", 0);
+      scene.Mapper->EmptySpaceSkippingOn();
+      const Frame automatic = Checked(scene, label + ", automatic", 0);
+      const bool leapt = usesSkipping();
+      EXPECT_EQ(leapt, shaded || samplesPerBlock >= 1.0) << label;
+      scene.Mapper->AutomaticEmptySpaceSkippingOff();
+      const Frame always = Checked(scene, label + ", leaping wherever a block is empty", 0);
+      EXPECT_TRUE(usesSkipping()) << label;
+      scene.Mapper->AutomaticEmptySpaceSkippingOn();
+      EXPECT_EQ(MaxDifference(plain, automatic), leapt ? MaxDifference(plain, always) : 0.0)
+        << label;
+      EXPECT_LE(MaxDifference(plain, always), 1e-6) << label;
+    }
+  }
   EXPECT_EQ(scene.Log->Errors, "");
 }

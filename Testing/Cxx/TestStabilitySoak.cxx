@@ -11,6 +11,8 @@
 #include <chrono>
 #include <fstream>
 #include <malloc.h>
+#include <set>
+#include <string>
 #include <unistd.h>
 
 using namespace stability;
@@ -149,6 +151,11 @@ TEST(Soak, ThousandChangingFramesDoNotGrow)
   GLObjects at100;
   Resident rss100;
   int dataChanges = 0, glErrors = 0, unbounded = 0;
+  // Each shader variant the loop draws, and how many first appeared after frame 100: the
+  // random steps and functions move AutomaticEmptySpaceSkipping's choice (E B / step), so a
+  // variant can first be drawn late; each such variant accounts for one program, no more.
+  std::set<std::string> variantsSeen;
+  int variantsAfter100 = 0;
   unsigned int firstError = GL_NO_ERROR;
   const auto start = std::chrono::steady_clock::now();
   for (int frame = 0; frame < 1000; ++frame)
@@ -233,6 +240,10 @@ TEST(Soak, ThousandChangingFramesDoNotGrow)
         firstError = firstError == GL_NO_ERROR ? e : firstError;
       }
     }
+    if (const char* source = scene.Mapper->GetLastFragmentShaderSource())
+    {
+      variantsAfter100 += variantsSeen.insert(source).second && frame > 100 ? 1 : 0;
+    }
     if (frame == 100)
     {
       at100 = GLObjects::Count(scene.Window);
@@ -251,7 +262,9 @@ TEST(Soak, ThousandChangingFramesDoNotGrow)
     " -> " + Fmt(rss1000.File / mib, 5) + " MiB; GL objects at frame 100: " + at100.Text() +
     "; at frame 1000: " + at1000.Text() + "; uploads " +
     std::to_string(scene.Mapper->GetVolumeUploadCount()) + " for " + std::to_string(dataChanges) +
-    " data changes, table builds " + std::to_string(scene.Mapper->GetTableBuildCount()));
+    " data changes, table builds " + std::to_string(scene.Mapper->GetTableBuildCount()) +
+    "; shader variants " + std::to_string(variantsSeen.size()) + ", " +
+    std::to_string(variantsAfter100) + " first drawn after frame 100");
   EXPECT_EQ(glErrors, 0) << "first OpenGL error " << firstError;
   EXPECT_EQ(unbounded, 0);
   EXPECT_EQ(scene.Log->Errors, "");
@@ -261,8 +274,9 @@ TEST(Soak, ThousandChangingFramesDoNotGrow)
   EXPECT_EQ(at1000.VertexArrays, at100.VertexArrays);
   EXPECT_EQ(at1000.Framebuffers, at100.Framebuffers);
   EXPECT_EQ(at1000.Renderbuffers, at100.Renderbuffers);
-  EXPECT_EQ(at1000.Programs, at100.Programs);
-  EXPECT_EQ(at1000.Shaders, at100.Shaders);
+  EXPECT_LE(variantsAfter100, 3) << "shader variants first drawn after frame 100";
+  EXPECT_EQ(at1000.Programs, at100.Programs + variantsAfter100);
+  EXPECT_EQ(at1000.Shaders, at100.Shaders + 2 * variantsAfter100);
   EXPECT_EQ(at1000.TextureUnits, at100.TextureUnits);
   EXPECT_EQ(scene.Mapper->GetVolumeUploadCount(), dataChanges);
   // Releasing the mapper frees its textures, buffers and vertex arrays: the window is back to
