@@ -739,13 +739,16 @@ int main(int argc, char* argv[])
     std::cerr << "FAILED: EmptySpaceSkipping is not on by default\n";
     return 1;
   }
+  auto drewSkippingShader = [&ours]
+  {
+    return std::string(ours->GetLastFragmentShaderSource()).find("in_occupancy") !=
+      std::string::npos;
+  };
   ours->InteriorEmptySpaceSkippingOn();
   auto imageSkipping = raymarch_test::Capture(window);
-  const bool skipped =
-    std::string(ours->GetLastFragmentShaderSource()).find("in_occupancy") != std::string::npos;
-  // (Where no block is empty the shader without skipping draws.)
-  // (Nor where AutomaticEmptySpaceSkipping finds that the leaps cannot pay; the mapper says
-  // which it drew.)
+  const bool skipped = drewSkippingShader();
+  // (Where no block is empty, or where AutomaticEmptySpaceSkipping finds that the leaps
+  // cannot pay, the shader without skipping draws; the mapper says which it drew.)
   if (skipped != ours->GetLastFrameSkippedEmptySpace())
   {
     std::cerr << "FAILED: GetLastFrameSkippedEmptySpace says the opposite of the shader\n";
@@ -753,8 +756,7 @@ int main(int argc, char* argv[])
   }
   ours->AutomaticEmptySpaceSkippingOff();
   auto imageLeaping = raymarch_test::Capture(window);
-  const bool leaping =
-    std::string(ours->GetLastFragmentShaderSource()).find("in_occupancy") != std::string::npos;
+  const bool leaping = drewSkippingShader();
   ours->AutomaticEmptySpaceSkippingOn();
   if (scene.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND && !leaping &&
     ours->GetEmptyBlockShare() > 0.0)
