@@ -76,6 +76,7 @@ if args.representation == "Ray March Volume":
     for name in ("RayMarchSampleDistance", "RayMarchAutoAdjustSampleDistances",
                  "RayMarchJittering", "RayMarchJitterNoise", "RayMarchPreIntegration",
                  "RayMarchEmptySpaceSkipping", "RayMarchInteriorEmptySpaceSkipping",
+                 "RayMarchAutomaticEmptySpaceSkipping", "RayMarchTableLookup",
                  "RayMarchMaximumBrickSize", "RayMarchGPUMemoryBudget",
                  "RayMarchProgressiveRefinement",
                  "RayMarchProgressiveFrames", "RayMarchProgressiveHalvings"):

@@ -67,6 +67,28 @@
         <Documentation>With empty-space skipping, leap over the empty blocks inside each ray
         too, not only at its two ends.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RayMarchAutomaticEmptySpaceSkipping"
+                         command="SetAutomaticEmptySpaceSkipping"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>With empty-space skipping, draw without it on unshaded frames whose
+        empty blocks hold under one sample a block crossed (the leaps would cost more than
+        they save).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RayMarchTableLookup"
+                         command="SetTableLookup"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic" />
+          <Entry value="1" text="Filtered" />
+          <Entry value="2" text="Refined" />
+        </EnumerationDomain>
+        <Documentation>How the transfer-function tables are read: filtered by the texture
+        unit (as VTK), or one nearest read of a table refined 16 times (cheaper on a software
+        rasterizer); automatic: refined in software, filtered on a GPU.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RayMarchMaximumBrickSize"
                          command="SetMaximumBrickSize"
                          number_of_elements="1"
@@ -134,6 +156,8 @@
             <Property name="RayMarchPreIntegration" />
             <Property name="RayMarchEmptySpaceSkipping" />
             <Property name="RayMarchInteriorEmptySpaceSkipping" />
+            <Property name="RayMarchAutomaticEmptySpaceSkipping" />
+            <Property name="RayMarchTableLookup" />
             <Property name="RayMarchMaximumBrickSize" />
             <Property name="RayMarchGPUMemoryBudget" />
             <Property name="RayMarchNumberOfBricks" />

@@ -82,6 +82,8 @@ vtkRayMarchForwardToMapper(JitterNoise, int);
 vtkRayMarchForwardToMapper(PreIntegration, int);
 vtkRayMarchForwardToMapper(EmptySpaceSkipping, int);
 vtkRayMarchForwardToMapper(InteriorEmptySpaceSkipping, int);
+vtkRayMarchForwardToMapper(AutomaticEmptySpaceSkipping, int);
+vtkRayMarchForwardToMapper(TableLookup, int);
 vtkRayMarchForwardToMapper(MaximumBrickSize, int);
 vtkRayMarchForwardToMapper(GPUMemoryBudget, vtkIdType);
 vtkRayMarchForwardToMapper(ProgressiveRefinement, int);

@@ -42,6 +42,8 @@ public:
   void SetPreIntegration(int on);
   void SetEmptySpaceSkipping(int on);
   void SetInteriorEmptySpaceSkipping(int on);
+  void SetAutomaticEmptySpaceSkipping(int on);
+  void SetTableLookup(int lookup);
   void SetMaximumBrickSize(int points);
   void SetGPUMemoryBudget(vtkIdType bytes);
   /// The bricks the mapper drew this rank's piece in, last frame (1: one texture).
