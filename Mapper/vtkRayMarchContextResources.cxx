@@ -158,7 +158,13 @@ bool vtkRayMarchContextResources::NamesSoftwareRasterizer(const char* renderer)
     name.end(),
     name.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  for (const char* software : { "llvmpipe", "softpipe", "swrast", "swiftshader", "gdi generic" })
+  for (const char* software : { "llvmpipe",
+         "softpipe",
+         "swrast",
+         "swiftshader",
+         "gdi generic",
+         "microsoft basic render driver",
+         "apple software renderer" })
   {
     if (name.find(software) != std::string::npos)
     {

@@ -53,7 +53,8 @@ public:
   vtkRayMarchOpaqueDepth Depth;
   vtkRayMarchProxyQuad Quad;
   vtkRayMarchReducedImage Reduced;
-  int OccupancyVolumeUpload = -1; // the volume upload the block ranges belong to
+  int OccupancyVolumeUpload = -1;          // the volume upload the block ranges belong to
+  double OccupancyRange[2] = { 0.0, 0.0 }; // and the normalization range they were taken over
   // Progressive refinement: the sum of its frames, its schedule, the last frame's signature.
   vtkRayMarchReducedImage Accumulation{ VTK_FLOAT };
   vtkRayMarchProgressiveRefinement Progressive;
@@ -85,7 +86,8 @@ public:
    */
   bool RendersInSoftware();
   /// Whether a GL_RENDERER string names a software rasterizer: Mesa's llvmpipe, softpipe or
-  /// swrast, SwiftShader, Windows' "GDI Generic" (case-insensitive; nullptr: no).
+  /// swrast, SwiftShader, Windows' "GDI Generic" and "Microsoft Basic Render Driver", the
+  /// "Apple Software Renderer" (case-insensitive; nullptr: no).
   static bool NamesSoftwareRasterizer(const char* renderer);
 
 private:

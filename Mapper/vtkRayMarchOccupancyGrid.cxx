@@ -125,11 +125,14 @@ std::vector<unsigned char> vtkRayMarchOccupancyGrid::Classify(const std::vector<
   for (size_t b = 0; b < count; ++b)
   {
     // A lookup at d reads texel floor(d W) (nearest) or floor(d W - 0.5) and the next one
-    // (linear); one more entry on each side absorbs float rounding.
+    // (linear); one more entry on each side, and at least 1/1024 of the density range (a
+    // refined table's texels are 1/16384 of it), absorbs float rounding of the shader's
+    // texel * scale + bias.
+    const int margin = std::max(1, (width + 1023) / 1024);
     const double lo = minMax[2 * b] * static_cast<double>(width) - (linearTable ? 0.5 : 0.0);
     const double hi = minMax[2 * b + 1] * static_cast<double>(width) - (linearTable ? 0.5 : 0.0);
-    const int i0 = std::max(0, static_cast<int>(std::floor(lo)) - 1);
-    const int i1 = std::min(width - 1, static_cast<int>(std::floor(hi)) + 2);
+    const int i0 = std::max(0, static_cast<int>(std::floor(lo)) - margin);
+    const int i1 = std::min(width - 1, static_cast<int>(std::floor(hi)) + 1 + margin);
     occupied[b] = opaque[i1 + 1] - opaque[i0] > 0;
   }
   return occupied;

@@ -274,8 +274,9 @@ void vtkRayMarchTransferFunctionTable::UploadForLookup(vtkOpenGLRenderWindow* wi
   }
   this->Upload(window, rgba, fine);
   this->SetFiltering(linear && fine == width);
+  this->BuiltRefinement = fine / width;
   this->BuiltInterpolationLinear = linear;
-  this->BuiltRefined = refined;
+  this->BuiltRefined = linear && refined; // refinement changes nothing of a nearest table
 }
 
 //------------------------------------------------------------------------------
@@ -309,7 +310,8 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
     vtkRules != this->BuiltVTKRules ||
     (property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION) !=
       this->BuiltInterpolationLinear ||
-    refined != this->BuiltRefined;
+    ((property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION) && refined) !=
+      this->BuiltRefined;
   if (changed)
   {
     // VTK 9.1 colours with the property's RGB function whatever its ColorChannels say (a gray
@@ -369,7 +371,7 @@ bool vtkRayMarchTransferFunctionTable::UpdateRaw(vtkOpenGLRenderWindow* window,
   const bool changed = !this->Texture || this->Texture->GetContext() != window ||
     this->Texture->GetHandle() == 0 || rgba != this->BuiltSource ||
     rgba->GetMTime() > this->BuildTime || opacityExponent != this->BuiltExponent ||
-    linear != this->BuiltInterpolationLinear || refined != this->BuiltRefined;
+    linear != this->BuiltInterpolationLinear || (linear && refined) != this->BuiltRefined;
   if (changed)
   {
     std::vector<float> table;

@@ -168,6 +168,8 @@ public:
   void Bind(vtkShaderProgram* program, const char* uniform = "in_transferFunction") const;
   void Unbind() const;
   int GetBuildCount() const { return this->BuildCount; }
+  /// How many times the last upload refined the table it was given (1: not refined).
+  int GetRefinement() const { return this->BuiltRefinement; }
   /// The table as last uploaded (W x RGBA), and whether it is filtered linearly.
   const std::vector<float>& GetData() const { return this->Data; }
   bool GetLinear() const { return this->BuiltLinear; }
@@ -185,6 +187,7 @@ private:
   bool BuiltLinear = true;
   bool BuiltInterpolationLinear = true; // the lookup asked for, before refinement
   bool BuiltRefined = false;
+  int BuiltRefinement = 1;
   int BuiltWidth = 0;
   std::vector<float> Data;
 

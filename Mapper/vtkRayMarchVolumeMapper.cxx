@@ -492,6 +492,7 @@ void vtkRayMarchVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->ComputeReductionFactor(allocated);
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
+  this->Internals->LastFrameSkippedEmptySpace = false; // any draw (brick) of it sets it
   this->RenderFrame(ren, vol);
   if (this->AutoAdjustSampleDistances && allocated < 1.0)
   {
@@ -849,7 +850,7 @@ void vtkRayMarchVolumeMapper::RenderFrame(vtkRenderer* ren, vtkVolume* vol)
     selection.Features.EmptySpaceSkipping = false;
     selection.Features.InteriorEmptySpaceSkipping = false;
   }
-  in.LastFrameSkippedEmptySpace = features.EmptySpaceSkipping;
+  in.LastFrameSkippedEmptySpace = in.LastFrameSkippedEmptySpace || features.EmptySpaceSkipping;
   vtkShaderProgram* program = this->ReadyProgram(window, features);
   if (!program)
   {
@@ -1747,13 +1748,22 @@ bool vtkRayMarchVolumeMapper::UpdateClassification(vtkOpenGLRenderWindow* window
   }
   if (features.EmptySpaceSkipping)
   {
-    // Block ranges once per volume; occupancy whenever the classification changes.
-    if (gpu.OccupancyVolumeUpload != gpu.Volume.GetUploadCount())
+    // Block ranges once per volume and normalization range; occupancy whenever the
+    // classification changes. The densities are the shader's: normalized by the range the
+    // texture is read with (under VTKCompatible VTK's k v, GetNormalizationRange), not the
+    // scalar range, which put 8-bit densities up to (k - 1) v / (max - min) = 1/255 below
+    // the shader's (3 entries of a 1024-wide table, 51 of a refined one).
+    double normalization[2];
+    gpu.Volume.GetNormalizationRange(normalization, 0);
+    if (gpu.OccupancyVolumeUpload != gpu.Volume.GetUploadCount() ||
+      normalization[0] != gpu.OccupancyRange[0] || normalization[1] != gpu.OccupancyRange[1])
     {
       int dims[3];
       image->GetDimensions(dims);
-      gpu.Occupancy.SetVolume(scalars, dims, range);
+      gpu.Occupancy.SetVolume(scalars, dims, normalization);
       gpu.OccupancyVolumeUpload = gpu.Volume.GetUploadCount();
+      gpu.OccupancyRange[0] = normalization[0];
+      gpu.OccupancyRange[1] = normalization[1];
     }
     const bool grayscale = !features.TransferFunction;
     const long version =

@@ -263,7 +263,8 @@ public:
    */
   vtkSetClampMacro(TableLookup, int, TABLE_LOOKUP_AUTOMATIC, TABLE_LOOKUP_REFINED);
   vtkGetMacro(TableLookup, int);
-  /// Whether the last frame read its tables refined (TABLE_LOOKUP_AUTOMATIC's choice).
+  /// Whether the last frame chose the refined lookup (TABLE_LOOKUP_AUTOMATIC's choice); a
+  /// table is refined only where it is read linearly and narrow enough (RefinedWidth).
   bool GetLastTableLookupRefined() const;
   ///@}
 
@@ -443,7 +444,7 @@ public:
   vtkSetMacro(AutomaticEmptySpaceSkipping, vtkTypeBool);
   vtkGetMacro(AutomaticEmptySpaceSkipping, vtkTypeBool);
   vtkBooleanMacro(AutomaticEmptySpaceSkipping, vtkTypeBool);
-  /// Whether the last frame's shader leapt over empty blocks.
+  /// Whether the last frame's shader leapt over empty blocks (in any of its bricks).
   bool GetLastFrameSkippedEmptySpace() const;
   /// Share of blocks the last frame could skip (0 when skipping is off).
   double GetEmptyBlockShare() const;

@@ -5,6 +5,7 @@
 
 #include "vtkRayMarchImageMetrics.h"
 #include "vtkRayMarchPhantomSource.h"
+#include "vtkRayMarchTransferFunctionTable.h"
 #include "vtkRayMarchVolumeMapper.h"
 #include "vtkRayMarchVolumeTexture.h"
 
@@ -19,6 +20,7 @@
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
@@ -415,4 +417,37 @@ TEST(MapperBehaviour, ContinuousReductionFactorIsNotRounded)
     EXPECT_NEAR(
       ours.Mapper->GetActualSampleDistance() * ours.Mapper->GetReductionFactor(), 1.0, 1e-9);
   }
+}
+
+TEST(MapperBehaviour, ARefinedTableIsUploadedWideAndReadNearest)
+{
+  // In a context: the property's 1024-entry table, asked refined, is uploaded 16 times as
+  // wide with nearest filtering (GetData, GetLinear as the occupancy grid reads them); asked
+  // filtered again it is rebuilt at 1024, linear; a nearest property's table is not refined.
+  auto image = Phantom(16);
+  Stage stage(image);
+  raymarch_test::Capture(stage.Window);
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(stage.Window);
+  ASSERT_NE(window, nullptr);
+  window->MakeCurrent();
+  const double range[2] = { 0.0, 1.0 };
+  vtkRayMarchTransferFunctionTable table;
+  table.Update(window, stage.Property, range, 0.5, true, true);
+  EXPECT_EQ(table.GetData().size(), 4u * 16 * 1024);
+  EXPECT_EQ(table.GetRefinement(), 16);
+  EXPECT_FALSE(table.GetLinear());
+  const int builds = table.GetBuildCount();
+  table.Update(window, stage.Property, range, 0.5, true, false);
+  EXPECT_EQ(table.GetBuildCount(), builds + 1);
+  EXPECT_EQ(table.GetData().size(), 4u * 1024);
+  EXPECT_EQ(table.GetRefinement(), 1);
+  EXPECT_TRUE(table.GetLinear());
+  stage.Property->SetInterpolationTypeToNearest();
+  table.Update(window, stage.Property, range, 0.5, true, true);
+  EXPECT_EQ(table.GetData().size(), 4u * 1024);
+  EXPECT_FALSE(table.GetLinear());
+  const int nearestBuilds = table.GetBuildCount();
+  table.Update(window, stage.Property, range, 0.5, true, false); // nothing to refine: kept
+  EXPECT_EQ(table.GetBuildCount(), nearestBuilds);
+  table.ReleaseGraphicsResources(window);
 }

@@ -324,3 +324,44 @@ TEST(Skipping, TheLeapsAreLeftOutWhereTheyCannotPay)
   }
   EXPECT_EQ(scene.Log->Errors, "");
 }
+
+TEST(Skipping, BlocksAreClassifiedAtTheDensityTheShaderReads)
+{
+  // 8-bit data, 0 with a cube of 200 (the middle block of a 40^3 grid), an opacity step at 200.5:
+  // VTK 9.1 reads 8-bit values as k v, k = 256 / 255 (200.78, past the step), and so does
+  // ours under VTKCompatible (the default). The occupancy grid once normalized the blocks'
+  // ranges by the scalar range (200 / 255, before the step) and marked the cube's blocks
+  // empty: skipping then dropped the cube that the frame without it shows.
+  auto image = Constant(40, 40, 40, 0.0, VTK_UNSIGNED_CHAR);
+  auto* v = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int z = 16; z < 24; ++z)
+    for (int y = 16; y < 24; ++y)
+      for (int x = 16; x < 24; ++x)
+      {
+        v[x + 40 * (y + 40 * z)] = 200;
+      }
+  image->Modified();
+  v[0] = 255; // the range [0, 255]
+  Scene scene(image, 48);
+  const double range[2] = { 0.0, 255.0 };
+  scene.Ramp(range, 0.8);
+  scene.Opacity->RemoveAllPoints();
+  scene.Opacity->AddPoint(0.0, 0.0);
+  scene.Opacity->AddPoint(200.4, 0.0);
+  scene.Opacity->AddPoint(200.6, 0.8);
+  scene.Opacity->AddPoint(255.0, 0.8);
+  for (int lookup : { vtkRayMarchVolumeMapper::TABLE_LOOKUP_FILTERED,
+         vtkRayMarchVolumeMapper::TABLE_LOOKUP_REFINED })
+  {
+    scene.Mapper->SetTableLookup(lookup);
+    const std::string label = lookup == vtkRayMarchVolumeMapper::TABLE_LOOKUP_REFINED
+      ? "refined lookup"
+      : "filtered lookup";
+    const Frame shown = Checked(scene, label + ", the defaults (skipping on)", 0);
+    EXPECT_GT(Coverage(shown), 0.005) << label << ": the cube is not drawn";
+    double share = 0.0;
+    EXPECT_EQ(SkippingDifference(scene, label, &share), 0.0) << label;
+    EXPECT_GT(share, 0.0) << label;
+  }
+  EXPECT_EQ(scene.Log->Errors, "");
+}
