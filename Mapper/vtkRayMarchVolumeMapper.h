@@ -437,7 +437,9 @@ public:
    * With EmptySpaceSkipping, draw the shader without skipping on frames where the leaps
    * cannot pay: unshaded one-component classification (no gradient, no TF_2D, no label map)
    * with E B / step < 1, E the share of empty blocks and B = 8 voxels
-   * (vtkRayMarchOccupancyGrid::LeapsPay). The image is the same either way. On by default
+   * (vtkRayMarchOccupancyGrid::LeapsPay; the step in voxels of the finest spacing, so on
+   * strongly anisotropic data it leaves the leaps out sooner; with InteriorEmptySpaceSkipping
+   * too). The image is the same either way. On by default
    * (the ray's bounds took 1.04 to 1.07 x the time of no skipping on the trunk CT at 4
    * voxels, E B / step = 0.41; docs/performance.md); off: leap wherever a block is empty.
    */
