@@ -5,10 +5,12 @@
  * The volume is cut into blocks of BlockSize^3 voxels. Once per volume, each block's
  * [min, max] normalized density is taken over its voxels and a one-voxel apron on every side
  * (the voxels a trilinear or nearest sample inside the block can reach, and those a sample a
- * rounding error outside its faces can reach). Whenever the classification
- * changes, a block is marked empty when the opacity is zero over its whole [min, max]: for
- * a lookup table, every entry that a lookup in that range can touch (one more entry on each
- * side for linear filtering) has alpha 0; for grayscale, max is 0. Rays leap over empty
+ * rounding error outside its faces can reach), normalized by the range the shader's density
+ * is (the volume texture's GetNormalizationRange, VTK's k v under VTKCompatible). Whenever
+ * the classification changes, a block is marked empty when the opacity is zero over its
+ * whole [min, max]: for a lookup table, every entry that a lookup in that range can touch,
+ * widened by one entry and at least 1/1024 of the density range on each side against float
+ * rounding, has alpha 0; for grayscale, max is 0. Rays leap over empty
  * blocks (Mapper/glsl/skip_blocks.glsl) and resume on the same sample lattice, so skipping
  * changes no sample that counts: the image is the same as without it.
  *
