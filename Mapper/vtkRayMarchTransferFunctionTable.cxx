@@ -191,9 +191,8 @@ void vtkRayMarchTransferFunctionTable::Bake(vtkVolumeProperty* property,
     v = correct ? CorrectOpacity(a, opacityExponent) : std::min(std::max(a, 0.0), 1.0);
   }
   // The corrected opacities are interpolated, as VTK's GPU interpolates its corrected table.
-  color = vtkRayMarchTransferFunctionTable::ResampleAsLinearLookup(color, 3, colorWidth, width);
-  opacity =
-    vtkRayMarchTransferFunctionTable::ResampleAsLinearLookup(opacity, 1, opacityWidth, width);
+  color = ResampleAsLinearLookup(color, 3, colorWidth, width);
+  opacity = ResampleAsLinearLookup(opacity, 1, opacityWidth, width);
 
   rgba.resize(4 * static_cast<size_t>(width));
   for (int i = 0; i < width; ++i)
@@ -273,19 +272,19 @@ void vtkRayMarchTransferFunctionTable::UploadForLookup(vtkOpenGLRenderWindow* wi
     rgba.assign(resampled.begin(), resampled.end());
   }
   this->Upload(window, rgba, fine);
-  this->SetFiltering(linear && fine == width);
   this->BuiltRefinement = fine / width;
   this->BuiltInterpolationLinear = linear;
-  this->BuiltRefined = linear && refined; // refinement changes nothing of a nearest table
+  this->BuiltRefined = linear && refined;
+  const int filter = this->GetLinear() ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
+  this->Texture->SetMinificationFilter(filter);
+  this->Texture->SetMagnificationFilter(filter);
 }
 
 //------------------------------------------------------------------------------
-void vtkRayMarchTransferFunctionTable::SetFiltering(bool linear)
+bool vtkRayMarchTransferFunctionTable::LookupChanged(bool linear, bool refined) const
 {
-  const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
-  this->Texture->SetMinificationFilter(filter);
-  this->Texture->SetMagnificationFilter(filter);
-  this->BuiltLinear = linear;
+  // Refinement changes nothing of a nearest table.
+  return linear != this->BuiltInterpolationLinear || (linear && refined) != this->BuiltRefined;
 }
 
 //------------------------------------------------------------------------------
@@ -302,16 +301,13 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
     : static_cast<vtkObject*>(property->GetRGBTransferFunction(0));
   vtkObject* opacity = property->GetScalarOpacity(0);
   const vtkMTimeType functionsTime = std::max(color->GetMTime(), opacity->GetMTime());
+  const bool linear = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
   const bool changed = !this->Texture || this->Texture->GetContext() != window ||
     this->Texture->GetHandle() == 0 || property != this->BuiltSource ||
     color != this->BuiltFunctions[0] || opacity != this->BuiltFunctions[1] ||
     functionsTime > this->BuildTime || range[0] != this->BuiltRange[0] ||
     range[1] != this->BuiltRange[1] || opacityExponent != this->BuiltExponent ||
-    vtkRules != this->BuiltVTKRules ||
-    (property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION) !=
-      this->BuiltInterpolationLinear ||
-    ((property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION) && refined) !=
-      this->BuiltRefined;
+    vtkRules != this->BuiltVTKRules || this->LookupChanged(linear, refined);
   if (changed)
   {
     // VTK 9.1 colours with the property's RGB function whatever its ColorChannels say (a gray
@@ -349,8 +345,7 @@ void vtkRayMarchTransferFunctionTable::Update(vtkOpenGLRenderWindow* window,
       opacityExponent,
       rgba,
       vtkRules ? VTKUncorrectedOpacity : 0.0);
-    this->UploadForLookup(
-      window, rgba, width, property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION, refined);
+    this->UploadForLookup(window, rgba, width, linear, refined);
     this->BuiltSource = property;
     this->BuiltFunctions[0] = color;
     this->BuiltFunctions[1] = opacity;
@@ -371,7 +366,7 @@ bool vtkRayMarchTransferFunctionTable::UpdateRaw(vtkOpenGLRenderWindow* window,
   const bool changed = !this->Texture || this->Texture->GetContext() != window ||
     this->Texture->GetHandle() == 0 || rgba != this->BuiltSource ||
     rgba->GetMTime() > this->BuildTime || opacityExponent != this->BuiltExponent ||
-    linear != this->BuiltInterpolationLinear || (linear && refined) != this->BuiltRefined;
+    this->LookupChanged(linear, refined);
   if (changed)
   {
     std::vector<float> table;

@@ -172,7 +172,7 @@ public:
   int GetRefinement() const { return this->BuiltRefinement; }
   /// The table as last uploaded (W x RGBA), and whether it is filtered linearly.
   const std::vector<float>& GetData() const { return this->Data; }
-  bool GetLinear() const { return this->BuiltLinear; }
+  bool GetLinear() const { return this->BuiltInterpolationLinear && this->BuiltRefinement == 1; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
@@ -184,10 +184,9 @@ private:
   double BuiltRange[2] = { 0.0, 0.0 };
   double BuiltExponent = -1.0;
   bool BuiltVTKRules = false;
-  bool BuiltLinear = true;
   bool BuiltInterpolationLinear = true; // the lookup asked for, before refinement
-  bool BuiltRefined = false;
-  int BuiltRefinement = 1;
+  bool BuiltRefined = false;            // a refined lookup asked for a linear one
+  int BuiltRefinement = 1;              // and how many times the table was refined
   int BuiltWidth = 0;
   std::vector<float> Data;
 
@@ -198,7 +197,8 @@ private:
     int width,
     bool linear,
     bool refined);
-  void SetFiltering(bool linear);
+  /// Whether a lookup (`linear`, `refined`) needs another table than the last upload's.
+  bool LookupChanged(bool linear, bool refined) const;
   int BuildCount = 0;
 };
 

@@ -170,7 +170,7 @@ public:
   double WarnedIsoValue = std::numeric_limits<double>::quiet_NaN();
   bool WarnedNoSampleShading = false; // multisampled, without per-sample coverage
   bool WarnedNoIsoValues = false;
-  bool LastTableLookupRefined = false;     // the tables of the last frame were read refined
+  bool LastTableLookupRefined = false;     // the last frame chose the refined lookup
   bool LastFrameSkippedEmptySpace = false; // the last draw's shader leapt empty blocks
   double Step = 0.0; // the step of the frame being drawn (GetActualSampleDistance)
   // vtkGPUVolumeRayCastMapper's frame timing (ComputeReductionFactor).

@@ -26,6 +26,13 @@ void AirTransparent(Scene& scene, const double range[2], double opacity = 0.2)
   scene.Opacity->AddPoint(range[1], opacity);
 }
 
+// Whether the scene's last frame drew the skipping shader.
+bool DrewSkippingShader(const Scene& scene)
+{
+  return std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_occupancy") !=
+    std::string::npos;
+}
+
 // The frame with skipping off and on, both ways (the ray's bounds only, and interior leaps
 // too): each checked (no OpenGL error, bounded), no error message, and the largest
 // difference between the frame without skipping and either with it returned.
@@ -260,8 +267,7 @@ TEST(Skipping, NoEmptyBlockDrawsWithoutTheSkippingShader)
     scene.Mapper->EmptySpaceSkippingOn();
     const Frame skipped = Checked(scene, "no block empty, skipping on", 0);
     EXPECT_EQ(scene.Mapper->GetEmptyBlockShare(), 0.0);
-    EXPECT_EQ(std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_occupancy"),
-      std::string::npos)
+    EXPECT_FALSE(DrewSkippingShader(scene))
       << "interior " << interior << ": the skipping shader drew with nothing to skip";
     EXPECT_EQ(MaxDifference(plain, skipped), 0.0) << "interior " << interior;
   }
@@ -269,8 +275,7 @@ TEST(Skipping, NoEmptyBlockDrawsWithoutTheSkippingShader)
   AirTransparent(scene, range);
   Checked(scene, "air transparent, skipping on", 0);
   EXPECT_GT(scene.Mapper->GetEmptyBlockShare(), 0.0);
-  EXPECT_NE(std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_occupancy"),
-    std::string::npos)
+  EXPECT_TRUE(DrewSkippingShader(scene))
     << "the skipping shader did not come back when blocks were empty";
   EXPECT_EQ(scene.Log->Errors, "");
 }
@@ -291,9 +296,7 @@ TEST(Skipping, TheLeapsAreLeftOutWhereTheyCannotPay)
   const double B = vtkRayMarchOccupancyGrid::BlockSize;
   auto usesSkipping = [&scene]
   {
-    const bool inShader =
-      std::string(scene.Mapper->GetLastFragmentShaderSource()).find("in_occupancy") !=
-      std::string::npos;
+    const bool inShader = DrewSkippingShader(scene);
     EXPECT_EQ(inShader, scene.Mapper->GetLastFrameSkippedEmptySpace());
     return inShader;
   };

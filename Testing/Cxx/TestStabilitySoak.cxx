@@ -13,7 +13,6 @@
 #include <malloc.h>
 #include <set>
 #include <string>
-#include <unistd.h>
 
 using namespace stability;
 
